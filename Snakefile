@@ -1,0 +1,28 @@
+# intruders: DEM study of cylindrical intruders released near a wall into a granular bed.
+# DAG: prepare_bed -> relax (checkpoint) -> release -> aggregate -> figures.
+# Wildcards are exactly {model}, {scene}, {seed}; a bed depends on (model, seed) only.
+
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+configfile: "config.yaml"
+
+validate(config, "workflow/schemas/config.schema.yaml")
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/bed.smk"
+include: "workflow/rules/release.smk"
+include: "workflow/rules/aggregate.smk"
+
+
+rule all:
+    input:
+        # Every relax checkpoint is listed here too, so that all beds relax in parallel
+        # instead of one after another (checkpoint .get() in a loop stops at the first).
+        expand(RESULTS + "/{model}/beds/seed{seed}/relaxed.data",
+               model=STUDY.study_models, seed=STUDY.seeds),
+        expand(RESULTS + "/{model}/dataset.nc", model=STUDY.study_models),
+        expand(RESULTS + "/{model}/bed_history.nc", model=STUDY.study_models),
+        expand(RESULTS + "/{model}/figures/twins_dx.png", model=STUDY.study_models)
+        if "twins" in STUDY.study_scenes else [],

@@ -1,0 +1,43 @@
+# The default study: what `snakemake --cores 2` runs.  Scenarios are data: add models and scenes
+# here, no code changes needed.  Units are SI; every key is checked against
+# workflow/schemas/config.schema.yaml and by intruders.config before any job starts.
+
+seeds: 2            # an integer N means seeds 1..N; or a list, e.g. [3, 7]
+
+study:
+  models: [2d]
+  scenes: [single, twins]
+
+models:
+  # 2D disks in the paper's cell (47.5 cm wide).  Mass convention, contact law and other physics
+  # choices: src/intruders/models.py and docs/physics.md.
+  2d:
+    dimension: 2
+    time_step_s: 5.0e-6
+    container: {width_m: 0.475, height_m: 0.60, thickness_m: 0.053}
+    bed:
+      fill_height_m: 0.30
+      radius_min_m: 0.001
+      radius_max_m: 0.00325
+      density_kg_m3: 14.0
+    contact: {youngs_modulus_Pa: 5.0e+6, poisson_ratio: 0.2857142857, restitution: 0.1,
+              friction: 0.5, wall_friction: 0.5}
+    relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
+    release: {t_max_s: 0.8, sample_interval_s: 1.0e-3, stop_at_rest: true,
+              rest_speed_m_s: 2.0e-3, rest_hold_s: 0.05, t_min_s: 0.2}
+
+  # The paper's cell cut to 25 cm: fewer grains, for scenes near the wall (truncation is a model
+  # option; its cost and error belong on the model ladder).
+  2d_narrow:
+    extends: 2d
+    container: {width_m: 0.25}
+
+scenes:
+  single:                     # x0 sweep: one scene per value, named single_x0_<x0>cm
+    kind: single
+    x0_m: [0.0, 0.04]
+  twins:                      # NearTwin touching the wall, FarTwin touching NearTwin
+    kind: row
+    count: 2
+    x0_m: 0.0
+    labels: [NearTwin, FarTwin]

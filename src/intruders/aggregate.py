@@ -1,0 +1,110 @@
+"""All runs of a model in one xarray Dataset with dims (scene, seed, intruder, time).
+
+Runs end at different times (the stop-at-rest rule): a run that stopped because its intruders were
+at rest is held at its final state up to the longest run (they are at rest, so this is what a
+longer run would record); a failed run is padded with NaN and its ``status`` says why.
+Derived: displacements from the start (dx, dz, dtheta), the common centre of mass of each scene's
+intruders, and ensemble mean and standard deviation over seeds (NaN-aware).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from intruders.trajectory import VARIABLES
+
+RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
+                     "config_hash", "surface_height_m")
+
+
+def _pad(values: np.ndarray, length: int, hold: bool) -> np.ndarray:
+    """Pad the time axis (last) to ``length``: repeat the last sample if ``hold``, else NaN."""
+    missing = length - values.shape[-1]
+    if missing <= 0:
+        return values[..., :length]
+    fill = np.repeat(values[..., -1:], missing, axis=-1) if hold else np.full(
+        values.shape[:-1] + (missing,), np.nan)
+    return np.concatenate([values, fill], axis=-1)
+
+
+def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
+    """Combine run files of one model; every file must belong to ``model``."""
+    runs = [xr.load_dataset(p) for p in paths]
+    if not runs:
+        raise ValueError(f"no runs to aggregate for model {model}")
+    for run in runs:
+        if run.attrs["model"] != model:
+            raise ValueError(f"run of model {run.attrs['model']} given to aggregate {model}")
+    scenes = sorted({r.attrs["scene"] for r in runs})
+    seeds = sorted({int(r.attrs["seed"]) for r in runs})
+    n_intruders = max(r.sizes["intruder"] for r in runs)
+    longest = max(runs, key=lambda r: r.sizes["time"])
+    time = longest["time"].values
+    shape = (len(scenes), len(seeds), n_intruders, len(time))
+    data = {name: np.full(shape, np.nan) for name in VARIABLES}
+    x0 = np.full(shape[:3], np.nan)
+    z0 = np.full(shape[:3], np.nan)
+    mass = np.full(shape[:3], np.nan)
+    labels = np.full((len(scenes), n_intruders), "", dtype=object)
+    per_run: dict[str, np.ndarray] = {k: np.full(shape[:2], np.nan, dtype=object)
+                                      for k in RUN_ATTRS_PER_RUN}
+    for run in runs:
+        i, j = scenes.index(run.attrs["scene"]), seeds.index(int(run.attrs["seed"]))
+        n = run.sizes["intruder"]
+        hold = run.attrs.get("status") == "ok"
+        for name in VARIABLES:
+            data[name][i, j, :n] = _pad(run[name].values, len(time), hold)
+        x0[i, j, :n], z0[i, j, :n] = run["x0_m"].values, run["z0_m"].values
+        mass[i, j, :n] = run["mass_kg"].values
+        labels[i, :n] = run["intruder"].values
+        for key in RUN_ATTRS_PER_RUN:
+            per_run[key][i, j] = run.attrs.get(key, "")
+    dims = ("scene", "seed", "intruder", "time")
+    ds = xr.Dataset(
+        {name: (dims, data[name], {"units": u, "long_name": ln})
+         for name, (u, ln) in VARIABLES.items()},
+        coords={"scene": scenes, "seed": seeds, "intruder": np.arange(n_intruders),
+                "time": ("time", time, {"units": "s", "long_name": "time since release"})},
+        attrs={"model": model, "featureType": "trajectory", "Conventions": "CF-1.10",
+               "lammps_version": runs[0].attrs.get("lammps_version", ""),
+               "git_revision": runs[0].attrs.get("git_revision", "")},
+    )
+    ds["intruder_label"] = (("scene", "intruder"), labels.astype(str))
+    ds["x0_m"] = (dims[:3], x0, {"units": "m", "long_name": "initial centre x"})
+    ds["z0_m"] = (dims[:3], z0, {"units": "m", "long_name": "initial centre height"})
+    ds["mass_kg"] = (dims[:3], mass, {"units": "kg", "long_name": "intruder mass"})
+    for key in RUN_ATTRS_PER_RUN:
+        values = per_run[key]
+        if key in ("cpu_s", "engine_cpu_s", "steps", "particles", "surface_height_m"):
+            ds[f"run_{key}"] = (("scene", "seed"), values.astype(float))
+        else:
+            ds[f"run_{key}"] = (("scene", "seed"), values.astype(str))
+    ds["run_cpu_s"].attrs.update(units="s", long_name="CPU seconds of the release run")
+    return add_derived(ds)
+
+
+def add_derived(ds: xr.Dataset) -> xr.Dataset:
+    """Displacements, centre of mass over intruders, ensemble statistics over seeds."""
+    ds["dx_m"] = (ds.x_m - ds.x0_m).assign_attrs(units="m", long_name="horizontal displacement")
+    ds["dz_m"] = (ds.z_m - ds.z0_m).assign_attrs(units="m", long_name="vertical displacement")
+    ds["dtheta_rad"] = ds.theta_rad.assign_attrs(units="rad",
+                                                 long_name="rotation since release, clockwise +")
+    weights = ds.mass_kg.fillna(0.0)
+    total = weights.sum("intruder")
+    for name in ("x_m", "z_m", "dx_m", "dz_m"):
+        cm = (ds[name].fillna(0.0) * weights).sum("intruder") / total
+        ds[f"cm_{name}"] = cm.assign_attrs(units="m",
+                                           long_name=f"common centre of mass: {name}")
+    ds["cm_dtheta_rad"] = ds.dtheta_rad.mean("intruder").assign_attrs(
+        units="rad", long_name="rotation averaged over the scene's intruders")
+    for name in ("dx_m", "dz_m", "dtheta_rad", "cm_dx_m", "cm_dz_m", "cm_dtheta_rad"):
+        ok = ds[name].where(ds.run_status == "ok")
+        ds[f"{name}_mean"] = ok.mean("seed").assign_attrs(
+            units=ds[name].attrs.get("units", ""), long_name=f"ensemble mean of {name}")
+        ds[f"{name}_std"] = ok.std("seed").assign_attrs(
+            units=ds[name].attrs.get("units", ""), long_name=f"seed-to-seed std of {name}")
+    return ds

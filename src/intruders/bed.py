@@ -1,0 +1,274 @@
+"""Bed preparation (batch pouring from a rising insertion region) and relaxation to rest.
+
+Pouring: each batch places grains at random, non-overlapping, at rest, in a band that starts
+``batch_gap_m`` above the current top of the bed; the batch falls and settles for
+``batch_settle_s``; the band rises with the bed.  Radii are uniform in [radius_min, radius_max].
+
+Rest criterion (relaxation): the root-mean-square grain speed ``sqrt(2 KE / M)`` falls below
+``relax.rest_rms_speed_m_s``; checked after every chunk of ``relax.chunk_s``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from intruders.lammps_input import (
+    GRAIN_TYPE,
+    box_commands,
+    grain_commands,
+    interaction_commands,
+    read_bed_commands,
+    write_bed_commands,
+)
+from intruders.models import Model
+from intruders.simulation import Particles, Simulation
+
+SURFACE_BIN_M = 0.01
+
+
+def plan_batch(
+    rng: np.random.Generator,
+    count: int,
+    x_range: tuple[float, float],
+    z_range: tuple[float, float],
+    radius_range: tuple[float, float],
+    y_range: tuple[float, float] | None = None,
+    max_attempts: int = 50,
+) -> np.ndarray:
+    """Random sequential insertion of up to ``count`` non-overlapping grains in a box.
+
+    Returns rows (x, z, r) in 2D, or (x, y, z, r) when ``y_range`` is given (3D).  Each grain stays
+    a radius away from the box faces.  Stops early when ``max_attempts`` tries in a row fail.
+    """
+    dims = 2 if y_range is None else 3
+    accepted = np.empty((0, dims + 1))
+    failures = 0
+    while len(accepted) < count and failures < max_attempts:
+        r = rng.uniform(*radius_range)
+        x = rng.uniform(x_range[0] + r, x_range[1] - r)
+        z = rng.uniform(z_range[0] + r, z_range[1] - r)
+        point = [x, z] if dims == 2 else [x, rng.uniform(y_range[0] + r, y_range[1] - r), z]
+        if len(accepted):
+            gaps = np.linalg.norm(accepted[:, :dims] - point, axis=1) - accepted[:, dims] - r
+            if np.any(gaps < 0):
+                failures += 1
+                continue
+        accepted = np.vstack([accepted, [*point, r]])
+        failures = 0
+    if dims == 3:
+        return accepted[:, [0, 1, 2, 3]]
+    return accepted
+
+
+def grain_mask(particles: Particles) -> np.ndarray:
+    return particles.types == GRAIN_TYPE
+
+
+def surface_profile(x: np.ndarray, tops: np.ndarray, width_m: float,
+                    bin_m: float = SURFACE_BIN_M) -> tuple[np.ndarray, np.ndarray]:
+    """Free-surface height per horizontal bin: the highest grain top (centre + radius) in it."""
+    edges = np.arange(0.0, width_m + bin_m / 2, bin_m)
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    heights = np.full(len(centres), np.nan)
+    index = np.clip(np.digitize(x, edges) - 1, 0, len(centres) - 1)
+    np.fmax.at(heights, index, tops)
+    return centres, heights
+
+
+def surface_height_m(particles: Particles, model: Model,
+                     x_span: tuple[float, float] | None = None) -> float:
+    """Mean free-surface height over ``x_span`` (or the whole width), from the bin profile."""
+    grains = grain_mask(particles)
+    axis = model.vertical_axis
+    x = particles.positions[grains, 0]
+    tops = particles.positions[grains, axis] + particles.radii[grains]
+    centres, heights = surface_profile(x, tops, model.container.width_m)
+    if x_span is not None:
+        inside = (centres >= x_span[0]) & (centres <= x_span[1])
+        if inside.any():
+            centres, heights = centres[inside], heights[inside]
+    return float(np.nanmean(heights))
+
+
+@dataclass
+class BedState:
+    """What a relaxed (or poured) bed looks like; written beside its restart file."""
+
+    model: str
+    seed: int
+    grain_count: int
+    surface_height_m: float
+    packing_fraction: float
+    rms_speed_m_s: float
+    time_s: float
+    cpu_s: float
+    steps: int
+    chunks: int = 0
+    batches: int = 0
+    at_rest: bool = False
+    status: str = "ok"
+
+    def write(self, path: str | Path) -> None:
+        Path(path).write_text(json.dumps(asdict(self), indent=2) + "\n")
+
+
+def packing_fraction(particles: Particles, model: Model, surface_m: float) -> float:
+    """Solid fraction of grains between 2 cm above the floor and 2 cm below the surface.
+
+    Counts grains by centre inside the window; area (2D) or volume (3D) of the whole container
+    section.  Edge grains make this approximate to about one grain layer over the window height.
+    """
+    grains = grain_mask(particles)
+    z = particles.positions[grains, model.vertical_axis]
+    r = particles.radii[grains]
+    low, high = 0.02, surface_m - 0.02
+    if high <= low:
+        return float("nan")
+    inside = (z >= low) & (z <= high)
+    c = model.container
+    if model.dimension == 2:
+        return float(np.sum(math.pi * r[inside] ** 2) / (c.width_m * (high - low)))
+    return float(np.sum(4 / 3 * math.pi * r[inside] ** 3) / (c.width_m * c.thickness_m * (high - low)))
+
+
+def rms_speed_m_s(particles: Particles) -> float:
+    """Mass-weighted root-mean-square grain speed."""
+    grains = grain_mask(particles)
+    v2 = np.sum(particles.velocities[grains] ** 2, axis=1)
+    m = particles.masses[grains]
+    return float(np.sqrt(np.sum(m * v2) / np.sum(m))) if m.size else 0.0
+
+
+def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Path,
+             log_path: str | Path | None = None) -> BedState:
+    """Fill the container by batch pouring and write the poured bed as a LAMMPS data file."""
+    rng = np.random.default_rng(seed)
+    b, c = model.bed, model.container
+    target = model.target_grain_count()
+    top = 0.0
+    next_id = 1
+    batches = 0
+    with Simulation(log_path) as sim:
+        sim.commands(box_commands(model) + interaction_commands(model))
+        while next_id - 1 < target:
+            if batches >= b.max_batches:
+                raise RuntimeError(f"bed of model {model.name} not full after {batches} batches")
+            z_lo = top + b.batch_gap_m
+            z_hi = min(z_lo + b.batch_band_height_m, c.height_m - 2 * b.radius_max_m)
+            mean_area = math.pi * (b.radius_min_m + b.radius_max_m) ** 2 / 4
+            if model.dimension == 2:
+                room = b.batch_area_fraction * c.width_m * (z_hi - z_lo) / mean_area
+                y_range = None
+            else:
+                mean_volume = 4 / 3 * math.pi * ((b.radius_min_m + b.radius_max_m) / 2) ** 3
+                room = b.batch_area_fraction * c.width_m * c.thickness_m * (z_hi - z_lo) / mean_volume
+                y_range = (0.0, c.thickness_m)
+            count = min(target - (next_id - 1), max(1, int(room)))
+            rows = plan_batch(rng, count, (0.0, c.width_m), (z_lo, z_hi),
+                              (b.radius_min_m, b.radius_max_m), y_range)
+            if model.dimension == 2:
+                commands = grain_commands(model, next_id, rows[:, 0], rows[:, 1], rows[:, 2])
+            else:
+                commands = grain_commands(model, next_id, rows[:, 0], rows[:, 2], rows[:, 3],
+                                          depths=rows[:, 1])
+            sim.commands(commands)
+            next_id += len(rows)
+            batches += 1
+            sim.run(model.steps(b.batch_settle_s))
+            particles = sim.particles()
+            axis = model.vertical_axis
+            top = float(np.max(particles.positions[:, axis] + particles.radii))
+        sim.commands(write_bed_commands(str(bed_path)))
+        particles = sim.particles()
+        surface = surface_height_m(particles, model)
+        state = BedState(
+            model=model.name, seed=seed, grain_count=sim.natoms, surface_height_m=surface,
+            packing_fraction=packing_fraction(particles, model, surface),
+            rms_speed_m_s=rms_speed_m_s(particles), time_s=sim.time_s, cpu_s=sim.engine_cpu_s,
+            steps=sim.steps_run, batches=batches,
+            status="ok" if sim.natoms == next_id - 1 else "lost_atoms",
+        )
+    state.write(state_path)
+    return state
+
+
+def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | Path,
+              state_path: str | Path, chunk_dir: str | Path,
+              log_path: str | Path | None = None) -> BedState:
+    """Run chunks of ``relax.chunk_s`` until the rest criterion holds (or ``max_chunks``).
+
+    Each chunk leaves ``chunk_NNN.json`` in ``chunk_dir``: the number of chunks depends on the bed,
+    which is why ``relax`` is a Snakemake checkpoint.
+    """
+    chunk_dir = Path(chunk_dir)
+    chunk_dir.mkdir(parents=True, exist_ok=True)
+    r = model.relax
+    with Simulation(log_path) as sim:
+        sim.commands(read_bed_commands(model, str(poured_bed)) + interaction_commands(model))
+        start_atoms = sim.natoms
+        at_rest = False
+        chunks = 0
+        while chunks < r.max_chunks:
+            sim.run(model.steps(r.chunk_s))
+            chunks += 1
+            particles = sim.particles()
+            speed = rms_speed_m_s(particles)
+            record = {"chunk": chunks, "time_s": sim.time_s, "rms_speed_m_s": speed,
+                      "kinetic_energy_J": sim.kinetic_energy_J(), "grain_count": sim.natoms}
+            (chunk_dir / f"chunk_{chunks:03d}.json").write_text(json.dumps(record) + "\n")
+            if not np.isfinite(speed) or sim.natoms < start_atoms:
+                break
+            if speed < r.rest_rms_speed_m_s:
+                at_rest = True
+                break
+        if at_rest:
+            sim.commands(["velocity all set 0 0 0 units box"])
+        sim.commands(write_bed_commands(str(bed_path)))
+        particles = sim.particles()
+        surface = surface_height_m(particles, model)
+        if sim.natoms < start_atoms:
+            status = "lost_atoms"
+        elif not np.isfinite(speed):
+            status = "unstable"
+        else:
+            status = "ok" if at_rest else "timeout"
+        state = BedState(
+            model=model.name, seed=seed, grain_count=sim.natoms, surface_height_m=surface,
+            packing_fraction=packing_fraction(particles, model, surface),
+            rms_speed_m_s=speed, time_s=sim.time_s, cpu_s=sim.engine_cpu_s, steps=sim.steps_run,
+            chunks=chunks, at_rest=at_rest, status=status,
+        )
+    state.write(state_path)
+    return state
+
+
+def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa: ANN201
+    """Relaxation records of all beds: rms speed per chunk (dims seed, chunk) and bed states."""
+    import xarray as xr  # noqa: PLC0415
+
+    states = [json.loads(Path(p).read_text()) for p in state_paths]
+    seeds = [s["seed"] for s in states]
+    by_seed: dict[int, list[dict]] = {s: [] for s in seeds}
+    for path in chunk_paths:
+        seed = int(Path(path).parent.parent.name.removeprefix("seed"))
+        by_seed.setdefault(seed, []).append(json.loads(Path(path).read_text()))
+    n_chunks = max((len(v) for v in by_seed.values()), default=0)
+    speed = np.full((len(seeds), n_chunks), np.nan)
+    for i, seed in enumerate(seeds):
+        for record in by_seed[seed]:
+            speed[i, record["chunk"] - 1] = record["rms_speed_m_s"]
+    ds = xr.Dataset(
+        {"rms_speed_m_s": (("seed", "chunk"), speed,
+                           {"units": "m s-1", "long_name": "rms grain speed after chunk"})},
+        coords={"seed": seeds, "chunk": np.arange(1, n_chunks + 1)},
+        attrs={"model": states[0]["model"] if states else ""},
+    )
+    for key in ("grain_count", "surface_height_m", "packing_fraction", "chunks", "cpu_s"):
+        ds[key] = ("seed", np.array([s[key] for s in states], dtype=float))
+    ds["status"] = ("seed", np.array([s["status"] for s in states], dtype=str))
+    return ds

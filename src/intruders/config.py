@@ -1,0 +1,178 @@
+"""Study configuration: semantic checks on top of the JSON schema, and the resolved study.
+
+``snakemake.utils.validate`` checks types and structure against ``workflow/schemas``; this module
+checks what a schema cannot (geometry, engine capabilities) and raises one :class:`ConfigError`
+naming the offending key and value, before any job starts.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from intruders.models import NORMAL_MODELS, Model, model_from_dict, resolve_model_dict
+from intruders.scenes import Scene, expand_scenes, overlapping_pairs
+
+
+class ConfigError(ValueError):
+    """A bad configuration value: the message names the key and the value."""
+
+    def __init__(self, key: str, value: Any, reason: str) -> None:
+        self.key, self.value, self.reason = key, value, reason
+        super().__init__(f"config error: {key} = {value!r}: {reason}")
+
+
+@dataclass(frozen=True)
+class Study:
+    """What the workflow runs: models, scenes (expanded), seeds."""
+
+    models: dict[str, Model]
+    scenes: dict[str, Scene]
+    seeds: tuple[int, ...]
+    study_models: tuple[str, ...]
+    study_scenes: tuple[str, ...]
+
+
+def parse_seeds(value: Any) -> tuple[int, ...]:
+    """``seeds: N`` means 1..N; a list gives the seeds themselves.  All must be positive ints."""
+    if isinstance(value, bool):
+        raise ConfigError("seeds", value, "must be a positive integer or a list of them")
+    if isinstance(value, int):
+        if value < 1:
+            raise ConfigError("seeds", value, "must be a positive integer or a list of them")
+        return tuple(range(1, value + 1))
+    if isinstance(value, list) and value:
+        for seed in value:
+            if isinstance(seed, bool) or not isinstance(seed, int) or seed < 1:
+                raise ConfigError("seeds", seed, "each seed must be a positive integer")
+        if len(set(value)) != len(value):
+            raise ConfigError("seeds", value, "seeds must be distinct")
+        return tuple(value)
+    raise ConfigError("seeds", value, "must be a positive integer or a list of them")
+
+
+def _positive(key: str, value: Any) -> None:
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not value > 0:
+        raise ConfigError(key, value, "must be a positive number")
+    if not math.isfinite(value):
+        raise ConfigError(key, value, "must be finite")
+
+
+def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None) -> None:
+    """Semantic checks of one model; ``installed`` are the engine's styles (None skips)."""
+    key = f"models.{model.name}"
+    if model.dimension not in (2, 3):
+        raise ConfigError(f"{key}.dimension", model.dimension, "must be 2 or 3")
+    _positive(f"{key}.time_step_s", model.time_step_s)
+    for section in ("container", "bed", "contact", "relax", "release"):
+        for name, value in asdict(getattr(model, section)).items():
+            if name.endswith(("_m", "_s", "_Pa", "_kg_m3", "_m_s")) and not name.endswith("gap_m"):
+                _positive(f"{key}.{section}.{name}", value)
+    b, c = model.bed, model.container
+    if b.radius_min_m > b.radius_max_m:
+        raise ConfigError(f"{key}.bed.radius_min_m", b.radius_min_m, "exceeds bed.radius_max_m")
+    if b.fill_height_m >= c.height_m:
+        raise ConfigError(f"{key}.bed.fill_height_m", b.fill_height_m,
+                          f"must be below container.height_m = {c.height_m}")
+    if not 0.0 < model.contact.restitution <= 1.0:
+        raise ConfigError(f"{key}.contact.restitution", model.contact.restitution,
+                          "must lie in (0, 1]")
+    if model.contact.normal_model not in NORMAL_MODELS:
+        raise ConfigError(f"{key}.contact.normal_model", model.contact.normal_model,
+                          f"unknown normal contact model (known: {NORMAL_MODELS})")
+    if installed is not None:
+        from intruders.lammps_input import required_styles  # noqa: PLC0415
+
+        for category, style in required_styles(model):
+            if style not in installed.get(category, frozenset()):
+                culprit = "engine.suffix" if model.engine.suffix else "dimension"
+                value = model.engine.suffix or model.dimension
+                raise ConfigError(f"{key}.{culprit}", value,
+                                  f"needs {category} style '{style}', which the installed "
+                                  "LAMMPS lacks")
+
+
+def check_scene(scene: Scene, model: Model) -> None:
+    """Geometry checks of a scene against a model's container."""
+    key = f"scenes.{scene.name}"
+    if not scene.intruders:
+        raise ConfigError(f"{key}.intruders", [], "a scene needs at least one intruder")
+    for member in scene.intruders:
+        _positive(f"{key}.intruder.radius_m", member.radius_m)
+        _positive(f"{key}.intruder.length_m", member.length_m)
+        _positive(f"{key}.intruder.mass_kg", member.mass_kg)
+        if member.x0_m < 0:
+            raise ConfigError(f"{key}.x0_m", member.x0_m,
+                              f"intruder {member.label} would cross the wall (x0 < 0)")
+        if member.height_m < 0:
+            raise ConfigError(f"{key}.height_m", member.height_m,
+                              f"intruder {member.label} would start inside the bed")
+        far_edge = member.x0_m + 2 * member.radius_m
+        if far_edge > model.container.width_m:
+            raise ConfigError(f"{key}.x0_m", member.x0_m,
+                              f"intruder {member.label} reaches x = {far_edge:.4g} m, outside "
+                              f"model {model.name}'s container (width {model.container.width_m} m)")
+        top = model.bed.fill_height_m + member.height_m + 2 * member.radius_m
+        if top > model.container.height_m:
+            raise ConfigError(f"{key}.height_m", member.height_m,
+                              f"intruder {member.label} tops at {top:.4g} m, above model "
+                              f"{model.name}'s container (height {model.container.height_m} m)")
+    for a, b, depth in overlapping_pairs(scene):
+        raise ConfigError(f"{key}", scene.name,
+                          f"intruders {a} and {b} overlap by {depth * 1000:.3g} mm")
+
+
+def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
+    """Resolve and check the whole configuration; raise :class:`ConfigError` on the first fault."""
+    seeds = parse_seeds(config.get("seeds", 1))
+    raw_models: dict[str, dict[str, Any]] = config.get("models", {})
+    models: dict[str, Model] = {}
+    installed = None
+    if check_engine:
+        from intruders.engine import installed_styles  # noqa: PLC0415
+
+        installed = installed_styles()
+    for name in raw_models:
+        try:
+            data = resolve_model_dict(name, raw_models)
+        except KeyError as missing:
+            raise ConfigError(f"models.{name}.extends", str(missing.args[0]),
+                              "names no model") from None
+        except ValueError as cycle:
+            raise ConfigError(f"models.{name}.extends", raw_models[name].get("extends"),
+                              str(cycle)) from None
+        models[name] = model_from_dict(name, data)
+        check_model(models[name], installed)
+    scenes: dict[str, Scene] = {}
+    for name, spec in config.get("scenes", {}).items():
+        try:
+            expanded = expand_scenes(name, spec)
+        except ValueError as err:
+            raise ConfigError(f"scenes.{name}.kind", spec.get("kind"), str(err)) from None
+        for scene in expanded:
+            scenes[scene.name] = scene
+    study = config.get("study", {})
+    study_models = tuple(study.get("models", list(models)))
+    for name in study_models:
+        if name not in models:
+            raise ConfigError("study.models", name, "names no model in models")
+    study_scene_entries = study.get("scenes", list(config.get("scenes", {})))
+    study_scenes: list[str] = []
+    for entry in study_scene_entries:
+        matches = [s for s in scenes if s == entry or s.startswith(f"{entry}_x0_")]
+        if entry not in config.get("scenes", {}) and not matches:
+            raise ConfigError("study.scenes", entry, "names no scene in scenes")
+        study_scenes.extend(m for m in matches if m not in study_scenes)
+    for scene_name in study_scenes:
+        for model_name in study_models:
+            check_scene(scenes[scene_name], models[model_name])
+    return Study(models, scenes, seeds, study_models, tuple(study_scenes))
+
+
+def config_hash(*parts: Any) -> str:
+    """Short stable hash of config fragments (canonical JSON), for provenance attributes."""
+    text = json.dumps(parts, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]

@@ -1,0 +1,82 @@
+"""Load the LAMMPS library from the `lammps[mpi]` wheel, invisibly to users.
+
+The PyPI wheel's ``liblammps.so`` links against ``libmpi.so.12``, which the ``mpich`` wheel puts in
+``<prefix>/lib``; the dynamic loader does not look there.  Loading that library first with
+``RTLD_GLOBAL`` satisfies the dependency without touching ``LD_LIBRARY_PATH``.  For the ``lmp``
+executable (run as a subprocess), :func:`subprocess_env` returns an environment that finds it.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import functools
+import os
+import sys
+from pathlib import Path
+from typing import Any
+
+MPI_LIBRARY = "libmpi.so.12"
+
+
+def _prefix_lib_dirs() -> list[Path]:
+    """Directories where the mpich wheel may have put ``libmpi.so.12``."""
+    candidates = [Path(sys.prefix) / "lib", Path(sys.base_prefix) / "lib"]
+    return [d for d in candidates if (d / MPI_LIBRARY).exists()]
+
+
+@functools.cache
+def preload_mpi() -> str | None:
+    """Load ``libmpi.so.12`` globally so that ``liblammps.so`` resolves; return its path."""
+    for directory in _prefix_lib_dirs():
+        path = directory / MPI_LIBRARY
+        ctypes.CDLL(str(path), mode=ctypes.RTLD_GLOBAL)
+        return str(path)
+    return None
+
+
+def subprocess_env() -> dict[str, str]:
+    """Environment for running the wheel's ``lmp`` executable as a subprocess."""
+    env = dict(os.environ)
+    dirs = [str(d) for d in _prefix_lib_dirs()]
+    if dirs:
+        env["LD_LIBRARY_PATH"] = os.pathsep.join(dirs + [env.get("LD_LIBRARY_PATH", "")]).rstrip(
+            os.pathsep
+        )
+    return env
+
+
+def lmp_executable() -> str:
+    """Path of the ``lmp`` executable installed with the wheel."""
+    return str(Path(sys.prefix) / "bin" / "lmp")
+
+
+def open_lammps(log_path: str | os.PathLike[str] | None = None) -> Any:
+    """Start an in-process LAMMPS instance writing its log to ``log_path`` (or nowhere)."""
+    preload_mpi()
+    import lammps  # noqa: PLC0415  (import only after libmpi is loaded)
+
+    log = str(log_path) if log_path is not None else "none"
+    return lammps.lammps(cmdargs=["-screen", "none", "-log", log, "-nocite"])
+
+
+@functools.cache
+def installed_styles() -> dict[str, frozenset[str]]:
+    """Styles compiled into the installed engine, by category (pair, fix, compute, atom)."""
+    lmp = open_lammps()
+    try:
+        return {
+            category: frozenset(lmp.available_styles(category))
+            for category in ("atom", "pair", "fix", "compute", "region")
+        }
+    finally:
+        lmp.close()
+
+
+@functools.cache
+def lammps_version() -> str:
+    """LAMMPS version as an integer date string, e.g. ``20250722``."""
+    lmp = open_lammps()
+    try:
+        return str(lmp.version())
+    finally:
+        lmp.close()

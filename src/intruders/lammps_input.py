@@ -1,0 +1,229 @@
+"""The one place that writes LAMMPS input, for every model dimension and every stage.
+
+Every function returns a list of LAMMPS commands; :mod:`intruders.simulation` feeds them to the
+engine and keeps them in the run's log.  2D and 3D share all of it: only the box, the walls and the
+vertical axis differ, decided here from ``model.dimension``.
+
+Units: LAMMPS ``units si`` (m, kg, s).  Atom type 1 is a grain, type 2 an intruder atom.
+LAMMPS's 2D plane is x-y, so in 2D the vertical coordinate is y; in 3D it is z and y spans the
+cell thickness between the front and back plates.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from intruders.models import GRAVITY_M_S2, Model
+
+GRAIN_TYPE = 1
+INTRUDER_TYPE = 2
+
+
+def _styled(model: Model, style: str, available_suffixed: bool = True) -> str:
+    """Append the model's accelerator suffix (e.g. ``/omp``) to a style where asked."""
+    suffix = model.engine.suffix
+    return f"{style}/{suffix}" if suffix and available_suffixed else style
+
+
+def required_styles(model: Model) -> list[tuple[str, str]]:
+    """Engine styles this model's input uses, as (category, style) pairs."""
+    styles = [
+        ("atom", "sphere"),
+        ("pair", _styled(model, "granular")),
+        ("fix", "wall/gran"),
+        ("fix", "gravity"),
+        ("fix", _styled(model, "nve/sphere")),
+        ("fix", "ave/time"),
+    ]
+    if model.dimension == 2:
+        styles.append(("fix", "enforce2d"))
+    return styles
+
+
+def contact_args(model: Model) -> str:
+    """Arguments of the granular contact law shared by pair_coeff and fix wall/gran.
+
+    ``hertz/material E e nu`` with ``damping tsuji`` (e is then the restitution coefficient),
+    ``tangential mindlin NULL 1.0 mu``: Mindlin stiffness from E and nu, tangential damping equal
+    to the normal one, Coulomb friction mu.
+    """
+    c = model.contact
+    return (
+        f"{c.normal_model} {c.youngs_modulus_Pa:.8g} {c.restitution:.8g} {c.poisson_ratio:.8g} "
+        f"tangential mindlin NULL 1.0 {c.friction:.8g} damping tsuji"
+    )
+
+
+def _wall_args(model: Model) -> str:
+    c = model.contact
+    return (
+        f"{c.normal_model} {c.youngs_modulus_Pa:.8g} {c.restitution:.8g} {c.poisson_ratio:.8g} "
+        f"tangential mindlin NULL 1.0 {c.wall_friction:.8g} damping tsuji"
+    )
+
+
+def preamble_commands(model: Model) -> list[str]:
+    """Units, dimension, atom style and boundaries: what must precede a box or a data file."""
+    # Open top: the vertical upper bound shrink-wraps (with the container height as minimum), so
+    # grains splashed above the container are not lost; the walls and floor are fixed.
+    boundary = "f fm p" if model.dimension == 2 else "f f fm"
+    return [
+        "units si",
+        f"dimension {model.dimension}",
+        "atom_style sphere",
+        f"boundary {boundary}",
+        "newton off",
+    ]
+
+
+def box_commands(model: Model) -> list[str]:
+    """The preamble and the empty simulation box (the container)."""
+    c = model.container
+    # The box extends a margin beyond the walls, so a grain pressed into a wall stays in the box;
+    # one that crosses a wall by more than the margin is lost, which runs report as a failure.
+    margin = 2.0 * model.bed.radius_max_m
+    x_lo, x_hi, floor = -margin, c.width_m + margin, -margin
+    if model.dimension == 2:
+        region = (f"region box block {x_lo:.8g} {x_hi:.8g} {floor:.8g} {c.height_m:.8g} "
+                  f"{-margin:.8g} {margin:.8g}")
+    else:
+        region = (f"region box block {x_lo:.8g} {x_hi:.8g} {-margin:.8g} "
+                  f"{c.thickness_m + margin:.8g} {floor:.8g} {c.height_m:.8g}")
+    return preamble_commands(model) + [region + " units box", "create_box 2 box"]
+
+
+def read_bed_commands(model: Model, data_path: str) -> list[str]:
+    """Load a bed written by :func:`write_bed_commands` (a portable LAMMPS data file)."""
+    return preamble_commands(model) + [f"read_data {data_path}"]
+
+
+def write_bed_commands(data_path: str) -> list[str]:
+    """Save the bed as a LAMMPS data file: text, portable across LAMMPS versions, and unlike a
+    restart it lets later stages ``create_atoms`` (restarts carry per-atom contact history)."""
+    return [f"write_data {data_path} nocoeff nofix"]
+
+
+def interaction_commands(model: Model) -> list[str]:
+    """Neighbour lists, contacts, container walls, gravity, integration and time step.
+
+    Used after ``create_box`` and after ``read_restart`` alike, so every stage has the same physics.
+    ``neighbor multi`` keeps the neighbour search cheap despite intruders ten times the grains.
+    """
+    c = model.container
+    wall = _wall_args(model)
+    down = "0 -1 0" if model.dimension == 2 else "0 0 -1"
+    commands = [
+        f"neighbor {model.engine.neighbor_skin_m:.8g} multi",
+        "comm_modify mode multi vel yes",
+        "neigh_modify delay 0 every 1 check yes",
+        f"pair_style {_styled(model, 'granular')}",
+        f"pair_coeff * * {contact_args(model)}",
+        f"fix side_walls all wall/gran granular {wall} xplane 0 {c.width_m:.8g}",
+    ]
+    if model.dimension == 2:
+        commands.append(f"fix floor all wall/gran granular {wall} yplane 0 NULL")
+    else:
+        commands.append(
+            f"fix plates all wall/gran granular {wall} yplane 0 {c.thickness_m:.8g}")
+        commands.append(f"fix floor all wall/gran granular {wall} zplane 0 NULL")
+    disc = " disc" if model.dimension == 2 else ""
+    commands += [
+        f"fix gravity all gravity {GRAVITY_M_S2} vector {down}",
+        f"fix integrate all {_styled(model, 'nve/sphere')}{disc}",
+    ]
+    if model.dimension == 2:
+        commands.append("fix planar all enforce2d")
+    commands += [
+        f"timestep {model.time_step_s:.8g}",
+        "thermo 10000",
+        "thermo_style custom step time atoms ke",
+        "thermo_modify lost warn norm no flush yes",
+    ]
+    return commands
+
+
+def _position(model: Model, x: float, vertical: float) -> str:
+    """LAMMPS coordinates of a point (x, vertical) in the cell's mid-plane."""
+    if model.dimension == 2:
+        return f"{x:.9g} {vertical:.9g} 0"
+    return f"{x:.9g} {model.container.thickness_m / 2:.9g} {vertical:.9g}"
+
+
+def grain_commands(
+    model: Model,
+    first_id: int,
+    xs: Sequence[float],
+    verticals: Sequence[float],
+    radii: Sequence[float],
+    depths: Sequence[float] | None = None,
+) -> list[str]:
+    """Create grains at rest with their radius and mass (mass convention: :mod:`models`)."""
+    commands = []
+    for k, (x, z, r) in enumerate(zip(xs, verticals, radii, strict=True)):
+        atom_id = first_id + k
+        if model.dimension == 2:
+            where = _position(model, x, z)
+            mass = f"density/disc {model.grain_areal_density_kg_m2:.8g}"
+        else:
+            y = depths[k] if depths is not None else model.container.thickness_m / 2
+            where = f"{x:.9g} {y:.9g} {z:.9g}"
+            mass = f"density {model.bed.density_kg_m3:.8g}"
+        commands.append(f"create_atoms {GRAIN_TYPE} single {where} units box")
+        commands.append(f"set atom {atom_id} diameter {2 * r:.9g} {mass}")
+    return commands
+
+
+def intruder_commands(
+    model: Model,
+    first_id: int,
+    centers: Sequence[tuple[float, float]],
+    radii: Sequence[float],
+    masses: Sequence[float],
+) -> list[str]:
+    """Create the intruders at rest, one group each, and the rotation integrator.
+
+    In 2D an intruder is a single disk atom (inertia 1/2 m R^2, that of the cylinder about its
+    axis).  Its rotation angle is not stored by LAMMPS for spheres, so it is integrated exactly:
+    ``fix ave/time ... ave running`` over every step gives the mean angular velocity since the
+    release, and theta = -mean(omega_z) * t (minus: clockwise positive, seen with the wall on the
+    left, x right and up up, i.e. looking from +z onto LAMMPS's x-y plane).
+    """
+    commands = []
+    for k, ((x, z), radius, mass) in enumerate(zip(centers, radii, masses, strict=True)):
+        atom_id = first_id + k
+        commands += [
+            f"create_atoms {INTRUDER_TYPE} single {_position(model, x, z)} units box",
+            f"set atom {atom_id} diameter {2 * radius:.9g} mass {mass:.9g}",
+            f"group intruder_{k} id {atom_id}",
+        ]
+    commands.append(f"group intruders type {INTRUDER_TYPE}")
+    commands.append("compute spin all property/atom omegax omegay omegaz")
+    spin_axis = 3 if model.dimension == 2 else 2
+    names = []
+    for k in range(len(centers)):
+        commands.append(f"compute spin_{k} intruder_{k} reduce sum c_spin[{spin_axis}]")
+        names.append(f"c_spin_{k}")
+    commands.append(f"fix mean_spin all ave/time 1 1 1 {' '.join(names)} ave running")
+    return commands
+
+
+def delete_commands(atom_ids: Sequence[int]) -> list[str]:
+    """Remove the given atoms (grains an intruder would overlap)."""
+    if not atom_ids:
+        return []
+    ids = " ".join(str(i) for i in atom_ids)
+    return [f"group doomed id {ids}", "delete_atoms group doomed compress no",
+            "group doomed delete"]
+
+
+def run_command(steps: int, first: bool) -> str:
+    """``run`` without re-doing setup after the first chunk (cheaper, identical physics)."""
+    return f"run {steps}" if first else f"run {steps} pre no post no"
+
+
+def dump_commands(path: str, every_steps: int) -> list[str]:
+    """A LAMMPS text dump of all particles that OVITO opens (id, type, position, radius)."""
+    return [
+        f"dump snapshots all custom {every_steps} {path} id type x y z radius vx vy vz",
+        "dump_modify snapshots sort id",
+    ]

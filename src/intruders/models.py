@@ -1,0 +1,200 @@
+"""Model parameters: how a scene is simulated (dimension, contacts, grains, time step, stop rules).
+
+A model is plain data from ``config.yaml``; this module turns it into a typed, validated
+:class:`Model` and derives the physical quantities the input builder needs.  All values are SI.
+
+Physics choices made here (see also ``docs/physics.md``):
+
+* **2D mass convention.**  A 2D run is a slice that stands for the whole Hele-Shaw cell of
+  thickness ``container.thickness_m`` (5.3 cm).  The intruder disk carries the full mass of the
+  cylinder (0.255 kg for the paper's intruder), and each grain disk of radius r carries
+  ``rho_grain * pi r^2 * thickness * phi3d / phi2d``, so that the 2D bed weighs, per unit area of the
+  plane, what the 3D bed of packing ``phi3d`` = 0.65 weighs, given the 2D packing ``phi2d`` that
+  disks reach (about 0.84).  The intruder-to-bed density ratio thus matches the experiment.
+  Disks rotate with the inertia of a disk (1/2 m r^2, ``fix nve/sphere disc``).
+* **Contact law.**  ``pair_style granular`` with ``hertz/material`` (Young's modulus E, Poisson
+  ratio nu), Mindlin tangential stiffness derived from E and nu with Coulomb friction mu, and
+  ``tsuji`` damping parameterised by the coefficient of restitution e.  The paper's Kn and Kt have
+  no stated units; we take its material values (E, e, nu, mu) instead, and treat E as a model knob.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+GRAVITY_M_S2 = 9.81
+
+NORMAL_MODELS = ("hertz/material", "dmt", "jkr")
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Grain contact law parameters (SI)."""
+
+    youngs_modulus_Pa: float = 5.0e6
+    poisson_ratio: float = 2.0 / 7.0
+    restitution: float = 0.1
+    friction: float = 0.5
+    wall_friction: float = 0.5
+    normal_model: str = "hertz/material"
+
+
+@dataclass(frozen=True)
+class Container:
+    """The cell: width (x), height (vertical) and thickness (y in 3D; the mass slice in 2D)."""
+
+    width_m: float = 0.475
+    height_m: float = 0.60
+    thickness_m: float = 0.053
+
+
+@dataclass(frozen=True)
+class Bed:
+    """Grain bed preparation by batch pouring from a rising insertion region."""
+
+    fill_height_m: float = 0.30
+    radius_min_m: float = 0.001
+    radius_max_m: float = 0.00325
+    density_kg_m3: float = 14.0
+    packing_fraction_3d: float = 0.65
+    packing_fraction_2d: float = 0.84
+    batch_band_height_m: float = 0.08
+    batch_area_fraction: float = 0.45
+    batch_gap_m: float = 0.005
+    batch_settle_s: float = 0.15
+    max_batches: int = 200
+
+
+@dataclass(frozen=True)
+class Relax:
+    """Relaxation in chunks until the bed is at rest (rms grain speed below a threshold)."""
+
+    chunk_s: float = 0.05
+    rest_rms_speed_m_s: float = 2.0e-3
+    max_chunks: int = 40
+
+
+@dataclass(frozen=True)
+class Release:
+    """Release of the intruders: sampling and stop rule."""
+
+    t_max_s: float = 0.8
+    sample_interval_s: float = 1.0e-3
+    stop_at_rest: bool = True
+    rest_speed_m_s: float = 2.0e-3
+    rest_hold_s: float = 0.05
+    t_min_s: float = 0.2
+
+
+@dataclass(frozen=True)
+class Engine:
+    """Engine settings that change cost but not (ideally) physics."""
+
+    neighbor_skin_m: float = 0.001
+    suffix: str | None = None
+
+
+@dataclass(frozen=True)
+class Model:
+    """A complete simulation model; see the module docstring for the physics conventions."""
+
+    name: str
+    dimension: int = 2
+    time_step_s: float = 5.0e-6
+    container: Container = field(default_factory=Container)
+    bed: Bed = field(default_factory=Bed)
+    contact: Contact = field(default_factory=Contact)
+    relax: Relax = field(default_factory=Relax)
+    release: Release = field(default_factory=Release)
+    engine: Engine = field(default_factory=Engine)
+
+    @property
+    def vertical_axis(self) -> int:
+        """Index of the vertical coordinate in LAMMPS: y in 2D (LAMMPS's 2D plane is x-y), z in 3D."""
+        return 1 if self.dimension == 2 else 2
+
+    @property
+    def disk_mass_thickness_m(self) -> float:
+        """Thickness of material a 2D grain disk stands for (2D mass convention, module docstring)."""
+        b = self.bed
+        return self.container.thickness_m * b.packing_fraction_3d / b.packing_fraction_2d
+
+    def grain_mass_kg(self, radius_m: float) -> float:
+        """Mass of a grain of the given radius under this model's convention."""
+        rho = self.bed.density_kg_m3
+        if self.dimension == 2:
+            return rho * math.pi * radius_m**2 * self.disk_mass_thickness_m
+        return rho * 4.0 / 3.0 * math.pi * radius_m**3
+
+    @property
+    def grain_areal_density_kg_m2(self) -> float:
+        """``density/disc`` value for LAMMPS in 2D: mass per unit disk area (kg/m^2)."""
+        return self.bed.density_kg_m3 * self.disk_mass_thickness_m
+
+    def target_grain_count(self) -> int:
+        """Grains needed to fill the container to ``bed.fill_height_m`` at the expected packing."""
+        b, c = self.bed, self.container
+        a, r = b.radius_min_m, b.radius_max_m
+        if self.dimension == 2:
+            mean_area = math.pi * (a * a + a * r + r * r) / 3.0
+            return math.ceil(b.packing_fraction_2d * c.width_m * b.fill_height_m / mean_area)
+        mean_volume = 4.0 / 3.0 * math.pi * (a + r) * (a * a + r * r) / 4.0
+        volume = c.width_m * c.thickness_m * b.fill_height_m
+        return math.ceil(b.packing_fraction_3d * volume / mean_volume)
+
+    def steps(self, duration_s: float) -> int:
+        """Number of steps covering ``duration_s`` (at least one)."""
+        return max(1, round(duration_s / self.time_step_s))
+
+
+_SECTIONS = {
+    "container": Container,
+    "bed": Bed,
+    "contact": Contact,
+    "relax": Relax,
+    "release": Release,
+    "engine": Engine,
+}
+
+
+def deep_merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
+    """Recursively merge ``override`` into a copy of ``base`` (override wins)."""
+    merged = dict(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = deep_merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def resolve_model_dict(name: str, models: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """The model's config with its ``extends`` chain applied (parents first)."""
+    chain: list[str] = []
+    current: str | None = name
+    while current is not None:
+        if current in chain:
+            raise ValueError(f"models.{name}.extends: cycle through {' -> '.join(chain)}")
+        chain.append(current)
+        if current not in models:
+            raise KeyError(current)
+        current = models[current].get("extends")
+    merged: dict[str, Any] = {}
+    for link in reversed(chain):
+        merged = deep_merge(merged, {k: v for k, v in models[link].items() if k != "extends"})
+    return merged
+
+
+def model_from_dict(name: str, data: dict[str, Any]) -> Model:
+    """Build a :class:`Model` from a resolved config dict (unknown keys are schema errors)."""
+    kwargs: dict[str, Any] = {"name": name}
+    for key, value in data.items():
+        if key in _SECTIONS:
+            section = _SECTIONS[key]
+            allowed = {f.name for f in fields(section)}
+            kwargs[key] = section(**{k: v for k, v in value.items() if k in allowed})
+        elif key in ("dimension", "time_step_s"):
+            kwargs[key] = value
+    return Model(**kwargs)

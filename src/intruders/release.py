@@ -1,0 +1,161 @@
+"""Release a scene's intruders onto a relaxed bed and record their trajectories.
+
+Steps: read the relaxed bed; find the free surface under the scene's footprint; remove grains the
+intruders would overlap; create the intruders at rest; run in sampling chunks until the intruders
+rest or ``release.t_max_s``; write one netCDF.  Every run ends with a classified status
+(:mod:`intruders.status`) instead of a crash or silent NaNs.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from intruders import status as run_status
+from intruders.bed import surface_height_m
+from intruders.lammps_input import (
+    delete_commands,
+    dump_commands,
+    interaction_commands,
+    intruder_commands,
+    read_bed_commands,
+)
+from intruders.models import GRAVITY_M_S2, Model
+from intruders.scenes import Scene
+from intruders.simulation import Simulation
+from intruders.trajectory import VARIABLES, run_dataset, write_atomic
+
+
+def overlapping_grains(positions: np.ndarray, radii: np.ndarray,
+                       centers: list[tuple[float, float]], intruder_radii: list[float]) -> np.ndarray:
+    """Indices of grains (rows of ``positions``: x, vertical) overlapping any intruder disk."""
+    doomed = np.zeros(len(radii), dtype=bool)
+    for (cx, cz), radius in zip(centers, intruder_radii, strict=True):
+        distance = np.hypot(positions[:, 0] - cx, positions[:, 1] - cz)
+        doomed |= distance < radius + radii
+    return np.nonzero(doomed)[0]
+
+
+@dataclass
+class Samples:
+    """Accumulates intruder samples over time."""
+
+    time_s: list[float] = field(default_factory=list)
+    values: dict[str, list[np.ndarray]] = field(
+        default_factory=lambda: {name: [] for name in VARIABLES})
+
+    def add(self, t: float, **arrays: np.ndarray) -> None:
+        self.time_s.append(t)
+        for name, value in arrays.items():
+            self.values[name].append(np.asarray(value, dtype=float))
+
+    def as_arrays(self) -> dict[str, np.ndarray]:
+        return {name: np.array(v) for name, v in self.values.items()}
+
+
+def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
+                output_path: str | Path, log_path: str | Path | None = None,
+                dump_path: str | Path | None = None,
+                extra_attrs: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Run one (model, scene, seed) release and write its trajectory netCDF; return its attrs."""
+    if model.dimension != 2:
+        raise NotImplementedError(f"model {model.name}: release is implemented for 2D models")
+    cpu_start = time.process_time()
+    rel = model.release
+    axis = model.vertical_axis
+    with Simulation(log_path) as sim:
+        sim.commands(read_bed_commands(model, str(bed_path)) + interaction_commands(model))
+        particles = sim.particles()
+        span = (min(i.x0_m for i in scene.intruders),
+                max(i.x0_m + 2 * i.radius_m for i in scene.intruders))
+        surface = surface_height_m(particles, model, span)
+        centers = [(i.center_x_m, i.center_z_m(surface)) for i in scene.intruders]
+        radii = [i.radius_m for i in scene.intruders]
+        plane = particles.positions[:, [0, axis]]
+        doomed = overlapping_grains(plane, particles.radii, centers, radii)
+        sim.commands(delete_commands([int(particles.ids[k]) for k in doomed]))
+        first_id = int(particles.ids.max()) + 1
+        sim.commands(intruder_commands(model, first_id, centers, radii,
+                                       [i.mass_kg for i in scene.intruders]))
+        intruder_ids = np.arange(first_id, first_id + len(centers))
+        if dump_path is not None:
+            sim.commands(dump_commands(str(dump_path), model.steps(rel.sample_interval_s * 10)))
+        start_atoms = sim.natoms
+        total_mass = float(np.sum(particles.masses)) + sum(i.mass_kg for i in scene.intruders)
+        energy_cap = total_mass * GRAVITY_M_S2 * model.container.height_m
+        steps_per_sample = model.steps(rel.sample_interval_s)
+        samples = Samples()
+        state = run_status.RunState()
+        rest_since: float | None = None
+        steps_since_release = 0
+        while True:
+            if steps_since_release:
+                p = sim.particles()
+            else:
+                p = particles_with_intruders(sim)
+            rows = np.searchsorted(p.ids, intruder_ids)
+            found = (rows < len(p.ids)) & (p.ids[np.minimum(rows, len(p.ids) - 1)] == intruder_ids)
+            t = steps_since_release * model.time_step_s
+            if not found.all():
+                state.fail("lost_atoms", f"intruder atoms missing at t = {t:.4g} s")
+                break
+            pos, vel, omg = p.positions[rows], p.velocities[rows], p.omegas[rows]
+            spin_axis = 2 if model.dimension == 2 else 1
+            # clockwise positive: -omega_z in 2D (see lammps_input.intruder_commands)
+            omega_cw = -omg[:, spin_axis]
+            mean_spin = sim.fix_values("mean_spin", len(rows))
+            theta_cw = -mean_spin * (steps_since_release + 1) * model.time_step_s
+            if steps_since_release == 0:
+                theta_cw = np.zeros(len(rows))
+            samples.add(t, x_m=pos[:, 0], z_m=pos[:, axis], theta_rad=theta_cw,
+                        vx_m_s=vel[:, 0], vz_m_s=vel[:, axis], omega_rad_s=omega_cw)
+            verdict = run_status.classify_sample(
+                positions=p.positions, natoms=sim.natoms, start_atoms=start_atoms,
+                kinetic_energy_J=sim.kinetic_energy_J(), energy_cap_J=energy_cap,
+                intruder_positions=pos, width_m=model.container.width_m,
+            )
+            if verdict is not None:
+                state.fail(*verdict)
+                break
+            speed = np.max(np.hypot(vel[:, 0], vel[:, axis])
+                           + np.abs(omg[:, spin_axis]) * np.array(radii))
+            if rel.stop_at_rest and t >= rel.t_min_s and speed < rel.rest_speed_m_s:
+                rest_since = t if rest_since is None else rest_since
+                if t - rest_since >= rel.rest_hold_s:
+                    state.stop_reason = "rest"
+                    break
+            else:
+                rest_since = None
+            if t >= rel.t_max_s - 1e-12:
+                state.stop_reason = "t_max"
+                break
+            sim.run(steps_per_sample)
+            steps_since_release += steps_per_sample
+        engine_cpu = sim.engine_cpu_s
+        steps = sim.steps_run
+        natoms = sim.natoms
+    arrays = samples.as_arrays()
+    attrs = {
+        "scene": scene.name, "model": model.name, "seed": seed, "status": state.status,
+        "status_detail": state.detail, "stop_reason": state.stop_reason,
+        "steps": steps, "time_step_s": model.time_step_s,
+        "cpu_s": time.process_time() - cpu_start, "engine_cpu_s": engine_cpu,
+        "particles": natoms, "grains_removed": len(doomed), "surface_height_m": surface,
+        "rigid": int(scene.rigid), **(extra_attrs or {}),
+    }
+    ds = run_dataset(np.array(samples.time_s), scene.labels, arrays,
+                     x0_m=np.array([c[0] for c in centers]),
+                     z0_m=np.array([c[1] for c in centers]),
+                     mass_kg=np.array([i.mass_kg for i in scene.intruders]), attrs=attrs)
+    write_atomic(ds, output_path)
+    return attrs
+
+
+def particles_with_intruders(sim: Simulation):  # noqa: ANN201
+    """Particles right after the intruders were created (a zero-step run sets up the fixes)."""
+    sim.run(0)
+    return sim.particles()

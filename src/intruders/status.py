@@ -1,0 +1,43 @@
+"""Classified run status: every run ends ``ok`` or with the name of what went wrong.
+
+Statuses: ``ok``; ``unstable`` (NaN, kinetic energy beyond what gravity can supply, an intruder
+leaving the container); ``lost_atoms`` (LAMMPS dropped particles that crossed the box);
+``overlap`` (contacts deeper than a set fraction of the smaller radius); ``timeout``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+STATUSES = ("ok", "unstable", "lost_atoms", "overlap", "timeout")
+
+
+@dataclass
+class RunState:
+    status: str = "ok"
+    detail: str = ""
+    stop_reason: str = ""
+
+    def fail(self, status: str, detail: str) -> None:
+        if status not in STATUSES:
+            raise ValueError(f"unknown status {status!r}")
+        self.status, self.detail, self.stop_reason = status, detail, "failure"
+
+
+def classify_sample(*, positions: np.ndarray, natoms: int, start_atoms: int,
+                    kinetic_energy_J: float, energy_cap_J: float,
+                    intruder_positions: np.ndarray, width_m: float) -> tuple[str, str] | None:
+    """Return (status, detail) if this sample shows a failure, else None."""
+    if not np.all(np.isfinite(positions)) or not np.isfinite(kinetic_energy_J):
+        return "unstable", "non-finite positions or kinetic energy"
+    if natoms < start_atoms:
+        return "lost_atoms", f"{start_atoms - natoms} particles lost"
+    if kinetic_energy_J > energy_cap_J:
+        return "unstable", (f"kinetic energy {kinetic_energy_J:.3g} J exceeds the "
+                            f"{energy_cap_J:.3g} J gravity can supply")
+    x = intruder_positions[:, 0]
+    if np.any(x < 0) or np.any(x > width_m):
+        return "unstable", "an intruder left the container"
+    return None

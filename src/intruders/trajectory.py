@@ -1,0 +1,66 @@
+"""One run's trajectory as a self-describing netCDF file (CF-style units and long names).
+
+Angles: ``theta_rad`` is the rotation about the intruder's axis since release, clockwise positive
+as seen with the near wall on the left (the paper's "normal" rotation is clockwise).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+VARIABLES: dict[str, tuple[str, str]] = {
+    "x_m": ("m", "horizontal position of the intruder centre, from the near wall"),
+    "z_m": ("m", "vertical position of the intruder centre, from the container floor"),
+    "theta_rad": ("rad", "rotation angle about the intruder axis since release, clockwise positive"),
+    "vx_m_s": ("m s-1", "horizontal velocity of the intruder centre"),
+    "vz_m_s": ("m s-1", "vertical velocity of the intruder centre"),
+    "omega_rad_s": ("rad s-1", "angular velocity about the intruder axis, clockwise positive"),
+}
+
+
+def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.ndarray],
+                x0_m: np.ndarray, z0_m: np.ndarray, mass_kg: np.ndarray,
+                attrs: dict[str, Any]) -> xr.Dataset:
+    """Assemble a run's Dataset with dims (intruder, time)."""
+    data_vars = {}
+    for name, (units, long_name) in VARIABLES.items():
+        data_vars[name] = xr.DataArray(
+            np.asarray(samples[name], dtype=float).T, dims=("intruder", "time"),
+            attrs={"units": units, "long_name": long_name},
+        )
+    ds = xr.Dataset(
+        data_vars,
+        coords={
+            "time": ("time", np.asarray(time_s, dtype=float),
+                     {"units": "s", "long_name": "time since release", "standard_name": "time"}),
+            "intruder": ("intruder", np.array(labels, dtype=object)),
+            "x0_m": ("intruder", np.asarray(x0_m, float),
+                     {"units": "m", "long_name": "initial centre x"}),
+            "z0_m": ("intruder", np.asarray(z0_m, float),
+                     {"units": "m", "long_name": "initial centre height"}),
+            "mass_kg": ("intruder", np.asarray(mass_kg, float),
+                        {"units": "kg", "long_name": "intruder mass"}),
+        },
+        attrs={"featureType": "trajectory", "Conventions": "CF-1.10", **attrs},
+    )
+    return ds
+
+
+def write_atomic(ds: xr.Dataset, path: str | Path) -> None:
+    """Write netCDF to a temporary name, then rename: no half-written file is ever visible."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    clean = ds.copy()
+    for key, value in list(clean.attrs.items()):
+        if isinstance(value, bool):
+            clean.attrs[key] = int(value)
+        elif value is None:
+            clean.attrs[key] = ""
+    clean.to_netcdf(tmp)
+    os.replace(tmp, path)

@@ -1,0 +1,22 @@
+# Aggregation of all runs of a model, and the figures drawn from it.
+
+
+rule aggregate:
+    input:
+        runs=lambda wildcards: runs_of(wildcards.model),
+    output:
+        RESULTS + "/{model}/dataset.nc",
+    log:
+        RESULTS + "/logs/{model}/aggregate.log",
+    script:
+        "../scripts/aggregate.py"
+
+
+rule figure_twins_dx:
+    input:
+        RESULTS + "/{model}/dataset.nc",
+    output:
+        png=RESULTS + "/{model}/figures/twins_dx.png",
+        pdf=RESULTS + "/{model}/figures/twins_dx.pdf",
+    script:
+        "../scripts/figure_twins_dx.py"

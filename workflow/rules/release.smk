@@ -1,0 +1,16 @@
+# Release: one run per (model, scene, seed), on the relaxed bed of (model, seed).
+
+
+rule release:
+    input:
+        bed=RESULTS + "/{model}/beds/seed{seed}/relaxed.data",
+        bed_state=RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
+    output:
+        RESULTS + "/{model}/runs/{scene}/seed{seed}.nc",
+    log:
+        RESULTS + "/logs/{model}/release/{scene}/seed{seed}.log",
+    benchmark:
+        RESULTS + "/benchmarks/{model}/release/{scene}/seed{seed}.tsv"
+    threads: 1
+    script:
+        "../scripts/release.py"

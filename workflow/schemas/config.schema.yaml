@@ -1,0 +1,120 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the intruders workflow (SI units throughout).
+type: object
+required: [models, scenes]
+additionalProperties: false
+definitions:
+  positive: {type: number, exclusiveMinimum: 0}
+  section:
+    type: object
+properties:
+  seeds:
+    description: N (seeds 1..N) or an explicit list of positive integers.
+    oneOf:
+      - {type: integer, minimum: 1}
+      - {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true}
+  study:
+    type: object
+    additionalProperties: false
+    properties:
+      models: {type: array, items: {type: string}, minItems: 1}
+      scenes: {type: array, items: {type: string}, minItems: 1}
+  models:
+    type: object
+    minProperties: 1
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        extends: {type: string}
+        dimension: {type: integer, enum: [2, 3]}
+        time_step_s: {$ref: "#/definitions/positive"}
+        container:
+          type: object
+          additionalProperties: false
+          properties:
+            width_m: {$ref: "#/definitions/positive"}
+            height_m: {$ref: "#/definitions/positive"}
+            thickness_m: {$ref: "#/definitions/positive"}
+        bed:
+          type: object
+          additionalProperties: false
+          properties:
+            fill_height_m: {$ref: "#/definitions/positive"}
+            radius_min_m: {$ref: "#/definitions/positive"}
+            radius_max_m: {$ref: "#/definitions/positive"}
+            density_kg_m3: {$ref: "#/definitions/positive"}
+            packing_fraction_3d: {type: number, exclusiveMinimum: 0, maximum: 1}
+            packing_fraction_2d: {type: number, exclusiveMinimum: 0, maximum: 1}
+            batch_band_height_m: {$ref: "#/definitions/positive"}
+            batch_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9}
+            batch_gap_m: {type: number, minimum: 0}
+            batch_settle_s: {$ref: "#/definitions/positive"}
+            max_batches: {type: integer, minimum: 1}
+        contact:
+          type: object
+          additionalProperties: false
+          properties:
+            youngs_modulus_Pa: {$ref: "#/definitions/positive"}
+            poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+            restitution: {type: number, exclusiveMinimum: 0, maximum: 1}
+            friction: {type: number, minimum: 0}
+            wall_friction: {type: number, minimum: 0}
+            normal_model: {type: string}
+        relax:
+          type: object
+          additionalProperties: false
+          properties:
+            chunk_s: {$ref: "#/definitions/positive"}
+            rest_rms_speed_m_s: {$ref: "#/definitions/positive"}
+            max_chunks: {type: integer, minimum: 1}
+        release:
+          type: object
+          additionalProperties: false
+          properties:
+            t_max_s: {$ref: "#/definitions/positive"}
+            sample_interval_s: {$ref: "#/definitions/positive"}
+            stop_at_rest: {type: boolean}
+            rest_speed_m_s: {$ref: "#/definitions/positive"}
+            rest_hold_s: {$ref: "#/definitions/positive"}
+            t_min_s: {type: number, minimum: 0}
+        engine:
+          type: object
+          additionalProperties: false
+          properties:
+            neighbor_skin_m: {$ref: "#/definitions/positive"}
+            suffix: {type: [string, "null"]}
+  scenes:
+    type: object
+    minProperties: 1
+    additionalProperties:
+      type: object
+      required: [kind]
+      additionalProperties: false
+      properties:
+        kind: {type: string}
+        x0_m:
+          oneOf:
+            - {type: number}
+            - {type: array, items: {type: number}, minItems: 1}
+        height_m: {type: number}
+        count: {type: integer, minimum: 1}
+        labels: {type: array, items: {type: string}}
+        rigid: {type: boolean}
+        density_factor: {$ref: "#/definitions/positive"}
+        intruder:
+          type: object
+          additionalProperties: false
+          properties:
+            radius_m: {type: number}
+            length_m: {type: number}
+            mass_kg: {type: number}
+        intruders:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            properties:
+              label: {type: string}
+              x0_m: {type: number}
+              height_m: {type: number}

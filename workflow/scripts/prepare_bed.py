@@ -1,0 +1,9 @@
+"""Snakemake script: pour the bed of (model, seed)."""
+
+from intruders.bed import pour_bed
+from intruders.config import load_study
+
+study = load_study(snakemake.config, check_engine=False)  # noqa: F821
+wc = snakemake.wildcards  # noqa: F821
+pour_bed(study.models[wc.model], int(wc.seed), snakemake.output.bed,  # noqa: F821
+         snakemake.output.state, log_path=snakemake.log[0])  # noqa: F821
