@@ -13,14 +13,14 @@ models:
   # choices: src/intruders/models.py and docs/physics.md.
   2d:
     dimension: 2
-    time_step_s: 5.0e-6
+    time_step_s: 2.5e-6
     container: {width_m: 0.475, height_m: 0.60, thickness_m: 0.053}
     bed:
       fill_height_m: 0.30
       radius_min_m: 0.001
       radius_max_m: 0.00325
       density_kg_m3: 14.0
-    contact: {youngs_modulus_Pa: 5.0e+6, poisson_ratio: 0.2857142857, restitution: 0.1,
+    contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
               friction: 0.5, wall_friction: 0.5}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
     release: {t_max_s: 0.8, sample_interval_s: 1.0e-3, stop_at_rest: true,

@@ -27,6 +27,7 @@ from intruders.lammps_input import (
 )
 from intruders.models import Model
 from intruders.simulation import Particles, Simulation
+from intruders.stability import check_time_step
 
 SURFACE_BIN_M = 0.01
 
@@ -147,15 +148,16 @@ def rms_speed_m_s(particles: Particles) -> float:
 def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Path,
              log_path: str | Path | None = None) -> BedState:
     """Fill the container by batch pouring and write the poured bed as a LAMMPS data file."""
+    check_time_step(model)
     rng = np.random.default_rng(seed)
     b, c = model.bed, model.container
     target = model.target_grain_count()
     top = 0.0
-    next_id = 1
+    created = 0
     batches = 0
     with Simulation(log_path) as sim:
         sim.commands(box_commands(model) + interaction_commands(model))
-        while next_id - 1 < target:
+        while created < target:
             if batches >= b.max_batches:
                 raise RuntimeError(f"bed of model {model.name} not full after {batches} batches")
             z_lo = top + b.batch_gap_m
@@ -168,7 +170,9 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
                 mean_volume = 4 / 3 * math.pi * ((b.radius_min_m + b.radius_max_m) / 2) ** 3
                 room = b.batch_area_fraction * c.width_m * c.thickness_m * (z_hi - z_lo) / mean_volume
                 y_range = (0.0, c.thickness_m)
-            count = min(target - (next_id - 1), max(1, int(room)))
+            count = min(target - created, max(1, int(room)))
+            # create_atoms numbers new atoms from the largest id present
+            next_id = int(sim.particles().ids.max()) + 1 if created else 1
             rows = plan_batch(rng, count, (0.0, c.width_m), (z_lo, z_hi),
                               (b.radius_min_m, b.radius_max_m), y_range)
             if model.dimension == 2:
@@ -177,7 +181,7 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
                 commands = grain_commands(model, next_id, rows[:, 0], rows[:, 2], rows[:, 3],
                                           depths=rows[:, 1])
             sim.commands(commands)
-            next_id += len(rows)
+            created += len(rows)
             batches += 1
             sim.run(model.steps(b.batch_settle_s))
             particles = sim.particles()
@@ -191,7 +195,7 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
             packing_fraction=packing_fraction(particles, model, surface),
             rms_speed_m_s=rms_speed_m_s(particles), time_s=sim.time_s, cpu_s=sim.engine_cpu_s,
             steps=sim.steps_run, batches=batches,
-            status="ok" if sim.natoms == next_id - 1 else "lost_atoms",
+            status="ok" if sim.natoms == created else "lost_atoms",
         )
     state.write(state_path)
     return state
@@ -205,6 +209,7 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
     Each chunk leaves ``chunk_NNN.json`` in ``chunk_dir``: the number of chunks depends on the bed,
     which is why ``relax`` is a Snakemake checkpoint.
     """
+    check_time_step(model)
     chunk_dir = Path(chunk_dir)
     chunk_dir.mkdir(parents=True, exist_ok=True)
     r = model.relax

@@ -33,7 +33,7 @@ NORMAL_MODELS = ("hertz/material", "dmt", "jkr")
 class Contact:
     """Grain contact law parameters (SI)."""
 
-    youngs_modulus_Pa: float = 5.0e6
+    youngs_modulus_Pa: float = 5.0e7
     poisson_ratio: float = 2.0 / 7.0
     restitution: float = 0.1
     friction: float = 0.5
@@ -86,6 +86,7 @@ class Release:
     rest_speed_m_s: float = 2.0e-3
     rest_hold_s: float = 0.05
     t_min_s: float = 0.2
+    max_overlap_fraction: float = 0.25
 
 
 @dataclass(frozen=True)
@@ -102,7 +103,7 @@ class Model:
 
     name: str
     dimension: int = 2
-    time_step_s: float = 5.0e-6
+    time_step_s: float = 2.5e-6
     container: Container = field(default_factory=Container)
     bed: Bed = field(default_factory=Bed)
     contact: Contact = field(default_factory=Contact)

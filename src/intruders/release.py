@@ -18,6 +18,7 @@ import numpy as np
 from intruders import status as run_status
 from intruders.bed import surface_height_m
 from intruders.lammps_input import (
+    GRAIN_TYPE,
     delete_commands,
     dump_commands,
     interaction_commands,
@@ -27,6 +28,7 @@ from intruders.lammps_input import (
 from intruders.models import GRAVITY_M_S2, Model
 from intruders.scenes import Scene
 from intruders.simulation import Simulation
+from intruders.stability import check_time_step
 from intruders.trajectory import VARIABLES, run_dataset, write_atomic
 
 
@@ -64,6 +66,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
     """Run one (model, scene, seed) release and write its trajectory netCDF; return its attrs."""
     if model.dimension != 2:
         raise NotImplementedError(f"model {model.name}: release is implemented for 2D models")
+    bounds = check_time_step(model)
     cpu_start = time.process_time()
     rel = model.release
     axis = model.vertical_axis
@@ -78,7 +81,8 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         plane = particles.positions[:, [0, axis]]
         doomed = overlapping_grains(plane, particles.radii, centers, radii)
         sim.commands(delete_commands([int(particles.ids[k]) for k in doomed]))
-        first_id = int(particles.ids.max()) + 1
+        # create_atoms numbers new atoms from the largest id left after the deletion
+        first_id = int(sim.particles().ids.max()) + 1
         sim.commands(intruder_commands(model, first_id, centers, radii,
                                        [i.mass_kg for i in scene.intruders]))
         intruder_ids = np.arange(first_id, first_id + len(centers))
@@ -91,6 +95,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         samples = Samples()
         state = run_status.RunState()
         rest_since: float | None = None
+        max_overlap = 0.0
         steps_since_release = 0
         while True:
             if steps_since_release:
@@ -113,10 +118,16 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 theta_cw = np.zeros(len(rows))
             samples.add(t, x_m=pos[:, 0], z_m=pos[:, axis], theta_rad=theta_cw,
                         vx_m_s=vel[:, 0], vz_m_s=vel[:, axis], omega_rad_s=omega_cw)
+            grains = p.types == GRAIN_TYPE
+            overlap = run_status.deepest_overlap_fraction(
+                p.positions[:, [0, axis]], p.radii, grains, pos[:, [0, axis]],
+                np.array(radii), model.container.width_m)
+            max_overlap = max(max_overlap, overlap)
             verdict = run_status.classify_sample(
                 positions=p.positions, natoms=sim.natoms, start_atoms=start_atoms,
                 kinetic_energy_J=sim.kinetic_energy_J(), energy_cap_J=energy_cap,
                 intruder_positions=pos, width_m=model.container.width_m,
+                overlap_fraction=overlap, max_overlap_fraction=rel.max_overlap_fraction,
             )
             if verdict is not None:
                 state.fail(*verdict)
@@ -145,7 +156,9 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         "steps": steps, "time_step_s": model.time_step_s,
         "cpu_s": time.process_time() - cpu_start, "engine_cpu_s": engine_cpu,
         "particles": natoms, "grains_removed": len(doomed), "surface_height_m": surface,
-        "rigid": int(scene.rigid), **(extra_attrs or {}),
+        "rigid": int(scene.rigid), "max_overlap_fraction": max_overlap,
+        "contact_time_s": bounds.contact_time_s, "rayleigh_time_s": bounds.rayleigh_time_s,
+        "step_verdict": bounds.verdict, **(extra_attrs or {}),
     }
     ds = run_dataset(np.array(samples.time_s), scene.labels, arrays,
                      x0_m=np.array([c[0] for c in centers]),

@@ -26,9 +26,27 @@ class RunState:
         self.status, self.detail, self.stop_reason = status, detail, "failure"
 
 
+def deepest_overlap_fraction(plane: np.ndarray, radii: np.ndarray, grain: np.ndarray,
+                             intruder_centers: np.ndarray, intruder_radii: np.ndarray,
+                             width_m: float) -> float:
+    """Deepest grain overlap with a wall, the floor or an intruder, over the grain's radius.
+
+    ``plane`` holds (x, vertical) per particle.  Grain-grain overlaps are not checked: grains are
+    light and a grain-grain contact is never the stiffest one pressing a grain; the intruders and
+    the walls are what squeeze grains.
+    """
+    x, z, r = plane[grain, 0], plane[grain, 1], radii[grain]
+    depth = np.maximum.reduce([r - x, x + r - width_m, r - z])
+    for (cx, cz), radius in zip(intruder_centers, intruder_radii, strict=True):
+        depth = np.maximum(depth, radius + r - np.hypot(x - cx, z - cz))
+    return float(np.max(depth / r)) if r.size else 0.0
+
+
 def classify_sample(*, positions: np.ndarray, natoms: int, start_atoms: int,
                     kinetic_energy_J: float, energy_cap_J: float,
-                    intruder_positions: np.ndarray, width_m: float) -> tuple[str, str] | None:
+                    intruder_positions: np.ndarray, width_m: float,
+                    overlap_fraction: float = 0.0,
+                    max_overlap_fraction: float = 1.0) -> tuple[str, str] | None:
     """Return (status, detail) if this sample shows a failure, else None."""
     if not np.all(np.isfinite(positions)) or not np.isfinite(kinetic_energy_J):
         return "unstable", "non-finite positions or kinetic energy"
@@ -40,4 +58,7 @@ def classify_sample(*, positions: np.ndarray, natoms: int, start_atoms: int,
     x = intruder_positions[:, 0]
     if np.any(x < 0) or np.any(x > width_m):
         return "unstable", "an intruder left the container"
+    if overlap_fraction > max_overlap_fraction:
+        return "overlap", (f"a grain overlaps by {overlap_fraction:.0%} of its radius "
+                           f"(limit {max_overlap_fraction:.0%})")
     return None

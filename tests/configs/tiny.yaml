@@ -6,13 +6,16 @@ study:
 models:
   tiny:
     dimension: 2
-    time_step_s: 5.0e-6
+    time_step_s: 4.0e-6
     container: {width_m: 0.20, height_m: 0.40, thickness_m: 0.053}
     bed: {fill_height_m: 0.15, radius_min_m: 0.003, radius_max_m: 0.005, density_kg_m3: 14.0,
           batch_settle_s: 0.12}
-    contact: {youngs_modulus_Pa: 5.0e+6, restitution: 0.1, friction: 0.5}
+    contact: {youngs_modulus_Pa: 5.0e+7, restitution: 0.1, friction: 0.5}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 10}
     release: {t_max_s: 0.3, sample_interval_s: 2.0e-3, stop_at_rest: false}
+# Intruders scaled down to the tiny bed: radius 2 cm, 0.03 kg (0.4x the paper's density, so
+# that they stop well above the floor of this shallow bed).
 scenes:
-  single: {kind: single, x0_m: [0.0, 0.04]}
-  twins: {kind: row, count: 2, x0_m: 0.0, labels: [NearTwin, FarTwin]}
+  single: {kind: single, x0_m: [0.0, 0.04], intruder: {radius_m: 0.02, mass_kg: 0.03}}
+  twins: {kind: row, count: 2, x0_m: 0.0, labels: [NearTwin, FarTwin],
+          intruder: {radius_m: 0.02, mass_kg: 0.03}}

@@ -5,6 +5,8 @@ rule prepare_bed:
     output:
         bed=RESULTS + "/{model}/beds/seed{seed}/poured.data",
         state=RESULTS + "/{model}/beds/seed{seed}/poured.json",
+    params:
+        model_hash=model_hash,
     log:
         RESULTS + "/logs/{model}/prepare_bed/seed{seed}.log",
     benchmark:
@@ -21,6 +23,8 @@ checkpoint relax:
         bed=RESULTS + "/{model}/beds/seed{seed}/relaxed.data",
         state=RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
         chunks=directory(RESULTS + "/{model}/beds/seed{seed}/relax_chunks"),
+    params:
+        model_hash=model_hash,
     log:
         RESULTS + "/logs/{model}/relax/seed{seed}.log",
     benchmark:

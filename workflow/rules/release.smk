@@ -7,6 +7,8 @@ rule release:
         bed_state=RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
     output:
         RESULTS + "/{model}/runs/{scene}/seed{seed}.nc",
+    params:
+        run_hash=run_hash,
     log:
         RESULTS + "/logs/{model}/release/{scene}/seed{seed}.log",
     benchmark:

@@ -8,6 +8,9 @@ definitions:
   section:
     type: object
 properties:
+  results_dir:
+    description: Where products go (default results/).
+    type: string
   seeds:
     description: N (seeds 1..N) or an explicit list of positive integers.
     oneOf:
@@ -78,6 +81,7 @@ properties:
             rest_speed_m_s: {$ref: "#/definitions/positive"}
             rest_hold_s: {$ref: "#/definitions/positive"}
             t_min_s: {type: number, minimum: 0}
+            max_overlap_fraction: {type: number, exclusiveMinimum: 0}
         engine:
           type: object
           additionalProperties: false

@@ -1,0 +1,109 @@
+"""Analytic time-step bounds for Hertzian contacts, checked before every run starts.
+
+* Hertz contact duration of two elastic spheres colliding at relative speed v (Johnson,
+  *Contact Mechanics*, 1985, eq. 11.24; also Luding 1998, the paper's ref. for its step):
+  ``t_c = 2.868 * (m*^2 / (R* E*^2 v))^(1/5)``, with the effective mass m* = m1 m2/(m1 + m2),
+  radius R* = R1 R2/(R1 + R2) and modulus E* = E / (2 (1 - nu^2)) for equal materials.
+* Rayleigh time, the period of surface waves across a grain (Li, Xu & Thornton 2005, Powder
+  Technol. 160, 219): ``t_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766)``, G = E / (2 (1 + nu)).
+  In 2D, rho is the density the disk's mass implies for a sphere of its radius.
+
+The step must resolve the shortest contact.  We call the step *safe* below ``t_c / 20`` (soft
+bound: a warning is recorded above it, as the integration error grows) and refuse it above
+``t_c / 5`` (hard bound: velocity-Verlet with so few steps per contact gains energy and loses
+grains).  A contact with the intruder is no shorter than a grain-grain one (the grain's mass
+dominates m*), and a wall contact (R* = r, m* = m) is longer, so the smallest pair of grains sets
+the bound.  The impact speed is that of a grain falling ``impact_height_m`` (pouring) or the
+intruder's free-fall speed over one diameter, whichever is larger.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from intruders.models import GRAVITY_M_S2, Model
+
+SOFT_STEPS_PER_CONTACT = 20.0
+HARD_STEPS_PER_CONTACT = 5.0
+
+
+def effective_modulus_Pa(youngs_modulus_Pa: float, poisson_ratio: float) -> float:
+    """E* of two bodies of the same material."""
+    return youngs_modulus_Pa / (2.0 * (1.0 - poisson_ratio**2))
+
+
+def hertz_contact_time_s(mass_kg: float, radius_m: float, youngs_modulus_Pa: float,
+                         poisson_ratio: float, impact_speed_m_s: float) -> float:
+    """Duration of a head-on Hertz collision of two equal grains (mass, radius) at a speed."""
+    m_eff = mass_kg / 2.0
+    r_eff = radius_m / 2.0
+    e_eff = effective_modulus_Pa(youngs_modulus_Pa, poisson_ratio)
+    return 2.868 * (m_eff**2 / (r_eff * e_eff**2 * impact_speed_m_s)) ** 0.2
+
+
+def rayleigh_time_s(radius_m: float, density_kg_m3: float, youngs_modulus_Pa: float,
+                    poisson_ratio: float) -> float:
+    """Rayleigh wave time across a grain of the given radius."""
+    shear_modulus = youngs_modulus_Pa / (2.0 * (1.0 + poisson_ratio))
+    return (math.pi * radius_m * math.sqrt(density_kg_m3 / shear_modulus)
+            / (0.1631 * poisson_ratio + 0.8766))
+
+
+@dataclass(frozen=True)
+class StepBounds:
+    """The analytic bounds of a model's time step (s) and where its step lies."""
+
+    contact_time_s: float
+    rayleigh_time_s: float
+    impact_speed_m_s: float
+    soft_limit_s: float
+    hard_limit_s: float
+    time_step_s: float
+
+    @property
+    def steps_per_contact(self) -> float:
+        return self.contact_time_s / self.time_step_s
+
+    @property
+    def verdict(self) -> str:
+        if self.time_step_s > self.hard_limit_s:
+            return "refused"
+        return "warn" if self.time_step_s > self.soft_limit_s else "safe"
+
+
+def impact_speed_m_s(model: Model, intruder_diameter_m: float = 0.075) -> float:
+    """Highest expected collision speed: pouring fall or intruder plunge, whichever is larger."""
+    pour_fall = model.bed.batch_band_height_m + model.bed.batch_gap_m
+    return math.sqrt(2.0 * GRAVITY_M_S2 * max(pour_fall, intruder_diameter_m))
+
+
+def step_bounds(model: Model, time_step_s: float | None = None) -> StepBounds:
+    """Bounds for the model's smallest grains (or for another step, for sweeps)."""
+    c, b = model.contact, model.bed
+    r = b.radius_min_m
+    mass = model.grain_mass_kg(r)
+    speed = impact_speed_m_s(model)
+    t_c = hertz_contact_time_s(mass, r, c.youngs_modulus_Pa, c.poisson_ratio, speed)
+    sphere_density = mass / (4.0 / 3.0 * math.pi * r**3)
+    t_r = rayleigh_time_s(r, sphere_density, c.youngs_modulus_Pa, c.poisson_ratio)
+    return StepBounds(
+        contact_time_s=t_c, rayleigh_time_s=t_r, impact_speed_m_s=speed,
+        soft_limit_s=t_c / SOFT_STEPS_PER_CONTACT, hard_limit_s=t_c / HARD_STEPS_PER_CONTACT,
+        time_step_s=model.time_step_s if time_step_s is None else time_step_s,
+    )
+
+
+class StepRefused(ValueError):
+    """The time step is beyond the hard bound: the run would not be trustworthy."""
+
+
+def check_time_step(model: Model) -> StepBounds:
+    """Refuse a step beyond the hard bound (before any simulation); return the bounds."""
+    bounds = step_bounds(model)
+    if bounds.verdict == "refused":
+        raise StepRefused(
+            f"models.{model.name}.time_step_s = {model.time_step_s:g}: beyond the hard bound "
+            f"{bounds.hard_limit_s:.3g} s (Hertz contact time {bounds.contact_time_s:.3g} s of the "
+            f"smallest grains at {bounds.impact_speed_m_s:.2g} m/s / {HARD_STEPS_PER_CONTACT:g})")
+    return bounds
