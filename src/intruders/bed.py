@@ -134,7 +134,8 @@ def packing_fraction(particles: Particles, model: Model, surface_m: float) -> fl
     c = model.container
     if model.dimension == 2:
         return float(np.sum(math.pi * r[inside] ** 2) / (c.width_m * (high - low)))
-    return float(np.sum(4 / 3 * math.pi * r[inside] ** 3) / (c.width_m * c.thickness_m * (high - low)))
+    volume = c.width_m * c.thickness_m * (high - low)
+    return float(np.sum(4 / 3 * math.pi * r[inside] ** 3) / volume)
 
 
 def rms_speed_m_s(particles: Particles) -> float:
@@ -168,7 +169,8 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
                 y_range = None
             else:
                 mean_volume = 4 / 3 * math.pi * ((b.radius_min_m + b.radius_max_m) / 2) ** 3
-                room = b.batch_area_fraction * c.width_m * c.thickness_m * (z_hi - z_lo) / mean_volume
+                band_volume = c.width_m * c.thickness_m * (z_hi - z_lo)
+                room = b.batch_area_fraction * band_volume / mean_volume
                 y_range = (0.0, c.thickness_m)
             count = min(target - created, max(1, int(room)))
             # create_atoms numbers new atoms from the largest id present

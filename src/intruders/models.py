@@ -8,8 +8,8 @@ Physics choices made here (see also ``docs/physics.md``):
 * **2D mass convention.**  A 2D run is a slice that stands for the whole Hele-Shaw cell of
   thickness ``container.thickness_m`` (5.3 cm).  The intruder disk carries the full mass of the
   cylinder (0.255 kg for the paper's intruder), and each grain disk of radius r carries
-  ``rho_grain * pi r^2 * thickness * phi3d / phi2d``, so that the 2D bed weighs, per unit area of the
-  plane, what the 3D bed of packing ``phi3d`` = 0.65 weighs, given the 2D packing ``phi2d`` that
+  ``rho_grain * pi r^2 * thickness * phi3d / phi2d``, so that the 2D bed weighs, per unit area of
+  the plane, what the 3D bed of packing ``phi3d`` = 0.65 weighs, given the 2D packing ``phi2d`` that
   disks reach (about 0.84).  The intruder-to-bed density ratio thus matches the experiment.
   Disks rotate with the inertia of a disk (1/2 m r^2, ``fix nve/sphere disc``).
 * **Contact law.**  ``pair_style granular`` with ``hertz/material`` (Young's modulus E, Poisson
@@ -113,12 +113,12 @@ class Model:
 
     @property
     def vertical_axis(self) -> int:
-        """Index of the vertical coordinate in LAMMPS: y in 2D (LAMMPS's 2D plane is x-y), z in 3D."""
+        """Index of the vertical coordinate in LAMMPS: y in 2D (its 2D plane is x-y), z in 3D."""
         return 1 if self.dimension == 2 else 2
 
     @property
     def disk_mass_thickness_m(self) -> float:
-        """Thickness of material a 2D grain disk stands for (2D mass convention, module docstring)."""
+        """Thickness of material a 2D grain disk stands for (the 2D mass convention)."""
         b = self.bed
         return self.container.thickness_m * b.packing_fraction_3d / b.packing_fraction_2d
 

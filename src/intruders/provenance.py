@@ -27,7 +27,8 @@ def git_revision(where: str = ".") -> str:
         return "unknown"
 
 
-def run_provenance(model: Model, scene: Scene, seed: int, workflow_dir: str | Path) -> dict[str, Any]:
+def run_provenance(model: Model, scene: Scene, seed: int,
+                   workflow_dir: str | Path) -> dict[str, Any]:
     """Attributes identifying exactly what produced a run."""
     return {
         "config_hash": config_hash(asdict(model), asdict(scene), seed),

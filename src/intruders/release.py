@@ -33,7 +33,8 @@ from intruders.trajectory import VARIABLES, run_dataset, write_atomic
 
 
 def overlapping_grains(positions: np.ndarray, radii: np.ndarray,
-                       centers: list[tuple[float, float]], intruder_radii: list[float]) -> np.ndarray:
+                       centers: list[tuple[float, float]],
+                       intruder_radii: list[float]) -> np.ndarray:
     """Indices of grains (rows of ``positions``: x, vertical) overlapping any intruder disk."""
     doomed = np.zeros(len(radii), dtype=bool)
     for (cx, cz), radius in zip(centers, intruder_radii, strict=True):

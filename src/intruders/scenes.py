@@ -7,7 +7,7 @@ the free surface.  Scene kinds:
 
 * ``single``: one intruder; ``x0_m`` may be a list, which expands into one scene per value.
 * ``row``: ``count`` touching intruders side by side at the surface, the first at ``x0_m``.
-* ``column``: ``count`` touching intruders stacked vertically at ``x0_m``, the lowest at ``height_m``.
+* ``column``: ``count`` touching intruders stacked at ``x0_m``, the lowest at ``height_m``.
 * ``custom``: an explicit list of ``intruders`` with ``x0_m`` and ``height_m`` each.
 """
 

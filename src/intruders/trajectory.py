@@ -16,7 +16,7 @@ import xarray as xr
 VARIABLES: dict[str, tuple[str, str]] = {
     "x_m": ("m", "horizontal position of the intruder centre, from the near wall"),
     "z_m": ("m", "vertical position of the intruder centre, from the container floor"),
-    "theta_rad": ("rad", "rotation angle about the intruder axis since release, clockwise positive"),
+    "theta_rad": ("rad", "rotation about the intruder axis since release, clockwise positive"),
     "vx_m_s": ("m s-1", "horizontal velocity of the intruder centre"),
     "vz_m_s": ("m s-1", "vertical velocity of the intruder centre"),
     "omega_rad_s": ("rad s-1", "angular velocity about the intruder axis, clockwise positive"),

@@ -1,0 +1,133 @@
+"""Bad input stops the study before any job, with one error naming the key and the value."""
+
+from __future__ import annotations
+
+import subprocess
+
+import pytest
+import yaml
+
+from intruders.config import ConfigError, load_study, parse_seeds
+
+
+def error_of(config: dict, check_engine: bool = False) -> ConfigError:
+    with pytest.raises(ConfigError) as info:
+        load_study(config, check_engine=check_engine)
+    return info.value
+
+
+def test_default_config_is_valid(default_config):
+    study = load_study(default_config)
+    assert "2d" in study.models
+    assert set(study.study_scenes) == {"single_x0_0cm", "single_x0_4cm", "twins"}
+    assert study.seeds == (1, 2)
+
+
+def test_unknown_scene_kind(default_config):
+    default_config["scenes"]["twins"]["kind"] = "triangle"
+    err = error_of(default_config)
+    assert err.key == "scenes.twins.kind" and err.value == "triangle"
+    assert "unknown scene kind" in str(err)
+
+
+def test_intruders_overlapping_each_other(default_config):
+    default_config["scenes"]["pair"] = {"kind": "custom", "intruders": [
+        {"label": "A", "x0_m": 0.0}, {"label": "B", "x0_m": 0.03}]}
+    default_config["study"]["scenes"].append("pair")
+    err = error_of(default_config)
+    assert err.key == "scenes.pair" and "A and B overlap" in str(err)
+
+
+def test_intruder_crossing_the_wall(default_config):
+    default_config["scenes"]["single"]["x0_m"] = [-0.01]
+    err = error_of(default_config)
+    assert err.key == "scenes.single_x0_-1cm.x0_m" and err.value == -0.01
+    assert "cross the wall" in str(err)
+
+
+def test_intruder_outside_the_container(default_config):
+    default_config["scenes"]["single"]["x0_m"] = [0.45]
+    err = error_of(default_config)
+    assert err.value == 0.45 and "outside" in str(err)
+
+
+def test_intruder_above_the_container(default_config):
+    default_config["scenes"]["single"]["height_m"] = 0.5
+    err = error_of(default_config)
+    assert err.key.endswith("height_m") and err.value == 0.5
+
+
+@pytest.mark.parametrize("key", ["radius_m", "mass_kg"])
+def test_non_positive_intruder_property(default_config, key):
+    default_config["scenes"]["twins"]["intruder"] = {key: 0.0}
+    err = error_of(default_config)
+    assert err.key == f"scenes.twins.intruder.{key}" and err.value == 0.0
+
+
+@pytest.mark.parametrize(("section", "key"), [("bed", "density_kg_m3"), ("bed", "radius_min_m"),
+                                              (None, "time_step_s"),
+                                              ("contact", "youngs_modulus_Pa")])
+def test_non_positive_model_value(default_config, section, key):
+    target = default_config["models"]["2d"]
+    if section:
+        target = target.setdefault(section, {})
+    target[key] = -1.0
+    err = error_of(default_config)
+    assert err.key == f"models.2d.{section + '.' if section else ''}{key}" and err.value == -1.0
+
+
+@pytest.mark.parametrize("seeds", [0, -3, [1, 0], [1, 1.5], "three", [2, 2], True])
+def test_seeds_must_be_positive_integers(seeds):
+    with pytest.raises(ConfigError) as info:
+        parse_seeds(seeds)
+    assert info.value.key == "seeds"
+
+
+def test_seed_count_gives_seeds_one_to_n():
+    assert parse_seeds(3) == (1, 2, 3)
+    assert parse_seeds([7, 2]) == (7, 2)
+
+
+def test_style_missing_from_the_installed_engine(default_config):
+    default_config["models"]["2d"]["engine"] = {"suffix": "gpu"}
+    err = error_of(default_config, check_engine=True)
+    assert err.key == "models.2d.engine.suffix" and err.value == "gpu"
+    assert "granular/gpu" in str(err)
+
+
+def test_extends_unknown_model(default_config):
+    default_config["models"]["2d_narrow"]["extends"] = "nope"
+    err = error_of(default_config)
+    assert err.key == "models.2d_narrow.extends" and err.value == "nope"
+
+
+def test_extends_merges_parent_values(default_config):
+    study = load_study(default_config, check_engine=False)
+    narrow = study.models["2d_narrow"]
+    assert narrow.container.width_m == 0.25
+    assert narrow.container.height_m == study.models["2d"].container.height_m
+
+
+def test_bad_config_stops_snakemake_before_any_job(root, tmp_path, default_config, snakemake_cmd,
+                                                    clean_env):
+    default_config["scenes"]["twins"]["x0_m"] = -0.02
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(default_config))
+    result = subprocess.run(
+        snakemake_cmd + ["-n", "--configfile", str(bad), "--config", f"results_dir={tmp_path}"],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode != 0
+    output = result.stdout + result.stderr
+    assert "scenes.twins.x0_m = -0.02" in output
+    assert "Job stats" not in output
+
+
+def test_schema_rejects_unknown_keys_naming_them(root, tmp_path, default_config, snakemake_cmd,
+                                                 clean_env):
+    default_config["models"]["2d"]["time_stp_s"] = 1e-6
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(default_config))
+    result = subprocess.run(snakemake_cmd + ["-n", "--configfile", str(bad)], cwd=root,
+                            capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode != 0
+    assert "time_stp_s" in result.stdout + result.stderr

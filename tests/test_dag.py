@@ -1,0 +1,45 @@
+"""Dry run of the full default DAG: jobs per rule follow the scene x model x seed axes."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+
+import pytest
+
+from intruders.config import load_study
+
+
+def job_stats(output: str) -> dict[str, int]:
+    block = output.split("Job stats:")[1]
+    counts = {}
+    for line in block.splitlines()[3:]:
+        match = re.match(r"^(\w+)\s+(\d+)$", line.strip())
+        if not match:
+            break
+        counts[match.group(1)] = int(match.group(2))
+    return counts
+
+
+@pytest.mark.parametrize("seeds", [None, 3])
+def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, snakemake_cmd,
+                                                        clean_env, tmp_path, seeds):
+    extra = ["--config", f"results_dir={tmp_path}"] + ([f"seeds={seeds}"] if seeds else [])
+    result = subprocess.run(snakemake_cmd + ["-n", "--cores", "2"] + extra, cwd=root,
+                            capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr
+    if seeds:
+        default_config["seeds"] = seeds
+    study = load_study(default_config, check_engine=False)
+    n_models, n_seeds = len(study.study_models), len(study.seeds)
+    n_scenes = len(study.study_scenes)
+    counts = job_stats(result.stdout)
+    assert counts["prepare_bed"] == n_models * n_seeds
+    assert counts["relax"] == n_models * n_seeds
+    assert counts["release"] == n_models * n_scenes * n_seeds
+    assert counts["aggregate"] == n_models
+    assert counts["figure_twins_dx"] == n_models
+    assert counts["bed_history"] == n_models
+    # relax is a checkpoint: its jobs are announced as such, and snakemake says the DAG may grow
+    assert result.stdout.count("checkpoint relax:") == n_models * n_seeds
+    assert "involves checkpoint jobs" in result.stdout

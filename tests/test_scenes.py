@@ -1,0 +1,101 @@
+"""Scene geometry: touching distances, no overlaps, expansion of x0 sweeps, grain removal."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from intruders.bed import plan_batch, surface_profile
+from intruders.release import overlapping_grains
+from intruders.scenes import (
+    PAPER_INTRUDER,
+    centre_of_mass_x0_m,
+    expand_scenes,
+    overlapping_pairs,
+    touching_pairs,
+)
+
+R = PAPER_INTRUDER["radius_m"]
+
+
+def test_single_sweep_expands_to_one_scene_per_x0_with_readable_names():
+    scenes = expand_scenes("single", {"kind": "single", "x0_m": [0.0, 0.04, 0.1125]})
+    assert [s.name for s in scenes] == ["single_x0_0cm", "single_x0_4cm", "single_x0_11.25cm"]
+    assert scenes[1].intruders[0].center_x_m == pytest.approx(0.04 + R)
+
+
+def test_twins_touch_each_other_and_the_wall():
+    spec = {"kind": "row", "count": 2, "labels": ["NearTwin", "FarTwin"]}
+    (twins,) = expand_scenes("twins", spec)
+    near, far = twins.intruders
+    assert near.x0_m == 0.0  # touches the wall
+    assert far.x0_m == pytest.approx(0.075)  # the paper's FarTwin x0 = 7.5 cm
+    assert touching_pairs(twins) == [("NearTwin", "FarTwin")]
+    assert overlapping_pairs(twins) == []
+    assert centre_of_mass_x0_m(twins) == pytest.approx(0.075)
+
+
+def test_vertical_quartet_is_a_touching_column_at_the_paper_heights():
+    (column,) = expand_scenes("qv", {"kind": "column", "count": 4})
+    heights = [i.height_m for i in column.intruders]
+    assert heights == pytest.approx([0.0, 0.075, 0.15, 0.225])
+    assert len(touching_pairs(column)) == 3
+    assert all(i.x0_m == 0.0 for i in column.intruders)
+
+
+def test_custom_overlap_is_detected_with_its_depth():
+    (scene,) = expand_scenes("bad", {"kind": "custom", "intruders": [
+        {"label": "A", "x0_m": 0.0}, {"label": "B", "x0_m": 0.05}]})
+    ((a, b, depth),) = overlapping_pairs(scene)
+    assert (a, b) == ("A", "B")
+    assert depth == pytest.approx(2 * R - 0.05)
+
+
+def test_density_factor_scales_mass_only():
+    (heavy,) = expand_scenes("drop", {"kind": "single", "x0_m": 0.0, "density_factor": 4.0,
+                                      "height_m": 0.1125})
+    assert heavy.intruders[0].mass_kg == pytest.approx(4 * PAPER_INTRUDER["mass_kg"])
+    assert heavy.intruders[0].radius_m == R
+    assert heavy.intruders[0].center_z_m(0.3) == pytest.approx(0.3 + 0.1125 + R)
+
+
+def test_overlapping_grains_selects_exactly_the_grains_an_intruder_cuts():
+    positions = np.array([[0.10, 0.10], [0.10 + R + 0.0009, 0.10], [0.10 + R + 0.0011, 0.10]])
+    radii = np.array([0.001, 0.001, 0.001])
+    doomed = overlapping_grains(positions, radii, [(0.10, 0.10)], [R])
+    assert doomed.tolist() == [0, 1]
+
+
+def test_plan_batch_places_non_overlapping_grains_inside_the_band():
+    rng = np.random.default_rng(3)
+    rows = plan_batch(rng, 300, (0.0, 0.2), (0.1, 0.15), (0.001, 0.00325))
+    x, z, r = rows.T
+    assert len(rows) > 100
+    assert np.all(r >= 0.001) and np.all(r <= 0.00325)
+    assert np.all(x - r >= 0) and np.all(x + r <= 0.2)
+    assert np.all(z - r >= 0.1) and np.all(z + r <= 0.15)
+    d = np.hypot(x[:, None] - x[None, :], z[:, None] - z[None, :])
+    gap = d - r[:, None] - r[None, :]
+    np.fill_diagonal(gap, 1.0)
+    assert gap.min() >= 0
+
+
+def test_plan_batch_3d_stays_between_the_plates():
+    rng = np.random.default_rng(4)
+    rows = plan_batch(rng, 100, (0.0, 0.1), (0.0, 0.05), (0.001, 0.002), y_range=(0.0, 0.02))
+    x, y, z, r = rows.T
+    assert np.all(y - r >= 0) and np.all(y + r <= 0.02)
+    d = np.sqrt(sum((c[:, None] - c[None, :]) ** 2 for c in (x, y, z)))
+    gap = d - r[:, None] - r[None, :]
+    np.fill_diagonal(gap, 1.0)
+    assert gap.min() >= 0
+
+
+def test_surface_profile_takes_the_highest_grain_top_per_bin():
+    x = np.array([0.005, 0.006, 0.015])
+    tops = np.array([0.10, 0.12, 0.08])
+    centres, heights = surface_profile(x, tops, 0.03, bin_m=0.01)
+    assert centres.tolist() == pytest.approx([0.005, 0.015, 0.025])
+    assert heights[0] == 0.12 and heights[1] == 0.08 and math.isnan(heights[2])

@@ -1,0 +1,57 @@
+"""Analytic step bounds: the Hertz contact time and the refusal of a too-large step."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from intruders.models import Model, model_from_dict
+from intruders.stability import (
+    StepRefused,
+    check_time_step,
+    hertz_contact_time_s,
+    rayleigh_time_s,
+    step_bounds,
+)
+
+
+def test_hertz_contact_time_scaling_laws():
+    base = hertz_contact_time_s(1e-6, 1e-3, 5e7, 0.3, 1.0)
+    assert hertz_contact_time_s(1e-6, 1e-3, 5e7 * 32, 0.3, 1.0) == pytest.approx(base / 4)
+    assert hertz_contact_time_s(32e-6, 1e-3, 5e7, 0.3, 1.0) == pytest.approx(base * 4)
+    assert hertz_contact_time_s(1e-6, 1e-3, 5e7, 0.3, 32.0) == pytest.approx(base / 2)
+
+
+def test_hertz_contact_time_matches_a_hand_computation():
+    # two 1 mm glass-like spheres: m* = 5e-7 kg, R* = 5e-4 m, E* = 1e9/(2*0.91) Pa, v = 1 m/s
+    expected = 2.868 * ((5e-7) ** 2 / (5e-4 * (1e9 / 1.82) ** 2 * 1.0)) ** 0.2
+    assert hertz_contact_time_s(1e-6, 1e-3, 1e9, 0.3, 1.0) == pytest.approx(expected)
+
+
+def test_rayleigh_time_of_a_known_material():
+    # R = 1 mm, rho = 2500, E = 70 GPa, nu = 0.25: G = 28 GPa
+    t = rayleigh_time_s(1e-3, 2500.0, 70e9, 0.25)
+    assert t == pytest.approx(3.14159 * 1e-3 * (2500 / 28e9) ** 0.5 / (0.1631 * 0.25 + 0.8766),
+                              rel=1e-4)
+
+
+def test_paper_step_lies_beyond_our_hard_bound_in_3d():
+    paper = model_from_dict("paper", {"dimension": 3, "time_step_s": 5.6e-7,
+                                      "contact": {"youngs_modulus_Pa": 5e9}})
+    bounds = step_bounds(paper)
+    assert bounds.steps_per_contact < 5
+    assert bounds.verdict == "refused"
+
+
+def test_too_large_step_is_refused_before_running():
+    model = dataclasses.replace(Model(name="coarse"), time_step_s=1e-3)
+    with pytest.raises(StepRefused, match="models.coarse.time_step_s"):
+        check_time_step(model)
+
+
+def test_default_2d_step_is_safe(default_config):
+    from intruders.config import load_study
+
+    study = load_study(default_config, check_engine=False)
+    assert step_bounds(study.models["2d"]).verdict == "safe"
