@@ -52,7 +52,7 @@ def test_intruders_sink_stay_in_the_box_and_leave_the_wall(tiny_results):
         assert (ds.x_m > radius * 0.5).all() and (ds.x_m < width - radius * 0.5).all()
         assert (ds.z_m > 0).all()
     wall = xr.open_dataset(out / "runs/single_x0_0cm/seed1.nc")
-    assert float((wall.x_m - wall.x0_m).isel(time=-1)) > 0.005
+    assert float((wall.x_m - wall.x0_m).isel(intruder=0, time=-1)) > 0.005
     twins = xr.open_dataset(out / "runs/twins/seed1.nc")
     near = twins.sel(intruder="NearTwin")
     assert float((near.x_m - near.x0_m).isel(time=-1)) > 0.0
@@ -77,7 +77,7 @@ def test_relax_checkpoint_records_bed_state(tiny_results):
     assert 0.7 < state["packing_fraction"] < 0.9  # polydisperse disks pack at ~0.8
     assert 0.10 < state["surface_height_m"] < 0.20
     history = xr.open_dataset(out / "bed_history.nc")
-    assert int(history.chunks.sel(seed=1)) == len(chunks)
+    assert int(history.chunk_count.sel(seed=1)) == len(chunks)
 
 
 def test_aggregate_and_figure(tiny_results):

@@ -275,7 +275,8 @@ def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa
         coords={"seed": seeds, "chunk": np.arange(1, n_chunks + 1)},
         attrs={"model": states[0]["model"] if states else ""},
     )
-    for key in ("grain_count", "surface_height_m", "packing_fraction", "chunks", "cpu_s"):
+    for key in ("grain_count", "surface_height_m", "packing_fraction", "cpu_s"):
         ds[key] = ("seed", np.array([s[key] for s in states], dtype=float))
+    ds["chunk_count"] = ("seed", np.array([s["chunks"] for s in states], dtype=int))
     ds["status"] = ("seed", np.array([s["status"] for s in states], dtype=str))
     return ds
