@@ -70,9 +70,12 @@ def test_overlapping_grains_selects_exactly_the_grains_an_intruder_cuts():
 
 def test_plan_batch_places_non_overlapping_grains_inside_the_band():
     rng = np.random.default_rng(3)
-    rows = plan_batch(rng, 300, (0.0, 0.2), (0.1, 0.15), (0.001, 0.00325))
+    radii = rng.uniform(0.001, 0.00325, 2000)
+    rows, left = plan_batch(rng, radii, (0.0, 0.2), (0.1, 0.15))
     x, z, r = rows.T
-    assert len(rows) > 100
+    assert len(rows) > 100 and len(rows) + len(left) == 2000
+    # placed in drawn order: the bed keeps the drawn size distribution
+    assert np.array_equal(np.concatenate([r, left]), radii)
     assert np.all(r >= 0.001) and np.all(r <= 0.00325)
     assert np.all(x - r >= 0) and np.all(x + r <= 0.2)
     assert np.all(z - r >= 0.1) and np.all(z + r <= 0.15)
@@ -84,7 +87,8 @@ def test_plan_batch_places_non_overlapping_grains_inside_the_band():
 
 def test_plan_batch_3d_stays_between_the_plates():
     rng = np.random.default_rng(4)
-    rows = plan_batch(rng, 100, (0.0, 0.1), (0.0, 0.05), (0.001, 0.002), y_range=(0.0, 0.02))
+    rows, _ = plan_batch(rng, rng.uniform(0.001, 0.002, 100), (0.0, 0.1), (0.0, 0.05),
+                         y_range=(0.0, 0.02))
     x, y, z, r = rows.T
     assert np.all(y - r >= 0) and np.all(y + r <= 0.02)
     d = np.sqrt(sum((c[:, None] - c[None, :]) ** 2 for c in (x, y, z)))

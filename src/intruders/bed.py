@@ -34,36 +34,40 @@ SURFACE_BIN_M = 0.01
 
 def plan_batch(
     rng: np.random.Generator,
-    count: int,
+    radii: np.ndarray,
     x_range: tuple[float, float],
     z_range: tuple[float, float],
-    radius_range: tuple[float, float],
     y_range: tuple[float, float] | None = None,
-    max_attempts: int = 50,
-) -> np.ndarray:
-    """Random sequential insertion of up to ``count`` non-overlapping grains in a box.
+    max_attempts: int = 60,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Random sequential insertion of grains of the given radii, in order, without overlaps.
 
-    Returns rows (x, z, r) in 2D, or (x, y, z, r) when ``y_range`` is given (3D).  Each grain stays
-    a radius away from the box faces.  Stops early when ``max_attempts`` tries in a row fail.
+    Returns (placed rows, radii left over).  Rows are (x, z, r) in 2D, or (x, y, z, r) when
+    ``y_range`` is given (3D).  Each grain stays a radius away from the box faces.  The radii are
+    drawn beforehand and placed in their drawn order; once a grain finds no room in
+    ``max_attempts`` tries the batch is full and it and the rest wait for the next batch, so the
+    size distribution of the bed is the drawn one (rejecting big grains instead would skew it).
     """
     dims = 2 if y_range is None else 3
-    accepted = np.empty((0, dims + 1))
-    failures = 0
-    while len(accepted) < count and failures < max_attempts:
-        r = rng.uniform(*radius_range)
-        x = rng.uniform(x_range[0] + r, x_range[1] - r)
-        z = rng.uniform(z_range[0] + r, z_range[1] - r)
-        point = [x, z] if dims == 2 else [x, rng.uniform(y_range[0] + r, y_range[1] - r), z]
-        if len(accepted):
-            gaps = np.linalg.norm(accepted[:, :dims] - point, axis=1) - accepted[:, dims] - r
-            if np.any(gaps < 0):
-                failures += 1
-                continue
-        accepted = np.vstack([accepted, [*point, r]])
-        failures = 0
-    if dims == 3:
-        return accepted[:, [0, 1, 2, 3]]
-    return accepted
+    placed: list[list[float]] = []
+    centres = np.empty((len(radii), dims))
+    for k, r in enumerate(radii):
+        for _ in range(max_attempts):
+            x = rng.uniform(x_range[0] + r, x_range[1] - r)
+            z = rng.uniform(z_range[0] + r, z_range[1] - r)
+            point = [x, z] if dims == 2 else [x, rng.uniform(y_range[0] + r, y_range[1] - r), z]
+            if placed:
+                n = len(placed)
+                gaps = (np.linalg.norm(centres[:n] - point, axis=1)
+                        - np.array([row[-1] for row in placed]) - r)
+                if np.any(gaps < 0):
+                    continue
+            centres[len(placed)] = point
+            placed.append([*point, float(r)])
+            break
+        else:
+            return np.array(placed).reshape(-1, dims + 1), np.asarray(radii[k:])
+    return np.array(placed).reshape(-1, dims + 1), np.asarray(radii[len(radii):])
 
 
 def grain_mask(particles: Particles) -> np.ndarray:
@@ -146,6 +150,15 @@ def rms_speed_m_s(particles: Particles) -> float:
     return float(np.sqrt(np.sum(m * v2) / np.sum(m))) if m.size else 0.0
 
 
+def _band_capacity(model: Model, band_height_m: float) -> float:
+    """How many grains of mean size fill an insertion band of this height completely."""
+    b, c = model.bed, model.container
+    mean_r = (b.radius_min_m + b.radius_max_m) / 2
+    if model.dimension == 2:
+        return c.width_m * band_height_m / (math.pi * mean_r**2)
+    return c.width_m * c.thickness_m * band_height_m / (4 / 3 * math.pi * mean_r**3)
+
+
 def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Path,
              log_path: str | Path | None = None) -> BedState:
     """Fill the container by batch pouring and write the poured bed as a LAMMPS data file."""
@@ -153,30 +166,23 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
     rng = np.random.default_rng(seed)
     b, c = model.bed, model.container
     target = model.target_grain_count()
+    pending = rng.uniform(b.radius_min_m, b.radius_max_m, target)
     top = 0.0
     created = 0
     batches = 0
     with Simulation(log_path) as sim:
         sim.commands(box_commands(model) + interaction_commands(model))
-        while created < target:
+        while len(pending):
             if batches >= b.max_batches:
                 raise RuntimeError(f"bed of model {model.name} not full after {batches} batches")
             z_lo = top + b.batch_gap_m
             z_hi = min(z_lo + b.batch_band_height_m, c.height_m - 2 * b.radius_max_m)
-            mean_area = math.pi * (b.radius_min_m + b.radius_max_m) ** 2 / 4
-            if model.dimension == 2:
-                room = b.batch_area_fraction * c.width_m * (z_hi - z_lo) / mean_area
-                y_range = None
-            else:
-                mean_volume = 4 / 3 * math.pi * ((b.radius_min_m + b.radius_max_m) / 2) ** 3
-                band_volume = c.width_m * c.thickness_m * (z_hi - z_lo)
-                room = b.batch_area_fraction * band_volume / mean_volume
-                y_range = (0.0, c.thickness_m)
-            count = min(target - created, max(1, int(room)))
+            y_range = None if model.dimension == 2 else (0.0, c.thickness_m)
+            cap = max(1, int(b.batch_area_fraction * _band_capacity(model, z_hi - z_lo)))
+            rows, left = plan_batch(rng, pending[:cap], (0.0, c.width_m), (z_lo, z_hi), y_range)
+            pending = np.concatenate([left, pending[cap:]])
             # create_atoms numbers new atoms from the largest id present
             next_id = int(sim.particles().ids.max()) + 1 if created else 1
-            rows = plan_batch(rng, count, (0.0, c.width_m), (z_lo, z_hi),
-                              (b.radius_min_m, b.radius_max_m), y_range)
             if model.dimension == 2:
                 commands = grain_commands(model, next_id, rows[:, 0], rows[:, 1], rows[:, 2])
             else:
@@ -188,7 +194,8 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
             sim.run(model.steps(b.batch_settle_s))
             particles = sim.particles()
             axis = model.vertical_axis
-            top = float(np.max(particles.positions[:, axis] + particles.radii))
+            # the band rises with the bed; a percentile ignores the odd grain still bouncing
+            top = float(np.percentile(particles.positions[:, axis] + particles.radii, 99.5))
         sim.commands(write_bed_commands(str(bed_path)))
         particles = sim.particles()
         surface = surface_height_m(particles, model)

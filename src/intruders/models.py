@@ -60,10 +60,10 @@ class Bed:
     density_kg_m3: float = 14.0
     packing_fraction_3d: float = 0.65
     packing_fraction_2d: float = 0.84
-    batch_band_height_m: float = 0.08
-    batch_area_fraction: float = 0.45
+    batch_band_height_m: float = 0.12
+    batch_area_fraction: float = 0.6
     batch_gap_m: float = 0.005
-    batch_settle_s: float = 0.15
+    batch_settle_s: float = 0.2
     max_batches: int = 200
 
 
