@@ -13,7 +13,7 @@ models:
   # choices: src/intruders/models.py and docs/physics.md.
   2d:
     dimension: 2
-    time_step_s: 2.5e-6
+    time_step_s: 2.0e-6
     container: {width_m: 0.475, height_m: 0.60, thickness_m: 0.053}
     bed:
       fill_height_m: 0.30

@@ -103,7 +103,7 @@ class Model:
 
     name: str
     dimension: int = 2
-    time_step_s: float = 2.5e-6
+    time_step_s: float = 2.0e-6
     container: Container = field(default_factory=Container)
     bed: Bed = field(default_factory=Bed)
     contact: Contact = field(default_factory=Contact)
