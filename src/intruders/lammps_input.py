@@ -207,6 +207,61 @@ def intruder_commands(
     return commands
 
 
+def rigid_body_commands(model: Model, infile_path: str) -> list[str]:
+    """Glue all intruders into one rigid body with the mass and inertia of ``infile_path``.
+
+    LAMMPS would otherwise derive them from the atoms (and ignore overlaps); the file states them
+    explicitly (:func:`rigid_body_infile`).  The body's atoms leave the free integrator, and
+    ``enforce2d`` is re-issued so it comes after ``fix rigid`` as LAMMPS requires in 2D.
+    """
+    disc = " disc" if model.dimension == 2 else ""
+    commands = [
+        "group rigid_body type 2",
+        "group free subtract all rigid_body",
+        "unfix integrate",
+        f"fix integrate free {_styled(model, 'nve/sphere')}{disc}",
+        f"fix rigid_body rigid_body rigid single infile {infile_path}",
+    ]
+    if model.dimension == 2:
+        commands += ["unfix planar", "fix planar all enforce2d"]
+    return commands
+
+
+def rigid_body_infile(model: Model, centers: Sequence[tuple[float, float]],
+                      radii: Sequence[float], masses: Sequence[float],
+                      lengths: Sequence[float]) -> str:
+    """``fix rigid infile`` text for one body made of solid cylinders (SI).
+
+    Each member is a solid cylinder of its mass, radius and length whose axis is the LAMMPS axis
+    normal to the cell's plane (z in 2D, y in 3D): 1/2 m R^2 about its axis, m (3 R^2 + L^2)/12
+    about transverse axes, plus parallel-axis terms.  Line format: ID masstotal xcm ycm zcm ixx iyy
+    izz ixy ixz iyz vxcm vycm vzcm lx ly lz ixcm iycm izcm.
+    """
+    points = []
+    for (x, vertical) in centers:
+        if model.dimension == 2:
+            points.append((x, vertical, 0.0))
+        else:
+            points.append((x, model.container.thickness_m / 2, vertical))
+    total = float(sum(masses))
+    com = [sum(m * p[k] for m, p in zip(masses, points, strict=True)) / total for k in range(3)]
+    axis = 2 if model.dimension == 2 else 1
+    inertia = [[0.0] * 3 for _ in range(3)]
+    for (p, r, m, length) in zip(points, radii, masses, lengths, strict=True):
+        d = [p[k] - com[k] for k in range(3)]
+        own = [m * (3 * r * r + length * length) / 12.0] * 3
+        own[axis] = 0.5 * m * r * r
+        for i in range(3):
+            inertia[i][i] += own[i] + m * (sum(c * c for c in d) - d[i] * d[i])
+            for j in range(3):
+                if i != j:
+                    inertia[i][j] -= m * d[i] * d[j]
+    values = [1, total, *com, inertia[0][0], inertia[1][1], inertia[2][2],
+              inertia[0][1], inertia[0][2], inertia[1][2], 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    return "# rigid intruder body: mass (kg), centre (m), inertia (kg m^2)\n1\n" + " ".join(
+        f"{v:.12g}" for v in values) + "\n"
+
+
 def delete_commands(atom_ids: Sequence[int]) -> list[str]:
     """Remove the given atoms (grains an intruder would overlap)."""
     if not atom_ids:
@@ -222,8 +277,13 @@ def run_command(steps: int, first: bool) -> str:
 
 
 def dump_commands(path: str, every_steps: int) -> list[str]:
-    """A LAMMPS text dump of all particles that OVITO opens (id, type, position, radius)."""
+    """A LAMMPS text dump of all particles every few steps (OVITO opens it)."""
     return [
-        f"dump snapshots all custom {every_steps} {path} id type x y z radius vx vy vz",
-        "dump_modify snapshots sort id",
+        f"dump movie all custom {every_steps} {path} id type x y z radius vx vy vz",
+        "dump_modify movie sort id",
     ]
+
+
+def snapshot_commands(path: str) -> list[str]:
+    """One LAMMPS text dump of all particles now (id, type, position, radius, velocity)."""
+    return [f"write_dump all custom {path} id type x y z radius vx vy vz modify sort id"]

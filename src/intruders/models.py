@@ -87,6 +87,8 @@ class Release:
     rest_hold_s: float = 0.05
     t_min_s: float = 0.2
     max_overlap_fraction: float = 0.25
+    snapshot_times_s: tuple[float, ...] = (0.0, 0.208, 0.416, 0.620)
+    movie_interval_s: float | None = None
 
 
 @dataclass(frozen=True)
@@ -195,7 +197,9 @@ def model_from_dict(name: str, data: dict[str, Any]) -> Model:
         if key in _SECTIONS:
             section = _SECTIONS[key]
             allowed = {f.name for f in fields(section)}
-            kwargs[key] = section(**{k: v for k, v in value.items() if k in allowed})
+            values = {k: tuple(v) if isinstance(v, list) else v
+                      for k, v in value.items() if k in allowed}
+            kwargs[key] = section(**values)
         elif key in ("dimension", "time_step_s"):
             kwargs[key] = value
     return Model(**kwargs)

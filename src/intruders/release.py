@@ -24,6 +24,9 @@ from intruders.lammps_input import (
     interaction_commands,
     intruder_commands,
     read_bed_commands,
+    rigid_body_commands,
+    rigid_body_infile,
+    snapshot_commands,
 )
 from intruders.models import GRAVITY_M_S2, Model
 from intruders.scenes import Scene
@@ -62,7 +65,7 @@ class Samples:
 
 def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 output_path: str | Path, log_path: str | Path | None = None,
-                dump_path: str | Path | None = None,
+                snapshot_dir: str | Path | None = None,
                 extra_attrs: dict[str, Any] | None = None) -> dict[str, Any]:
     """Run one (model, scene, seed) release and write its trajectory netCDF; return its attrs."""
     if model.dimension != 2:
@@ -86,9 +89,19 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         first_id = int(sim.particles().ids.max()) + 1
         sim.commands(intruder_commands(model, first_id, centers, radii,
                                        [i.mass_kg for i in scene.intruders]))
+        if scene.rigid:
+            infile = Path(log_path or output_path).with_suffix(".rigid")
+            infile.write_text(rigid_body_infile(model, centers, radii,
+                                                [i.mass_kg for i in scene.intruders],
+                                                [i.length_m for i in scene.intruders]))
+            sim.commands(rigid_body_commands(model, str(infile)))
         intruder_ids = np.arange(first_id, first_id + len(centers))
-        if dump_path is not None:
-            sim.commands(dump_commands(str(dump_path), model.steps(rel.sample_interval_s * 10)))
+        pending_snapshots = sorted(rel.snapshot_times_s) if snapshot_dir is not None else []
+        if snapshot_dir is not None:
+            Path(snapshot_dir).mkdir(parents=True, exist_ok=True)
+            if rel.movie_interval_s:
+                sim.commands(dump_commands(str(Path(snapshot_dir) / "movie.dump"),
+                                           model.steps(rel.movie_interval_s)))
         start_atoms = sim.natoms
         total_mass = float(np.sum(particles.masses)) + sum(i.mass_kg for i in scene.intruders)
         energy_cap = total_mass * GRAVITY_M_S2 * model.container.height_m
@@ -117,6 +130,9 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
             theta_cw = -mean_spin * (steps_since_release + 1) * model.time_step_s
             if steps_since_release == 0:
                 theta_cw = np.zeros(len(rows))
+            while pending_snapshots and t >= pending_snapshots[0] - rel.sample_interval_s / 2:
+                sim.commands(snapshot_commands(
+                    str(Path(snapshot_dir) / f"t{pending_snapshots.pop(0):.3f}s.dump")))
             samples.add(t, x_m=pos[:, 0], z_m=pos[:, axis], theta_rad=theta_cw,
                         vx_m_s=vel[:, 0], vz_m_s=vel[:, axis], omega_rad_s=omega_cw)
             grains = p.types == GRAIN_TYPE

@@ -6,7 +6,8 @@ rule release:
         bed=RESULTS + "/{model}/beds/seed{seed}/relaxed.data",
         bed_state=RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
     output:
-        RESULTS + "/{model}/runs/{scene}/seed{seed}.nc",
+        run=RESULTS + "/{model}/runs/{scene}/seed{seed}.nc",
+        snapshots=directory(RESULTS + "/{model}/snapshots/{scene}/seed{seed}"),
     params:
         run_hash=run_hash,
     log:

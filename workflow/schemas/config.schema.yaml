@@ -82,6 +82,8 @@ properties:
             rest_hold_s: {$ref: "#/definitions/positive"}
             t_min_s: {type: number, minimum: 0}
             max_overlap_fraction: {type: number, exclusiveMinimum: 0}
+            snapshot_times_s: {type: array, items: {type: number, minimum: 0}}
+            movie_interval_s: {type: [number, "null"], exclusiveMinimum: 0}
         engine:
           type: object
           additionalProperties: false

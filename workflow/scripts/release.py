@@ -13,5 +13,6 @@ bed = json.loads(open(snakemake.input.bed_state).read())  # noqa: F821
 attrs = run_provenance(model, scene, seed, snakemake.scriptdir + "/../..")  # noqa: F821
 attrs.update(bed_status=bed["status"], bed_grain_count=bed["grain_count"],
              bed_packing_fraction=bed["packing_fraction"])
-release_run(model, scene, seed, snakemake.input.bed, snakemake.output[0],  # noqa: F821
-            log_path=snakemake.log[0], extra_attrs=attrs)  # noqa: F821
+out = snakemake.output  # noqa: F821
+release_run(model, scene, seed, snakemake.input.bed, out.run, log_path=snakemake.log[0],  # noqa: F821
+            snapshot_dir=out.snapshots, extra_attrs=attrs)
