@@ -69,8 +69,15 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
     _positive(f"{key}.time_step_s", model.time_step_s)
     for section in ("container", "bed", "contact", "relax", "release"):
         for name, value in asdict(getattr(model, section)).items():
-            if name.endswith(("_m", "_s", "_Pa", "_kg_m3", "_m_s")) and not name.endswith("gap_m"):
-                _positive(f"{key}.{section}.{name}", value)
+            where = f"{key}.{section}.{name}"
+            if isinstance(value, tuple):
+                for item in value:
+                    if not isinstance(item, (int, float)) or item < 0:
+                        raise ConfigError(where, item, "must be a non-negative number")
+            elif value is None or name.endswith("gap_m") or name == "t_min_s":
+                continue
+            elif name.endswith(("_m", "_s", "_Pa", "_kg_m3", "_m_s")):
+                _positive(where, value)
     b, c = model.bed, model.container
     if b.radius_min_m > b.radius_max_m:
         raise ConfigError(f"{key}.bed.radius_min_m", b.radius_min_m, "exceeds bed.radius_max_m")
