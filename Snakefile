@@ -14,6 +14,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/bed.smk"
 include: "workflow/rules/release.smk"
 include: "workflow/rules/aggregate.smk"
+include: "workflow/rules/figures.smk"
 
 
 rule all:
@@ -24,5 +25,4 @@ rule all:
                model=STUDY.study_models, seed=STUDY.seeds),
         expand(RESULTS + "/{model}/dataset.nc", model=STUDY.study_models),
         expand(RESULTS + "/{model}/bed_history.nc", model=STUDY.study_models),
-        expand(RESULTS + "/{model}/figures/twins_dx.png", model=STUDY.study_models)
-        if "twins" in STUDY.study_scenes else [],
+        [figure_targets(model) for model in STUDY.study_models],

@@ -90,6 +90,44 @@ def test_aggregate_and_figure(tiny_results):
     assert np.allclose(twins.cm_dx_m, expected_cm, equal_nan=True)
     single = ds.sel(scene="single_x0_0cm", seed=1)
     assert np.isnan(single.dx_m.sel(intruder=1)).all()  # a one-intruder scene pads with NaN
-    assert (out / "figures/twins_dx.png").stat().st_size > 10_000
-    assert (out / "figures/twins_dx.pdf").exists()
+    for name in ("fig4_dx", "fig5_dz", "fig8_dtheta", "fig3_trajectories", "x0_sweep",
+                 "snapshots_twins", "figS1_bed"):
+        assert (out / f"figures/{name}.png").stat().st_size > 10_000, name
+        assert (out / f"figures/{name}.pdf").exists(), name
     assert list(out.parent.glob("benchmarks/tiny/release/*/seed1.tsv"))
+
+
+def test_snapshots_are_lammps_dumps_at_the_requested_times(tiny_results):
+    out, config = tiny_results
+    t_max = config["models"]["tiny"]["release"]["t_max_s"]
+    dumps = sorted((out / "snapshots/twins/seed1").glob("t*.dump"))
+    assert [d.name for d in dumps] == [f"t{t:.3f}s.dump" for t in (0.0, 0.208, 0.416, 0.620)
+                                       if t <= t_max]
+    text = dumps[-1].read_text().splitlines()
+    assert text[0] == "ITEM: TIMESTEP"
+    assert text[8].split()[:6] == ["ITEM:", "ATOMS", "id", "type", "x", "y"]
+
+
+def test_report_lists_all_nine_claims(tiny_results):
+    out, _ = tiny_results
+    rows = [line for line in (out / "report.md").read_text().splitlines()
+            if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
+    assert [int(r.split("|")[1]) for r in rows] == list(range(1, 10))
+    verdicts = [r.split("|")[5].strip() for r in rows]
+    assert set(verdicts) <= {"**agrees**", "**disagrees**", "**not measured**"}
+    # the tiny study has twins and singles at 0 and 4 cm: claims 2, 3, 4 and 9 are measured
+    assert all(verdicts[k - 1] != "**not measured**" for k in (2, 3, 4, 9))
+
+
+def test_bed_data_file_keeps_the_2d_mass_convention(tiny_results, root):
+    from intruders.config import load_study
+    from intruders.lammps_input import read_bed_commands
+    from intruders.simulation import Simulation
+
+    out, config = tiny_results
+    model = load_study(config, check_engine=False).models["tiny"]
+    with Simulation() as sim:
+        sim.commands(read_bed_commands(model, str(out / "beds/seed1/relaxed.data")))
+        particles = sim.particles()
+    expected = np.array([model.grain_mass_kg(r) for r in particles.radii])
+    assert np.allclose(particles.masses, expected, rtol=1e-6)

@@ -1,7 +1,13 @@
-"""Figures drawn from aggregated datasets (matplotlib, no screen needed)."""
+"""The paper's figures, drawn from aggregated datasets and particle snapshots (PNG and PDF).
+
+Naming follows the paper: NearTwin and FarTwin (the twins), CMTwin (their common centre of mass),
+RTwin (the rigid twin), Single (one intruder at a given x0).  Curves are ensemble means over seeds
+with a band of one seed-to-seed standard deviation.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 import matplotlib
@@ -10,49 +16,207 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.patches import Circle  # noqa: E402
+
+COLORS = ["black", "tab:red", "tab:blue", "tab:green", "tab:purple", "tab:orange"]
+QUANTITY = {"dx": ("dx_m", 100.0, "Δx (cm)"), "dz": ("dz_m", 100.0, "Δz (cm)"),
+            "dtheta": ("dtheta_rad", 1.0, "Δθ (rad, clockwise +)")}
 
 
-def _band(ax: plt.Axes, t: np.ndarray, mean: np.ndarray, std: np.ndarray, label: str,
-          color: str, style: str = "-") -> None:
-    ax.plot(t, mean * 100, style, color=color, label=label)
-    if np.isfinite(std).any():
-        ax.fill_between(t, (mean - std) * 100, (mean + std) * 100, color=color, alpha=0.2, lw=0)
-
-
-
-
-def twins_dx_figure(ds: xr.Dataset, path_png: str | Path, twins_scene: str = "twins",
-                    radius_m: float = 0.0375) -> None:
-    """Paper Fig. 4: twins' dx(t) (a) and CMTwin against Single at x0 = 0 and 4 cm (b)."""
-    t = ds.time.values
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
-    tw = ds.sel(scene=twins_scene)
-    colors = ["black", "tab:red"]
-    for k, label in enumerate(tw.intruder_label.values[:2]):
-        _band(ax_a, t, tw.dx_m_mean.isel(intruder=k).values, tw.dx_m_std.isel(intruder=k).values,
-              str(label), colors[k])
-    _band(ax_b, t, tw.cm_dx_m_mean.values, tw.cm_dx_m_std.values, "CMTwin", "tab:gray")
-    for x0_cm, color in ((0.0, "black"), (4.0, "tab:brown")):
-        scene = next((s for s in ds.scene.values
-                      if int(np.isfinite(ds.mass_kg.sel(scene=s).isel(seed=0)).sum()) == 1
-                      and abs(float(ds.x0_m.sel(scene=s).isel(seed=0, intruder=0)) - radius_m
-                              - x0_cm / 100) < 1e-9), None)
-        if scene is None:
-            continue
-        sub = ds.sel(scene=scene)
-        _band(ax_b, t, sub.dx_m_mean.isel(intruder=0).values,
-              sub.dx_m_std.isel(intruder=0).values, f"Single x0={x0_cm:g} cm", color)
-    seeds = ds.sizes["seed"]
-    for ax, tag in ((ax_a, "(a)"), (ax_b, "(b)")):
-        ax.set_xlabel("t (s)")
-        ax.axhline(0, color="0.8", lw=0.8)
-        ax.legend(frameon=False)
-        ax.set_title(f"{tag} model {ds.attrs['model']}, mean ± std over {seeds} seeds",
-                     fontsize=9)
-    ax_a.set_ylabel("Δx (cm)")
-    fig.tight_layout()
+def save(fig: plt.Figure, path_png: str | Path) -> None:
+    """Write the figure as PNG and as PDF beside it."""
     path_png = Path(path_png)
     path_png.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path_png, dpi=150)
     fig.savefig(path_png.with_suffix(".pdf"))
     plt.close(fig)
+
+
+def _band(ax: plt.Axes, t: np.ndarray, mean: np.ndarray, std: np.ndarray, label: str,
+          color: str, scale: float) -> None:
+    ax.plot(t, mean * scale, "-", color=color, label=label)
+    if np.isfinite(std).any():
+        ax.fill_between(t, (mean - std) * scale, (mean + std) * scale, color=color, alpha=0.2,
+                        lw=0)
+
+
+def _labels(ds: xr.Dataset, scene: str) -> list[str]:
+    return [str(v) for v in ds.intruder_label.sel(scene=scene).values if str(v)]
+
+
+def _has(ds: xr.Dataset, scene: str) -> bool:
+    return scene in ds.scene.values
+
+
+def _finish(fig: plt.Figure, axes: Sequence[plt.Axes], ds: xr.Dataset, ylabel: str) -> None:
+    for ax, tag in zip(axes, "abcdef", strict=False):
+        ax.set_xlabel("t (s)")
+        ax.axhline(0, color="0.85", lw=0.8)
+        ax.legend(frameon=False, fontsize=8)
+        ax.set_title(f"({tag})", loc="left", fontsize=9)
+    axes[0].set_ylabel(ylabel)
+    fig.suptitle(f"model {ds.attrs.get('model', '')}: mean ± std over {ds.sizes['seed']} seeds",
+                 fontsize=9)
+    fig.tight_layout()
+
+
+def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path,
+                      twins: str = "twins", singles: Sequence[str] = ("single_x0_0cm",
+                                                                      "single_x0_4cm")) -> None:
+    """Paper Figs. 4, 5, 8: (a) each twin; (b) CMTwin (or the twins' mean angle) and Singles."""
+    name, scale, ylabel = QUANTITY[quantity]
+    t = ds.time.values
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    tw = ds.sel(scene=twins)
+    for k, label in enumerate(_labels(ds, twins)):
+        _band(ax_a, t, tw[f"{name}_mean"].isel(intruder=k).values,
+              tw[f"{name}_std"].isel(intruder=k).values, label, COLORS[k], scale)
+    cm_label = "CMTwin" if quantity != "dtheta" else "twins' mean"
+    _band(ax_b, t, tw[f"cm_{name}_mean"].values, tw[f"cm_{name}_std"].values, cm_label,
+          "tab:gray", scale)
+    for single, color in zip(singles, ("black", "tab:brown"), strict=False):
+        if _has(ds, single):
+            sub = ds.sel(scene=single)
+            gap_cm = single.split("_x0_")[-1]
+            _band(ax_b, t, sub[f"{name}_mean"].isel(intruder=0).values,
+                  sub[f"{name}_std"].isel(intruder=0).values, f"Single x0={gap_cm}", color, scale)
+    _finish(fig, (ax_a, ax_b), ds, ylabel)
+    save(fig, path_png)
+
+
+def trajectories(ds: xr.Dataset, path_png: str | Path, twins: str = "twins",
+                 single: str = "single_x0_4cm", rigid: str = "rigid_twin") -> None:
+    """Paper Fig. 3: (a) the twins' mean paths; (b) CMTwin (and RTwin) against Single x0=4 cm."""
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.5), sharey=True)
+    tw = ds.sel(scene=twins)
+    for k, label in enumerate(_labels(ds, twins)):
+        x = tw.x_m.isel(intruder=k).mean("seed") * 100
+        z = tw.dz_m_mean.isel(intruder=k) * 100
+        ax_a.plot(x, z, ".", ms=2, color=COLORS[k], label=label)
+    ax_b.plot(tw.cm_x_m.mean("seed") * 100, tw.cm_dz_m_mean * 100, ".", ms=2, color="tab:gray",
+              label="CMTwin")
+    if _has(ds, rigid):
+        rt = ds.sel(scene=rigid)
+        ax_b.plot(rt.cm_x_m.mean("seed") * 100, rt.cm_dz_m_mean * 100, ".", ms=2,
+                  color="tab:blue", label="RTwin")
+    if _has(ds, single):
+        sg = ds.sel(scene=single)
+        ax_b.plot(sg.x_m.isel(intruder=0).mean("seed") * 100, sg.dz_m_mean.isel(intruder=0) * 100,
+                  ".", ms=2, color="black", label="Single x0=4cm")
+    for ax, tag in ((ax_a, "(a)"), (ax_b, "(b)")):
+        ax.set_xlabel("x (cm, from the wall)")
+        ax.set_xlim(left=0)
+        ax.legend(frameon=False, fontsize=8)
+        ax.set_title(tag, loc="left", fontsize=9)
+    ax_a.set_ylabel("Δz (cm)")
+    fig.tight_layout()
+    save(fig, path_png)
+
+
+def read_dump(path: str | Path) -> dict[str, np.ndarray]:
+    """Columns of a one-frame LAMMPS text dump (as written by ``write_dump ... custom``)."""
+    lines = Path(path).read_text().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    names = lines[start].split()[2:]
+    rows = np.array([line.split() for line in lines[start + 1:]], dtype=float)
+    return {name: rows[:, k] for k, name in enumerate(names)}
+
+
+def draw_particles(ax: plt.Axes, frame: dict[str, np.ndarray], thetas: Sequence[float],
+                   width_m: float) -> None:
+    """Grains and intruders to scale; a radius line marks each intruder's rotation."""
+    vertical = frame["z"] if np.ptp(frame["z"]) > 1e-9 else frame["y"]
+    grains = frame["type"] == 1
+    ax.add_collection(PatchCollection(
+        [Circle((x, z), r) for x, z, r in zip(frame["x"][grains], vertical[grains],
+                                               frame["radius"][grains], strict=True)],
+        facecolor="0.75", edgecolor="0.55", lw=0.1))
+    big = np.nonzero(~grains)[0]
+    for k, i in enumerate(big):
+        x, z, r = frame["x"][i], vertical[i], frame["radius"][i]
+        ax.add_patch(Circle((x, z), r, facecolor="tab:orange", edgecolor="black", lw=0.6))
+        theta = thetas[k] if k < len(thetas) else 0.0
+        # the marker starts pointing up; theta is clockwise positive
+        ax.plot([x, x + r * np.sin(theta)], [z, z + r * np.cos(theta)], color="black", lw=1.2)
+    ax.set_xlim(0, width_m)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def snapshots(run_path: str | Path, snapshot_dir: str | Path, path_png: str | Path,
+              width_m: float, trajectory_panel: bool = True) -> None:
+    """Paper Figs. 2, 6, 7: particles at the snapshot times, and the intruders' paths."""
+    run = xr.load_dataset(run_path)
+    dumps = sorted(Path(snapshot_dir).glob("t*.dump"))
+    panels = len(dumps) + int(trajectory_panel)
+    fig, axes = plt.subplots(1, panels, figsize=(3.2 * panels, 3.6))
+    axes = np.atleast_1d(axes)
+    top = 0.0
+    for ax, dump in zip(axes, dumps, strict=False):
+        t = float(dump.stem[1:-1])
+        frame = read_dump(dump)
+        k = int(np.argmin(np.abs(run.time.values - t)))
+        draw_particles(ax, frame, run.theta_rad.isel(time=k).values, width_m)
+        vertical = frame["z"] if np.ptp(frame["z"]) > 1e-9 else frame["y"]
+        top = max(top, float(np.max(vertical + frame["radius"])))
+        ax.set_title(f"t = {t:.3f} s", fontsize=9)
+    for ax in axes[: len(dumps)]:
+        ax.set_ylim(max(0.0, top - 0.4), top + 0.02)
+    if trajectory_panel:
+        ax = axes[-1]
+        for k, label in enumerate(run.intruder.values):
+            ax.plot(run.x_m.isel(intruder=k) * 100, run.z_m.isel(intruder=k) * 100, "-",
+                    color=COLORS[k % len(COLORS)], label=str(label))
+        ax.set_xlabel("x (cm)")
+        ax.set_ylabel("z (cm)")
+        ax.set_xlim(left=0)
+        ax.legend(frameon=False, fontsize=7)
+        ax.set_title(f"centre paths (seed {run.attrs.get('seed', '')})", fontsize=9)
+    fig.suptitle(f"{run.attrs.get('scene', '')}, model {run.attrs.get('model', '')}", fontsize=9)
+    fig.tight_layout()
+    save(fig, path_png)
+
+
+def read_data_file(path: str | Path) -> dict[str, np.ndarray]:
+    """Particles of a LAMMPS data file written by ``write_data`` (atom style sphere)."""
+    lines = Path(path).read_text().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("Atoms"))
+    rows = []
+    for line in lines[start + 2:]:
+        if not line.strip():
+            break
+        rows.append(line.split()[:7])
+    data = np.array(rows, dtype=float)  # id type diameter density x y z
+    return {"id": data[:, 0], "type": data[:, 1], "radius": data[:, 2] / 2, "x": data[:, 4],
+            "y": data[:, 5], "z": data[:, 6]}
+
+
+def bed_render(bed_data: str | Path, path_png: str | Path, width_m: float) -> None:
+    """Supplement Fig. S1: the prepared bed (from its LAMMPS data file)."""
+    fig, ax = plt.subplots(figsize=(5, 5))
+    draw_particles(ax, read_data_file(bed_data), [], width_m)
+    ax.set_ylim(bottom=0)
+    ax.autoscale_view()
+    ax.set_title("relaxed bed", fontsize=9)
+    fig.tight_layout()
+    save(fig, path_png)
+
+
+def x0_sweep(ds: xr.Dataset, path_png: str | Path, prefix: str = "single_x0_") -> None:
+    """Claim 1: the final repulsion of a single intruder against its release distance x0."""
+    scenes = [str(s) for s in ds.scene.values if str(s).startswith(prefix)]
+    x0 = np.array([float(s.removeprefix(prefix).removesuffix("cm")) for s in scenes])
+    order = np.argsort(x0)
+    fig, (ax_x, ax_z) = plt.subplots(1, 2, figsize=(9, 3.8))
+    for ax, var, label in ((ax_x, "dx_m", "final Δx (cm)"), (ax_z, "dz_m", "final Δz (cm)")):
+        final = np.array([ds.sel(scene=s)[var].isel(intruder=0, time=-1).values for s in scenes])
+        mean, std = np.nanmean(final, axis=1) * 100, np.nanstd(final, axis=1) * 100
+        ax.errorbar(x0[order], mean[order], yerr=std[order], fmt="o-", color="black", capsize=3)
+        ax.set_xlabel("x0 (cm)")
+        ax.set_ylabel(label)
+        ax.axhline(0, color="0.85", lw=0.8)
+    fig.suptitle(f"single intruder x0 sweep, model {ds.attrs.get('model', '')}", fontsize=9)
+    fig.tight_layout()
+    save(fig, path_png)

@@ -10,13 +10,3 @@ rule aggregate:
         RESULTS + "/logs/{model}/aggregate.log",
     script:
         "../scripts/aggregate.py"
-
-
-rule figure_twins_dx:
-    input:
-        RESULTS + "/{model}/dataset.nc",
-    output:
-        png=RESULTS + "/{model}/figures/twins_dx.png",
-        pdf=RESULTS + "/{model}/figures/twins_dx.pdf",
-    script:
-        "../scripts/figure_twins_dx.py"

@@ -37,3 +37,19 @@ def model_hash(wildcards):
 def run_hash(wildcards):
     """Hash of the resolved model and scene of a release."""
     return config_hash(asdict(STUDY.models[wildcards.model]), asdict(STUDY.scenes[wildcards.scene]))
+
+
+def figure_targets(model):
+    """The figures a model's study can draw, given which scenes it has."""
+    scenes = set(STUDY.study_scenes)
+    out = [f"{RESULTS}/{model}/figures/figS1_bed.png", f"{RESULTS}/{model}/report.md"]
+    if "twins" in scenes:
+        out += [f"{RESULTS}/{model}/figures/fig{n}_{q}.png"
+                for n, q in (("4", "dx"), ("5", "dz"), ("8", "dtheta"))]
+        out += [f"{RESULTS}/{model}/figures/fig3_trajectories.png"]
+    if sum(s.startswith("single_x0_") for s in scenes) >= 2:
+        out.append(f"{RESULTS}/{model}/figures/x0_sweep.png")
+    for scene in ("twins", "quartet_horizontal", "quartet_vertical"):
+        if scene in scenes:
+            out.append(f"{RESULTS}/{model}/figures/snapshots_{scene}.png")
+    return out
