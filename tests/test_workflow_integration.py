@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 
 import numpy as np
@@ -110,10 +111,10 @@ def test_snapshots_are_lammps_dumps_at_the_requested_times(tiny_results):
 
 def test_report_lists_all_nine_claims(tiny_results):
     out, _ = tiny_results
-    rows = [line for line in (out / "report.md").read_text().splitlines()
-            if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
-    assert [int(r.split("|")[1]) for r in rows] == list(range(1, 10))
-    verdicts = [r.split("|")[5].strip() for r in rows]
+    cells = [re.split(r"(?<!\\)\|", line) for line in (out / "report.md").read_text().splitlines()]
+    rows = [c for c in cells if len(c) == 8 and c[1].strip().isdigit()]
+    assert [int(r[1]) for r in rows] == list(range(1, 10))
+    verdicts = [r[5].strip() for r in rows]
     assert set(verdicts) <= {"**agrees**", "**disagrees**", "**not measured**"}
     # the tiny study has twins and singles at 0 and 4 cm: claims 2, 3, 4 and 9 are measured
     assert all(verdicts[k - 1] != "**not measured**" for k in (2, 3, 4, 9))
