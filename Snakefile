@@ -15,9 +15,11 @@ include: "workflow/rules/bed.smk"
 include: "workflow/rules/release.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/stability.smk"
 
 
 rule all:
+    default_target: True
     input:
         # Every relax checkpoint is listed here too, so that all beds relax in parallel
         # instead of one after another (checkpoint .get() in a loop stops at the first).

@@ -32,6 +32,22 @@ models:
     extends: 2d
     container: {width_m: 0.25}
 
+  # Base of the stability sweep: the paper's grains in a 25 cm wide, 20 cm deep cell.
+  2d_sweep:
+    extends: 2d
+    container: {width_m: 0.25}
+    bed: {fill_height_m: 0.20}
+
+# Stability study (`snakemake --cores 2 stability`): the scene released at every (E, k) point,
+# with the step dt = t_c / k set from the Hertz contact time t_c of the smallest grains.
+stability:
+  base_model: 2d_sweep
+  scene: twins
+  seeds: [1, 2]
+  youngs_modulus_Pa: [5.0e+6, 5.0e+7, 5.0e+8]
+  steps_per_contact: [40, 20, 10, 5, 3, 2]
+  t_max_s: 0.2
+
 scenes:
   single:                     # x0 sweep: one scene per value, named single_x0_<x0>cm
     kind: single

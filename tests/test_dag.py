@@ -38,7 +38,12 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     assert counts["relax"] == n_models * n_seeds
     assert counts["release"] == n_models * n_scenes * n_seeds
     assert counts["aggregate"] == n_models
-    assert counts["figure_twins_dx"] == n_models
+    assert counts["figure_time_series"] == 3 * n_models  # paper Figs. 4, 5, 8
+    assert counts["figure_trajectories"] == n_models
+    assert counts["report"] == n_models
+    assert counts["figure_snapshots"] == n_models * sum(
+        s in study.study_scenes for s in ("twins", "quartet_horizontal", "quartet_vertical"))
+    assert "stability_run" not in counts  # the sweep is its own target
     assert counts["bed_history"] == n_models
     # relax is a checkpoint: its jobs are announced as such, and snakemake says the DAG may grow
     assert result.stdout.count("checkpoint relax:") == n_models * n_seeds

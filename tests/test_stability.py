@@ -55,3 +55,27 @@ def test_default_2d_step_is_safe(default_config):
 
     study = load_study(default_config, check_engine=False)
     assert step_bounds(study.models["2d"]).verdict == "safe"
+
+
+def test_release_refuses_a_too_large_step_before_touching_the_bed(tmp_path, default_config):
+    from intruders.config import load_study
+    from intruders.release import release_run
+
+    study = load_study(default_config, check_engine=False)
+    model = dataclasses.replace(study.models["2d"], time_step_s=1e-3)
+    with pytest.raises(StepRefused):
+        release_run(model, study.scenes["twins"], 1, tmp_path / "no_such_bed.data",
+                    tmp_path / "run.nc")
+    assert not (tmp_path / "run.nc").exists()
+
+
+def test_sweep_model_sets_the_step_from_the_contact_time(default_config):
+    from intruders.config import load_study
+    from intruders.stability_sweep import parse_point, point_name, sweep_model
+
+    base = load_study(default_config, check_engine=False).models["2d_sweep"]
+    model = sweep_model(base, 5e8, 10, 0.2)
+    assert model.contact.youngs_modulus_Pa == 5e8
+    assert step_bounds(model).steps_per_contact == pytest.approx(10)
+    assert model.release.t_max_s == 0.2 and not model.release.stop_at_rest
+    assert parse_point(point_name(5e8, 2.5)) == (5e8, 2.5)

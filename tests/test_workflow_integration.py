@@ -132,3 +132,19 @@ def test_bed_data_file_keeps_the_2d_mass_convention(tiny_results, root):
         particles = sim.particles()
     expected = np.array([model.grain_mass_kg(r) for r in particles.radii])
     assert np.allclose(particles.masses, expected, rtol=1e-6)
+
+
+def test_a_run_that_blows_up_on_purpose_is_classified(tiny_results, tmp_path):
+    from intruders.config import load_study
+    from intruders.release import release_run
+    from intruders.stability_sweep import sweep_model
+
+    out, config = tiny_results
+    study = load_study(config, check_engine=False)
+    model = sweep_model(study.models["tiny"], 5e7, 1.0, 0.1)  # one step per contact
+    attrs = release_run(model, study.scenes["twins"], 1, out / "beds/seed1/relaxed.data",
+                        tmp_path / "boom.nc", tmp_path / "boom.log", enforce_step_bound=False)
+    assert attrs["status"] in ("unstable", "lost_atoms", "overlap")
+    assert attrs["step_verdict"] == "refused"
+    ds = xr.open_dataset(tmp_path / "boom.nc")
+    assert ds.attrs["status"] == attrs["status"] and ds.attrs["status_detail"]

@@ -176,6 +176,14 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
     for scene_name in study_scenes:
         for model_name in study_models:
             check_scene(scenes[scene_name], models[model_name])
+    sweep = config.get("stability")
+    if sweep:
+        if sweep.get("base_model") not in models:
+            raise ConfigError("stability.base_model", sweep.get("base_model"),
+                              "names no model in models")
+        if sweep.get("scene") not in scenes:
+            raise ConfigError("stability.scene", sweep.get("scene"), "names no scene in scenes")
+        check_scene(scenes[sweep["scene"]], models[sweep["base_model"]])
     return Study(models, scenes, seeds, study_models, tuple(study_scenes))
 
 

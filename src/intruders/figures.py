@@ -220,3 +220,55 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path, prefix: str = "single_x0_") -
     fig.suptitle(f"single intruder x0 sweep, model {ds.attrs.get('model', '')}", fontsize=9)
     fig.tight_layout()
     save(fig, path_png)
+
+
+STATUS_STYLE = {"ok": ("o", "tab:green"), "unstable": ("X", "tab:red"),
+                "lost_atoms": ("v", "tab:red"), "overlap": ("s", "tab:orange"),
+                "timeout": ("d", "tab:gray")}
+
+
+def stability_map(ds: xr.Dataset, bounds: dict[str, np.ndarray], paper_k: float,
+                  path_png: str | Path) -> None:
+    """Stable and failed runs over (stiffness, step), analytic bounds, the paper's point.
+
+    ``bounds`` holds arrays ``E``, ``soft_dt``, ``hard_dt`` and ``rayleigh`` for the base model.
+    (a) absolute steps; (b) steps per Hertz contact, where the paper's 3D point can be placed;
+    (c) the bias of stable runs against the finest step.
+    """
+    fig, (ax_a, ax_b, ax_c) = plt.subplots(1, 3, figsize=(15, 4.5))
+    seen: set[str] = set()
+    for e in ds.youngs_modulus.values:
+        for k in ds.steps_per_contact.values:
+            point = ds.sel(youngs_modulus=e, steps_per_contact=k)
+            statuses = [str(s) for s in point.status.values if str(s)]
+            worst = next((s for s in statuses if s != "ok"), "ok") if statuses else "timeout"
+            marker, color = STATUS_STYLE.get(worst, ("*", "black"))
+            label = worst if worst not in seen else None
+            seen.add(worst)
+            ax_a.scatter(e, float(point.time_step_s), marker=marker, color=color, s=60,
+                         label=label, zorder=3)
+            ax_b.scatter(e, k, marker=marker, color=color, s=60, zorder=3)
+    ax_a.plot(bounds["E"], bounds["soft_dt"], "--", color="tab:green", label="soft bound t_c/20")
+    ax_a.plot(bounds["E"], bounds["hard_dt"], "-", color="tab:red", label="hard bound t_c/5")
+    ax_a.plot(bounds["E"], bounds["rayleigh"], ":", color="tab:purple", label="Rayleigh time")
+    ax_b.axhline(20, ls="--", color="tab:green")
+    ax_b.axhline(5, ls="-", color="tab:red")
+    ax_b.scatter(ds.attrs["paper_youngs_modulus_Pa"], paper_k, marker="*", s=250,
+                 color="gold", edgecolor="black", zorder=4, label="paper (3D, E=5 GPa, 5.6e-7 s)")
+    for q, style in (("bias_dx", "o-"), ("bias_dz", "s--")):
+        for i, e in enumerate(ds.youngs_modulus.values):
+            ax_c.plot(ds.steps_per_contact, ds[q].isel(youngs_modulus=i), style,
+                      color=COLORS[i % len(COLORS)], label=f"{q[5:]} E={e:.0e} Pa")
+    ax_a.set(xscale="log", yscale="log", xlabel="Young's modulus E (Pa)", ylabel="time step (s)")
+    ax_b.set(xscale="log", yscale="log", xlabel="Young's modulus E (Pa)",
+             ylabel="steps per contact t_c / dt")
+    ax_c.set(xscale="log", yscale="log", xlabel="steps per contact t_c / dt",
+             ylabel="nRMSE against the finest step")
+    ax_c.invert_xaxis()
+    for ax, tag in ((ax_a, "(a)"), (ax_b, "(b)"), (ax_c, "(c)")):
+        ax.legend(frameon=False, fontsize=7)
+        ax.set_title(tag, loc="left", fontsize=9)
+    fig.suptitle(f"stability of scene {ds.attrs.get('scene', '')} on model "
+                 f"{ds.attrs.get('base_model', '')} ({ds.sizes['seed']} seeds)", fontsize=9)
+    fig.tight_layout()
+    save(fig, path_png)

@@ -89,6 +89,7 @@ class Release:
     max_overlap_fraction: float = 0.25
     snapshot_times_s: tuple[float, ...] = (0.0, 0.208, 0.416, 0.620)
     movie_interval_s: float | None = None
+    max_cpu_s: float | None = None
 
 
 @dataclass(frozen=True)

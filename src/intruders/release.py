@@ -31,7 +31,7 @@ from intruders.lammps_input import (
 from intruders.models import GRAVITY_M_S2, Model
 from intruders.scenes import Scene
 from intruders.simulation import Simulation
-from intruders.stability import check_time_step
+from intruders.stability import check_time_step, step_bounds
 from intruders.trajectory import VARIABLES, run_dataset, write_atomic
 
 
@@ -66,11 +66,16 @@ class Samples:
 def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 output_path: str | Path, log_path: str | Path | None = None,
                 snapshot_dir: str | Path | None = None,
-                extra_attrs: dict[str, Any] | None = None) -> dict[str, Any]:
-    """Run one (model, scene, seed) release and write its trajectory netCDF; return its attrs."""
+                extra_attrs: dict[str, Any] | None = None,
+                enforce_step_bound: bool = True) -> dict[str, Any]:
+    """Run one (model, scene, seed) release and write its trajectory netCDF; return its attrs.
+
+    The step is checked against the analytic bounds before anything starts; stability sweeps pass
+    ``enforce_step_bound=False`` to run past the bound and record how the run fails.
+    """
     if model.dimension != 2:
         raise NotImplementedError(f"model {model.name}: release is implemented for 2D models")
-    bounds = check_time_step(model)
+    bounds = check_time_step(model) if enforce_step_bound else step_bounds(model)
     cpu_start = time.process_time()
     rel = model.release
     axis = model.vertical_axis
@@ -161,7 +166,14 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
             if t >= rel.t_max_s - 1e-12:
                 state.stop_reason = "t_max"
                 break
-            sim.run(steps_per_sample)
+            if rel.max_cpu_s is not None and time.process_time() - cpu_start > rel.max_cpu_s:
+                state.fail("timeout", f"CPU budget of {rel.max_cpu_s:g} s spent at t = {t:.4g} s")
+                break
+            try:
+                sim.run(steps_per_sample)
+            except Exception as error:  # LAMMPS stops on non-numeric coordinates and the like
+                state.fail("unstable", f"LAMMPS stopped at t = {t:.4g} s: {error}")
+                break
             steps_since_release += steps_per_sample
         engine_cpu = sim.engine_cpu_s
         steps = sim.steps_run

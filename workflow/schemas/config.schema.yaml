@@ -16,6 +16,17 @@ properties:
     oneOf:
       - {type: integer, minimum: 1}
       - {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true}
+  stability:
+    type: object
+    additionalProperties: false
+    required: [base_model, scene, youngs_modulus_Pa, steps_per_contact, t_max_s]
+    properties:
+      base_model: {type: string}
+      scene: {type: string}
+      seeds: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      youngs_modulus_Pa: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      steps_per_contact: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2}
+      t_max_s: {$ref: "#/definitions/positive"}
   study:
     type: object
     additionalProperties: false
@@ -84,6 +95,7 @@ properties:
             max_overlap_fraction: {type: number, exclusiveMinimum: 0}
             snapshot_times_s: {type: array, items: {type: number, minimum: 0}}
             movie_interval_s: {type: [number, "null"], exclusiveMinimum: 0}
+            max_cpu_s: {type: [number, "null"], exclusiveMinimum: 0}
         engine:
           type: object
           additionalProperties: false

@@ -1,0 +1,169 @@
+"""The stability study: push the time step (and stiffness) past where integration fails.
+
+Each sweep point is the base model with another Young's modulus E and a time step set as a number
+of steps per Hertz contact time, k = t_c / dt (:mod:`intruders.stability`), so that every stiffness
+is pushed to the same relative edge.  Each point releases the sweep's scene on the base model's
+relaxed beds (a bed relaxed at one E re-settles within a few contact times at another: overlaps
+under the bed's own weight are far below a percent of a radius), and is classified like any run.
+The bias before outright failure is the normalised RMSE of the ensemble-mean trajectory against the
+finest step of the same stiffness.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from intruders.models import Model
+from intruders.stability import step_bounds
+
+
+def point_name(youngs_modulus_Pa: float, steps_per_contact: float) -> str:
+    """Wildcard-safe name of a sweep point, e.g. ``E5e+07_k20``."""
+    return f"E{youngs_modulus_Pa:.0e}_k{steps_per_contact:g}"
+
+
+def parse_point(name: str) -> tuple[float, float]:
+    e_part, k_part = name.split("_k")
+    return float(e_part.removeprefix("E")), float(k_part)
+
+
+def sweep_model(base: Model, youngs_modulus_Pa: float, steps_per_contact: float,
+                t_max_s: float) -> Model:
+    """The base model at another stiffness and step (dt = t_c / k), run for ``t_max_s``."""
+    contact = dataclasses.replace(base.contact, youngs_modulus_Pa=youngs_modulus_Pa)
+    stiff = dataclasses.replace(base, contact=contact)
+    dt = step_bounds(stiff).contact_time_s / steps_per_contact
+    release = dataclasses.replace(base.release, t_max_s=t_max_s, stop_at_rest=False,
+                                  snapshot_times_s=())
+    name = f"{base.name}__{point_name(youngs_modulus_Pa, steps_per_contact)}"
+    return dataclasses.replace(stiff, name=name, time_step_s=dt, release=release)
+
+
+def normalised_rmse(curve: np.ndarray, reference: np.ndarray) -> float:
+    """RMSE divided by the reference curve's largest magnitude (the paper's supplement)."""
+    scale = np.nanmax(np.abs(reference))
+    if not np.isfinite(scale) or scale == 0:
+        return float("nan")
+    return float(np.sqrt(np.nanmean((curve - reference) ** 2)) / scale)
+
+
+def sweep_dataset(paths: Iterable[str | Path], config: dict[str, Any]) -> xr.Dataset:
+    """Sweep runs in dims (youngs_modulus, steps_per_contact, seed), with status and bias."""
+    runs = [xr.load_dataset(p) for p in paths]
+    e_values = sorted({float(r.attrs["sweep_E_Pa"]) for r in runs})
+    k_values = sorted({float(r.attrs["sweep_k"]) for r in runs}, reverse=True)
+    seeds = sorted({int(r.attrs["seed"]) for r in runs})
+    shape = (len(e_values), len(k_values), len(seeds))
+    status = np.full(shape, "", dtype=object)
+    dt = np.full(shape[:2], np.nan)
+    cpu = np.full(shape, np.nan)
+    reached = np.full(shape, np.nan)
+    curves: dict[tuple[int, int], list[xr.Dataset]] = {}
+    for r in runs:
+        i = e_values.index(float(r.attrs["sweep_E_Pa"]))
+        j = k_values.index(float(r.attrs["sweep_k"]))
+        s = seeds.index(int(r.attrs["seed"]))
+        status[i, j, s] = r.attrs["status"]
+        dt[i, j] = float(r.attrs["time_step_s"])
+        cpu[i, j, s] = float(r.attrs["cpu_s"])
+        reached[i, j, s] = float(r.time.values[-1]) if r.sizes["time"] else 0.0
+        if r.attrs["status"] == "ok":
+            curves.setdefault((i, j), []).append(r)
+    bias = {q: np.full(shape[:2], np.nan) for q in ("dx", "dz")}
+    for i in range(len(e_values)):
+        finest = curves.get((i, 0))
+        if not finest:
+            continue
+        ref = _mean_cm(finest)
+        for j in range(len(k_values)):
+            if (i, j) not in curves:
+                continue
+            mean = _mean_cm(curves[(i, j)])
+            n = min(len(mean[0]), len(ref[0]))
+            for q, idx in (("dx", 0), ("dz", 1)):
+                bias[q][i, j] = normalised_rmse(mean[idx][:n], ref[idx][:n])
+    ds = xr.Dataset(
+        {
+            "status": (("youngs_modulus", "steps_per_contact", "seed"), status.astype(str)),
+            "time_step_s": (("youngs_modulus", "steps_per_contact"), dt, {"units": "s"}),
+            "cpu_s": (("youngs_modulus", "steps_per_contact", "seed"), cpu, {"units": "s"}),
+            "time_reached_s": (("youngs_modulus", "steps_per_contact", "seed"), reached,
+                               {"units": "s", "long_name": "simulated time before stopping"}),
+            "bias_dx": (("youngs_modulus", "steps_per_contact"), bias["dx"],
+                        {"long_name": "nRMSE of mean CM dx against the finest step"}),
+            "bias_dz": (("youngs_modulus", "steps_per_contact"), bias["dz"],
+                        {"long_name": "nRMSE of mean CM dz against the finest step"}),
+        },
+        coords={"youngs_modulus": ("youngs_modulus", e_values, {"units": "Pa"}),
+                "steps_per_contact": ("steps_per_contact", k_values,
+                                      {"long_name": "Hertz contact time / time step"}),
+                "seed": seeds},
+        attrs={"scene": runs[0].attrs["scene"] if runs else "",
+               "base_model": config.get("base_model", ""),
+               "paper_youngs_modulus_Pa": 5e9, "paper_time_step_s": 5.6e-7},
+    )
+    ds["stable"] = (ds.status == "ok").all("seed")
+    return ds
+
+
+def _mean_cm(runs: list[xr.Dataset]) -> tuple[np.ndarray, np.ndarray]:
+    """Ensemble mean over seeds of the centre-of-mass dx(t), dz(t) (equal-mass intruders)."""
+    n = min(r.sizes["time"] for r in runs)
+    dx = np.mean([(r.x_m - r.x0_m).mean("intruder").values[:n] for r in runs], axis=0)
+    dz = np.mean([(r.z_m - r.z0_m).mean("intruder").values[:n] for r in runs], axis=0)
+    return dx, dz
+
+
+def last_stable(ds: xr.Dataset) -> dict[float, float | None]:
+    """Per stiffness, the largest step whose runs were all ok (None if none)."""
+    out: dict[float, float | None] = {}
+    for e in ds.youngs_modulus.values:
+        row = ds.sel(youngs_modulus=e)
+        ok = row.time_step_s.where(row.stable)
+        out[float(e)] = float(ok.max()) if np.isfinite(ok.max()) else None
+    return out
+
+
+def map_products(run_paths: list[str], sweep: dict[str, Any], study: Any, out: Any) -> None:
+    """Write the sweep dataset (netCDF), the map (PNG/PDF) and a short markdown summary."""
+    from intruders.figures import stability_map  # noqa: PLC0415
+    from intruders.models import model_from_dict  # noqa: PLC0415
+    from intruders.trajectory import write_atomic  # noqa: PLC0415
+
+    base = study.models[sweep["base_model"]]
+    ds = sweep_dataset(run_paths, sweep)
+    e_grid = np.logspace(6, 10, 60)
+    rows = [step_bounds(dataclasses.replace(
+        base, contact=dataclasses.replace(base.contact, youngs_modulus_Pa=e))) for e in e_grid]
+    bounds = {"E": e_grid, "soft_dt": np.array([b.soft_limit_s for b in rows]),
+              "hard_dt": np.array([b.hard_limit_s for b in rows]),
+              "rayleigh": np.array([b.rayleigh_time_s for b in rows])}
+    paper = model_from_dict("paper", {"dimension": 3, "time_step_s": 5.6e-7,
+                                      "contact": {"youngs_modulus_Pa": 5e9}})
+    paper_bounds = step_bounds(paper)
+    ds.attrs.update(paper_steps_per_contact=paper_bounds.steps_per_contact,
+                    paper_contact_time_s=paper_bounds.contact_time_s)
+    write_atomic(ds, out.data)
+    stability_map(ds, bounds, paper_bounds.steps_per_contact, out.png)
+    lines = [f"# Stability sweep of `{sweep['scene']}` on `{base.name}`", "",
+             f"Paper: E = 5 GPa, dt = 5.6e-7 s, 3D spheres: t_c = "
+             f"{paper_bounds.contact_time_s:.3g} s, {paper_bounds.steps_per_contact:.2f} steps "
+             "per contact (our soft bound 20, hard bound 5).", "",
+             "| E (Pa) | last stable dt (s) | its steps per contact | statuses by k |",
+             "| --- | --- | --- | --- |"]
+    for e, dt in last_stable(ds).items():
+        row = ds.sel(youngs_modulus=e)
+        t_c = float(row.time_step_s.isel(steps_per_contact=0) * row.steps_per_contact[0])
+        statuses = "; ".join(
+            f"k={float(k):g}: "
+            + ",".join(str(s) for s in row.status.sel(steps_per_contact=k).values)
+            for k in row.steps_per_contact.values)
+        k_text = f"{t_c / dt:.3g}" if dt else "-"
+        lines.append(f"| {e:.0e} | {dt if dt else 'none'} | {k_text} | {statuses} |")
+    Path(out.summary).write_text("\n".join(lines) + "\n")
