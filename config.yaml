@@ -2,11 +2,11 @@
 # here, no code changes needed.  Units are SI; every key is checked against
 # workflow/schemas/config.schema.yaml and by intruders.config before any job starts.
 
-seeds: 2            # an integer N means seeds 1..N; or a list, e.g. [3, 7]
+seeds: 3            # an integer N means seeds 1..N; or a list, e.g. [3, 7]
 
 study:
   models: [2d]
-  scenes: [single, twins]
+  scenes: [single, twins, rigid_twin, quartet_horizontal, quartet_vertical, drop_1x, drop_4x]
 
 models:
   # 2D disks in the paper's cell (47.5 cm wide).  Mass convention, contact law and other physics
@@ -51,9 +51,36 @@ stability:
 scenes:
   single:                     # x0 sweep: one scene per value, named single_x0_<x0>cm
     kind: single
-    x0_m: [0.0, 0.04]
+    x0_m: [0.0, 0.02, 0.04, 0.075, 0.1125]
   twins:                      # NearTwin touching the wall, FarTwin touching NearTwin
     kind: row
     count: 2
     x0_m: 0.0
     labels: [NearTwin, FarTwin]
+  rigid_twin:                 # the twins glued into one rigid body (explicit mass and inertia)
+    kind: row
+    count: 2
+    x0_m: 0.0
+    rigid: true
+    labels: [NearRTwin, FarRTwin]
+  quartet_horizontal:         # x0 = 0, 7.5, 15, 22.5 cm at the surface
+    kind: row
+    count: 4
+    x0_m: 0.0
+    labels: [H1, H2, H3, H4]
+  quartet_vertical:           # a touching column at the wall, heights 0, 7.5, 15, 22.5 cm
+    kind: column
+    count: 4
+    x0_m: 0.0
+    labels: [V1, V2, V3, V4]
+  drop_1x:                    # single dropped from 11.25 cm (the vertical quartet's CM height)
+    kind: single
+    x0_m: 0.0
+    height_m: 0.1125
+    labels: [Drop1x]
+  drop_4x:                    # the same with 4x the intruder density
+    kind: single
+    x0_m: 0.0
+    height_m: 0.1125
+    density_factor: 4.0
+    labels: [Drop4x]

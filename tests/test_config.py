@@ -19,8 +19,10 @@ def error_of(config: dict, check_engine: bool = False) -> ConfigError:
 def test_default_config_is_valid(default_config):
     study = load_study(default_config)
     assert "2d" in study.models
-    assert set(study.study_scenes) == {"single_x0_0cm", "single_x0_4cm", "twins"}
-    assert study.seeds == (1, 2)
+    assert {"single_x0_0cm", "single_x0_4cm", "single_x0_11.25cm", "twins", "rigid_twin",
+            "quartet_horizontal", "quartet_vertical", "drop_1x", "drop_4x"} <= set(
+        study.study_scenes)
+    assert study.seeds == tuple(range(1, default_config["seeds"] + 1))
 
 
 def test_unknown_scene_kind(default_config):

@@ -11,7 +11,7 @@ import pytest
 import xarray as xr
 import yaml
 
-TINY = "tests/configs/tiny.yaml"
+TINY = "configs/smoke.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +28,7 @@ def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
 def test_every_run_finishes_ok_with_provenance(tiny_results):
     out, _ = tiny_results
     runs = sorted(out.glob("runs/*/seed*.nc"))
-    assert len(runs) == 3
+    assert len(runs) == 4
     for path in runs:
         ds = xr.open_dataset(path)
         assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
@@ -85,7 +85,7 @@ def test_aggregate_and_figure(tiny_results):
     out, _ = tiny_results
     ds = xr.open_dataset(out / "dataset.nc")
     assert set(ds.dx_m.dims) == {"scene", "seed", "intruder", "time"}
-    assert set(ds.scene.values) == {"single_x0_0cm", "single_x0_4cm", "twins"}
+    assert set(ds.scene.values) == {"single_x0_0cm", "single_x0_4cm", "twins", "triplet"}
     twins = ds.sel(scene="twins", seed=1)
     expected_cm = twins.dx_m.mean("intruder")  # equal masses
     assert np.allclose(twins.cm_dx_m, expected_cm, equal_nan=True)
@@ -148,3 +148,11 @@ def test_a_run_that_blows_up_on_purpose_is_classified(tiny_results, tmp_path):
     assert attrs["step_verdict"] == "refused"
     ds = xr.open_dataset(tmp_path / "boom.nc")
     assert ds.attrs["status"] == attrs["status"] and ds.attrs["status_detail"]
+
+
+def test_a_scene_declared_only_in_config_runs(tiny_results):
+    out, _ = tiny_results
+    ds = xr.open_dataset(out / "runs/triplet/seed1.nc")
+    assert list(ds.intruder.values) == ["T1", "T2", "T3"]
+    assert ds.attrs["status"] == "ok"
+    assert np.allclose(np.diff(ds.x0_m.values), 0.04)  # touching, radius 2 cm

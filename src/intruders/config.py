@@ -154,11 +154,13 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         models[name] = model_from_dict(name, data)
         check_model(models[name], installed)
     scenes: dict[str, Scene] = {}
+    groups: dict[str, list[str]] = {}  # a config entry -> the scenes it expands to
     for name, spec in config.get("scenes", {}).items():
         try:
             expanded = expand_scenes(name, spec)
         except ValueError as err:
             raise ConfigError(f"scenes.{name}.kind", spec.get("kind"), str(err)) from None
+        groups[name] = [scene.name for scene in expanded]
         for scene in expanded:
             scenes[scene.name] = scene
     study = config.get("study", {})
@@ -166,13 +168,11 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
     for name in study_models:
         if name not in models:
             raise ConfigError("study.models", name, "names no model in models")
-    study_scene_entries = study.get("scenes", list(config.get("scenes", {})))
     study_scenes: list[str] = []
-    for entry in study_scene_entries:
-        matches = [s for s in scenes if s == entry or s.startswith(f"{entry}_x0_")]
-        if entry not in config.get("scenes", {}) and not matches:
+    for entry in study.get("scenes", list(groups)):
+        if entry not in groups and entry not in scenes:
             raise ConfigError("study.scenes", entry, "names no scene in scenes")
-        study_scenes.extend(m for m in matches if m not in study_scenes)
+        study_scenes.extend(s for s in groups.get(entry, [entry]) if s not in study_scenes)
     for scene_name in study_scenes:
         for model_name in study_models:
             check_scene(scenes[scene_name], models[model_name])

@@ -63,7 +63,7 @@ class Bed:
     batch_band_height_m: float = 0.12
     batch_area_fraction: float = 0.6
     batch_gap_m: float = 0.005
-    batch_settle_s: float = 0.2
+    batch_settle_s: float = 0.1
     max_batches: int = 200
 
 

@@ -6,7 +6,7 @@ rule figure_time_series:
     input:
         RESULTS + "/{model}/dataset.nc",
     output:
-        png=RESULTS + "/{model}/figures/fig{number}_{quantity}.png",
+        png=report(RESULTS + "/{model}/figures/fig{number}_{quantity}.png", category="figures"),
         pdf=RESULTS + "/{model}/figures/fig{number}_{quantity}.pdf",
     wildcard_constraints:
         number="4|5|8",
@@ -20,7 +20,7 @@ rule figure_trajectories:
     input:
         RESULTS + "/{model}/dataset.nc",
     output:
-        png=RESULTS + "/{model}/figures/fig3_trajectories.png",
+        png=report(RESULTS + "/{model}/figures/fig3_trajectories.png", category="figures"),
         pdf=RESULTS + "/{model}/figures/fig3_trajectories.pdf",
     script:
         "../scripts/figure_trajectories.py"
@@ -31,7 +31,7 @@ rule figure_x0_sweep:
     input:
         RESULTS + "/{model}/dataset.nc",
     output:
-        png=RESULTS + "/{model}/figures/x0_sweep.png",
+        png=report(RESULTS + "/{model}/figures/x0_sweep.png", category="figures"),
         pdf=RESULTS + "/{model}/figures/x0_sweep.pdf",
     script:
         "../scripts/figure_x0_sweep.py"
@@ -43,7 +43,7 @@ rule figure_snapshots:
         run=lambda wc: f"{RESULTS}/{wc.model}/runs/{wc.scene}/seed{STUDY.seeds[0]}.nc",
         snapshots=lambda wc: f"{RESULTS}/{wc.model}/snapshots/{wc.scene}/seed{STUDY.seeds[0]}",
     output:
-        png=RESULTS + "/{model}/figures/snapshots_{scene}.png",
+        png=report(RESULTS + "/{model}/figures/snapshots_{scene}.png", category="figures"),
         pdf=RESULTS + "/{model}/figures/snapshots_{scene}.pdf",
     params:
         width_m=lambda wc: STUDY.models[wc.model].container.width_m,
@@ -56,7 +56,7 @@ rule figure_bed:
     input:
         lambda wc: f"{RESULTS}/{wc.model}/beds/seed{STUDY.seeds[0]}/relaxed.data",
     output:
-        png=RESULTS + "/{model}/figures/figS1_bed.png",
+        png=report(RESULTS + "/{model}/figures/figS1_bed.png", category="figures"),
         pdf=RESULTS + "/{model}/figures/figS1_bed.pdf",
     params:
         width_m=lambda wc: STUDY.models[wc.model].container.width_m,

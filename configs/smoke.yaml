@@ -1,8 +1,9 @@
-# A tiny model for the integration test: a 20 cm container, ~500 coarse grains, short times.
+# Smoke study (what CI runs end to end, about a minute): a tiny model, a 20 cm container, ~500
+# coarse grains, short times.  `snakemake --cores 2 --configfile configs/smoke.yaml`.
 seeds: 1
 study:
   models: [tiny]
-  scenes: [single, twins]
+  scenes: [single, twins, triplet]
 models:
   tiny:
     dimension: 2
@@ -19,3 +20,6 @@ scenes:
   single: {kind: single, x0_m: [0.0, 0.04], intruder: {radius_m: 0.02, mass_kg: 0.03}}
   twins: {kind: row, count: 2, x0_m: 0.0, labels: [NearTwin, FarTwin],
           intruder: {radius_m: 0.02, mass_kg: 0.03}}
+  # a scene the code has never named: three touching intruders, defined here only
+  triplet: {kind: row, count: 3, x0_m: 0.0, labels: [T1, T2, T3],
+            intruder: {radius_m: 0.02, mass_kg: 0.03}}
