@@ -16,6 +16,7 @@ include: "workflow/rules/release.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/stability.smk"
+include: "workflow/rules/ladder.smk"
 
 
 rule all:
@@ -23,8 +24,8 @@ rule all:
     input:
         # Every relax checkpoint is listed here too, so that all beds relax in parallel
         # instead of one after another (checkpoint .get() in a loop stops at the first).
-        expand(RESULTS + "/{model}/beds/seed{seed}/relaxed.data",
-               model=STUDY.study_models, seed=STUDY.seeds),
+        beds_for(STUDY.study_models),
         expand(RESULTS + "/{model}/dataset.nc", model=STUDY.study_models),
-        expand(RESULTS + "/{model}/bed_history.nc", model=STUDY.study_models),
+        expand(RESULTS + "/{model}/bed_history.nc",
+               model=sorted({STUDY.models[m].bed_model for m in STUDY.study_models})),
         [figure_targets(model) for model in STUDY.study_models],

@@ -20,17 +20,46 @@ models:
       radius_min_m: 0.001
       radius_max_m: 0.00325
       density_kg_m3: 14.0
+      batch_settle_s: 0.2
     contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
               friction: 0.5, wall_friction: 0.5}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
     release: {t_max_s: 0.8, sample_interval_s: 1.0e-3, stop_at_rest: true,
               rest_speed_m_s: 2.0e-3, rest_hold_s: 0.05, t_min_s: 0.2}
 
-  # The paper's cell cut to 25 cm: fewer grains, for scenes near the wall (truncation is a model
-  # option; its cost and error belong on the model ladder).
+  # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
+  # Reference: the most faithful 2D model affordable here: 10x stiffer contacts (E = 0.5 GPa,
+  # closer to the paper's 5 GPa) and 20 steps per Hertz contact of the smallest grains.
+  2d_ref:
+    extends: 2d
+    bed_from: 2d
+    contact: {youngs_modulus_Pa: 5.0e+8}
+    steps_per_contact: 20
+  # 10x softer contacts, same 20 steps per contact: a 2.5x larger step.
+  2d_soft:
+    extends: 2d
+    bed_from: 2d
+    contact: {youngs_modulus_Pa: 5.0e+6}
+    steps_per_contact: 20
+  # The default contacts with a step of 8 per contact (beyond the soft bound, inside the hard).
+  2d_coarse_step:
+    extends: 2d
+    bed_from: 2d
+    steps_per_contact: 8
+  # The paper's cell cut to 25 cm: the scenes near the wall, fewer grains.
   2d_narrow:
     extends: 2d
     container: {width_m: 0.25}
+  # Grains twice as large (radius 2-6.5 mm): four times fewer.
+  2d_coarse_grains:
+    extends: 2d
+    bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
+    steps_per_contact: 20
+  # The default without the stop-at-rest rule: what early stopping saves, and what it costs.
+  2d_full_time:
+    extends: 2d
+    bed_from: 2d
+    release: {stop_at_rest: false, t_max_s: 0.6}
 
   # Base of the stability sweep: the paper's grains in a 25 cm wide, 20 cm deep cell.
   2d_sweep:
@@ -45,8 +74,17 @@ stability:
   scene: twins
   seeds: [1, 2]
   youngs_modulus_Pa: [5.0e+6, 5.0e+7, 5.0e+8]
-  steps_per_contact: [40, 20, 10, 5, 3, 2]
+  steps_per_contact: [20, 10, 5, 3, 2]
   t_max_s: 0.2
+
+ladder:
+  reference: 2d_ref
+  models: [2d, 2d_soft, 2d_coarse_step, 2d_narrow, 2d_coarse_grains, 2d_full_time]
+  scenes: [twins, single_x0_0cm, single_x0_4cm]
+  seeds: [1, 2]
+  default_tolerance: 0.1
+  # committed copy of the reference's ladder dataset (provenance in its attributes)
+  reference_dataset: studies/ladder/2d_ref_dataset.nc
 
 scenes:
   single:                     # x0 sweep: one scene per value, named single_x0_<x0>cm

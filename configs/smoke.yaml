@@ -16,6 +16,32 @@ models:
     release: {t_max_s: 0.3, sample_interval_s: 2.0e-3, stop_at_rest: false}
 # Intruders scaled down to the tiny bed: radius 2 cm, 0.03 kg (0.4x the paper's density, so
 # that they stop well above the floor of this shallow bed).
+  tiny_ref:                       # the smoke ladder's reference: stiffer, finer step
+    extends: tiny
+    bed_from: tiny
+    contact: {youngs_modulus_Pa: 2.0e+8}
+    steps_per_contact: 20
+  tiny_soft:
+    extends: tiny
+    bed_from: tiny
+    contact: {youngs_modulus_Pa: 5.0e+6}
+    steps_per_contact: 20
+
+ladder:
+  reference: tiny_ref
+  models: [tiny, tiny_soft]
+  scenes: [twins]
+  seeds: [1]
+  default_tolerance: 0.1
+
+stability:
+  base_model: tiny
+  scene: twins
+  seeds: [1]
+  youngs_modulus_Pa: [5.0e+7]
+  steps_per_contact: [20, 1]
+  t_max_s: 0.05
+
 scenes:
   single: {kind: single, x0_m: [0.0, 0.04], intruder: {radius_m: 0.02, mass_kg: 0.03}}
   twins: {kind: row, count: 2, x0_m: 0.0, labels: [NearTwin, FarTwin],

@@ -105,6 +105,23 @@ def add_derived(ds: xr.Dataset) -> xr.Dataset:
         ok = ds[name].where(ds.run_status == "ok")
         ds[f"{name}_mean"] = ok.mean("seed").assign_attrs(
             units=ds[name].attrs.get("units", ""), long_name=f"ensemble mean of {name}")
-        ds[f"{name}_std"] = ok.std("seed").assign_attrs(
+        ds[f"{name}_std"] = ok.std("seed", ddof=1).assign_attrs(
             units=ds[name].attrs.get("units", ""), long_name=f"seed-to-seed std of {name}")
+    return ds
+
+
+def attach_benchmarks(ds: xr.Dataset, run_paths: Iterable[str | Path],
+                      benchmark_paths: Iterable[str | Path]) -> xr.Dataset:
+    """Add ``run_benchmark_cpu_s`` (scene, seed): CPU seconds of each release job."""
+    from intruders.ladder import benchmark_cpu_s  # noqa: PLC0415
+
+    cpu = np.full((ds.sizes["scene"], ds.sizes["seed"]), np.nan)
+    for run_path, bench in zip(run_paths, benchmark_paths, strict=True):
+        attrs = xr.open_dataset(run_path).attrs
+        i = list(ds.scene.values).index(attrs["scene"])
+        j = list(ds.seed.values).index(int(attrs["seed"]))
+        cpu[i, j] = benchmark_cpu_s(bench)
+    ds["run_benchmark_cpu_s"] = (("scene", "seed"), cpu,
+                                 {"units": "s", "long_name": "CPU s of the release job "
+                                  "(Snakemake benchmark cpu_time)"})
     return ds

@@ -10,11 +10,12 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
 from intruders.models import NORMAL_MODELS, Model, model_from_dict, resolve_model_dict
 from intruders.scenes import Scene, expand_scenes, overlapping_pairs
+from intruders.stability import step_bounds
 
 
 class ConfigError(ValueError):
@@ -34,6 +35,36 @@ class Study:
     seeds: tuple[int, ...]
     study_models: tuple[str, ...]
     study_scenes: tuple[str, ...]
+    ladder: dict[str, Any] = field(default_factory=dict)
+
+    def runs_for(self, model: str) -> list[tuple[str, int]]:
+        """Every (scene, seed) the workflow releases with ``model``: study and ladder."""
+        runs: list[tuple[str, int]] = []
+        if model in self.study_models:
+            runs += [(scene, seed) for scene in self.study_scenes for seed in self.seeds]
+        if model in self.ladder_models:
+            runs += [(scene, seed) for scene in self.ladder["scenes"]
+                     for seed in self.ladder["seeds"] if (scene, seed) not in runs]
+        return runs
+
+    @property
+    def ladder_models(self) -> tuple[str, ...]:
+        if not self.ladder:
+            return ()
+        return (self.ladder["reference"], *self.ladder["models"])
+
+    @property
+    def bed_owners(self) -> tuple[str, ...]:
+        """Models whose beds must be prepared (the others borrow them)."""
+        used = {self.models[m].bed_model for m in (*self.study_models, *self.ladder_models)}
+        return tuple(sorted(used))
+
+    def seeds_for_beds(self, model: str) -> list[int]:
+        seeds = set()
+        for user in (*self.study_models, *self.ladder_models):
+            if self.models[user].bed_model == model:
+                seeds |= {seed for _, seed in self.runs_for(user)}
+        return sorted(seeds)
 
 
 def parse_seeds(value: Any) -> tuple[int, ...]:
@@ -152,7 +183,20 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
             raise ConfigError(f"models.{name}.extends", raw_models[name].get("extends"),
                               str(cycle)) from None
         models[name] = model_from_dict(name, data)
+        if "steps_per_contact" in data:
+            models[name] = replace(models[name], time_step_s=step_bounds(
+                models[name]).contact_time_s / float(data["steps_per_contact"]))
         check_model(models[name], installed)
+    for name, model in models.items():
+        if model.bed_from is None:
+            continue
+        owner = models.get(model.bed_from)
+        if owner is None:
+            raise ConfigError(f"models.{name}.bed_from", model.bed_from, "names no model")
+        for part in ("dimension", "container", "bed"):
+            if getattr(owner, part) != getattr(model, part):
+                raise ConfigError(f"models.{name}.bed_from", model.bed_from,
+                                  f"its {part} differs from this model's: it cannot share beds")
     scenes: dict[str, Scene] = {}
     groups: dict[str, list[str]] = {}  # a config entry -> the scenes it expands to
     for name, spec in config.get("scenes", {}).items():
@@ -184,7 +228,19 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         if sweep.get("scene") not in scenes:
             raise ConfigError("stability.scene", sweep.get("scene"), "names no scene in scenes")
         check_scene(scenes[sweep["scene"]], models[sweep["base_model"]])
-    return Study(models, scenes, seeds, study_models, tuple(study_scenes))
+    ladder = dict(config.get("ladder") or {})
+    if ladder:
+        for key, names, pool in (("reference", [ladder.get("reference")], models),
+                                 ("models", ladder.get("models", []), models),
+                                 ("scenes", ladder.get("scenes", []), scenes)):
+            for item in names:
+                if item not in pool:
+                    raise ConfigError(f"ladder.{key}", item, f"names nothing in {key}")
+        ladder["seeds"] = list(parse_seeds(ladder.get("seeds", list(seeds))))
+        for scene_name in ladder["scenes"]:
+            for model_name in (ladder["reference"], *ladder["models"]):
+                check_scene(scenes[scene_name], models[model_name])
+    return Study(models, scenes, seeds, study_models, tuple(study_scenes), ladder)
 
 
 def config_hash(*parts: Any) -> str:

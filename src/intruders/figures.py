@@ -264,11 +264,40 @@ def stability_map(ds: xr.Dataset, bounds: dict[str, np.ndarray], paper_k: float,
              ylabel="steps per contact t_c / dt")
     ax_c.set(xscale="log", yscale="log", xlabel="steps per contact t_c / dt",
              ylabel="nRMSE against the finest step")
+    ax_b.set_xlim(ax_a.get_xlim())
     ax_c.invert_xaxis()
     for ax, tag in ((ax_a, "(a)"), (ax_b, "(b)"), (ax_c, "(c)")):
         ax.legend(frameon=False, fontsize=7)
         ax.set_title(tag, loc="left", fontsize=9)
     fig.suptitle(f"stability of scene {ds.attrs.get('scene', '')} on model "
                  f"{ds.attrs.get('base_model', '')} ({ds.sizes['seed']} seeds)", fontsize=9)
+    fig.tight_layout()
+    save(fig, path_png)
+
+
+def speed_accuracy_chart(table: xr.Dataset, front: Sequence[int], path_png: str | Path) -> None:
+    """Error against cost (log axes), one marker per model, Pareto front, noise floor shaded."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    cost = table.cpu_s_per_run.values
+    error = table.error.values
+    floors = table.noise_floor.sel(quantity=["dx", "dz"]).values
+    floor = float(np.nanmax(floors)) if np.isfinite(floors).any() else float("nan")
+    positive = error[np.isfinite(error) & (error > 0)]
+    low = np.nanmin([floor, positive.min() if positive.size else 1e-3]) / 3
+    if np.isfinite(floor):
+        ax.axhspan(low, floor, color="0.85", label="noise floor (reference seed scatter)")
+    for i, name in enumerate(table.model.values):
+        is_ref = str(name) == table.attrs.get("reference")
+        y = error[i] if error[i] > 0 else low * 1.5
+        ax.scatter(cost[i], y, s=90 if is_ref else 60, marker="*" if is_ref else "o",
+                   color="gold" if is_ref else "tab:blue", edgecolor="black", zorder=3)
+        ax.annotate(f"{name}" + (" (reference)" if is_ref else ""), (cost[i], y),
+                    textcoords="offset points", xytext=(6, 4), fontsize=8)
+    ax.plot(cost[list(front)], [error[i] if error[i] > 0 else low * 1.5 for i in front], "-",
+            color="tab:red", lw=1, label="Pareto front", zorder=2)
+    ax.set(xscale="log", yscale="log", xlabel="CPU seconds per release run",
+           ylabel="worst nRMSE of mean Δx, Δz against the reference")
+    ax.legend(frameon=False, fontsize=8, loc="upper right")
+    ax.set_title("speed against accuracy", fontsize=10)
     fig.tight_layout()
     save(fig, path_png)

@@ -107,6 +107,8 @@ class Model:
     name: str
     dimension: int = 2
     time_step_s: float = 2.0e-6
+    #: name of the model whose relaxed beds this one releases on (same grains and container)
+    bed_from: str | None = None
     container: Container = field(default_factory=Container)
     bed: Bed = field(default_factory=Bed)
     contact: Contact = field(default_factory=Contact)
@@ -147,6 +149,11 @@ class Model:
         mean_volume = 4.0 / 3.0 * math.pi * (a + r) * (a * a + r * r) / 4.0
         volume = c.width_m * c.thickness_m * b.fill_height_m
         return math.ceil(b.packing_fraction_3d * volume / mean_volume)
+
+    @property
+    def bed_model(self) -> str:
+        """The model whose beds this model uses: itself unless ``bed_from`` says otherwise."""
+        return self.bed_from or self.name
 
     def steps(self, duration_s: float) -> int:
         """Number of steps covering ``duration_s`` (at least one)."""
@@ -201,6 +208,6 @@ def model_from_dict(name: str, data: dict[str, Any]) -> Model:
             values = {k: tuple(v) if isinstance(v, list) else v
                       for k, v in value.items() if k in allowed}
             kwargs[key] = section(**values)
-        elif key in ("dimension", "time_step_s"):
+        elif key in ("dimension", "time_step_s", "bed_from"):
             kwargs[key] = value
     return Model(**kwargs)

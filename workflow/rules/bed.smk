@@ -37,7 +37,7 @@ checkpoint relax:
 def relax_chunk_records(wildcards):
     """Every chunk record of every bed of the model: known only once each relax has run."""
     records = []
-    for seed in STUDY.seeds:
+    for seed in STUDY.seeds_for_beds(wildcards.model):
         chunk_dir = checkpoints.relax.get(model=wildcards.model, seed=seed).output.chunks
         records += sorted(str(p) for p in Path(chunk_dir).glob("chunk_*.json"))
     return records
@@ -46,7 +46,8 @@ def relax_chunk_records(wildcards):
 rule bed_history:
     input:
         chunks=relax_chunk_records,
-        states=expand(RESULTS + "/{{model}}/beds/seed{seed}/bed_state.json", seed=STUDY.seeds),
+        states=lambda wc: expand(RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
+                                 model=wc.model, seed=STUDY.seeds_for_beds(wc.model)),
     output:
         RESULTS + "/{model}/bed_history.nc",
     script:

@@ -24,9 +24,23 @@ wildcard_constraints:
 
 
 def runs_of(model):
-    """Trajectory files of every (scene, seed) of a model in the study."""
-    return expand(RESULTS + "/{model}/runs/{scene}/seed{seed}.nc", model=model,
-                  scene=STUDY.study_scenes, seed=STUDY.seeds)
+    """Trajectory files of every (scene, seed) released with a model (study and ladder)."""
+    return [f"{RESULTS}/{model}/runs/{scene}/seed{seed}.nc"
+            for scene, seed in STUDY.runs_for(model)]
+
+
+def bed_of(wildcards):
+    """The relaxed bed a release uses: that of the model's bed model (``bed_from``)."""
+    owner = STUDY.models[wildcards.model].bed_model
+    return f"{RESULTS}/{owner}/beds/seed{wildcards.seed}"
+
+
+def beds_for(models):
+    """Relaxed beds that releases of these models use (every checkpoint is listed, so that
+    all beds relax in parallel instead of one after another)."""
+    owners = sorted({STUDY.models[m].bed_model for m in models})
+    return [f"{RESULTS}/{owner}/beds/seed{seed}/relaxed.data"
+            for owner in owners for seed in STUDY.seeds_for_beds(owner)]
 
 
 def model_hash(wildcards):

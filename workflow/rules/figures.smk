@@ -54,7 +54,8 @@ rule figure_snapshots:
 rule figure_bed:
     """Supplement: render of the relaxed bed of the first seed."""
     input:
-        lambda wc: f"{RESULTS}/{wc.model}/beds/seed{STUDY.seeds[0]}/relaxed.data",
+        lambda wc: f"{RESULTS}/{STUDY.models[wc.model].bed_model}/beds/"
+        f"seed{STUDY.seeds[0]}/relaxed.data",
     output:
         png=report(RESULTS + "/{model}/figures/figS1_bed.png", category="figures"),
         pdf=RESULTS + "/{model}/figures/figS1_bed.pdf",

@@ -3,8 +3,8 @@
 
 rule release:
     input:
-        bed=RESULTS + "/{model}/beds/seed{seed}/relaxed.data",
-        bed_state=RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
+        bed=lambda wc: bed_of(wc) + "/relaxed.data",
+        bed_state=lambda wc: bed_of(wc) + "/bed_state.json",
     output:
         run=RESULTS + "/{model}/runs/{scene}/seed{seed}.nc",
         snapshots=directory(RESULTS + "/{model}/snapshots/{scene}/seed{seed}"),

@@ -27,6 +27,20 @@ properties:
       youngs_modulus_Pa: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       steps_per_contact: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2}
       t_max_s: {$ref: "#/definitions/positive"}
+  ladder:
+    type: object
+    additionalProperties: false
+    required: [reference, models, scenes]
+    properties:
+      reference: {type: string}
+      reference_dataset: {type: string}
+      default_tolerance: {$ref: "#/definitions/positive"}
+      models: {type: array, items: {type: string}, minItems: 1}
+      scenes: {type: array, items: {type: string}, minItems: 1}
+      seeds:
+        oneOf:
+          - {type: integer, minimum: 1}
+          - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
   study:
     type: object
     additionalProperties: false
@@ -41,6 +55,8 @@ properties:
       additionalProperties: false
       properties:
         extends: {type: string}
+        bed_from: {type: string}
+        steps_per_contact: {$ref: "#/definitions/positive"}
         dimension: {type: integer, enum: [2, 3]}
         time_step_s: {$ref: "#/definitions/positive"}
         container:

@@ -1,0 +1,171 @@
+"""Speed against accuracy over a ladder of models, and the choice of a model by data.
+
+Error: for each model, scene and quantity q in (dx, dz, dtheta), the normalised RMSE of the model's
+ensemble-mean q(t) against the reference's, over the reference's time span, divided by the largest
+|q| of the reference (the paper's supplement), averaged over the scene's intruders.  Noise floor:
+the same measure expected from seed-to-seed scatter alone, sqrt(mean_t(std_ref^2) * 2 / n_seeds)
+over the same scale, i.e. what two independent n-seed ensembles of the reference would differ by.
+Cost: CPU seconds per release run, from Snakemake ``benchmark:`` files (``cpu_time``).
+"""
+
+from __future__ import annotations
+
+import csv
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+QUANTITIES = ("dx", "dz", "dtheta")
+VARIABLE = {"dx": "dx_m", "dz": "dz_m", "dtheta": "dtheta_rad"}
+
+
+def benchmark_cpu_s(path: str | Path) -> float:
+    """CPU seconds of one job from its Snakemake benchmark file."""
+    with open(path) as handle:
+        row = next(csv.DictReader(handle, delimiter="\t"))
+    return float(row["cpu_time"])
+
+
+def _ensemble(ds: xr.Dataset, scene: str, quantity: str) -> tuple[xr.DataArray, xr.DataArray]:
+    sub = ds[VARIABLE[quantity]].sel(scene=scene)
+    sub = sub.where(ds.run_status.sel(scene=scene) == "ok")
+    n = int((ds.intruder_label.sel(scene=scene) != "").sum())
+    sub = sub.isel(intruder=slice(0, n))
+    return sub.mean("seed"), sub.std("seed", ddof=1)
+
+
+def _on_grid(curve: xr.DataArray, time: np.ndarray) -> np.ndarray:
+    """Curve values at ``time``; past the curve's end its last value is held (runs at rest)."""
+    values = curve.values
+    t = curve.time.values
+    return np.stack([np.interp(time, t, v) for v in values])
+
+
+def scene_error(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
+                quantity: str) -> tuple[float, float]:
+    """(nRMSE of the model against the reference, noise floor) for one scene and quantity."""
+    ref_mean, ref_std = _ensemble(reference_ds, scene, quantity)
+    mod_mean, _ = _ensemble(model_ds, scene, quantity)
+    time = ref_mean.time.values
+    ref = ref_mean.values
+    mod = _on_grid(mod_mean, time)
+    errors, floors = [], []
+    n_seeds = int((reference_ds.run_status.sel(scene=scene) == "ok").sum())
+    for k in range(ref.shape[0]):
+        scale = np.nanmax(np.abs(ref[k]))
+        if not np.isfinite(scale) or scale == 0:
+            continue
+        errors.append(np.sqrt(np.nanmean((mod[k] - ref[k]) ** 2)) / scale)
+        floors.append(np.sqrt(np.nanmean(ref_std.values[k] ** 2) * 2 / max(n_seeds, 1)) / scale)
+    if not errors:
+        return float("nan"), float("nan")
+    return float(np.mean(errors)), float(np.mean(floors))
+
+
+def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
+                         scenes: Iterable[str]) -> xr.Dataset:
+    """Error (model, scene, quantity), noise floor (scene, quantity) and cost (model)."""
+    scenes = list(scenes)
+    models = list(datasets)
+    error = np.full((len(models), len(scenes), len(QUANTITIES)), np.nan)
+    floor = np.full((len(scenes), len(QUANTITIES)), np.nan)
+    cost = np.full(len(models), np.nan)
+    particles = np.full(len(models), np.nan)
+    for i, name in enumerate(models):
+        ds = datasets[name]
+        cost[i] = float(np.nanmean(ds["run_benchmark_cpu_s"].sel(scene=scenes).values))
+        particles[i] = float(np.nanmean(ds["run_particles"].sel(scene=scenes).values))
+        for j, scene in enumerate(scenes):
+            for q, quantity in enumerate(QUANTITIES):
+                err, noise = scene_error(ds, datasets[reference], scene, quantity)
+                error[i, j, q] = err
+                floor[j, q] = noise
+    table = xr.Dataset(
+        {
+            "nrmse": (("model", "scene", "quantity"), error,
+                      {"long_name": "normalised RMSE of the ensemble mean against the reference"}),
+            "noise_floor": (("scene", "quantity"), floor,
+                            {"long_name": "nRMSE expected from seed-to-seed scatter alone"}),
+            "cpu_s_per_run": ("model", cost, {"units": "s", "long_name": "CPU s per release"}),
+            "particles": ("model", particles, {"long_name": "mean particle count of a run"}),
+        },
+        coords={"model": models, "scene": scenes, "quantity": list(QUANTITIES)},
+        attrs={"reference": reference},
+    )
+    worst = table.nrmse.sel(quantity=["dx", "dz"]).max(["scene", "quantity"])
+    table["error"] = worst.assign_attrs(long_name="worst nRMSE over the ladder scenes, dx and dz")
+    speedup = table.cpu_s_per_run.sel(model=reference) / table.cpu_s_per_run
+    table["speedup"] = speedup.assign_attrs(long_name="reference CPU per run / model CPU per run")
+    return table
+
+
+def pareto_front(cost: np.ndarray, error: np.ndarray) -> list[int]:
+    """Indices of the models no other model beats on both cost and error, cheapest first."""
+    order = np.argsort(cost)
+    front, best = [], np.inf
+    for i in order:
+        if np.isfinite(error[i]) and error[i] < best:
+            front.append(int(i))
+            best = error[i]
+    return front
+
+
+def select_model(table: xr.Dataset, tolerance: float,
+                 scene: str | None = None) -> tuple[str | None, str]:
+    """The cheapest model whose measured error is within ``tolerance``, and why.
+
+    With a scene of the ladder, its own worst nRMSE on dx and dz counts; otherwise the worst over
+    all ladder scenes.  Returns (None, reason) when no model qualifies.
+    """
+    if scene is not None and scene in table.scene.values:
+        errors = table.nrmse.sel(scene=scene, quantity=["dx", "dz"]).max("quantity")
+        basis = f"its nRMSE on dx and dz for scene {scene}"
+    else:
+        errors = table.error
+        basis = "its worst nRMSE on dx and dz over the ladder scenes"
+    ranked = sorted(table.model.values, key=lambda m: float(table.cpu_s_per_run.sel(model=m)))
+    for name in ranked:
+        err = float(errors.sel(model=name))
+        if err <= tolerance:
+            cost = float(table.cpu_s_per_run.sel(model=name))
+            return str(name), (f"cheapest model ({cost:.0f} CPU s per run) with {basis} = "
+                               f"{err:.3f} <= tolerance {tolerance:g}")
+    best = str(table.model.values[int(np.nanargmin(errors.values))])
+    return None, (f"no model has {basis} within {tolerance:g}; the most accurate is {best} "
+                  f"({float(errors.sel(model=best)):.3f})")
+
+
+def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
+                          scenes: Iterable[str], tolerance: float, out) -> xr.Dataset:  # noqa: ANN001
+    """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice."""
+    from intruders.figures import speed_accuracy_chart  # noqa: PLC0415
+    from intruders.trajectory import write_atomic  # noqa: PLC0415
+
+    table = speed_accuracy_table(datasets, reference, scenes)
+    front = pareto_front(table.cpu_s_per_run.values, table.error.values)
+    table["on_pareto_front"] = ("model", np.isin(np.arange(table.sizes["model"]), front))
+    provenance = {m: ds.attrs.get("git_revision", "") for m, ds in datasets.items()}
+    table.attrs["git_revisions"] = "; ".join(f"{m}: {r}" for m, r in provenance.items())
+    choice, why = select_model(table, tolerance)
+    table.attrs.update(default_tolerance=tolerance, chosen_model=choice or "", choice_reason=why)
+    write_atomic(table, out.table)
+    speed_accuracy_chart(table, front, out.png)
+    lines = [f"# Speed against accuracy (reference `{reference}`)", "",
+             "| model | CPU s per run | speed-up | particles | nRMSE dx | nRMSE dz | nRMSE dθ "
+             "| worst dx/dz | Pareto |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for m in table.model.values:
+        row = table.sel(model=m)
+        mean = row.nrmse.mean("scene")
+        lines.append(
+            f"| {m} | {float(row.cpu_s_per_run):.0f} | {float(row.speedup):.1f} | "
+            f"{float(row.particles):.0f} | {float(mean.sel(quantity='dx')):.3f} | "
+            f"{float(mean.sel(quantity='dz')):.3f} | {float(mean.sel(quantity='dtheta')):.3f} | "
+            f"{float(row.error):.3f} | {'yes' if bool(row.on_pareto_front) else ''} |")
+    floor = table.noise_floor.mean("scene")
+    lines += ["", "Noise floor (mean over scenes): " + ", ".join(
+        f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",
+        f"Choice at tolerance {tolerance:g}: **{choice or 'none'}**: {why}."]
+    Path(out.summary).write_text("\n".join(lines) + "\n")
+    return table
