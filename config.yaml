@@ -21,56 +21,59 @@ models:
       radius_max_m: 0.00325
       density_kg_m3: 14.0
       batch_settle_s: 0.2
+    # rolling resistance stands for the plates and grain shapes that keep 3D grains from rolling
+    # freely; without it the 2D intruder sank 30 cm to the floor (see docs/physics.md)
     contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
-              friction: 0.5, wall_friction: 0.5}
+              friction: 0.5, wall_friction: 0.5, rolling_friction: 1.0,
+              rolling_stiffness_N_m: 1.0e+4, rolling_damping_N_s_m: 0.0}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
     release: {t_max_s: 0.8, sample_interval_s: 1.0e-3, stop_at_rest: true,
               rest_speed_m_s: 2.0e-3, rest_hold_s: 0.05, t_min_s: 0.2}
 
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
+  # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the
+  # wall), so that the whole ladder fits this machine; 2dn is the default physics in that cell.
+  2dn:
+    extends: 2d
+    container: {width_m: 0.25}
+    bed: {fill_height_m: 0.25}
   # Reference: the most faithful 2D model affordable here: 10x stiffer contacts (E = 0.5 GPa,
   # closer to the paper's 5 GPa) and 20 steps per Hertz contact of the smallest grains.
-  2d_ref:
-    extends: 2d
-    bed_from: 2d
+  2dn_ref:
+    extends: 2dn
+    bed_from: 2dn
     contact: {youngs_modulus_Pa: 5.0e+8}
     steps_per_contact: 20
   # 10x softer contacts, same 20 steps per contact: a 2.5x larger step.
-  2d_soft:
-    extends: 2d
-    bed_from: 2d
+  2dn_soft:
+    extends: 2dn
+    bed_from: 2dn
     contact: {youngs_modulus_Pa: 5.0e+6}
     steps_per_contact: 20
-  # The default contacts with a step of 8 per contact (beyond the soft bound, inside the hard).
-  2d_coarse_step:
-    extends: 2d
-    bed_from: 2d
+  # The default contacts with 8 steps per contact (beyond the soft bound, inside the hard).
+  2dn_coarse_step:
+    extends: 2dn
+    bed_from: 2dn
     steps_per_contact: 8
-  # The paper's cell cut to 25 cm: the scenes near the wall, fewer grains.
-  2d_narrow:
-    extends: 2d
-    container: {width_m: 0.25}
+  # The cell cut further, to 18 cm: the container truncated to where the force chains reach.
+  2dn_truncated:
+    extends: 2dn
+    container: {width_m: 0.18}
   # Grains twice as large (radius 2-6.5 mm): four times fewer.
-  2d_coarse_grains:
-    extends: 2d
+  2dn_coarse_grains:
+    extends: 2dn
     bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
     steps_per_contact: 20
   # The default without the stop-at-rest rule: what early stopping saves, and what it costs.
-  2d_full_time:
-    extends: 2d
-    bed_from: 2d
-    release: {stop_at_rest: false, t_max_s: 0.6}
-
-  # Base of the stability sweep: the paper's grains in a 25 cm wide, 20 cm deep cell.
-  2d_sweep:
-    extends: 2d
-    container: {width_m: 0.25}
-    bed: {fill_height_m: 0.20}
+  2dn_full_time:
+    extends: 2dn
+    bed_from: 2dn
+    release: {stop_at_rest: false, t_max_s: 0.5}
 
 # Stability study (`snakemake --cores 2 stability`): the scene released at every (E, k) point,
 # with the step dt = t_c / k set from the Hertz contact time t_c of the smallest grains.
 stability:
-  base_model: 2d_sweep
+  base_model: 2dn
   scene: twins
   seeds: [1, 2]
   youngs_modulus_Pa: [5.0e+6, 5.0e+7, 5.0e+8]
@@ -78,13 +81,13 @@ stability:
   t_max_s: 0.2
 
 ladder:
-  reference: 2d_ref
-  models: [2d, 2d_soft, 2d_coarse_step, 2d_narrow, 2d_coarse_grains, 2d_full_time]
+  reference: 2dn_ref
+  models: [2dn, 2dn_soft, 2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains, 2dn_full_time]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]
   default_tolerance: 0.1
   # committed copy of the reference's ladder dataset (provenance in its attributes)
-  reference_dataset: studies/ladder/2d_ref_dataset.nc
+  reference_dataset: studies/ladder/2dn_ref_dataset.nc
 
 scenes:
   single:                     # x0 sweep: one scene per value, named single_x0_<x0>cm

@@ -98,14 +98,14 @@ def test_style_missing_from_the_installed_engine(default_config):
 
 
 def test_extends_unknown_model(default_config):
-    default_config["models"]["2d_narrow"]["extends"] = "nope"
+    default_config["models"]["2dn_truncated"]["extends"] = "nope"
     err = error_of(default_config)
-    assert err.key == "models.2d_narrow.extends" and err.value == "nope"
+    assert err.key == "models.2dn_truncated.extends" and err.value == "nope"
 
 
 def test_extends_merges_parent_values(default_config):
     study = load_study(default_config, check_engine=False)
-    narrow = study.models["2d_narrow"]
+    narrow = study.models["2dn"]
     assert narrow.container.width_m == 0.25
     assert narrow.container.height_m == study.models["2d"].container.height_m
 

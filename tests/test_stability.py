@@ -73,7 +73,7 @@ def test_sweep_model_sets_the_step_from_the_contact_time(default_config):
     from intruders.config import load_study
     from intruders.stability_sweep import parse_point, point_name, sweep_model
 
-    base = load_study(default_config, check_engine=False).models["2d_sweep"]
+    base = load_study(default_config, check_engine=False).models["2dn"]
     model = sweep_model(base, 5e8, 10, 0.2)
     assert model.contact.youngs_modulus_Pa == 5e8
     assert step_bounds(model).steps_per_contact == pytest.approx(10)

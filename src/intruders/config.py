@@ -105,7 +105,8 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
                 for item in value:
                     if not isinstance(item, (int, float)) or item < 0:
                         raise ConfigError(where, item, "must be a non-negative number")
-            elif value is None or name.endswith("gap_m") or name == "t_min_s":
+            elif value is None or name.endswith("gap_m") or name == "t_min_s" or (
+                    name.startswith("rolling_")):
                 continue
             elif name.endswith(("_m", "_s", "_Pa", "_kg_m3", "_m_s")):
                 _positive(where, value)
@@ -185,7 +186,7 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         models[name] = model_from_dict(name, data)
         if "steps_per_contact" in data:
             models[name] = replace(models[name], time_step_s=step_bounds(
-                models[name]).contact_time_s / float(data["steps_per_contact"]))
+                models[name]).limiting_time_s / float(data["steps_per_contact"]))
         check_model(models[name], installed)
     for name, model in models.items():
         if model.bed_from is None:

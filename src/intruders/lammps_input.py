@@ -40,26 +40,31 @@ def required_styles(model: Model) -> list[tuple[str, str]]:
     return styles
 
 
-def contact_args(model: Model) -> str:
+def _rolling_args(model: Model) -> str:
+    c = model.contact
+    if c.rolling_friction <= 0:
+        return ""
+    return (f" rolling sds {c.rolling_stiffness_N_m:.8g} {c.rolling_damping_N_s_m:.8g} "
+            f"{c.rolling_friction:.8g}")
+
+
+def contact_args(model: Model, friction: float | None = None) -> str:
     """Arguments of the granular contact law shared by pair_coeff and fix wall/gran.
 
     ``hertz/material E e nu`` with ``damping tsuji`` (e is then the restitution coefficient),
     ``tangential mindlin NULL 1.0 mu``: Mindlin stiffness from E and nu, tangential damping equal
-    to the normal one, Coulomb friction mu.
+    to the normal one, Coulomb friction mu; optionally ``rolling sds`` resistance.
     """
     c = model.contact
+    mu = c.friction if friction is None else friction
     return (
         f"{c.normal_model} {c.youngs_modulus_Pa:.8g} {c.restitution:.8g} {c.poisson_ratio:.8g} "
-        f"tangential mindlin NULL 1.0 {c.friction:.8g} damping tsuji"
+        f"tangential mindlin NULL 1.0 {mu:.8g} damping tsuji{_rolling_args(model)}"
     )
 
 
 def _wall_args(model: Model) -> str:
-    c = model.contact
-    return (
-        f"{c.normal_model} {c.youngs_modulus_Pa:.8g} {c.restitution:.8g} {c.poisson_ratio:.8g} "
-        f"tangential mindlin NULL 1.0 {c.wall_friction:.8g} damping tsuji"
-    )
+    return contact_args(model, friction=model.contact.wall_friction)
 
 
 def preamble_commands(model: Model) -> list[str]:

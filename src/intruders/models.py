@@ -39,6 +39,12 @@ class Contact:
     friction: float = 0.5
     wall_friction: float = 0.5
     normal_model: str = "hertz/material"
+    #: rolling resistance (``rolling sds``): stiffness (N/m), damping (N s/m), coefficient; a
+    #: coefficient of 0 disables it.  In 2D it stands for what keeps real grains from rolling
+    #: freely: their confinement between the cell's plates and their non-spherical shapes.
+    rolling_stiffness_N_m: float = 0.0
+    rolling_damping_N_s_m: float = 0.0
+    rolling_friction: float = 0.0
 
 
 @dataclass(frozen=True)

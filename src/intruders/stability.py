@@ -8,6 +8,10 @@
   Technol. 160, 219): ``t_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766)``, G = E / (2 (1 + nu)).
   In 2D, rho is the density the disk's mass implies for a sphere of its radius.
 
+* With rolling resistance (``rolling sds``), the rolling spring k_roll on a disk or sphere of
+  inertia I oscillates with period ``t_roll = 2 pi sqrt(I / (k_roll r^2))``; the bounds use the
+  shorter of t_c and t_roll.
+
 The step must resolve the shortest contact.  We call the step *safe* below ``t_c / 20`` (soft
 bound: a warning is recorded above it, as the integration error grows) and refuse it above
 ``t_c / 5`` (hard bound: velocity-Verlet with so few steps per contact gains energy and loses
@@ -56,14 +60,21 @@ class StepBounds:
 
     contact_time_s: float
     rayleigh_time_s: float
+    rolling_period_s: float
     impact_speed_m_s: float
     soft_limit_s: float
     hard_limit_s: float
     time_step_s: float
 
     @property
+    def limiting_time_s(self) -> float:
+        """The shortest time the step must resolve: Hertz contact or rolling period."""
+        return min(self.contact_time_s, self.rolling_period_s)
+
+    @property
     def steps_per_contact(self) -> float:
-        return self.contact_time_s / self.time_step_s
+        """Steps per the shortest resolved time (Hertz contact or rolling period)."""
+        return self.limiting_time_s / self.time_step_s
 
     @property
     def verdict(self) -> str:
@@ -87,9 +98,14 @@ def step_bounds(model: Model, time_step_s: float | None = None) -> StepBounds:
     t_c = hertz_contact_time_s(mass, r, c.youngs_modulus_Pa, c.poisson_ratio, speed)
     sphere_density = mass / (4.0 / 3.0 * math.pi * r**3)
     t_r = rayleigh_time_s(r, sphere_density, c.youngs_modulus_Pa, c.poisson_ratio)
+    t_roll = math.inf
+    if c.rolling_friction > 0 and c.rolling_stiffness_N_m > 0:
+        inertia = (0.5 if model.dimension == 2 else 0.4) * mass * r * r
+        t_roll = 2 * math.pi * math.sqrt(inertia / (c.rolling_stiffness_N_m * r * r))
+    limit = min(t_c, t_roll)
     return StepBounds(
-        contact_time_s=t_c, rayleigh_time_s=t_r, impact_speed_m_s=speed,
-        soft_limit_s=t_c / SOFT_STEPS_PER_CONTACT, hard_limit_s=t_c / HARD_STEPS_PER_CONTACT,
+        contact_time_s=t_c, rayleigh_time_s=t_r, rolling_period_s=t_roll, impact_speed_m_s=speed,
+        soft_limit_s=limit / SOFT_STEPS_PER_CONTACT, hard_limit_s=limit / HARD_STEPS_PER_CONTACT,
         time_step_s=model.time_step_s if time_step_s is None else time_step_s,
     )
 
@@ -105,5 +121,6 @@ def check_time_step(model: Model) -> StepBounds:
         raise StepRefused(
             f"models.{model.name}.time_step_s = {model.time_step_s:g}: beyond the hard bound "
             f"{bounds.hard_limit_s:.3g} s (Hertz contact time {bounds.contact_time_s:.3g} s of the "
-            f"smallest grains at {bounds.impact_speed_m_s:.2g} m/s / {HARD_STEPS_PER_CONTACT:g})")
+            f"smallest grains at {bounds.impact_speed_m_s:.2g} m/s, rolling period "
+            f"{bounds.rolling_period_s:.3g} s; the shorter / {HARD_STEPS_PER_CONTACT:g})")
     return bounds

@@ -38,7 +38,7 @@ def sweep_model(base: Model, youngs_modulus_Pa: float, steps_per_contact: float,
     """The base model at another stiffness and step (dt = t_c / k), run for ``t_max_s``."""
     contact = dataclasses.replace(base.contact, youngs_modulus_Pa=youngs_modulus_Pa)
     stiff = dataclasses.replace(base, contact=contact)
-    dt = step_bounds(stiff).contact_time_s / steps_per_contact
+    dt = step_bounds(stiff).limiting_time_s / steps_per_contact
     release = dataclasses.replace(base.release, t_max_s=t_max_s, stop_at_rest=False,
                                   snapshot_times_s=())
     name = f"{base.name}__{point_name(youngs_modulus_Pa, steps_per_contact)}"
@@ -159,7 +159,7 @@ def map_products(run_paths: list[str], sweep: dict[str, Any], study: Any, out: A
              "| --- | --- | --- | --- |"]
     for e, dt in last_stable(ds).items():
         row = ds.sel(youngs_modulus=e)
-        t_c = float(row.time_step_s.isel(steps_per_contact=0) * row.steps_per_contact[0])
+        t_c = float(row.time_step_s.isel(steps_per_contact=0) * row.steps_per_contact[0])  # limiting
         statuses = "; ".join(
             f"k={float(k):g}: "
             + ",".join(str(s) for s in row.status.sel(steps_per_contact=k).values)

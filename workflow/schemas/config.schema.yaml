@@ -91,6 +91,9 @@ properties:
             friction: {type: number, minimum: 0}
             wall_friction: {type: number, minimum: 0}
             normal_model: {type: string}
+            rolling_stiffness_N_m: {type: number, minimum: 0}
+            rolling_damping_N_s_m: {type: number, minimum: 0}
+            rolling_friction: {type: number, minimum: 0}
         relax:
           type: object
           additionalProperties: false
