@@ -159,7 +159,8 @@ def map_products(run_paths: list[str], sweep: dict[str, Any], study: Any, out: A
              "| --- | --- | --- | --- |"]
     for e, dt in last_stable(ds).items():
         row = ds.sel(youngs_modulus=e)
-        t_c = float(row.time_step_s.isel(steps_per_contact=0) * row.steps_per_contact[0])  # limiting
+        # the limiting time (contact or rolling) = step x steps per contact, at any k
+        t_c = float(row.time_step_s.isel(steps_per_contact=0) * row.steps_per_contact[0])
         statuses = "; ".join(
             f"k={float(k):g}: "
             + ",".join(str(s) for s in row.status.sel(steps_per_contact=k).values)
