@@ -24,8 +24,9 @@ rule all:
     input:
         # Every relax checkpoint is listed here too, so that all beds relax in parallel
         # instead of one after another (checkpoint .get() in a loop stops at the first).
-        beds_for(STUDY.study_models),
-        expand(RESULTS + "/{model}/dataset.nc", model=STUDY.study_models),
+        beds_for(STUDY.models_in_use),
+        expand(RESULTS + "/{model}/dataset.nc", model=STUDY.models_in_use),
         expand(RESULTS + "/{model}/bed_history.nc",
-               model=sorted({STUDY.models[m].bed_model for m in STUDY.study_models})),
-        [figure_targets(model) for model in STUDY.study_models],
+               model=sorted({STUDY.models[m].bed_model for m in STUDY.models_in_use})),
+        [figure_targets(model) for model in STUDY.models_in_use],
+        RESULTS + "/model_choice.md",

@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from pathlib import Path
 from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
@@ -36,12 +37,23 @@ class Study:
     study_models: tuple[str, ...]
     study_scenes: tuple[str, ...]
     ladder: dict[str, Any] = field(default_factory=dict)
+    #: scenes that run with one model of their own (``model:`` in the scene, or ``auto``):
+    #: scene -> (model, why)
+    scene_models: dict[str, tuple[str, str]] = field(default_factory=dict)
+
+    @property
+    def models_in_use(self) -> tuple[str, ...]:
+        """Study models and the models scenes chose for themselves."""
+        chosen = [m for m, _ in self.scene_models.values() if m not in self.study_models]
+        return (*self.study_models, *dict.fromkeys(chosen))
 
     def runs_for(self, model: str) -> list[tuple[str, int]]:
         """Every (scene, seed) the workflow releases with ``model``: study and ladder."""
         runs: list[tuple[str, int]] = []
-        if model in self.study_models:
-            runs += [(scene, seed) for scene in self.study_scenes for seed in self.seeds]
+        for scene in self.study_scenes:
+            owner = self.scene_models.get(scene, (None, ""))[0]
+            if (owner is None and model in self.study_models) or owner == model:
+                runs += [(scene, seed) for seed in self.seeds]
         if model in self.ladder_models:
             runs += [(scene, seed) for scene in self.ladder["scenes"]
                      for seed in self.ladder["seeds"] if (scene, seed) not in runs]
@@ -56,12 +68,12 @@ class Study:
     @property
     def bed_owners(self) -> tuple[str, ...]:
         """Models whose beds must be prepared (the others borrow them)."""
-        used = {self.models[m].bed_model for m in (*self.study_models, *self.ladder_models)}
+        used = {self.models[m].bed_model for m in (*self.models_in_use, *self.ladder_models)}
         return tuple(sorted(used))
 
     def seeds_for_beds(self, model: str) -> list[int]:
         seeds = set()
-        for user in (*self.study_models, *self.ladder_models):
+        for user in (*self.models_in_use, *self.ladder_models):
             if self.models[user].bed_model == model:
                 seeds |= {seed for _, seed in self.runs_for(user)}
         return sorted(seeds)
@@ -218,8 +230,10 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         if entry not in groups and entry not in scenes:
             raise ConfigError("study.scenes", entry, "names no scene in scenes")
         study_scenes.extend(s for s in groups.get(entry, [entry]) if s not in study_scenes)
+    scene_models = _scene_models(config, groups, study_scenes, models)
     for scene_name in study_scenes:
-        for model_name in study_models:
+        owner = scene_models.get(scene_name, (None, ""))[0]
+        for model_name in [owner] if owner else study_models:
             check_scene(scenes[scene_name], models[model_name])
     sweep = config.get("stability")
     if sweep:
@@ -241,7 +255,46 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         for scene_name in ladder["scenes"]:
             for model_name in (ladder["reference"], *ladder["models"]):
                 check_scene(scenes[scene_name], models[model_name])
-    return Study(models, scenes, seeds, study_models, tuple(study_scenes), ladder)
+    return Study(models, scenes, seeds, study_models, tuple(study_scenes), ladder, scene_models)
+
+
+def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_scenes: list[str],
+                  models: dict[str, Model]) -> dict[str, tuple[str, str]]:
+    """Models that scenes ask for: a named one, or ``auto`` (the ladder's data decides)."""
+    chosen: dict[str, tuple[str, str]] = {}
+    for entry, spec in config.get("scenes", {}).items():
+        wanted = spec.get("model")
+        if wanted is None:
+            continue
+        for scene in groups[entry]:
+            if scene not in study_scenes:
+                continue
+            if wanted != "auto":
+                if wanted not in models:
+                    raise ConfigError(f"scenes.{entry}.model", wanted, "names no model")
+                chosen[scene] = (wanted, f"scenes.{entry}.model names it")
+                continue
+            tolerance = spec.get("tolerance")
+            if tolerance is None:
+                raise ConfigError(f"scenes.{entry}.tolerance", None, "model: auto needs one")
+            table_path = Path((config.get("ladder") or {}).get(
+                "table", "studies/ladder/speed_accuracy.nc"))
+            if not table_path.exists():
+                raise ConfigError(f"scenes.{entry}.model", "auto",
+                                  f"needs the ladder's table {table_path}: run `snakemake ladder`")
+            import xarray as xr  # noqa: PLC0415
+
+            from intruders.ladder import select_model  # noqa: PLC0415
+
+            with xr.open_dataset(table_path) as table:
+                pick, why = select_model(table.load(), float(tolerance), scene)
+            if pick is None:
+                raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
+            if pick not in models:
+                raise ConfigError(f"scenes.{entry}.model", "auto",
+                                  f"the ladder picked {pick}, which config.yaml no longer has")
+            chosen[scene] = (pick, f"auto at tolerance {tolerance:g}: {why}")
+    return chosen
 
 
 def config_hash(*parts: Any) -> str:

@@ -126,10 +126,15 @@ def select_model(table: xr.Dataset, tolerance: float,
         errors = table.error
         basis = "its worst nRMSE on dx and dz over the ladder scenes"
     ranked = sorted(table.model.values, key=lambda m: float(table.cpu_s_per_run.sel(model=m)))
+    reference = table.attrs.get("reference")
     for name in ranked:
         err = float(errors.sel(model=name))
         if err <= tolerance:
             cost = float(table.cpu_s_per_run.sel(model=name))
+            if str(name) == reference:
+                return str(name), (f"no model cheaper than the reference qualifies ({basis} "
+                                   f"above {tolerance:g} for all); the reference itself "
+                                   f"({cost:.0f} CPU s per run)")
             return str(name), (f"cheapest model ({cost:.0f} CPU s per run) with {basis} = "
                                f"{err:.3f} <= tolerance {tolerance:g}")
     best = str(table.model.values[int(np.nanargmin(errors.values))])

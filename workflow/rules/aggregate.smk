@@ -10,3 +10,17 @@ rule aggregate:
         RESULTS + "/logs/{model}/aggregate.log",
     script:
         "../scripts/aggregate.py"
+
+
+rule model_choice:
+    """Which model runs each scene of the study, and why (``model: auto`` asks the ladder)."""
+    output:
+        RESULTS + "/model_choice.md",
+    params:
+        rows=[(scene, *STUDY.scene_models.get(scene, (", ".join(STUDY.study_models),
+                                                       "the study's models")))
+              for scene in STUDY.study_scenes],
+    run:
+        lines = ["| scene | model | why |", "| --- | --- | --- |"]
+        lines += [f"| {scene} | {model} | {why} |" for scene, model, why in params.rows]
+        Path(output[0]).write_text("\n".join(lines) + "\n")

@@ -55,7 +55,7 @@ def run_hash(wildcards):
 
 def figure_targets(model):
     """The figures a model's study can draw, given which scenes it has."""
-    scenes = set(STUDY.study_scenes)
+    scenes = {scene for scene, _ in STUDY.runs_for(model) if scene in STUDY.study_scenes}
     out = [f"{RESULTS}/{model}/figures/figS1_bed.png", f"{RESULTS}/{model}/report.md"]
     if "twins" in scenes:
         out += [f"{RESULTS}/{model}/figures/fig{n}_{q}.png"

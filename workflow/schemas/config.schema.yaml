@@ -34,6 +34,7 @@ properties:
     properties:
       reference: {type: string}
       reference_dataset: {type: string}
+      table: {type: string}
       default_tolerance: {$ref: "#/definitions/positive"}
       models: {type: array, items: {type: string}, minItems: 1}
       scenes: {type: array, items: {type: string}, minItems: 1}
@@ -138,6 +139,8 @@ properties:
         count: {type: integer, minimum: 1}
         labels: {type: array, items: {type: string}}
         rigid: {type: boolean}
+        model: {type: string, description: "a model name, or auto (the ladder decides)"}
+        tolerance: {$ref: "#/definitions/positive"}
         density_factor: {$ref: "#/definitions/positive"}
         intruder:
           type: object

@@ -1,0 +1,97 @@
+"""Speed against accuracy: errors, the Pareto front and the choice of a model by data."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from intruders.config import ConfigError, load_study
+from intruders.ladder import pareto_front, select_model, speed_accuracy_table
+from intruders.stability_sweep import normalised_rmse
+
+TIME = np.linspace(0.0, 0.5, 51)
+
+
+def fake_dataset(scale: float, cpu: float, seeds: int = 3, noise: float = 0.0) -> xr.Dataset:
+    """A model whose dx(t) is `scale` times the reference shape, with seed scatter `noise`."""
+    rng = np.random.default_rng(0)
+    shape = (1, seeds, 2, TIME.size)
+    base = np.tanh(TIME / 0.1)[None, None, None, :] * np.array([0.02, 0.05])[None, None, :, None]
+    dx = scale * base + noise * rng.standard_normal(shape)
+    ds = xr.Dataset(
+        {"dx_m": (("scene", "seed", "intruder", "time"), dx),
+         "dz_m": (("scene", "seed", "intruder", "time"), -3 * dx),
+         "dtheta_rad": (("scene", "seed", "intruder", "time"), 2 * dx),
+         "run_status": (("scene", "seed"), np.full((1, seeds), "ok")),
+         "intruder_label": (("scene", "intruder"), np.array([["NearTwin", "FarTwin"]])),
+         "run_benchmark_cpu_s": (("scene", "seed"), np.full((1, seeds), cpu)),
+         "run_particles": (("scene", "seed"), np.full((1, seeds), 1000.0))},
+        coords={"scene": ["twins"], "seed": np.arange(1, seeds + 1), "intruder": [0, 1],
+                "time": TIME})
+    return ds
+
+
+@pytest.fixture()
+def table() -> xr.Dataset:
+    datasets = {"ref": fake_dataset(1.0, 1000.0, noise=0.001), "good": fake_dataset(0.95, 100.0),
+                "cheap_bad": fake_dataset(0.5, 10.0), "slow_bad": fake_dataset(0.8, 500.0)}
+    return speed_accuracy_table(datasets, "ref", ["twins"])
+
+
+def test_normalised_rmse_is_relative_to_the_reference_maximum():
+    ref = np.array([0.0, 1.0, 2.0])
+    assert normalised_rmse(ref + 0.2, ref) == pytest.approx(0.1)
+
+
+def test_errors_scale_with_the_deviation_and_the_reference_scores_zero(table):
+    err = table.error
+    shape_rms = np.sqrt(np.mean(np.tanh(TIME / 0.1) ** 2))  # nRMSE of (1 - scale) * shape
+    assert float(err.sel(model="ref")) == pytest.approx(0.0, abs=1e-12)
+    assert float(err.sel(model="good")) == pytest.approx(0.05 * shape_rms, abs=0.01)
+    assert float(err.sel(model="cheap_bad")) == pytest.approx(0.5 * shape_rms, abs=0.02)
+    assert float(table.speedup.sel(model="good")) == pytest.approx(10.0)
+    assert np.all(table.noise_floor > 0)
+
+
+def test_pareto_front_drops_dominated_models(table):
+    front = [str(table.model.values[i]) for i in pareto_front(table.cpu_s_per_run.values,
+                                                             table.error.values)]
+    assert front == ["cheap_bad", "good", "ref"]  # slow_bad is worse and dearer than good
+
+
+def test_selection_picks_the_cheapest_model_within_tolerance(table):
+    assert select_model(table, 0.1)[0] == "good"
+    assert select_model(table, 0.6)[0] == "cheap_bad"
+    pick, why = select_model(table, 1e-6)
+    assert pick == "ref" and "no model cheaper than the reference" in why
+
+
+def test_selection_says_when_nothing_qualifies(table):
+    table = table.drop_sel(model="ref")
+    pick, why = select_model(table, 0.01)
+    assert pick is None and "no model" in why and "good" in why
+
+
+def test_scene_with_model_auto_takes_the_ladder_choice(default_config, table, tmp_path):
+    path = tmp_path / "table.nc"
+    renamed = table.assign_coords(model=["2dn_ref", "2dn", "2dn_soft", "2dn_coarse_step"])
+    renamed.attrs["reference"] = "2dn_ref"
+    renamed.to_netcdf(path)
+    default_config["ladder"]["table"] = str(path)
+    default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)
+    study = load_study(default_config, check_engine=False)
+    model, why = study.scene_models["twins"]
+    assert model == "2dn" and "tolerance 0.1" in why
+    assert ("twins", 1) in study.runs_for("2dn")
+    assert ("twins", 1) not in study.runs_for("2d")
+    default_config["scenes"]["twins"]["tolerance"] = 1e-9
+    model, why = load_study(default_config, check_engine=False).scene_models["twins"]
+    assert model == "2dn_ref" and "no model cheaper" in why
+
+
+def test_model_auto_without_a_ladder_table_is_a_clear_error(default_config, tmp_path):
+    default_config["ladder"]["table"] = str(tmp_path / "missing.nc")
+    default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)
+    with pytest.raises(ConfigError, match="run `snakemake ladder`"):
+        load_study(default_config, check_engine=False)
