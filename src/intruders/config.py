@@ -10,8 +10,8 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from pathlib import Path
 from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
 from intruders.models import NORMAL_MODELS, Model, model_from_dict, resolve_model_dict
