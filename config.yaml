@@ -70,6 +70,21 @@ models:
     bed_from: 2dn
     release: {stop_at_rest: false, t_max_s: 0.5}
 
+  # The paper's model as written: 3D spheres in the 47.5 x 5.3 cm cell, ~1e5 grains (they fill
+  # 31 cm), E = 5 GPa, dt = 5.6e-7 s.  That step is beyond our hard bound (3.5 steps per Hertz
+  # contact of the smallest grains), so the model opts out of the refusal and records it.  For a
+  # cluster: `snakemake --profile profiles/slurm --config 'study={models: [paper]}'`.  Its 3D
+  # release (intruders as rigid 1 mm shells) is not implemented yet: beds only.
+  paper:
+    dimension: 3
+    time_step_s: 5.6e-7
+    enforce_step_bound: false
+    container: {width_m: 0.475, height_m: 0.60, thickness_m: 0.053}
+    bed: {fill_height_m: 0.31, radius_min_m: 0.001, radius_max_m: 0.00325,
+          density_kg_m3: 14.0, batch_band_height_m: 0.05}
+    contact: {youngs_modulus_Pa: 5.0e+9, poisson_ratio: 0.2857142857, restitution: 0.1,
+              friction: 0.5, wall_friction: 0.5}
+
 # Stability study (`snakemake --cores 2 stability`): the scene released at every (E, k) point,
 # with the step dt = t_c / k set from the Hertz contact time t_c of the smallest grains.
 stability:

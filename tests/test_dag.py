@@ -6,6 +6,7 @@ import re
 import subprocess
 
 import pytest
+import yaml
 
 from intruders.config import load_study
 
@@ -48,3 +49,15 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     # relax is a checkpoint: its jobs are announced as such, and snakemake says the DAG may grow
     assert result.stdout.count("checkpoint relax:") == n_models * n_seeds
     assert "involves checkpoint jobs" in result.stdout
+
+
+def test_paper_model_dry_runs_through_the_slurm_profile(root, snakemake_cmd, clean_env, tmp_path):
+    result = subprocess.run(
+        snakemake_cmd + ["-n", "--profile", "profiles/slurm", "--config",
+                         "study={models: [paper], scenes: [twins]}", f"results_dir={tmp_path}"],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    counts = job_stats(result.stdout)
+    seeds = load_study(yaml.safe_load((root / "config.yaml").read_text()), check_engine=False).seeds
+    assert counts["prepare_bed"] == counts["relax"] == len(seeds)
+    assert "paper/beds/seed1/poured.data" in result.stdout

@@ -115,6 +115,9 @@ class Model:
     time_step_s: float = 2.0e-6
     #: name of the model whose relaxed beds this one releases on (same grains and container)
     bed_from: str | None = None
+    #: refuse to run beyond the analytic hard bound on the step (``intruders.stability``); the
+    #: paper's model sets it false to run as written, and records its verdict
+    enforce_step_bound: bool = True
     container: Container = field(default_factory=Container)
     bed: Bed = field(default_factory=Bed)
     contact: Contact = field(default_factory=Contact)
@@ -214,6 +217,6 @@ def model_from_dict(name: str, data: dict[str, Any]) -> Model:
             values = {k: tuple(v) if isinstance(v, list) else v
                       for k, v in value.items() if k in allowed}
             kwargs[key] = section(**values)
-        elif key in ("dimension", "time_step_s", "bed_from"):
+        elif key in ("dimension", "time_step_s", "bed_from", "enforce_step_bound"):
             kwargs[key] = value
     return Model(**kwargs)

@@ -115,9 +115,10 @@ class StepRefused(ValueError):
 
 
 def check_time_step(model: Model) -> StepBounds:
-    """Refuse a step beyond the hard bound (before any simulation); return the bounds."""
+    """Refuse a step beyond the hard bound (before any simulation) unless the model opts out
+    (``enforce_step_bound: false``, recorded as the run's ``step_verdict``); return the bounds."""
     bounds = step_bounds(model)
-    if bounds.verdict == "refused":
+    if bounds.verdict == "refused" and model.enforce_step_bound:
         raise StepRefused(
             f"models.{model.name}.time_step_s = {model.time_step_s:g}: beyond the hard bound "
             f"{bounds.hard_limit_s:.3g} s (Hertz contact time {bounds.contact_time_s:.3g} s of the "

@@ -57,6 +57,7 @@ properties:
       properties:
         extends: {type: string}
         bed_from: {type: string}
+        enforce_step_bound: {type: boolean}
         steps_per_contact: {$ref: "#/definitions/positive"}
         dimension: {type: integer, enum: [2, 3]}
         time_step_s: {$ref: "#/definitions/positive"}
