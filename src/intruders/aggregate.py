@@ -69,7 +69,13 @@ def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
          for name, (u, ln) in VARIABLES.items()},
         coords={"scene": scenes, "seed": seeds, "intruder": np.arange(n_intruders),
                 "time": ("time", time, {"units": "s", "long_name": "time since release"})},
-        attrs={"model": model, "featureType": "trajectory", "Conventions": "CF-1.10",
+        attrs={"title": f"Intruders released near a wall into a granular bed: model {model}",
+               "source": "intruders workflow (Snakemake + LAMMPS), after Espinosa et al., "
+                         "Granular Matter 24:39 (2022)",
+               "comment": "x from the near wall, z up from the floor, theta clockwise positive; "
+                          "dims scene x seed x intruder x time; *_mean/*_std over seeds of runs "
+                          "with run_status ok (std with ddof=1)",
+               "model": model, "featureType": "trajectory", "Conventions": "CF-1.10",
                "lammps_version": runs[0].attrs.get("lammps_version", ""),
                "git_revision": runs[0].attrs.get("git_revision", "")},
     )

@@ -59,8 +59,44 @@ class Samples:
         for name, value in arrays.items():
             self.values[name].append(np.asarray(value, dtype=float))
 
-    def as_arrays(self) -> dict[str, np.ndarray]:
-        return {name: np.array(v) for name, v in self.values.items()}
+    def as_arrays(self, n_intruders: int) -> dict[str, np.ndarray]:
+        """Arrays (time, intruder), well shaped even if a run failed before its first sample."""
+        return {name: np.array(v, dtype=float).reshape(len(self.time_s), n_intruders)
+                for name, v in self.values.items()}
+
+
+@dataclass
+class Placement:
+    """Where a scene's intruders start on a given bed, and what was removed to put them there."""
+
+    surface_m: float
+    centers: list[tuple[float, float]]
+    radii: list[float]
+    removed: int
+    first_id: int
+
+
+def place_intruders(sim: Simulation, model: Model, scene: Scene,
+                    rigid_file: Path) -> Placement:
+    """Find the free surface under the scene, remove overlapped grains, create the intruders."""
+    axis = model.vertical_axis
+    particles = sim.particles()
+    span = (min(i.x0_m for i in scene.intruders),
+            max(i.x0_m + 2 * i.radius_m for i in scene.intruders))
+    surface = surface_height_m(particles, model, span)
+    centers = [(i.center_x_m, i.center_z_m(surface)) for i in scene.intruders]
+    radii = [i.radius_m for i in scene.intruders]
+    masses = [i.mass_kg for i in scene.intruders]
+    doomed = overlapping_grains(particles.positions[:, [0, axis]], particles.radii, centers, radii)
+    sim.commands(delete_commands([int(particles.ids[k]) for k in doomed]))
+    # create_atoms numbers new atoms from the largest id left after the deletion
+    first_id = int(sim.particles().ids.max()) + 1
+    sim.commands(intruder_commands(model, first_id, centers, radii, masses))
+    if scene.rigid:
+        rigid_file.write_text(rigid_body_infile(model, centers, radii, masses,
+                                                [i.length_m for i in scene.intruders]))
+        sim.commands(rigid_body_commands(model, str(rigid_file)))
+    return Placement(surface, centers, radii, len(doomed), first_id)
 
 
 def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
@@ -81,26 +117,11 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
     axis = model.vertical_axis
     with Simulation(log_path) as sim:
         sim.commands(read_bed_commands(model, str(bed_path)) + interaction_commands(model))
-        particles = sim.particles()
-        span = (min(i.x0_m for i in scene.intruders),
-                max(i.x0_m + 2 * i.radius_m for i in scene.intruders))
-        surface = surface_height_m(particles, model, span)
-        centers = [(i.center_x_m, i.center_z_m(surface)) for i in scene.intruders]
-        radii = [i.radius_m for i in scene.intruders]
-        plane = particles.positions[:, [0, axis]]
-        doomed = overlapping_grains(plane, particles.radii, centers, radii)
-        sim.commands(delete_commands([int(particles.ids[k]) for k in doomed]))
-        # create_atoms numbers new atoms from the largest id left after the deletion
-        first_id = int(sim.particles().ids.max()) + 1
-        sim.commands(intruder_commands(model, first_id, centers, radii,
-                                       [i.mass_kg for i in scene.intruders]))
-        if scene.rigid:
-            infile = Path(log_path or output_path).with_suffix(".rigid")
-            infile.write_text(rigid_body_infile(model, centers, radii,
-                                                [i.mass_kg for i in scene.intruders],
-                                                [i.length_m for i in scene.intruders]))
-            sim.commands(rigid_body_commands(model, str(infile)))
-        intruder_ids = np.arange(first_id, first_id + len(centers))
+        bed_mass = float(np.sum(sim.particles().masses))
+        placed = place_intruders(sim, model, scene, Path(log_path or output_path).with_suffix(
+            ".rigid"))
+        centers, radii = placed.centers, placed.radii
+        intruder_ids = np.arange(placed.first_id, placed.first_id + len(centers))
         pending_snapshots = sorted(rel.snapshot_times_s) if snapshot_dir is not None else []
         if snapshot_dir is not None:
             Path(snapshot_dir).mkdir(parents=True, exist_ok=True)
@@ -108,7 +129,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 sim.commands(dump_commands(str(Path(snapshot_dir) / "movie.dump"),
                                            model.steps(rel.movie_interval_s)))
         start_atoms = sim.natoms
-        total_mass = float(np.sum(particles.masses)) + sum(i.mass_kg for i in scene.intruders)
+        total_mass = bed_mass + sum(i.mass_kg for i in scene.intruders)
         energy_cap = total_mass * GRAVITY_M_S2 * model.container.height_m
         steps_per_sample = model.steps(rel.sample_interval_s)
         samples = Samples()
@@ -117,10 +138,9 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         max_overlap = 0.0
         steps_since_release = 0
         while True:
-            if steps_since_release:
-                p = sim.particles()
-            else:
-                p = particles_with_intruders(sim)
+            if not steps_since_release:
+                sim.run(0)  # sets up the fixes that act on the new intruders
+            p = sim.particles()
             rows = np.searchsorted(p.ids, intruder_ids)
             found = (rows < len(p.ids)) & (p.ids[np.minimum(rows, len(p.ids) - 1)] == intruder_ids)
             t = steps_since_release * model.time_step_s
@@ -178,13 +198,14 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         engine_cpu = sim.engine_cpu_s
         steps = sim.steps_run
         natoms = sim.natoms
-    arrays = samples.as_arrays()
+    arrays = samples.as_arrays(len(centers))
     attrs = {
         "scene": scene.name, "model": model.name, "seed": seed, "status": state.status,
         "status_detail": state.detail, "stop_reason": state.stop_reason,
         "steps": steps, "time_step_s": model.time_step_s,
         "cpu_s": time.process_time() - cpu_start, "engine_cpu_s": engine_cpu,
-        "particles": natoms, "grains_removed": len(doomed), "surface_height_m": surface,
+        "particles": natoms, "grains_removed": placed.removed,
+        "surface_height_m": placed.surface_m,
         "rigid": int(scene.rigid), "max_overlap_fraction": max_overlap,
         "contact_time_s": bounds.contact_time_s, "rayleigh_time_s": bounds.rayleigh_time_s,
         "step_verdict": bounds.verdict, **(extra_attrs or {}),
@@ -195,9 +216,3 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                      mass_kg=np.array([i.mass_kg for i in scene.intruders]), attrs=attrs)
     write_atomic(ds, output_path)
     return attrs
-
-
-def particles_with_intruders(sim: Simulation):  # noqa: ANN201
-    """Particles right after the intruders were created (a zero-step run sets up the fixes)."""
-    sim.run(0)
-    return sim.particles()
