@@ -27,8 +27,10 @@ models:
               friction: 0.5, wall_friction: 0.5, rolling_friction: 1.0,
               rolling_stiffness_N_m: 1.0e+4, rolling_damping_N_s_m: 0.0}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
+    # at rest: every intruder slower than 1 cm/s (centre speed + |omega| R) for 50 ms after 0.2 s;
+    # resting intruders in a 2D bed still jitter at a few mm/s, so 2 mm/s was never reached
     release: {t_max_s: 0.8, sample_interval_s: 1.0e-3, stop_at_rest: true,
-              rest_speed_m_s: 2.0e-3, rest_hold_s: 0.05, t_min_s: 0.2}
+              rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2}
 
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
   # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the

@@ -43,9 +43,14 @@ def beds_for(models):
             for owner in owners for seed in STUDY.seeds_for_beds(owner)]
 
 
+BED_PARTS = ("dimension", "time_step_s", "container", "bed", "contact", "relax", "engine")
+
+
 def model_hash(wildcards):
-    """Hash of the resolved model: a changed model re-runs its jobs (params rerun trigger)."""
-    return config_hash(asdict(STUDY.models[wildcards.model]))
+    """Hash of what makes a model's bed: changing it re-runs the bed (params rerun trigger);
+    release settings are left out, so changing them re-runs the releases only."""
+    model = asdict(STUDY.models[wildcards.model])
+    return config_hash({part: model[part] for part in BED_PARTS})
 
 
 def run_hash(wildcards):
