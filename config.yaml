@@ -95,7 +95,7 @@ stability:
   seeds: [1, 2]
   youngs_modulus_Pa: [5.0e+6, 5.0e+7, 5.0e+8]
   steps_per_contact: [20, 10, 5, 3, 2]
-  t_max_s: 0.2
+  t_max_s: 0.15
 
 ladder:
   reference: 2dn_ref
