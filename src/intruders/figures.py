@@ -286,8 +286,16 @@ def speed_accuracy_chart(table: xr.Dataset, front: Sequence[int], path_png: str 
     low = np.nanmin([floor, positive.min() if positive.size else 1e-3]) / 3
     if np.isfinite(floor):
         ax.axhspan(low, floor, color="0.85", label="noise floor (reference seed scatter)")
+    failed_y = 2 * np.nanmax(positive) if positive.size else 1.0
     for i, name in enumerate(table.model.values):
         is_ref = str(name) == table.attrs.get("reference")
+        if not np.isfinite(cost[i]):
+            continue
+        if not np.isfinite(error[i]):  # every run of the model failed: no error to measure
+            ax.scatter(cost[i], failed_y, s=70, marker="X", color="tab:red", zorder=3)
+            ax.annotate(f"{name} (runs failed)", (cost[i], failed_y), textcoords="offset points",
+                        xytext=(6, 4), fontsize=8, color="tab:red")
+            continue
         y = error[i] if error[i] > 0 else low * 1.5
         ax.scatter(cost[i], y, s=90 if is_ref else 60, marker="*" if is_ref else "o",
                    color="gold" if is_ref else "tab:blue", edgecolor="black", zorder=3)

@@ -53,6 +53,8 @@ def scene_error(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
     mod = _on_grid(mod_mean, time)
     errors, floors = [], []
     n_seeds = int((reference_ds.run_status.sel(scene=scene) == "ok").sum())
+    if not (model_ds.run_status.sel(scene=scene) == "ok").any():
+        return float("nan"), float("nan")  # every run failed: no error, the status says why
     for k in range(ref.shape[0]):
         scale = np.nanmax(np.abs(ref[k]))
         if not np.isfinite(scale) or scale == 0:
@@ -73,8 +75,10 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     floor = np.full((len(scenes), len(QUANTITIES)), np.nan)
     cost = np.full(len(models), np.nan)
     particles = np.full(len(models), np.nan)
+    ok_fraction = np.full(len(models), np.nan)
     for i, name in enumerate(models):
         ds = datasets[name]
+        ok_fraction[i] = float((ds.run_status.sel(scene=scenes) == "ok").mean())
         cost[i] = float(np.nanmean(ds["run_benchmark_cpu_s"].sel(scene=scenes).values))
         particles[i] = float(np.nanmean(ds["run_particles"].sel(scene=scenes).values))
         for j, scene in enumerate(scenes):
@@ -90,6 +94,7 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
                             {"long_name": "nRMSE expected from seed-to-seed scatter alone"}),
             "cpu_s_per_run": ("model", cost, {"units": "s", "long_name": "CPU s per release"}),
             "particles": ("model", particles, {"long_name": "mean particle count of a run"}),
+            "ok_fraction": ("model", ok_fraction, {"long_name": "share of runs that ended ok"}),
         },
         coords={"model": models, "scene": scenes, "quantity": list(QUANTITIES)},
         attrs={"reference": reference},
@@ -158,14 +163,16 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     write_atomic(table, out.table)
     speed_accuracy_chart(table, front, out.png)
     lines = [f"# Speed against accuracy (reference `{reference}`)", "",
-             "| model | CPU s per run | speed-up | particles | nRMSE dx | nRMSE dz | nRMSE dθ "
-             "| worst dx/dz | Pareto |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| model | CPU s per run | speed-up | particles | runs ok | nRMSE dx | nRMSE dz "
+             "| nRMSE dθ | worst dx/dz | Pareto |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for m in table.model.values:
         row = table.sel(model=m)
         mean = row.nrmse.mean("scene")
         lines.append(
             f"| {m} | {float(row.cpu_s_per_run):.0f} | {float(row.speedup):.1f} | "
-            f"{float(row.particles):.0f} | {float(mean.sel(quantity='dx')):.3f} | "
+            f"{float(row.particles):.0f} | {float(row.ok_fraction):.0%} | "
+            f"{float(mean.sel(quantity='dx')):.3f} | "
             f"{float(mean.sel(quantity='dz')):.3f} | {float(mean.sel(quantity='dtheta')):.3f} | "
             f"{float(row.error):.3f} | {'yes' if bool(row.on_pareto_front) else ''} |")
     floor = table.noise_floor.mean("scene")
