@@ -25,7 +25,8 @@ def fake_dataset(scale: float, cpu: float, seeds: int = 3, noise: float = 0.0) -
          "dtheta_rad": (("scene", "seed", "intruder", "time"), 2 * dx),
          "run_status": (("scene", "seed"), np.full((1, seeds), "ok")),
          "intruder_label": (("scene", "intruder"), np.array([["NearTwin", "FarTwin"]])),
-         "run_benchmark_cpu_s": (("scene", "seed"), np.full((1, seeds), cpu)),
+         "run_cpu_s": (("scene", "seed"), np.full((1, seeds), cpu)),
+         "run_benchmark_cpu_s": (("scene", "seed"), np.full((1, seeds), cpu * 1.1)),
          "run_particles": (("scene", "seed"), np.full((1, seeds), 1000.0))},
         coords={"scene": ["twins"], "seed": np.arange(1, seeds + 1), "intruder": [0, 1],
                 "time": TIME})

@@ -5,7 +5,10 @@ ensemble-mean q(t) against the reference's, over the reference's time span, divi
 |q| of the reference (the paper's supplement), averaged over the scene's intruders.  Noise floor:
 the same measure expected from seed-to-seed scatter alone, sqrt(mean_t(std_ref^2) * 2 / n_seeds)
 over the same scale, i.e. what two independent n-seed ensembles of the reference would differ by.
-Cost: CPU seconds per release run, from Snakemake ``benchmark:`` files (``cpu_time``).
+Cost: CPU seconds per release run, measured in the release process itself (``time.process_time``,
+LAMMPS runs in-process), beside the ``cpu_time`` of the Snakemake ``benchmark:`` files.  The latter
+is sampled by psutil at intervals and stalled at about 15 s for jobs that were shorter (measured
+here), so it is kept as a cross-check, not as the cost.
 """
 
 from __future__ import annotations
@@ -74,12 +77,15 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     error = np.full((len(models), len(scenes), len(QUANTITIES)), np.nan)
     floor = np.full((len(scenes), len(QUANTITIES)), np.nan)
     cost = np.full(len(models), np.nan)
+    bench_cost = np.full(len(models), np.nan)
     particles = np.full(len(models), np.nan)
     ok_fraction = np.full(len(models), np.nan)
     for i, name in enumerate(models):
         ds = datasets[name]
         ok_fraction[i] = float((ds.run_status.sel(scene=scenes) == "ok").mean())
-        cost[i] = float(np.nanmean(ds["run_benchmark_cpu_s"].sel(scene=scenes).values))
+        cost[i] = float(np.nanmean(ds["run_cpu_s"].sel(scene=scenes).values))
+        if "run_benchmark_cpu_s" in ds:
+            bench_cost[i] = float(np.nanmean(ds["run_benchmark_cpu_s"].sel(scene=scenes).values))
         particles[i] = float(np.nanmean(ds["run_particles"].sel(scene=scenes).values))
         for j, scene in enumerate(scenes):
             for q, quantity in enumerate(QUANTITIES):
@@ -93,6 +99,8 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
             "noise_floor": (("scene", "quantity"), floor,
                             {"long_name": "nRMSE expected from seed-to-seed scatter alone"}),
             "cpu_s_per_run": ("model", cost, {"units": "s", "long_name": "CPU s per release"}),
+            "benchmark_cpu_s_per_run": ("model", bench_cost, {
+                "units": "s", "long_name": "CPU s per release job, Snakemake benchmark"}),
             "particles": ("model", particles, {"long_name": "mean particle count of a run"}),
             "ok_fraction": ("model", ok_fraction, {"long_name": "share of runs that ended ok"}),
         },
