@@ -34,11 +34,14 @@ models:
 
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
   # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the
-  # wall), so that the whole ladder fits this machine; 2dn is the default physics in that cell.
+  # wall) and 0.5 s of release, so that the whole ladder fits this machine; 2dn is the default
+  # physics in that cell.  (A rung without the stop-at-rest rule is not on it: in these beds
+  # resting intruders jitter above the rest threshold, so the rule rarely fires.)
   2dn:
     extends: 2d
     container: {width_m: 0.25}
     bed: {fill_height_m: 0.25}
+    release: {t_max_s: 0.5}
   # Reference: the most faithful 2D model affordable here: 10x stiffer contacts (E = 0.5 GPa,
   # closer to the paper's 5 GPa) and 20 steps per Hertz contact of the smallest grains.
   2dn_ref:
@@ -66,12 +69,6 @@ models:
     extends: 2dn
     bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
     steps_per_contact: 20
-  # The default without the stop-at-rest rule: what early stopping saves, and what it costs.
-  2dn_full_time:
-    extends: 2dn
-    bed_from: 2dn
-    release: {stop_at_rest: false, t_max_s: 0.5}
-
   # The paper's model as written: 3D spheres in the 47.5 x 5.3 cm cell, ~1e5 grains (they fill
   # 31 cm), E = 5 GPa, dt = 5.6e-7 s.  That step is beyond our hard bound (3.5 steps per Hertz
   # contact of the smallest grains), so the model opts out of the refusal and records it.  For a
@@ -99,7 +96,7 @@ stability:
 
 ladder:
   reference: 2dn_ref
-  models: [2dn, 2dn_soft, 2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains, 2dn_full_time]
+  models: [2dn, 2dn_soft, 2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]
   default_tolerance: 0.1
