@@ -102,7 +102,7 @@ def surface_height_m(particles: Particles, model: Model,
 
 @dataclass
 class BedState:
-    """What a relaxed (or poured) bed looks like; written beside its restart file."""
+    """What a relaxed (or poured) bed looks like; written beside its LAMMPS data file."""
 
     model: str
     seed: int

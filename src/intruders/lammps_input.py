@@ -111,7 +111,7 @@ def write_bed_commands(data_path: str) -> list[str]:
 def interaction_commands(model: Model) -> list[str]:
     """Neighbour lists, contacts, container walls, gravity, integration and time step.
 
-    Used after ``create_box`` and after ``read_restart`` alike, so every stage has the same physics.
+    Used after ``create_box`` and after ``read_data`` alike, so every stage has the same physics.
     ``neighbor multi`` keeps the neighbour search cheap despite intruders ten times the grains.
     """
     c = model.container
