@@ -99,7 +99,8 @@ ladder:
   models: [2dn, 2dn_soft, 2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]
-  default_tolerance: 0.1
+  # at least the noise floor: with two seeds, errors below ~0.12 cannot be told from seed scatter
+  default_tolerance: 0.15
   # committed copy of the reference's ladder dataset (provenance in its attributes)
   reference_dataset: studies/ladder/2dn_ref_dataset.nc
 

@@ -68,6 +68,11 @@ def test_selection_picks_the_cheapest_model_within_tolerance(table):
     assert pick == "ref" and "no model cheaper than the reference" in why
 
 
+def test_a_model_with_failed_runs_never_qualifies(table):
+    table["ok_fraction"] = table.ok_fraction.where(table.model != "good", 0.5)
+    assert select_model(table, 0.1)[0] == "ref"
+
+
 def test_selection_says_when_nothing_qualifies(table):
     table = table.drop_sel(model="ref")
     pick, why = select_model(table, 0.01)

@@ -130,7 +130,8 @@ def select_model(table: xr.Dataset, tolerance: float,
     """The cheapest model whose measured error is within ``tolerance``, and why.
 
     With a scene of the ladder, its own worst nRMSE on dx and dz counts; otherwise the worst over
-    all ladder scenes.  Returns (None, reason) when no model qualifies.
+    all ladder scenes.  Models with failed runs never qualify.  Returns (None, reason) when no
+    model qualifies.
     """
     if scene is not None and scene in table.scene.values:
         errors = table.nrmse.sel(scene=scene, quantity=["dx", "dz"]).max("quantity")
@@ -142,6 +143,8 @@ def select_model(table: xr.Dataset, tolerance: float,
     reference = table.attrs.get("reference")
     for name in ranked:
         err = float(errors.sel(model=name))
+        if "ok_fraction" in table and float(table.ok_fraction.sel(model=name)) < 1.0:
+            continue  # a model some of whose runs failed does not qualify, whatever its error
         if err <= tolerance:
             cost = float(table.cpu_s_per_run.sel(model=name))
             if str(name) == reference:
