@@ -297,15 +297,19 @@ def speed_accuracy_chart(table: xr.Dataset, front: Sequence[int], path_png: str 
                         xytext=(6, 4), fontsize=8, color="tab:red")
             continue
         y = error[i] if error[i] > 0 else low * 1.5
+        ok = float(table.ok_fraction.values[i]) if "ok_fraction" in table else 1.0
+        note = " (reference)" if is_ref else ("" if ok >= 1 else f" ({ok:.0%} of runs ok)")
         ax.scatter(cost[i], y, s=90 if is_ref else 60, marker="*" if is_ref else "o",
-                   color="gold" if is_ref else "tab:blue", edgecolor="black", zorder=3)
-        ax.annotate(f"{name}" + (" (reference)" if is_ref else ""), (cost[i], y),
-                    textcoords="offset points", xytext=(6, 4), fontsize=8)
+                   color="gold" if is_ref else ("tab:blue" if ok >= 1 else "white"),
+                   edgecolor="black" if ok >= 1 else "tab:red", zorder=3)
+        ax.annotate(f"{name}{note}", (cost[i], y), textcoords="offset points", xytext=(6, 4),
+                    fontsize=8, color="black" if ok >= 1 else "tab:red")
     ax.plot(cost[list(front)], [error[i] if error[i] > 0 else low * 1.5 for i in front], "-",
             color="tab:red", lw=1, label="Pareto front", zorder=2)
     ax.set(xscale="log", yscale="log", xlabel="CPU seconds per release run",
            ylabel="worst nRMSE of mean Δx, Δz against the reference")
-    ax.legend(frameon=False, fontsize=8, loc="upper right")
-    ax.set_title("speed against accuracy", fontsize=10)
+    ax.legend(frameon=False, fontsize=8, loc="lower left")
+    ax.set_title(f"speed against accuracy (reference {table.attrs.get('reference', '')})",
+                 fontsize=10)
     fig.tight_layout()
     save(fig, path_png)

@@ -165,7 +165,9 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     from intruders.trajectory import write_atomic  # noqa: PLC0415
 
     table = speed_accuracy_table(datasets, reference, scenes)
-    front = pareto_front(table.cpu_s_per_run.values, table.error.values)
+    # models with failed runs are not candidates: their error is that of the survivors only
+    candidate_error = np.where(table.ok_fraction.values >= 1.0, table.error.values, np.nan)
+    front = pareto_front(table.cpu_s_per_run.values, candidate_error)
     table["on_pareto_front"] = ("model", np.isin(np.arange(table.sizes["model"]), front))
     provenance = {m: ds.attrs.get("git_revision", "") for m, ds in datasets.items()}
     table.attrs["git_revisions"] = "; ".join(f"{m}: {r}" for m, r in provenance.items())
