@@ -3,7 +3,7 @@
 seeds: 1
 study:
   models: [tiny]
-  scenes: [single, twins, triplet]
+  scenes: [single, twins, triplet, rigid_twin]
 models:
   tiny:
     dimension: 2
@@ -49,3 +49,5 @@ scenes:
   # a scene the code has never named: three touching intruders, defined here only
   triplet: {kind: row, count: 3, x0_m: 0.0, labels: [T1, T2, T3],
             intruder: {radius_m: 0.02, mass_kg: 0.03}}
+  rigid_twin: {kind: row, count: 2, x0_m: 0.0, rigid: true, labels: [NearRTwin, FarRTwin],
+               intruder: {radius_m: 0.02, mass_kg: 0.03}}

@@ -28,7 +28,7 @@ def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
 def test_every_run_finishes_ok_with_provenance(tiny_results):
     out, _ = tiny_results
     runs = sorted(out.glob("runs/*/seed*.nc"))
-    assert len(runs) == 4
+    assert len(runs) == 5
     for path in runs:
         ds = xr.open_dataset(path)
         assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
@@ -85,7 +85,8 @@ def test_aggregate_and_figure(tiny_results):
     out, _ = tiny_results
     ds = xr.open_dataset(out / "dataset.nc")
     assert set(ds.dx_m.dims) == {"scene", "seed", "intruder", "time"}
-    assert set(ds.scene.values) == {"single_x0_0cm", "single_x0_4cm", "twins", "triplet"}
+    assert set(ds.scene.values) == {"single_x0_0cm", "single_x0_4cm", "twins", "triplet",
+                                    "rigid_twin"}
     twins = ds.sel(scene="twins", seed=1)
     expected_cm = twins.dx_m.mean("intruder")  # equal masses
     assert np.allclose(twins.cm_dx_m, expected_cm, equal_nan=True)
@@ -156,3 +157,14 @@ def test_a_scene_declared_only_in_config_runs(tiny_results):
     assert list(ds.intruder.values) == ["T1", "T2", "T3"]
     assert ds.attrs["status"] == "ok"
     assert np.allclose(np.diff(ds.x0_m.values), 0.04)  # touching, radius 2 cm
+
+
+def test_rigid_twin_moves_as_one_body(tiny_results):
+    out, _ = tiny_results
+    ds = xr.open_dataset(out / "runs/rigid_twin/seed1.nc")
+    assert ds.attrs["status"] == "ok" and ds.attrs["rigid"] == 1
+    gap = np.hypot(ds.x_m[1] - ds.x_m[0], ds.z_m[1] - ds.z_m[0])
+    assert np.allclose(gap, 0.04, atol=1e-9)  # the two disks stay glued
+    angle = -np.unwrap(np.arctan2(ds.z_m[1] - ds.z_m[0], ds.x_m[1] - ds.x_m[0]))
+    assert np.allclose(angle - angle[0], ds.theta_rad[0], atol=1e-3)  # one rotation, clockwise +
+    assert np.allclose(ds.theta_rad[0], ds.theta_rad[1])
