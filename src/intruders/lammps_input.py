@@ -19,10 +19,10 @@ GRAIN_TYPE = 1
 INTRUDER_TYPE = 2
 
 
-def _styled(model: Model, style: str, available_suffixed: bool = True) -> str:
+def _styled(model: Model, style: str) -> str:
     """Append the model's accelerator suffix (e.g. ``/omp``) to a style where asked."""
     suffix = model.engine.suffix
-    return f"{style}/{suffix}" if suffix and available_suffixed else style
+    return f"{style}/{suffix}" if suffix else style
 
 
 def required_styles(model: Model) -> list[tuple[str, str]]:

@@ -119,29 +119,25 @@ def expand_scenes(name: str, spec: dict[str, Any]) -> list[Scene]:
     return [Scene(name, kind, members, rigid)]
 
 
-def overlapping_pairs(scene: Scene) -> list[tuple[str, str, float]]:
-    """Pairs of intruders that overlap, with their overlap depth (m), at a common surface."""
-    found = []
+def _surface_gaps(scene: Scene) -> list[tuple[str, str, float]]:
+    """Surface-to-surface gap (m, negative when overlapping) of every pair, at a common surface."""
+    gaps = []
     members = scene.intruders
     for i, a in enumerate(members):
         for b in members[i + 1:]:
             distance = math.hypot(a.center_x_m - b.center_x_m, a.center_z_m(0) - b.center_z_m(0))
-            overlap = a.radius_m + b.radius_m - distance
-            if overlap > TOUCH_TOLERANCE_M:
-                found.append((a.label, b.label, overlap))
-    return found
+            gaps.append((a.label, b.label, distance - a.radius_m - b.radius_m))
+    return gaps
+
+
+def overlapping_pairs(scene: Scene) -> list[tuple[str, str, float]]:
+    """Pairs of intruders that overlap, with their overlap depth (m)."""
+    return [(a, b, -gap) for a, b, gap in _surface_gaps(scene) if -gap > TOUCH_TOLERANCE_M]
 
 
 def touching_pairs(scene: Scene) -> list[tuple[str, str]]:
     """Pairs whose surfaces touch (gap within tolerance): the paper's twins and quartets."""
-    pairs = []
-    members = scene.intruders
-    for i, a in enumerate(members):
-        for b in members[i + 1:]:
-            distance = math.hypot(a.center_x_m - b.center_x_m, a.center_z_m(0) - b.center_z_m(0))
-            if abs(distance - a.radius_m - b.radius_m) <= 1e-7:
-                pairs.append((a.label, b.label))
-    return pairs
+    return [(a, b) for a, b, gap in _surface_gaps(scene) if abs(gap) <= 1e-7]
 
 
 def centre_of_mass_x0_m(scene: Scene) -> float:
