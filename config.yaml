@@ -9,14 +9,17 @@ study:
   scenes: [single, twins, rigid_twin, quartet_horizontal, quartet_vertical, drop_1x, drop_4x]
 
 models:
-  # 2D disks in the paper's cell (47.5 cm wide).  Mass convention, contact law and other physics
-  # choices: src/intruders/models.py and docs/physics.md.
+  # 2D disks in the paper's cell (47.5 cm wide), filled to 25 cm like the ladder's reference.
+  # Mass convention, contact law and other physics choices: src/intruders/models.py and
+  # docs/physics.md.  The step, 4 us, is 12 steps per Hertz contact of the smallest grains: past
+  # the a-priori soft bound (20, recorded as `warn`), inside the stable region the stability
+  # sweep measured (all runs ok at 10), and the ladder's rung 2dn_step12 measures its error.
   2d:
     dimension: 2
-    time_step_s: 2.0e-6
+    time_step_s: 4.0e-6
     container: {width_m: 0.475, height_m: 0.60, thickness_m: 0.053}
     bed:
-      fill_height_m: 0.30
+      fill_height_m: 0.25
       radius_min_m: 0.001
       radius_max_m: 0.00325
       density_kg_m3: 14.0
@@ -28,9 +31,12 @@ models:
               rolling_stiffness_N_m: 1.0e+4, rolling_damping_N_s_m: 0.0}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
     # at rest: every intruder slower than 1 cm/s (centre speed + |omega| R) for 50 ms after 0.2 s;
-    # resting intruders in a 2D bed still jitter at a few mm/s, so 2 mm/s was never reached
-    release: {t_max_s: 0.8, sample_interval_s: 1.0e-3, stop_at_rest: true,
-              rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2}
+    # resting intruders in a 2D bed still jitter at a few mm/s, so 2 mm/s was never reached.
+    # 0.625 s covers the paper's last snapshot (0.620 s).  The cell is cut 17.5 cm beyond the
+    # scene's farthest intruder (the 25 cm ladder cell for a single at the wall): only the
+    # horizontal quartet needs the whole 47.5 cm.
+    release: {t_max_s: 0.625, sample_interval_s: 1.0e-3, stop_at_rest: true,
+              rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2, cut_beyond_m: 0.175}
 
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
   # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the
@@ -39,9 +45,14 @@ models:
   # resting intruders jitter above the rest threshold, so the rule rarely fires.)
   2dn:
     extends: 2d
+    time_step_s: 2.0e-6
     container: {width_m: 0.25}
-    bed: {fill_height_m: 0.25}
-    release: {t_max_s: 0.5}
+    release: {t_max_s: 0.5, cut_beyond_m: null}
+  # The default's step (4 us, 12 steps per contact) in the ladder's cell: half the steps of 2dn.
+  2dn_step12:
+    extends: 2dn
+    bed_from: 2dn
+    time_step_s: 4.0e-6
   # Reference: the most faithful 2D model affordable here: 10x stiffer contacts (E = 0.5 GPa,
   # closer to the paper's 5 GPa) and 20 steps per Hertz contact of the smallest grains.
   2dn_ref:
@@ -96,7 +107,8 @@ stability:
 
 ladder:
   reference: 2dn_ref
-  models: [2dn, 2dn_soft, 2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains]
+  models: [2d, 2dn, 2dn_step12, 2dn_soft, 2dn_coarse_step, 2dn_truncated,
+           2dn_coarse_grains]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]
   # at least the noise floor: with two seeds, errors below ~0.12 cannot be told from seed scatter

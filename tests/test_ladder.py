@@ -89,8 +89,9 @@ def test_scene_with_model_auto_takes_the_ladder_choice(default_config, table, tm
     study = load_study(default_config, check_engine=False)
     model, why = study.scene_models["twins"]
     assert model == "2dn" and "tolerance 0.1" in why
-    assert ("twins", 1) in study.runs_for("2dn")
-    assert ("twins", 1) not in study.runs_for("2d")
+    assert ("twins", 3) in study.runs_for("2dn")
+    # seed 3 is a study seed only (the ladder's are 1 and 2, and 2d is also a ladder rung)
+    assert ("twins", 3) not in study.runs_for("2d")
     default_config["scenes"]["twins"]["tolerance"] = 1e-9
     model, why = load_study(default_config, check_engine=False).scene_models["twins"]
     assert model == "2dn_ref" and "no model cheaper" in why

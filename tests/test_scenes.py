@@ -103,3 +103,21 @@ def test_surface_profile_takes_the_highest_grain_top_per_bin():
     centres, heights = surface_profile(x, tops, 0.03, bin_m=0.01)
     assert centres.tolist() == pytest.approx([0.005, 0.015, 0.025])
     assert heights[0] == 0.12 and heights[1] == 0.08 and math.isnan(heights[2])
+
+
+def test_cut_cell_keeps_the_region_beyond_the_farthest_intruder_only():
+    from dataclasses import replace
+
+    from intruders.models import Model, Release
+    from intruders.release import grains_beyond, scene_cell_width_m
+
+    model = replace(Model(name="m"), release=Release(cut_beyond_m=0.175))
+    single = expand_scenes("s", {"kind": "single", "x0_m": 0.0})[0]
+    quartet = expand_scenes("q", {"kind": "row", "count": 4, "x0_m": 0.0})[0]
+    assert scene_cell_width_m(model, single) == pytest.approx(0.075 + 0.175)
+    # a scene reaching past the container keeps the container's width
+    assert scene_cell_width_m(model, quartet) == pytest.approx(model.container.width_m)
+    assert scene_cell_width_m(Model(name="full"), single) == model.container.width_m
+    x = np.array([0.10, 0.248, 0.2475, 0.30])
+    radii = np.full(4, 0.0025)
+    assert list(grains_beyond(x, radii, 0.25)) == [1, 3]

@@ -50,11 +50,16 @@ def test_too_large_step_is_refused_before_running():
         check_time_step(model)
 
 
-def test_default_2d_step_is_safe(default_config):
+def test_default_2d_step_lies_in_the_measured_stable_region(default_config):
+    """The default runs at ~12 steps per contact: past the a-priori soft bound (20, a recorded
+    warning), inside the hard one, and no coarser than the 10 at which every sweep run was ok."""
     from intruders.config import load_study
 
     study = load_study(default_config, check_engine=False)
-    assert step_bounds(study.models["2d"]).verdict == "safe"
+    bounds = step_bounds(study.models["2d"])
+    assert bounds.verdict == "warn"
+    assert 10 <= bounds.steps_per_contact < 20
+    assert step_bounds(study.models["2dn"]).verdict == "safe"
 
 
 def test_release_refuses_a_too_large_step_before_touching_the_bed(tmp_path, default_config):

@@ -147,8 +147,11 @@ def draw_particles(ax: plt.Axes, frame: dict[str, np.ndarray], thetas: Sequence[
 
 def snapshots(run_path: str | Path, snapshot_dir: str | Path, path_png: str | Path,
               width_m: float, trajectory_panel: bool = True) -> None:
-    """Paper Figs. 2, 6, 7: particles at the snapshot times, and the intruders' paths."""
+    """Paper Figs. 2, 6, 7: particles at the snapshot times, and the intruders' paths.
+
+    ``width_m`` is the container's; a run in a cut cell draws its own width (``cell_width_m``)."""
     run = xr.load_dataset(run_path)
+    width_m = float(run.attrs.get("cell_width_m", width_m))
     dumps = sorted(Path(snapshot_dir).glob("t*.dump"))
     panels = len(dumps) + int(trajectory_panel)
     fig, axes = plt.subplots(1, panels, figsize=(3.2 * panels, 3.6))

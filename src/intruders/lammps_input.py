@@ -108,13 +108,15 @@ def write_bed_commands(data_path: str) -> list[str]:
     return [f"write_data {data_path} nocoeff nofix"]
 
 
-def interaction_commands(model: Model) -> list[str]:
+def interaction_commands(model: Model, width_m: float | None = None) -> list[str]:
     """Neighbour lists, contacts, container walls, gravity, integration and time step.
 
     Used after ``create_box`` and after ``read_data`` alike, so every stage has the same physics.
     ``neighbor multi`` keeps the neighbour search cheap despite intruders ten times the grains.
+    ``width_m`` puts the right wall nearer than the container's (a release's cut cell).
     """
     c = model.container
+    width_m = c.width_m if width_m is None else width_m
     wall = _wall_args(model)
     down = "0 -1 0" if model.dimension == 2 else "0 0 -1"
     commands = [
@@ -123,7 +125,7 @@ def interaction_commands(model: Model) -> list[str]:
         "neigh_modify delay 0 every 1 check yes",
         f"pair_style {_styled(model, 'granular')}",
         f"pair_coeff * * {contact_args(model)}",
-        f"fix side_walls all wall/gran granular {wall} xplane 0 {c.width_m:.8g}",
+        f"fix side_walls all wall/gran granular {wall} xplane 0 {width_m:.8g}",
     ]
     if model.dimension == 2:
         commands.append(f"fix floor all wall/gran granular {wall} yplane 0 NULL")

@@ -96,6 +96,16 @@ class Release:
     snapshot_times_s: tuple[float, ...] = (0.0, 0.208, 0.416, 0.620)
     movie_interval_s: float | None = None
     max_cpu_s: float | None = None
+    #: cut the cell at release this far (m) beyond the far edge of the scene's farthest intruder:
+    #: grains beyond are removed and the right wall moves there.  The bed is poured in the full
+    #: container; the cut models only the region the scene's force chains reach.  None: no cut.
+    cut_beyond_m: float | None = None
+
+    def cell_width_m(self, container_width_m: float, far_edge_m: float) -> float:
+        """Width of the cell a scene whose farthest intruder edge is ``far_edge_m`` runs in."""
+        if self.cut_beyond_m is None:
+            return container_width_m
+        return min(container_width_m, far_edge_m + self.cut_beyond_m)
 
 
 @dataclass(frozen=True)

@@ -46,6 +46,17 @@ def overlapping_grains(positions: np.ndarray, radii: np.ndarray,
     return np.nonzero(doomed)[0]
 
 
+def grains_beyond(x: np.ndarray, radii: np.ndarray, width_m: float) -> np.ndarray:
+    """Indices of grains that reach past a wall at ``width_m`` (removed when the cell is cut)."""
+    return np.nonzero(x + radii > width_m)[0]
+
+
+def scene_cell_width_m(model: Model, scene: Scene) -> float:
+    """Width of the cell the scene is released in (the container, or its cut: ``cut_beyond_m``)."""
+    far_edge = max(i.x0_m + 2 * i.radius_m for i in scene.intruders)
+    return model.release.cell_width_m(model.container.width_m, far_edge)
+
+
 @dataclass
 class Samples:
     """Accumulates intruder samples over time."""
@@ -74,11 +85,13 @@ class Placement:
     radii: list[float]
     removed: int
     first_id: int
+    cut: int = 0
 
 
 def place_intruders(sim: Simulation, model: Model, scene: Scene,
                     rigid_file: Path) -> Placement:
-    """Find the free surface under the scene, remove overlapped grains, create the intruders."""
+    """Find the free surface under the scene, remove overlapped grains (and those beyond a cut
+    cell's right wall), create the intruders."""
     axis = model.vertical_axis
     particles = sim.particles()
     span = (min(i.x0_m for i in scene.intruders),
@@ -88,7 +101,10 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene,
     radii = [i.radius_m for i in scene.intruders]
     masses = [i.mass_kg for i in scene.intruders]
     doomed = overlapping_grains(particles.positions[:, [0, axis]], particles.radii, centers, radii)
-    sim.commands(delete_commands([int(particles.ids[k]) for k in doomed]))
+    cut = grains_beyond(particles.positions[:, 0], particles.radii,
+                        scene_cell_width_m(model, scene))
+    cut = np.setdiff1d(cut, doomed)
+    sim.commands(delete_commands([int(particles.ids[k]) for k in np.concatenate([doomed, cut])]))
     # create_atoms numbers new atoms from the largest id left after the deletion
     first_id = int(sim.particles().ids.max()) + 1
     sim.commands(intruder_commands(model, first_id, centers, radii, masses))
@@ -96,7 +112,7 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene,
         rigid_file.write_text(rigid_body_infile(model, centers, radii, masses,
                                                 [i.length_m for i in scene.intruders]))
         sim.commands(rigid_body_commands(model, str(rigid_file)))
-    return Placement(surface, centers, radii, len(doomed), first_id)
+    return Placement(surface, centers, radii, len(doomed), first_id, len(cut))
 
 
 def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
@@ -115,8 +131,9 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
     cpu_start = time.process_time()
     rel = model.release
     axis = model.vertical_axis
+    width = scene_cell_width_m(model, scene)
     with Simulation(log_path) as sim:
-        sim.commands(read_bed_commands(model, str(bed_path)) + interaction_commands(model))
+        sim.commands(read_bed_commands(model, str(bed_path)) + interaction_commands(model, width))
         bed_mass = float(np.sum(sim.particles().masses))
         placed = place_intruders(sim, model, scene, Path(log_path or output_path).with_suffix(
             ".rigid"))
@@ -163,12 +180,12 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
             grains = p.types == GRAIN_TYPE
             overlap = run_status.deepest_overlap_fraction(
                 p.positions[:, [0, axis]], p.radii, grains, pos[:, [0, axis]],
-                np.array(radii), model.container.width_m)
+                np.array(radii), width)
             max_overlap = max(max_overlap, overlap)
             verdict = run_status.classify_sample(
                 positions=p.positions, natoms=sim.natoms, start_atoms=start_atoms,
                 kinetic_energy_J=sim.kinetic_energy_J(), energy_cap_J=energy_cap,
-                intruder_positions=pos, width_m=model.container.width_m,
+                intruder_positions=pos, width_m=width,
                 overlap_fraction=overlap, max_overlap_fraction=rel.max_overlap_fraction,
             )
             if verdict is not None:
@@ -205,6 +222,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         "steps": steps, "time_step_s": model.time_step_s,
         "cpu_s": time.process_time() - cpu_start, "engine_cpu_s": engine_cpu,
         "particles": natoms, "grains_removed": placed.removed,
+        "cell_width_m": width, "grains_cut": placed.cut,
         "surface_height_m": placed.surface_m,
         "rigid": int(scene.rigid), "max_overlap_fraction": max_overlap,
         "contact_time_s": bounds.contact_time_s, "rayleigh_time_s": bounds.rayleigh_time_s,

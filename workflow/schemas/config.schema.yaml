@@ -117,6 +117,7 @@ properties:
             snapshot_times_s: {type: array, items: {type: number, minimum: 0}}
             movie_interval_s: {type: [number, "null"], exclusiveMinimum: 0}
             max_cpu_s: {type: [number, "null"], exclusiveMinimum: 0}
+            cut_beyond_m: {type: [number, "null"], exclusiveMinimum: 0}
         engine:
           type: object
           additionalProperties: false
