@@ -26,6 +26,19 @@ models:
     bed_from: tiny
     contact: {youngs_modulus_Pa: 5.0e+6}
     steps_per_contact: 20
+  # A tiny slab: 3D spheres between plates 5.3 cm apart, intruders as rigid sphere clumps
+  # (released on request only: `snakemake --configfile configs/smoke.yaml
+  # results/tiny_slab/runs/twins/seed1.nc`; the 3D test does that).
+  tiny_slab:
+    dimension: 3
+    time_step_s: 4.0e-6
+    container: {width_m: 0.12, height_m: 0.30, thickness_m: 0.053}
+    bed: {fill_height_m: 0.07, radius_min_m: 0.003, radius_max_m: 0.005, density_kg_m3: 14.0,
+          batch_settle_s: 0.1, batch_band_height_m: 0.04}
+    contact: {youngs_modulus_Pa: 5.0e+7, restitution: 0.1, friction: 0.5}
+    relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 10}
+    release: {t_max_s: 0.1, sample_interval_s: 2.0e-3, stop_at_rest: false}
+    shell: {lattice_spacing_m: 0.005}
 
 ladder:
   reference: tiny_ref

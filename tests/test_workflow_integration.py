@@ -168,3 +168,45 @@ def test_rigid_twin_moves_as_one_body(tiny_results):
     angle = -np.unwrap(np.arctan2(ds.z_m[1] - ds.z_m[0], ds.x_m[1] - ds.x_m[0]))
     assert np.allclose(angle - angle[0], ds.theta_rad[0], atol=1e-3)  # one rotation, clockwise +
     assert np.allclose(ds.theta_rad[0], ds.theta_rad[1])
+
+
+@pytest.fixture(scope="module")
+def slab_results(root, tmp_path_factory, snakemake_cmd, clean_env):
+    """The 3D path: a tiny slab (spheres between plates), twins and the rigid twin as clumps."""
+    out = tmp_path_factory.mktemp("slab")
+    targets = [f"{out}/tiny_slab/runs/{scene}/seed1.nc" for scene in ("twins", "rigid_twin")]
+    result = subprocess.run(
+        snakemake_cmd + ["--cores", "2", "--configfile", TINY, "--config", f"results_dir={out}",
+                         "--", *targets],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=900)
+    assert result.returncode == 0, result.stderr[-4000:]
+    return out / "tiny_slab"
+
+
+def test_slab_twins_are_rigid_clumps_that_sink_and_turn(slab_results):
+    ds = xr.open_dataset(slab_results / "runs/twins/seed1.nc")
+    assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
+    # each intruder is hundreds of spheres, not one atom: more particles than the bed lost
+    assert ds.attrs["particles"] > 1000
+    assert ((ds.z_m - ds.z0_m).isel(time=-1) < -0.005).all()
+    near = ds.sel(intruder="NearTwin")
+    assert float((near.x_m - near.x0_m).isel(time=-1)) > 0.0
+    # theta is the integral of the sampled spin (trapezoid on 2 ms samples vs every step)
+    omega = ds.omega_rad_s.values
+    dt = np.diff(ds.time.values)
+    trapezoid = np.concatenate([np.zeros((2, 1)),
+                                np.cumsum(0.5 * (omega[:, 1:] + omega[:, :-1]) * dt, axis=1)],
+                               axis=1)
+    assert np.abs(ds.theta_rad.values).max() > 0.01
+    assert np.allclose(ds.theta_rad.values, trapezoid, atol=0.1 * np.abs(trapezoid).max())
+
+
+def test_slab_rigid_twin_keeps_its_shape_and_turns_as_one(slab_results):
+    ds = xr.open_dataset(slab_results / "runs/rigid_twin/seed1.nc")
+    assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
+    gap = np.hypot(ds.x_m[1] - ds.x_m[0], ds.z_m[1] - ds.z_m[0])
+    assert np.allclose(gap, 0.04, atol=1e-6)
+    # 3D: x right, z up; clockwise positive as seen with the wall on the left
+    angle = -np.unwrap(np.arctan2(ds.z_m[1] - ds.z_m[0], ds.x_m[1] - ds.x_m[0]))
+    assert np.allclose(angle - angle[0], ds.theta_rad[0], atol=2e-3)
+    assert np.allclose(ds.theta_rad[0], ds.theta_rad[1])

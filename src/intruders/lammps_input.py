@@ -13,6 +13,9 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
+
+from intruders.clumps import cylinder_clump
 from intruders.models import GRAVITY_M_S2, Model
 
 GRAIN_TYPE = 1
@@ -37,6 +40,8 @@ def required_styles(model: Model) -> list[tuple[str, str]]:
     ]
     if model.dimension == 2:
         styles.append(("fix", "enforce2d"))
+    else:
+        styles.append(("fix", "rigid"))  # every 3D intruder is a rigid clump
     return styles
 
 
@@ -180,93 +185,160 @@ def grain_commands(
     return commands
 
 
+def clockwise_sign(model: Model) -> float:
+    """Sign turning LAMMPS's spin about the intruder axis into clockwise-positive rotation.
+
+    Seen with the wall on the left, x right and up up: in 2D the viewer looks from +z onto
+    LAMMPS's x-y plane, so clockwise is -omega_z; in 3D (x right, z up) the viewer stands at -y
+    looking along +y, so clockwise is +omega_y.
+    """
+    return -1.0 if model.dimension == 2 else 1.0
+
+
+def intruder_atom_offsets(model: Model, radius_m: float,
+                          length_m: float) -> tuple[np.ndarray, float]:
+    """Atom centres of one intruder relative to its centre (LAMMPS axes), and the atom radius.
+
+    2D: one disk.  3D: the sphere clump of :mod:`intruders.clumps` (``model.shell``)."""
+    if model.dimension == 2:
+        return np.zeros((1, 3)), radius_m
+    spacing = model.shell.lattice_spacing_m
+    return cylinder_clump(radius_m, length_m, spacing, model.shell.filled), spacing / 2
+
+
 def intruder_commands(
     model: Model,
     first_id: int,
     centers: Sequence[tuple[float, float]],
     radii: Sequence[float],
     masses: Sequence[float],
+    lengths: Sequence[float],
 ) -> list[str]:
-    """Create the intruders at rest, one group each, and the rotation integrator.
+    """Create the intruders at rest, one group each, and what the sampling reads.
 
     In 2D an intruder is a single disk atom (inertia 1/2 m R^2, that of the cylinder about its
-    axis).  Its rotation angle is not stored by LAMMPS for spheres, so it is integrated exactly:
-    ``fix ave/time ... ave running`` over every step gives the mean angular velocity since the
-    release, and theta = -mean(omega_z) * t (minus: clockwise positive, seen with the wall on the
-    left, x right and up up, i.e. looking from +z onto LAMMPS's x-y plane).
+    axis); in 3D a clump of spheres made rigid by :func:`rigid_body_commands`.  Per intruder k the
+    equal-style variables ``ix_k``, ``iz_k`` (centre of mass, m), ``ivx_k``, ``ivz_k`` (m/s) and
+    ``iw_k`` (spin about its axis, rad/s, LAMMPS sign) are read at each sample.  The rotation angle
+    is not stored by LAMMPS for spheres, so it is integrated exactly: ``fix ave/time ... ave
+    running`` over every step gives the mean spin since the release (theta = mean * t, with
+    :func:`clockwise_sign`).
     """
+    up = "y" if model.dimension == 2 else "z"
     commands = []
-    for k, ((x, z), radius, mass) in enumerate(zip(centers, radii, masses, strict=True)):
-        atom_id = first_id + k
+    atom_id = first_id
+    for k, ((x, z), radius, mass, length) in enumerate(
+            zip(centers, radii, masses, lengths, strict=True)):
+        offsets, atom_radius = intruder_atom_offsets(model, radius, length)
+        first = atom_id
+        for dx, dy, dz in offsets:
+            if model.dimension == 2:
+                where = _position(model, x + dx, z + dz)
+            else:
+                where = f"{x + dx:.9g} {model.container.thickness_m / 2 + dy:.9g} {z + dz:.9g}"
+            commands.append(f"create_atoms {INTRUDER_TYPE} single {where} units box")
+            atom_id += 1
+        last = atom_id - 1
+        # each atom carries an equal share of the mass; a body's mass and inertia are set
+        # explicitly by fix rigid infile in 3D, so the share matters only for 2D disks
         commands += [
-            f"create_atoms {INTRUDER_TYPE} single {_position(model, x, z)} units box",
-            f"set atom {atom_id} diameter {2 * radius:.9g} mass {mass:.9g}",
-            f"group intruder_{k} id {atom_id}",
+            f"set atom {first}*{last} diameter {2 * atom_radius:.9g} "
+            f"mass {mass / len(offsets):.9g}",
+            f"group intruder_{k} id {first}:{last}",
         ]
     commands.append(f"group intruders type {INTRUDER_TYPE}")
     commands.append("compute spin all property/atom omegax omegay omegaz")
     spin_axis = 3 if model.dimension == 2 else 2
     names = []
     for k in range(len(centers)):
-        commands.append(f"compute spin_{k} intruder_{k} reduce sum c_spin[{spin_axis}]")
+        group = f"intruder_{k}"
+        commands += [
+            f"compute spin_{k} {group} reduce ave c_spin[{spin_axis}]",
+            f"variable ix_{k} equal xcm({group},x)",
+            f"variable iz_{k} equal xcm({group},{up})",
+            f"variable ivx_{k} equal vcm({group},x)",
+            f"variable ivz_{k} equal vcm({group},{up})",
+            f"variable iw_{k} equal c_spin_{k}",
+        ]
         names.append(f"c_spin_{k}")
     commands.append(f"fix mean_spin all ave/time 1 1 1 {' '.join(names)} ave running")
     return commands
 
 
-def rigid_body_commands(model: Model, infile_path: str) -> list[str]:
-    """Glue all intruders into one rigid body with the mass and inertia of ``infile_path``.
+def rigid_bodies(model: Model, count: int, glued: bool) -> list[list[int]]:
+    """Which intruders form each rigid body: all in one when ``glued`` (the rigid twin); in 3D
+    each clump is its own body otherwise; 2D disks need none."""
+    if glued:
+        return [list(range(count))]
+    return [[k] for k in range(count)] if model.dimension == 3 else []
+
+
+def rigid_body_commands(model: Model, infile_path: str, bodies: Sequence[Sequence[int]]
+                        ) -> list[str]:
+    """Make rigid bodies of intruder groups, with the mass and inertia of ``infile_path``.
 
     LAMMPS would otherwise derive them from the atoms (and ignore overlaps); the file states them
-    explicitly (:func:`rigid_body_infile`).  The body's atoms leave the free integrator, and
-    ``enforce2d`` is re-issued so it comes after ``fix rigid`` as LAMMPS requires in 2D.
+    explicitly (:func:`rigid_body_infile`).  Contacts inside a body are excluded (they cancel).
+    The bodies' atoms leave the free integrator, and ``enforce2d`` is re-issued so it comes after
+    ``fix rigid`` as LAMMPS requires in 2D.
     """
     disc = " disc" if model.dimension == 2 else ""
-    commands = [
-        "group rigid_body type 2",
-        "group free subtract all rigid_body",
+    commands = []
+    groups = []
+    for b, members in enumerate(bodies):
+        name = f"body_{b}"
+        commands.append(f"group {name} union {' '.join(f'intruder_{k}' for k in members)}")
+        commands.append(f"neigh_modify exclude group {name} {name}")
+        groups.append(name)
+    commands += [
+        "group free subtract all intruders",
         "unfix integrate",
         f"fix integrate free {_styled(model, 'nve/sphere')}{disc}",
-        f"fix rigid_body rigid_body rigid single infile {infile_path}",
+        f"fix rigid_body intruders rigid group {len(groups)} {' '.join(groups)} "
+        f"infile {infile_path}",
     ]
     if model.dimension == 2:
         commands += ["unfix planar", "fix planar all enforce2d"]
     return commands
 
 
-def rigid_body_infile(model: Model, centers: Sequence[tuple[float, float]],
-                      radii: Sequence[float], masses: Sequence[float],
-                      lengths: Sequence[float]) -> str:
-    """``fix rigid infile`` text for one body made of solid cylinders (SI).
+def rigid_body_infile(model: Model, bodies: Sequence[Sequence[int]],
+                      centers: Sequence[tuple[float, float]], radii: Sequence[float],
+                      masses: Sequence[float], lengths: Sequence[float]) -> str:
+    """``fix rigid infile`` text: one line per body made of solid cylinders (SI).
 
     Each member is a solid cylinder of its mass, radius and length whose axis is the LAMMPS axis
     normal to the cell's plane (z in 2D, y in 3D): 1/2 m R^2 about its axis, m (3 R^2 + L^2)/12
     about transverse axes, plus parallel-axis terms.  Line format: ID masstotal xcm ycm zcm ixx iyy
     izz ixy ixz iyz vxcm vycm vzcm lx ly lz ixcm iycm izcm.
     """
-    points = []
-    for (x, vertical) in centers:
-        if model.dimension == 2:
-            points.append((x, vertical, 0.0))
-        else:
-            points.append((x, model.container.thickness_m / 2, vertical))
-    total = float(sum(masses))
-    com = [sum(m * p[k] for m, p in zip(masses, points, strict=True)) / total for k in range(3)]
+    lines = ["# rigid intruder bodies: mass (kg), centre (m), inertia (kg m^2)", str(len(bodies))]
     axis = 2 if model.dimension == 2 else 1
-    inertia = [[0.0] * 3 for _ in range(3)]
-    for (p, r, m, length) in zip(points, radii, masses, lengths, strict=True):
-        d = [p[k] - com[k] for k in range(3)]
-        own = [m * (3 * r * r + length * length) / 12.0] * 3
-        own[axis] = 0.5 * m * r * r
-        for i in range(3):
-            inertia[i][i] += own[i] + m * (sum(c * c for c in d) - d[i] * d[i])
-            for j in range(3):
-                if i != j:
-                    inertia[i][j] -= m * d[i] * d[j]
-    values = [1, total, *com, inertia[0][0], inertia[1][1], inertia[2][2],
-              inertia[0][1], inertia[0][2], inertia[1][2], 0, 0, 0, 0, 0, 0, 0, 0, 0]
-    return "# rigid intruder body: mass (kg), centre (m), inertia (kg m^2)\n1\n" + " ".join(
-        f"{v:.12g}" for v in values) + "\n"
+    for b, members in enumerate(bodies):
+        points, ms, rs, ls = [], [], [], []
+        for k in members:
+            x, vertical = centers[k]
+            points.append((x, vertical, 0.0) if model.dimension == 2
+                          else (x, model.container.thickness_m / 2, vertical))
+            ms.append(masses[k])
+            rs.append(radii[k])
+            ls.append(lengths[k])
+        total = float(sum(ms))
+        com = [sum(m * p[i] for m, p in zip(ms, points, strict=True)) / total for i in range(3)]
+        inertia = [[0.0] * 3 for _ in range(3)]
+        for p, r, m, length in zip(points, rs, ms, ls, strict=True):
+            d = [p[i] - com[i] for i in range(3)]
+            own = [m * (3 * r * r + length * length) / 12.0] * 3
+            own[axis] = 0.5 * m * r * r
+            for i in range(3):
+                inertia[i][i] += own[i] + m * (sum(c * c for c in d) - d[i] * d[i])
+                for j in range(3):
+                    if i != j:
+                        inertia[i][j] -= m * d[i] * d[j]
+        values = [b + 1, total, *com, inertia[0][0], inertia[1][1], inertia[2][2],
+                  inertia[0][1], inertia[0][2], inertia[1][2], 0, 0, 0, 0, 0, 0, 0, 0, 0]
+        lines.append(" ".join(f"{v:.12g}" for v in values))
+    return "\n".join(lines) + "\n"
 
 
 def delete_commands(atom_ids: Sequence[int]) -> list[str]:

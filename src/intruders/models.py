@@ -109,6 +109,21 @@ class Release:
 
 
 @dataclass(frozen=True)
+class Shell:
+    """3D intruders as rigid clumps of equal spheres on a lattice over the cylinder's surface.
+
+    Sphere diameter = ``lattice_spacing_m`` (neighbours touch), centres set in by half a spacing so
+    the clump's outer surface is the cylinder's.  A spacing below the smallest grain diameter keeps
+    grains out of the shell (the paper: 1 mm).  ``filled`` also fills the interior, to show that
+    the shell alone changes nothing: the body's mass and inertia come from the solid cylinder
+    (``fix rigid infile``), never from the spheres.  2D models ignore this section.
+    """
+
+    lattice_spacing_m: float = 0.003
+    filled: bool = False
+
+
+@dataclass(frozen=True)
 class Engine:
     """Engine settings that change cost but not (ideally) physics."""
 
@@ -133,6 +148,7 @@ class Model:
     contact: Contact = field(default_factory=Contact)
     relax: Relax = field(default_factory=Relax)
     release: Release = field(default_factory=Release)
+    shell: Shell = field(default_factory=Shell)
     engine: Engine = field(default_factory=Engine)
 
     @property
@@ -185,6 +201,7 @@ _SECTIONS = {
     "contact": Contact,
     "relax": Relax,
     "release": Release,
+    "shell": Shell,
     "engine": Engine,
 }
 

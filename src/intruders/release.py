@@ -19,11 +19,13 @@ from intruders import status as run_status
 from intruders.bed import surface_height_m
 from intruders.lammps_input import (
     GRAIN_TYPE,
+    clockwise_sign,
     delete_commands,
     dump_commands,
     interaction_commands,
     intruder_commands,
     read_bed_commands,
+    rigid_bodies,
     rigid_body_commands,
     rigid_body_infile,
     snapshot_commands,
@@ -107,11 +109,12 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene,
     sim.commands(delete_commands([int(particles.ids[k]) for k in np.concatenate([doomed, cut])]))
     # create_atoms numbers new atoms from the largest id left after the deletion
     first_id = int(sim.particles().ids.max()) + 1
-    sim.commands(intruder_commands(model, first_id, centers, radii, masses))
-    if scene.rigid:
-        rigid_file.write_text(rigid_body_infile(model, centers, radii, masses,
-                                                [i.length_m for i in scene.intruders]))
-        sim.commands(rigid_body_commands(model, str(rigid_file)))
+    lengths = [i.length_m for i in scene.intruders]
+    sim.commands(intruder_commands(model, first_id, centers, radii, masses, lengths))
+    bodies = rigid_bodies(model, len(centers), scene.rigid)
+    if bodies:
+        rigid_file.write_text(rigid_body_infile(model, bodies, centers, radii, masses, lengths))
+        sim.commands(rigid_body_commands(model, str(rigid_file), bodies))
     return Placement(surface, centers, radii, len(doomed), first_id, len(cut))
 
 
@@ -125,8 +128,6 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
     The step is checked against the analytic bounds before anything starts; stability sweeps pass
     ``enforce_step_bound=False`` to run past the bound and record how the run fails.
     """
-    if model.dimension != 2:
-        raise NotImplementedError(f"model {model.name}: release is implemented for 2D models")
     bounds = check_time_step(model) if enforce_step_bound else step_bounds(model)
     cpu_start = time.process_time()
     rel = model.release
@@ -138,7 +139,6 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         placed = place_intruders(sim, model, scene, Path(log_path or output_path).with_suffix(
             ".rigid"))
         centers, radii = placed.centers, placed.radii
-        intruder_ids = np.arange(placed.first_id, placed.first_id + len(centers))
         pending_snapshots = sorted(rel.snapshot_times_s) if snapshot_dir is not None else []
         if snapshot_dir is not None:
             Path(snapshot_dir).mkdir(parents=True, exist_ok=True)
@@ -158,29 +158,32 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
             if not steps_since_release:
                 sim.run(0)  # sets up the fixes that act on the new intruders
             p = sim.particles()
-            rows = np.searchsorted(p.ids, intruder_ids)
-            found = (rows < len(p.ids)) & (p.ids[np.minimum(rows, len(p.ids) - 1)] == intruder_ids)
             t = steps_since_release * model.time_step_s
-            if not found.all():
-                state.fail("lost_atoms", f"intruder atoms missing at t = {t:.4g} s")
+            if sim.natoms < start_atoms:
+                state.fail("lost_atoms", f"{start_atoms - sim.natoms} particles lost at "
+                           f"t = {t:.4g} s")
                 break
-            pos, vel, omg = p.positions[rows], p.velocities[rows], p.omegas[rows]
-            spin_axis = 2 if model.dimension == 2 else 1
-            # clockwise positive: -omega_z in 2D (see lammps_input.intruder_commands)
-            omega_cw = -omg[:, spin_axis]
-            mean_spin = sim.fix_values("mean_spin", len(rows))
-            theta_cw = -mean_spin * (steps_since_release + 1) * model.time_step_s
+            n = len(centers)
+            pos = np.column_stack([sim.variables([f"ix_{k}" for k in range(n)]),
+                                   sim.variables([f"iz_{k}" for k in range(n)])])
+            vel = np.column_stack([sim.variables([f"ivx_{k}" for k in range(n)]),
+                                   sim.variables([f"ivz_{k}" for k in range(n)])])
+            # clockwise positive (see lammps_input.clockwise_sign)
+            sign = clockwise_sign(model)
+            omega_cw = sign * sim.variables([f"iw_{k}" for k in range(n)])
+            mean_spin = sim.fix_values("mean_spin", n)
+            theta_cw = sign * mean_spin * (steps_since_release + 1) * model.time_step_s
             if steps_since_release == 0:
-                theta_cw = np.zeros(len(rows))
+                theta_cw = np.zeros(n)
             while pending_snapshots and t >= pending_snapshots[0] - rel.sample_interval_s / 2:
                 sim.commands(snapshot_commands(
                     str(Path(snapshot_dir) / f"t{pending_snapshots.pop(0):.3f}s.dump")))
-            samples.add(t, x_m=pos[:, 0], z_m=pos[:, axis], theta_rad=theta_cw,
-                        vx_m_s=vel[:, 0], vz_m_s=vel[:, axis], omega_rad_s=omega_cw)
+            samples.add(t, x_m=pos[:, 0], z_m=pos[:, 1], theta_rad=theta_cw,
+                        vx_m_s=vel[:, 0], vz_m_s=vel[:, 1], omega_rad_s=omega_cw)
             grains = p.types == GRAIN_TYPE
             overlap = run_status.deepest_overlap_fraction(
-                p.positions[:, [0, axis]], p.radii, grains, pos[:, [0, axis]],
-                np.array(radii), width)
+                p.positions[:, [0, axis]], p.radii, grains, pos, np.array(radii), width,
+                positions=p.positions if model.dimension == 3 else None)
             max_overlap = max(max_overlap, overlap)
             verdict = run_status.classify_sample(
                 positions=p.positions, natoms=sim.natoms, start_atoms=start_atoms,
@@ -191,8 +194,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
             if verdict is not None:
                 state.fail(*verdict)
                 break
-            speed = np.max(np.hypot(vel[:, 0], vel[:, axis])
-                           + np.abs(omg[:, spin_axis]) * np.array(radii))
+            speed = np.max(np.hypot(vel[:, 0], vel[:, 1]) + np.abs(omega_cw) * np.array(radii))
             if rel.stop_at_rest and t >= rel.t_min_s and speed < rel.rest_speed_m_s:
                 rest_since = t if rest_since is None else rest_since
                 if t - rest_since >= rel.rest_hold_s:

@@ -95,6 +95,10 @@ class Simulation:
             return np.array([float(self.lmp.extract_fix(fix_id, 0, 0))])
         return np.array([float(self.lmp.extract_fix(fix_id, 0, 1, k)) for k in range(count)])
 
+    def variables(self, names: list[str]) -> np.ndarray:
+        """Current values of equal-style variables."""
+        return np.array([float(self.lmp.extract_variable(name)) for name in names])
+
     def close(self) -> None:
         self.lmp.close()
 

@@ -28,17 +28,35 @@ class RunState:
 
 def deepest_overlap_fraction(plane: np.ndarray, radii: np.ndarray, grain: np.ndarray,
                              intruder_centers: np.ndarray, intruder_radii: np.ndarray,
-                             width_m: float) -> float:
+                             width_m: float, positions: np.ndarray | None = None) -> float:
     """Deepest grain overlap with a wall, the floor or an intruder, over the grain's radius.
 
     ``plane`` holds (x, vertical) per particle.  Grain-grain overlaps are not checked: grains are
     light and a grain-grain contact is never the stiffest one pressing a grain; the intruders and
-    the walls are what squeeze grains.
+    the walls are what squeeze grains.  A 2D intruder is one disk, so the distance to its centre
+    is exact.  A 3D intruder is a clump of spheres whose surface dimples between its spheres;
+    given ``positions`` (n, 3), grains near an intruder are measured against its spheres (every
+    non-grain particle) instead, so a grain resting in a dimple is not mistaken for an overlap.
     """
     x, z, r = plane[grain, 0], plane[grain, 1], radii[grain]
     depth = np.maximum.reduce([r - x, x + r - width_m, r - z])
+    near = np.zeros(len(r), dtype=bool)
     for (cx, cz), radius in zip(intruder_centers, intruder_radii, strict=True):
-        depth = np.maximum(depth, radius + r - np.hypot(x - cx, z - cz))
+        projected = radius + r - np.hypot(x - cx, z - cz)
+        if positions is None:
+            depth = np.maximum(depth, projected)
+        else:
+            near |= projected > 0
+    if positions is not None and near.any():
+        atoms = ~grain
+        atom_xyz, atom_r = positions[atoms], radii[atoms]
+        grain_xyz = positions[grain][near]
+        closest = np.empty(len(grain_xyz))
+        for start in range(0, len(grain_xyz), 64):  # chunks bound the distance matrix
+            chunk = grain_xyz[start:start + 64]
+            gap = np.linalg.norm(chunk[:, None, :] - atom_xyz[None, :, :], axis=2) - atom_r
+            closest[start:start + 64] = gap.min(axis=1)
+        depth[near] = np.maximum(depth[near], r[near] - closest)
     return float(np.max(depth / r)) if r.size else 0.0
 
 

@@ -118,6 +118,12 @@ properties:
             movie_interval_s: {type: [number, "null"], exclusiveMinimum: 0}
             max_cpu_s: {type: [number, "null"], exclusiveMinimum: 0}
             cut_beyond_m: {type: [number, "null"], exclusiveMinimum: 0}
+        shell:
+          type: object
+          additionalProperties: false
+          properties:
+            lattice_spacing_m: {$ref: "#/definitions/positive"}
+            filled: {type: boolean}
         engine:
           type: object
           additionalProperties: false

@@ -1,0 +1,61 @@
+"""3D intruder clumps: where the spheres go, and how grain overlaps with them are measured."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from intruders.clumps import cylinder_clump
+from intruders.status import deepest_overlap_fraction
+
+R, L = 0.0375, 0.052
+
+
+@pytest.mark.parametrize("spacing", [0.001, 0.003, 0.005])
+def test_clump_surface_is_the_cylinder_and_neighbours_touch(spacing):
+    points = cylinder_clump(R, L, spacing)
+    rho = np.hypot(points[:, 0], points[:, 2])
+    assert rho.max() + spacing / 2 == pytest.approx(R)
+    assert np.abs(points[:, 1]).max() + spacing / 2 == pytest.approx(L / 2)
+    rim = points[np.isclose(rho, R - spacing / 2) & np.isclose(points[:, 1], points[0, 1])]
+    step = np.linalg.norm(np.diff(rim[np.argsort(np.arctan2(rim[:, 2], rim[:, 0]))], axis=0),
+                          axis=1)
+    assert step.max() == pytest.approx(spacing, rel=0.05)
+
+
+def test_filled_clump_adds_the_interior_only():
+    shell, filled = cylinder_clump(R, L, 0.005), cylinder_clump(R, L, 0.005, filled=True)
+    assert len(filled) > 2 * len(shell)
+    assert np.hypot(filled[:, 0], filled[:, 2]).min() < 0.005
+
+
+def test_bad_spacing_is_refused():
+    with pytest.raises(ValueError, match="lattice spacing"):
+        cylinder_clump(R, L, 0.05)
+
+
+def test_grain_in_a_dimple_is_not_an_overlap_but_a_pressed_grain_is():
+    spacing, r = 0.005, 0.003
+    atoms = cylinder_clump(R, L, spacing) + np.array([0.1, 0.0265, 0.1])
+    # a grain nestled between four rim spheres: inside the cylinder's radius, touching nothing
+    rim = atoms[np.isclose(np.hypot(atoms[:, 0] - 0.1, atoms[:, 2] - 0.1), R - spacing / 2)]
+    a, b = rim[0], rim[np.argsort(np.linalg.norm(rim - rim[0], axis=1))[3]]
+    mid = 0.5 * (a + b)
+    outward = np.array([mid[0] - 0.1, 0.0, mid[2] - 0.1])
+    outward /= np.linalg.norm(outward)
+    gap = np.linalg.norm(atoms - mid, axis=1).min()
+    grain = mid + outward * np.sqrt(max((spacing / 2 + r) ** 2 - gap ** 2, 0.0))
+    positions = np.vstack([grain, atoms])
+    radii = np.concatenate([[r], np.full(len(atoms), spacing / 2)])
+    is_grain = np.zeros(len(radii), dtype=bool)
+    is_grain[0] = True
+    plane = positions[:, [0, 2]]
+    centre = np.array([[0.1, 0.1]])
+    projected = deepest_overlap_fraction(plane, radii, is_grain, centre, [R], 1.0)
+    exact = deepest_overlap_fraction(plane, radii, is_grain, centre, [R], 1.0,
+                                     positions=positions)
+    assert projected > 0.05 and exact < 0.02
+    pressed = positions.copy()
+    pressed[0] -= outward * 0.3 * r
+    assert deepest_overlap_fraction(pressed[:, [0, 2]], radii, is_grain, centre, [R], 1.0,
+                                    positions=pressed) > 0.25
