@@ -80,11 +80,33 @@ models:
     extends: 2dn
     bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
     steps_per_contact: 20
+  # Slab: quasi-2D, 3D spheres between the front and back plates 5.3 cm apart, in the ladder's
+  # cell, no rolling resistance (the plates and the third dimension stop free rolling, as in the
+  # paper); intruders are rigid clumps of 1.5 mm spheres (below the 2 mm smallest grain).  About
+  # 38 000 grains: affordable per run, not for a ladder's worth of runs here.
+  slab:
+    dimension: 3
+    steps_per_contact: 12
+    container: {width_m: 0.25, height_m: 0.60, thickness_m: 0.053}
+    bed: {fill_height_m: 0.25, radius_min_m: 0.001, radius_max_m: 0.00325,
+          density_kg_m3: 14.0, batch_band_height_m: 0.05, batch_settle_s: 0.2}
+    contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
+              friction: 0.5, wall_friction: 0.5}
+    relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
+    release: {t_max_s: 0.5, sample_interval_s: 1.0e-3, stop_at_rest: true,
+              rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2}
+    shell: {lattice_spacing_m: 0.0015}
+  # The slab with grains twice as large (radius 2-6.5 mm, ~8x fewer) and 3 mm clump spheres:
+  # the 3D rung this machine can afford on the ladder.
+  slab_coarse:
+    extends: slab
+    bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
+    shell: {lattice_spacing_m: 0.003}
   # The paper's model as written: 3D spheres in the 47.5 x 5.3 cm cell, ~1e5 grains (they fill
   # 31 cm), E = 5 GPa, dt = 5.6e-7 s.  That step is beyond our hard bound (3.5 steps per Hertz
   # contact of the smallest grains), so the model opts out of the refusal and records it.  For a
-  # cluster: `snakemake --profile profiles/slurm --config 'study={models: [paper]}'`.  Its 3D
-  # release (intruders as rigid 1 mm shells) is not implemented yet: beds only.
+  # cluster: `snakemake --profile profiles/slurm --config 'study={models: [paper]}'`.  Its
+  # intruders are rigid shells of 1 mm spheres (~20 000 per cylinder).
   paper:
     dimension: 3
     time_step_s: 5.6e-7
@@ -94,6 +116,8 @@ models:
           density_kg_m3: 14.0, batch_band_height_m: 0.05}
     contact: {youngs_modulus_Pa: 5.0e+9, poisson_ratio: 0.2857142857, restitution: 0.1,
               friction: 0.5, wall_friction: 0.5}
+    release: {t_max_s: 0.625, sample_interval_s: 1.0e-3, stop_at_rest: false}
+    shell: {lattice_spacing_m: 0.001}
 
 # Stability study (`snakemake --cores 2 stability`): the scene released at every (E, k) point,
 # with the step dt = t_c / k set from the Hertz contact time t_c of the smallest grains.
@@ -108,7 +132,7 @@ stability:
 ladder:
   reference: 2dn_ref
   models: [2d, 2dn, 2dn_step12, 2dn_soft, 2dn_coarse_step, 2dn_truncated,
-           2dn_coarse_grains]
+           2dn_coarse_grains, slab_coarse]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]
   # at least the noise floor: with two seeds, errors below ~0.12 cannot be told from seed scatter

@@ -39,6 +39,10 @@ models:
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 10}
     release: {t_max_s: 0.1, sample_interval_s: 2.0e-3, stop_at_rest: false}
     shell: {lattice_spacing_m: 0.005}
+  tiny_slab_filled:               # the same clumps filled: shows the shell alone is enough
+    extends: tiny_slab
+    bed_from: tiny_slab
+    shell: {filled: true}
 
 ladder:
   reference: tiny_ref

@@ -175,16 +175,17 @@ def slab_results(root, tmp_path_factory, snakemake_cmd, clean_env):
     """The 3D path: a tiny slab (spheres between plates), twins and the rigid twin as clumps."""
     out = tmp_path_factory.mktemp("slab")
     targets = [f"{out}/tiny_slab/runs/{scene}/seed1.nc" for scene in ("twins", "rigid_twin")]
+    targets.append(f"{out}/tiny_slab_filled/runs/twins/seed1.nc")
     result = subprocess.run(
         snakemake_cmd + ["--cores", "2", "--configfile", TINY, "--config", f"results_dir={out}",
                          "--", *targets],
         cwd=root, capture_output=True, text=True, env=clean_env, timeout=900)
     assert result.returncode == 0, result.stderr[-4000:]
-    return out / "tiny_slab"
+    return out
 
 
 def test_slab_twins_are_rigid_clumps_that_sink_and_turn(slab_results):
-    ds = xr.open_dataset(slab_results / "runs/twins/seed1.nc")
+    ds = xr.open_dataset(slab_results / "tiny_slab/runs/twins/seed1.nc")
     assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
     # each intruder is hundreds of spheres, not one atom: more particles than the bed lost
     assert ds.attrs["particles"] > 1000
@@ -202,7 +203,7 @@ def test_slab_twins_are_rigid_clumps_that_sink_and_turn(slab_results):
 
 
 def test_slab_rigid_twin_keeps_its_shape_and_turns_as_one(slab_results):
-    ds = xr.open_dataset(slab_results / "runs/rigid_twin/seed1.nc")
+    ds = xr.open_dataset(slab_results / "tiny_slab/runs/rigid_twin/seed1.nc")
     assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
     gap = np.hypot(ds.x_m[1] - ds.x_m[0], ds.z_m[1] - ds.z_m[0])
     assert np.allclose(gap, 0.04, atol=1e-6)
@@ -210,3 +211,16 @@ def test_slab_rigid_twin_keeps_its_shape_and_turns_as_one(slab_results):
     angle = -np.unwrap(np.arctan2(ds.z_m[1] - ds.z_m[0], ds.x_m[1] - ds.x_m[0]))
     assert np.allclose(angle - angle[0], ds.theta_rad[0], atol=2e-3)
     assert np.allclose(ds.theta_rad[0], ds.theta_rad[1])
+
+
+def test_slab_shell_clump_moves_like_the_filled_one(slab_results):
+    """The shell is enough: filling the clumps (more spheres, same body mass and inertia) moves
+    the twins by the same amount, within the ~1 mm that a roundoff-level change (a 20 % larger
+    neighbour skin) already makes in these chaotic packings (docs/physics.md)."""
+    shell = xr.open_dataset(slab_results / "tiny_slab/runs/twins/seed1.nc")
+    filled = xr.open_dataset(slab_results / "tiny_slab_filled/runs/twins/seed1.nc")
+    assert filled.attrs["status"] == "ok"
+    assert filled.attrs["particles"] > shell.attrs["particles"] + 300
+    for name in ("x_m", "z_m"):
+        assert float(np.abs(shell[name] - filled[name]).max()) < 0.002
+    assert float(np.abs(shell.z_m - shell.z0_m).max()) > 0.01  # larger than the tolerance

@@ -166,6 +166,15 @@ def check_scene(scene: Scene, model: Model) -> None:
             raise ConfigError(f"{key}.x0_m", member.x0_m,
                               f"intruder {member.label} reaches x = {far_edge:.4g} m, outside "
                               f"model {model.name}'s container (width {model.container.width_m} m)")
+        if model.dimension == 3 and member.length_m >= model.container.thickness_m:
+            raise ConfigError(f"{key}.intruder.length_m", member.length_m,
+                              f"a 3D intruder must fit between model {model.name}'s plates "
+                              f"(thickness {model.container.thickness_m} m)")
+        if model.dimension == 3 and model.shell.lattice_spacing_m >= 2 * model.bed.radius_min_m:
+            raise ConfigError(f"models.{model.name}.shell.lattice_spacing_m",
+                              model.shell.lattice_spacing_m,
+                              "must be below the smallest grain diameter "
+                              f"({2 * model.bed.radius_min_m} m), or grains slip into the shell")
         top = model.bed.fill_height_m + member.height_m + 2 * member.radius_m
         if top > model.container.height_m:
             raise ConfigError(f"{key}.height_m", member.height_m,

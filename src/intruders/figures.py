@@ -124,8 +124,14 @@ def read_dump(path: str | Path) -> dict[str, np.ndarray]:
 
 
 def draw_particles(ax: plt.Axes, frame: dict[str, np.ndarray], thetas: Sequence[float],
-                   width_m: float) -> None:
-    """Grains and intruders to scale; a radius line marks each intruder's rotation."""
+                   width_m: float,
+                   intruders: Sequence[tuple[float, float, float]] | None = None) -> None:
+    """Grains and intruders to scale; a radius line marks each intruder's rotation.
+
+    ``intruders`` are (x, vertical, radius) of each intruder; without them every non-grain
+    particle is taken for an intruder (a 2D disk).  A 3D intruder is a clump: its spheres are
+    drawn in projection, its outline and rotation marker from ``intruders``.
+    """
     vertical = frame["z"] if np.ptp(frame["z"]) > 1e-9 else frame["y"]
     grains = frame["type"] == 1
     ax.add_collection(PatchCollection(
@@ -133,9 +139,15 @@ def draw_particles(ax: plt.Axes, frame: dict[str, np.ndarray], thetas: Sequence[
                                                frame["radius"][grains], strict=True)],
         facecolor="0.75", edgecolor="0.55", lw=0.1))
     big = np.nonzero(~grains)[0]
-    for k, i in enumerate(big):
-        x, z, r = frame["x"][i], vertical[i], frame["radius"][i]
-        ax.add_patch(Circle((x, z), r, facecolor="tab:orange", edgecolor="black", lw=0.6))
+    if intruders is None:
+        intruders = [(frame["x"][i], vertical[i], frame["radius"][i]) for i in big]
+    elif len(big) > len(intruders):  # clumps of spheres
+        ax.add_collection(PatchCollection(
+            [Circle((frame["x"][i], vertical[i]), frame["radius"][i]) for i in big],
+            facecolor="tab:orange", edgecolor="none"))
+    for k, (x, z, r) in enumerate(intruders):
+        face = "tab:orange" if len(big) == len(intruders) else "none"
+        ax.add_patch(Circle((x, z), r, facecolor=face, edgecolor="black", lw=0.6))
         theta = thetas[k] if k < len(thetas) else 0.0
         # the marker starts pointing up; theta is clockwise positive
         ax.plot([x, x + r * np.sin(theta)], [z, z + r * np.cos(theta)], color="black", lw=1.2)
@@ -161,7 +173,11 @@ def snapshots(run_path: str | Path, snapshot_dir: str | Path, path_png: str | Pa
         t = float(dump.stem[1:-1])
         frame = read_dump(dump)
         k = int(np.argmin(np.abs(run.time.values - t)))
-        draw_particles(ax, frame, run.theta_rad.isel(time=k).values, width_m)
+        now = run.isel(time=k)
+        radii = run["radius_m"].values if "radius_m" in run else [None] * run.sizes["intruder"]
+        centres = None if radii[0] is None else list(zip(
+            now.x_m.values, now.z_m.values, radii, strict=True))
+        draw_particles(ax, frame, now.theta_rad.values, width_m, centres)
         vertical = frame["z"] if np.ptp(frame["z"]) > 1e-9 else frame["y"]
         top = max(top, float(np.max(vertical + frame["radius"])))
         ax.set_title(f"t = {t:.3f} s", fontsize=9)

@@ -148,7 +148,10 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
     commands += [
         f"timestep {model.time_step_s:.8g}",
         "thermo 10000",
-        "thermo_style custom step time atoms ke",
+        # translational kinetic energy summed over particles (J); unlike thermo's ``ke`` it needs
+        # no temperature degrees of freedom, which rigid clumps can drive below zero
+        "compute kinetic all ke",
+        "thermo_style custom step time atoms c_kinetic",
         "thermo_modify lost warn norm no flush yes",
     ]
     return commands

@@ -233,6 +233,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
     ds = run_dataset(np.array(samples.time_s), scene.labels, arrays,
                      x0_m=np.array([c[0] for c in centers]),
                      z0_m=np.array([c[1] for c in centers]),
-                     mass_kg=np.array([i.mass_kg for i in scene.intruders]), attrs=attrs)
+                     mass_kg=np.array([i.mass_kg for i in scene.intruders]), attrs=attrs,
+                     radius_m=np.array(radii))
     write_atomic(ds, output_path)
     return attrs

@@ -66,8 +66,8 @@ class Simulation:
         return float(self.lmp.get_thermo("time"))
 
     def kinetic_energy_J(self) -> float:
-        """Translational kinetic energy of all particles (J), from LAMMPS's thermo ``ke``."""
-        return float(self.lmp.get_thermo("ke"))
+        """Translational kinetic energy of all particles (J): compute ``kinetic`` (``ke`` style)."""
+        return float(self.lmp.extract_compute("kinetic", 0, 0))
 
     def particles(self) -> Particles:
         """Copy out all local particles, sorted by id."""

@@ -25,7 +25,7 @@ VARIABLES: dict[str, tuple[str, str]] = {
 
 def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.ndarray],
                 x0_m: np.ndarray, z0_m: np.ndarray, mass_kg: np.ndarray,
-                attrs: dict[str, Any]) -> xr.Dataset:
+                attrs: dict[str, Any], radius_m: np.ndarray | None = None) -> xr.Dataset:
     """Assemble a run's Dataset with dims (intruder, time)."""
     data_vars = {}
     for name, (units, long_name) in VARIABLES.items():
@@ -48,6 +48,9 @@ def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.nda
         },
         attrs={"featureType": "trajectory", "Conventions": "CF-1.10", **attrs},
     )
+    if radius_m is not None:
+        ds = ds.assign_coords(radius_m=("intruder", np.asarray(radius_m, float),
+                                        {"units": "m", "long_name": "intruder radius"}))
     return ds
 
 
