@@ -3,23 +3,27 @@
 The paper's model: 3D spheres (radius 1-3.25 mm, 14 kg/m^3) in the 47.5 x 5.3 cm cell, ~1e5
 grains, Hertz contacts with E = 5 GPa, e = 0.1, nu = 2/7, mu = 0.5, dt = 5.6e-7 s; intruders are
 rigid bodies of 1 mm spheres on a 1 mm lattice.  A full run cannot be afforded here, so this pours a
-small dense 3D bed with the same grains and contact law, times a segment at the paper's step, and
-extrapolates linearly in particles and steps (the engine's cost per particle-step is flat once the
-bed is dense).  Usage: python benchmarks/bench_paper_model.py [--steps 2000]
+small dense 3D bed with the same grains and contact law, times a segment at the paper's step (the
+bed alone, and a release of one intruder as a rigid shell of 1 mm spheres through the workflow's
+own ``release_run``), and extrapolates linearly in particles and steps (the engine's cost per
+particle-step is flat once the bed is dense).
+Usage: python benchmarks/bench_paper_model.py [--steps 2000]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import math
 import tempfile
 import time
 from pathlib import Path
 
 from intruders.bed import pour_bed
+from intruders.clumps import cylinder_clump
 from intruders.lammps_input import interaction_commands, read_bed_commands
 from intruders.models import model_from_dict
+from intruders.release import release_run
+from intruders.scenes import expand_scenes
 from intruders.simulation import Simulation
 from intruders.stability import step_bounds
 
@@ -35,9 +39,8 @@ def paper_grain_count(fill_height_m: float = 0.31) -> int:
 
 def shell_atoms_per_intruder(radius_m: float = 0.0375, length_m: float = 0.052,
                              spacing_m: float = 0.001) -> int:
-    """Spheres of a one-layer shell on a cubic lattice of the given spacing (surface / a^2)."""
-    area = 2 * math.pi * radius_m * length_m + 2 * math.pi * radius_m**2
-    return round(area / spacing_m**2)
+    """Spheres of the shell clump (:mod:`intruders.clumps`) of the paper's cylinder."""
+    return len(cylinder_clump(radius_m, length_m, spacing_m))
 
 
 def main() -> None:
@@ -63,18 +66,33 @@ def main() -> None:
             sim.run(args.steps)
             cpu = time.process_time() - start
             atoms = sim.natoms
+        # the release path: one intruder (a 1 mm shell) at the wall, for the same steps
+        releasing = model_from_dict("paper_small", {
+            **PAPER, "enforce_step_bound": False,
+            "container": {"width_m": 0.10, "height_m": 0.2, "thickness_m": 0.053},
+            "release": {"t_max_s": args.steps * 5.6e-7, "sample_interval_s": 100 * 5.6e-7,
+                        "stop_at_rest": False, "snapshot_times_s": []},
+            "shell": {"lattice_spacing_m": 0.001}})
+        single = expand_scenes("single", {"kind": "single", "x0_m": 0.0})[0]
+        attrs = release_run(releasing, single, 1, bed, Path(tmp) / "release.nc",
+                            Path(tmp) / "release.log", enforce_step_bound=False)
     rate = atoms * args.steps / cpu
+    release_rate = attrs["particles"] * attrs["steps"] / attrs["engine_cpu_s"]
     grains = paper_grain_count()
     intruder_atoms = 2 * shell_atoms_per_intruder()
     release_steps = round(0.62 / 5.6e-7)
     particles = grains + intruder_atoms
-    release_cpu_s = particles * release_steps / rate
+    release_cpu_s = particles * release_steps / min(rate, release_rate)
     pour_steps = round(1.5 / 5.6e-7)  # about 1.5 s of pouring and settling, as here
     bed_cpu_s = grains / 2 * pour_steps / rate  # the bed grows from empty: half on average
     runs_per_study = 11 * 10  # the paper's scenes x 10 seeds; beds are shared by scenes
     report = {
         "measured": {"atoms": atoms, "steps": args.steps, "cpu_s": cpu,
-                     "particle_steps_per_cpu_s": rate, "pour_state": state.status},
+                     "particle_steps_per_cpu_s": rate, "pour_state": state.status,
+                     "release_particles": attrs["particles"], "release_steps": attrs["steps"],
+                     "release_engine_cpu_s": attrs["engine_cpu_s"],
+                     "release_cpu_s": attrs["cpu_s"], "release_status": attrs["status"],
+                     "release_particle_steps_per_cpu_s": release_rate},
         "paper_model": {
             "grains": grains, "intruder_shell_atoms_twins": intruder_atoms,
             "release_steps": release_steps, "step_verdict": step_bounds(
