@@ -102,3 +102,12 @@ def test_model_auto_without_a_ladder_table_is_a_clear_error(default_config, tmp_
     default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)
     with pytest.raises(ConfigError, match="run `snakemake ladder`"):
         load_study(default_config, check_engine=False)
+
+
+def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
+    from intruders.figures import reference_comparison
+
+    reference_comparison(fake_dataset(0.5, 10.0), fake_dataset(1.0, 1000.0, noise=0.001),
+                         table, "cheap_bad", tmp_path / "compare.png")
+    assert (tmp_path / "compare.png").stat().st_size > 10_000
+    assert (tmp_path / "compare.pdf").exists()

@@ -332,3 +332,34 @@ def speed_accuracy_chart(table: xr.Dataset, front: Sequence[int], path_png: str 
                  fontsize=10)
     fig.tight_layout()
     save(fig, path_png)
+
+
+def reference_comparison(model_ds: xr.Dataset, reference_ds: xr.Dataset, table: xr.Dataset,
+                         model: str, path_png: str | Path) -> None:
+    """Supplement: a model's ensemble-mean Δx(t), Δz(t) against the reference's (band: the
+    reference's seed spread), per ladder scene and intruder, titled with the nRMSE."""
+    scenes = [str(s) for s in table.scene.values]
+    fig, axes = plt.subplots(len(scenes), 2, figsize=(8, 2.6 * len(scenes)), squeeze=False)
+    for row, scene in enumerate(scenes):
+        for col, quantity in enumerate(("dx", "dz")):
+            ax = axes[row, col]
+            var, scale, label = QUANTITY[quantity]
+            for source, style, ds in (("reference", "-", reference_ds), (model, "--", model_ds)):
+                sub = ds[var].sel(scene=scene).where(ds.run_status.sel(scene=scene) == "ok")
+                for k, name in enumerate(_labels(ds, scene)):
+                    curve = sub.isel(intruder=k)
+                    mean = curve.mean("seed").values
+                    if source == "reference":
+                        _band(ax, ds.time.values, mean, curve.std("seed").values,
+                              f"{name} ({table.attrs.get('reference', 'reference')})",
+                              COLORS[k], scale)
+                    else:
+                        ax.plot(ds.time.values, mean * scale, style, color=COLORS[k],
+                                label=f"{name} ({model})")
+            error = float(table.nrmse.sel(model=model, scene=scene, quantity=quantity))
+            ax.set_title(f"{scene}: nRMSE {error:.3f}", fontsize=9)
+            ax.set_ylabel(label)
+            ax.set_xlabel("t (s)")
+            ax.legend(frameon=False, fontsize=6)
+    fig.tight_layout()
+    save(fig, path_png)

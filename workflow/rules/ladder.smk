@@ -49,9 +49,23 @@ rule speed_accuracy:
         "../scripts/speed_accuracy.py"
 
 
+rule figure_reference_comparison:
+    """Supplement: a rung's Δx(t), Δz(t) against the reference's, with the nRMSE."""
+    input:
+        model=lambda wc: ladder_dataset(wc.model),
+        reference=lambda wc: ladder_dataset(LADDER["reference"]),
+        table=RESULTS + "/ladder/speed_accuracy.nc",
+    output:
+        png=report(RESULTS + "/ladder/compare_{model}.png", category="ladder"),
+        pdf=RESULTS + "/ladder/compare_{model}.pdf",
+    script:
+        "../scripts/figure_reference_comparison.py"
+
+
 rule ladder:
     input:
         RESULTS + "/ladder/speed_accuracy.png" if LADDER else [],
+        [RESULTS + f"/ladder/compare_{m}.png" for m in LADDER.get("models", [])],
 
 
 rule publish:
