@@ -18,7 +18,9 @@ import xarray as xr
 from intruders.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
-                     "config_hash", "surface_height_m")
+                     "config_hash", "surface_height_m", "cell_width_m", "step_verdict")
+NUMERIC_RUN_ATTRS = ("cpu_s", "engine_cpu_s", "steps", "particles", "surface_height_m",
+                     "cell_width_m")
 
 
 def _pad(values: np.ndarray, length: int, hold: bool) -> np.ndarray:
@@ -85,11 +87,14 @@ def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
     ds["mass_kg"] = (dims[:3], mass, {"units": "kg", "long_name": "intruder mass"})
     for key in RUN_ATTRS_PER_RUN:
         values = per_run[key]
-        if key in ("cpu_s", "engine_cpu_s", "steps", "particles", "surface_height_m"):
+        if key in NUMERIC_RUN_ATTRS:
+            values = np.where(values == "", np.nan, values)  # a run written before the attr
             ds[f"run_{key}"] = (("scene", "seed"), values.astype(float))
         else:
             ds[f"run_{key}"] = (("scene", "seed"), values.astype(str))
     ds["run_cpu_s"].attrs.update(units="s", long_name="CPU seconds of the release run")
+    ds["run_cell_width_m"].attrs.update(units="m", long_name="width of the cell the run used "
+                                        "(the container, or its cut at release)")
     return add_derived(ds)
 
 
