@@ -34,9 +34,12 @@ models:
     # resting intruders in a 2D bed still jitter at a few mm/s, so 2 mm/s was never reached.
     # 0.625 s covers the paper's last snapshot (0.620 s).  The cell is cut 17.5 cm beyond the
     # scene's farthest intruder (the 25 cm ladder cell for a single at the wall): only the
-    # horizontal quartet needs the whole 47.5 cm.
+    # horizontal quartet needs the whole 47.5 cm.  An intruder whose lowest point comes within one
+    # largest grain diameter (6.5 mm) of the floor has reached the bottom (the 4x drop does, as
+    # in the paper): the run stops there, ok.
     release: {t_max_s: 0.625, sample_interval_s: 1.0e-3, stop_at_rest: true,
-              rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2, cut_beyond_m: 0.175}
+              rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2, cut_beyond_m: 0.175,
+              bottom_gap_m: 0.0065}
 
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
   # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the
@@ -47,7 +50,7 @@ models:
     extends: 2d
     time_step_s: 2.0e-6
     container: {width_m: 0.25}
-    release: {t_max_s: 0.5, cut_beyond_m: null}
+    release: {t_max_s: 0.5, cut_beyond_m: null, bottom_gap_m: null}
   # The default's step (4 us, 12 steps per contact) in the ladder's cell: half the steps of 2dn.
   2dn_step12:
     extends: 2dn

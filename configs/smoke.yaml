@@ -13,7 +13,7 @@ models:
           batch_settle_s: 0.12}
     contact: {youngs_modulus_Pa: 5.0e+7, restitution: 0.1, friction: 0.5}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 10}
-    release: {t_max_s: 0.3, sample_interval_s: 2.0e-3, stop_at_rest: false}
+    release: {t_max_s: 0.3, sample_interval_s: 2.0e-3, stop_at_rest: false, bottom_gap_m: 0.01}
 # Intruders scaled down to the tiny bed: radius 2 cm, 0.03 kg (0.4x the paper's density, so
 # that they stop well above the floor of this shallow bed).
   tiny_ref:                       # the smoke ladder's reference: stiffer, finer step
@@ -68,3 +68,6 @@ scenes:
             intruder: {radius_m: 0.02, mass_kg: 0.03}}
   rigid_twin: {kind: row, count: 2, x0_m: 0.0, rigid: true, labels: [NearRTwin, FarRTwin],
                intruder: {radius_m: 0.02, mass_kg: 0.03}}
+  # a heavy intruder (30x) that sinks to the floor: its run stops there, ok (requested by a test)
+  sinker: {kind: single, x0_m: 0.06, height_m: 0.03, density_factor: 30.0, labels: [Sinker],
+           intruder: {radius_m: 0.02, mass_kg: 0.03}}

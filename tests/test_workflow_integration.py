@@ -18,7 +18,8 @@ TINY = "configs/smoke.yaml"
 def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
     out = tmp_path_factory.mktemp("tiny")
     result = subprocess.run(
-        snakemake_cmd + ["--cores", "2", "--configfile", TINY, "--config", f"results_dir={out}"],
+        snakemake_cmd + ["--cores", "2", "--configfile", TINY, "--config", f"results_dir={out}",
+                         "--", "all", f"{out}/tiny/runs/sinker/seed1.nc"],
         cwd=root, capture_output=True, text=True, env=clean_env, timeout=900)
     assert result.returncode == 0, result.stderr[-4000:]
     config = yaml.safe_load((root / TINY).read_text())
@@ -28,7 +29,7 @@ def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
 def test_every_run_finishes_ok_with_provenance(tiny_results):
     out, _ = tiny_results
     runs = sorted(out.glob("runs/*/seed*.nc"))
-    assert len(runs) == 5
+    assert len(runs) == 6  # the study's five and the sinker
     for path in runs:
         ds = xr.open_dataset(path)
         assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
@@ -149,6 +150,15 @@ def test_a_run_that_blows_up_on_purpose_is_classified(tiny_results, tmp_path):
     assert attrs["step_verdict"] == "refused"
     ds = xr.open_dataset(tmp_path / "boom.nc")
     assert ds.attrs["status"] == attrs["status"] and ds.attrs["status_detail"]
+
+
+def test_an_intruder_reaching_the_floor_stops_the_run_ok(tiny_results):
+    out, config = tiny_results
+    ds = xr.open_dataset(out / "runs/sinker/seed1.nc")
+    assert ds.attrs["status"] == "ok" and ds.attrs["stop_reason"] == "bottom"
+    lowest = float((ds.z_m - ds.radius_m).isel(time=-1, intruder=0))
+    assert lowest < config["models"]["tiny"]["release"]["bottom_gap_m"]
+    assert float(ds.time[-1]) < config["models"]["tiny"]["release"]["t_max_s"]
 
 
 def test_a_scene_declared_only_in_config_runs(tiny_results):

@@ -100,6 +100,9 @@ class Release:
     #: grains beyond are removed and the right wall moves there.  The bed is poured in the full
     #: container; the cut models only the region the scene's force chains reach.  None: no cut.
     cut_beyond_m: float | None = None
+    #: stop (status ok, stop_reason "bottom") once an intruder's lowest point comes this close
+    #: (m) to the floor: it has reached the bottom of the cell.  None: never.
+    bottom_gap_m: float | None = None
 
     def cell_width_m(self, container_width_m: float, far_edge_m: float) -> float:
         """Width of the cell a scene whose farthest intruder edge is ``far_edge_m`` runs in."""

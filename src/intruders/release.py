@@ -180,6 +180,12 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                     str(Path(snapshot_dir) / f"t{pending_snapshots.pop(0):.3f}s.dump")))
             samples.add(t, x_m=pos[:, 0], z_m=pos[:, 1], theta_rad=theta_cw,
                         vx_m_s=vel[:, 0], vz_m_s=vel[:, 1], omega_rad_s=omega_cw)
+            lowest = float(np.min(pos[:, 1] - np.array(radii)))
+            if rel.bottom_gap_m is not None and lowest < rel.bottom_gap_m:
+                # it reached the bottom of the cell (the paper's 4x drop does); resting there it
+                # would pinch the last grains against the floor, which says nothing more
+                state.stop_reason = "bottom"
+                break
             grains = p.types == GRAIN_TYPE
             overlap = run_status.deepest_overlap_fraction(
                 p.positions[:, [0, axis]], p.radii, grains, pos, np.array(radii), width,

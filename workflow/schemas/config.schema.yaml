@@ -118,6 +118,7 @@ properties:
             movie_interval_s: {type: [number, "null"], exclusiveMinimum: 0}
             max_cpu_s: {type: [number, "null"], exclusiveMinimum: 0}
             cut_beyond_m: {type: [number, "null"], exclusiveMinimum: 0}
+            bottom_gap_m: {type: [number, "null"], exclusiveMinimum: 0}
         shell:
           type: object
           additionalProperties: false
