@@ -17,6 +17,7 @@ include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/stability.smk"
 include: "workflow/rules/ladder.smk"
+include: "workflow/rules/publish.smk"
 
 
 rule all:

@@ -61,3 +61,13 @@ def test_paper_model_dry_runs_through_the_slurm_profile(root, snakemake_cmd, cle
     seeds = load_study(yaml.safe_load((root / "config.yaml").read_text()), check_engine=False).seeds
     assert counts["prepare_bed"] == counts["relax"] == len(seeds)
     assert "paper/beds/seed1/poured.data" in result.stdout
+
+
+def test_publish_parts_run_alone_and_publish_needs_all(root, snakemake_cmd, clean_env):
+    """Each part of `publish` is its own job, so the ladder can be published without re-running
+    the stability sweep; `publish` itself lists all three."""
+    result = subprocess.run(snakemake_cmd + ["-n", "publish"], cwd=root, capture_output=True,
+                            text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    for part in ("publish_ladder", "publish_stability", "publish_study"):
+        assert f"rule {part}:" in result.stdout

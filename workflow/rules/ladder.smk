@@ -66,23 +66,3 @@ rule ladder:
     input:
         RESULTS + "/ladder/speed_accuracy.png" if LADDER else [],
         [RESULTS + f"/ladder/compare_{m}.png" for m in LADDER.get("models", [])],
-
-
-rule publish:
-    """Copy the small study products the charts need into studies/ (committed, with provenance:
-    each netCDF gains the revision and the config hash that produced it)."""
-    input:
-        reference=RESULTS + f"/ladder/{LADDER.get('reference', 'none')}/dataset.nc",
-        table=RESULTS + "/ladder/speed_accuracy.nc",
-        ladder_files=expand(RESULTS + "/ladder/speed_accuracy.{ext}", ext=["png", "pdf", "md"]),
-        stability=expand(RESULTS + "/stability/{base}/stability.nc",
-                         base=[SWEEP["base_model"]] if SWEEP else []),
-        stability_files=expand(RESULTS + "/stability/{base}/{name}",
-                               base=[SWEEP["base_model"]] if SWEEP else [],
-                               name=["stability_map.png", "stability_map.pdf", "stability.md"]),
-    params:
-        config_hash=config_hash({k: config.get(k) for k in ("models", "scenes", "ladder",
-                                                             "stability")}),
-        reference_name=LADDER.get("reference", "none"),
-    script:
-        "../scripts/publish.py"

@@ -1,4 +1,4 @@
-"""Snakemake script: copy study products into studies/ with provenance attributes."""
+"""Snakemake script: copy products into studies/ with provenance; list them in the output."""
 
 import shutil
 from pathlib import Path
@@ -12,20 +12,32 @@ inp, params = snakemake.input, snakemake.params  # noqa: F821
 provenance = {"produced_by": "intruders workflow (snakemake publish)",
               "publish_config_hash": params.config_hash,
               "publish_git_revision": git_revision(snakemake.scriptdir + "/../..")}  # noqa: F821
+target = Path(params.target)
+results = getattr(params, "results", None)
 
 
-def publish_netcdf(source: str, target: Path) -> None:
+def destination(source: str) -> Path:
+    """Where a product goes: renamed, under its path in results/ (studies), or flat."""
+    if source in params.rename:
+        return target / params.rename[source]
+    if results is not None:
+        return target / Path(source).relative_to(results)
+    return target / Path(source).name
+
+
+written = []
+for source in inp.netcdf:
     ds = xr.load_dataset(source)
     ds.attrs.update(provenance)
-    write_atomic(ds, target)
-
-
-ladder_dir, stability_dir = Path("studies/ladder"), Path("studies/stability")
-publish_netcdf(inp.reference, ladder_dir / f"{params.reference_name}_dataset.nc")
-publish_netcdf(inp.table, ladder_dir / "speed_accuracy.nc")
-for path in inp.ladder_files:
-    shutil.copy(path, ladder_dir / Path(path).name)
-for path in inp.stability:
-    publish_netcdf(path, stability_dir / Path(path).name)
-for path in inp.stability_files:
-    shutil.copy(path, stability_dir / Path(path).name)
+    write_atomic(ds, destination(source))
+    written.append(destination(source))
+for source in inp.files:
+    path = destination(source)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copy(source, path)
+    written.append(path)
+    pdf = Path(source).with_suffix(".pdf")
+    if Path(source).suffix == ".png" and pdf.exists():
+        shutil.copy(pdf, path.with_suffix(".pdf"))
+        written.append(path.with_suffix(".pdf"))
+Path(snakemake.output[0]).write_text("\n".join(str(p) for p in written) + "\n")  # noqa: F821
