@@ -182,7 +182,7 @@ def snapshots(run_path: str | Path, snapshot_dir: str | Path, path_png: str | Pa
         top = max(top, float(np.max(vertical + frame["radius"])))
         ax.set_title(f"t = {t:.3f} s", fontsize=9)
     for ax in axes[: len(dumps)]:
-        ax.set_ylim(max(0.0, top - 0.4), top + 0.02)
+        ax.set_ylim(0.0, top + 0.02)  # from the floor: deep intruders stay in view
     if trajectory_panel:
         ax = axes[-1]
         for k, label in enumerate(run.intruder.values):
