@@ -41,6 +41,16 @@ models:
               rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2, cut_beyond_m: 0.175,
               bottom_gap_m: 0.0065}
 
+  # The default with 10x stiffer contacts (E = 0.5 GPa, as the ladder's reference), on the same
+  # beds, still 12 steps per contact (1.6 us): for the 4x-dense drop, whose weight squeezed
+  # grains beyond 25 % of their radius at E = 50 MPa in every seed (0.28-0.31 s, 2-6 cm above the
+  # floor).  A scene names it with `model: 2d_stiff`.
+  2d_stiff:
+    extends: 2d
+    bed_from: 2d
+    contact: {youngs_modulus_Pa: 5.0e+8}
+    steps_per_contact: 12
+
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
   # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the
   # wall) and 0.5 s of release, so that the whole ladder fits this machine; 2dn is the default
@@ -179,3 +189,4 @@ scenes:
     height_m: 0.1125
     density_factor: 4.0
     labels: [Drop4x]
+    model: 2d_stiff             # model no more than a scene needs: this one needs stiff contacts

@@ -34,20 +34,23 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     study = load_study(default_config, check_engine=False)
     n_models, n_seeds = len(study.study_models), len(study.seeds)
     n_scenes = len(study.study_scenes)
+    # scenes may name a model of their own (drop_4x: 2d_stiff, on the study model's beds)
+    in_use = study.models_in_use
+    n_bed_owners = len({study.models[m].bed_model for m in in_use})
     counts = job_stats(result.stdout)
-    assert counts["prepare_bed"] == n_models * n_seeds
-    assert counts["relax"] == n_models * n_seeds
-    assert counts["release"] == n_models * n_scenes * n_seeds
-    assert counts["aggregate"] == n_models
-    assert counts["figure_time_series"] == 3 * n_models  # paper Figs. 4, 5, 8
+    assert counts["prepare_bed"] == n_bed_owners * n_seeds
+    assert counts["relax"] == n_bed_owners * n_seeds
+    assert counts["release"] == n_models * n_scenes * n_seeds  # each scene runs once
+    assert counts["aggregate"] == len(in_use)
+    assert counts["figure_time_series"] == 3 * n_models  # paper Figs. 4, 5, 8 (twins' model)
     assert counts["figure_trajectories"] == n_models
-    assert counts["report"] == n_models
+    assert counts["report"] == len(in_use)
     assert counts["figure_snapshots"] == n_models * sum(
         s in study.study_scenes for s in ("twins", "quartet_horizontal", "quartet_vertical"))
     assert "stability_run" not in counts  # the sweep is its own target
-    assert counts["bed_history"] == n_models
+    assert counts["bed_history"] == n_bed_owners
     # relax is a checkpoint: its jobs are announced as such, and snakemake says the DAG may grow
-    assert result.stdout.count("checkpoint relax:") == n_models * n_seeds
+    assert result.stdout.count("checkpoint relax:") == n_bed_owners * n_seeds
     assert "involves checkpoint jobs" in result.stdout
 
 
