@@ -40,7 +40,8 @@ rule publish_stability:
 
 
 rule publish_study:
-    """The default study's dataset, report and figures, per model in use."""
+    """The default study's dataset, report and figures (PNG; the PDFs are regenerated from the
+    dataset by `snakemake`), per model in use."""
     input:
         netcdf=expand(RESULTS + "/{model}/dataset.nc", model=STUDY.models_in_use),
         files=[path for model in STUDY.models_in_use for path in figure_targets(model)]
@@ -52,6 +53,7 @@ rule publish_study:
         target="studies/default",
         rename={},
         results=RESULTS,
+        pdf=False,
     script:
         "../scripts/publish.py"
 

@@ -29,6 +29,9 @@ written = []
 for source in inp.netcdf:
     ds = xr.load_dataset(source)
     ds.attrs.update(provenance)
+    for name in ds.data_vars:  # committed copies are compressed (lossless)
+        if ds[name].dtype.kind == "f":
+            ds[name].encoding.update(zlib=True, complevel=5)
     write_atomic(ds, destination(source))
     written.append(destination(source))
 for source in inp.files:
@@ -37,7 +40,7 @@ for source in inp.files:
     shutil.copy(source, path)
     written.append(path)
     pdf = Path(source).with_suffix(".pdf")
-    if Path(source).suffix == ".png" and pdf.exists():
+    if Path(source).suffix == ".png" and pdf.exists() and getattr(params, "pdf", True):
         shutil.copy(pdf, path.with_suffix(".pdf"))
         written.append(path.with_suffix(".pdf"))
 Path(snakemake.output[0]).write_text("\n".join(str(p) for p in written) + "\n")  # noqa: F821
