@@ -31,7 +31,7 @@ for source in inp.netcdf:
     ds.attrs.update(provenance)
     for name in ds.data_vars:  # committed copies are compressed (lossless)
         if ds[name].dtype.kind == "f":
-            ds[name].encoding.update(zlib=True, complevel=5)
+            ds[name].encoding = {"zlib": True, "complevel": 5}
     write_atomic(ds, destination(source))
     written.append(destination(source))
 for source in inp.files:
