@@ -110,7 +110,7 @@ models:
               rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2}
     shell: {lattice_spacing_m: 0.0015}
   # The slab with grains twice as large (radius 2-6.5 mm, ~8x fewer) and 3 mm clump spheres:
-  # the 3D rung this machine can afford on the ladder.
+  # the cheapest 3D rung (estimated 430 CPU s per release; a bed took over 15 CPU min).
   slab_coarse:
     extends: slab
     bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
@@ -144,8 +144,9 @@ stability:
 
 ladder:
   reference: 2dn_ref
-  models: [2d, 2dn, 2dn_step12, 2dn_soft, 2dn_coarse_step, 2dn_truncated,
-           2dn_coarse_grains, slab_coarse]
+  # slab_coarse is not on it yet: pouring one of its beds (5 231 grains) took more than 15 CPU
+  # min here and its six releases would take ~45 CPU min more (add it with a longer session)
+  models: [2d, 2dn, 2dn_step12, 2dn_soft, 2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]
   # at least the noise floor: with two seeds, errors below ~0.12 cannot be told from seed scatter
