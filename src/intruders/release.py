@@ -103,8 +103,11 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene,
     radii = [i.radius_m for i in scene.intruders]
     masses = [i.mass_kg for i in scene.intruders]
     doomed = overlapping_grains(particles.positions[:, [0, axis]], particles.radii, centers, radii)
-    cut = grains_beyond(particles.positions[:, 0], particles.radii,
-                        scene_cell_width_m(model, scene))
+    width = scene_cell_width_m(model, scene)
+    # only a cut cell loses grains: in the whole container, grains pressed into the right wall
+    # reach past it by their contact overlap and must stay
+    cut = (grains_beyond(particles.positions[:, 0], particles.radii, width)
+           if width < model.container.width_m else np.array([], dtype=int))
     cut = np.setdiff1d(cut, doomed)
     sim.commands(delete_commands([int(particles.ids[k]) for k in np.concatenate([doomed, cut])]))
     # create_atoms numbers new atoms from the largest id left after the deletion
