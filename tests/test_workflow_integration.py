@@ -37,6 +37,8 @@ def test_every_run_finishes_ok_with_provenance(tiny_results):
                     "git_revision", "contact_time_s"):
             assert key in ds.attrs
         assert ds.attrs["lammps_version"].startswith("20")
+        # the tiny model's cell is never cut: grains pressed into the right wall stay
+        assert ds.attrs["grains_cut"] == 0 and ds.attrs["cell_width_m"] == 0.20
         assert ds.attrs["steps"] > 0 and ds.attrs["cpu_s"] > 0
         for name in ("x_m", "z_m", "theta_rad", "vx_m_s", "vz_m_s", "omega_rad_s"):
             assert np.isfinite(ds[name]).all()
