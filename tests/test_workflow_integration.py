@@ -218,7 +218,11 @@ def test_slab_rigid_twin_keeps_its_shape_and_turns_as_one(slab_results):
     ds = xr.open_dataset(slab_results / "tiny_slab/runs/rigid_twin/seed1.nc")
     assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
     gap = np.hypot(ds.x_m[1] - ds.x_m[0], ds.z_m[1] - ds.z_m[0])
-    assert np.allclose(gap, 0.04, atol=1e-6)
+    # the centres stay 4 cm apart; seen in the x-z plane the distance can only shrink by the
+    # body's tilt out of the plane, which the plates bound: 0.5 mm of play at each end of a body
+    # 8 cm across gives a tilt <= 0.0125 rad, a projected shortening <= 1 - cos = 7.8e-5
+    assert float(gap.max()) <= 0.04 + 1e-9
+    assert float(gap.min()) >= 0.04 * (1 - 8e-5)
     # 3D: x right, z up; clockwise positive as seen with the wall on the left
     angle = -np.unwrap(np.arctan2(ds.z_m[1] - ds.z_m[0], ds.x_m[1] - ds.x_m[0]))
     assert np.allclose(angle - angle[0], ds.theta_rad[0], atol=2e-3)
