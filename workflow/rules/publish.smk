@@ -7,7 +7,8 @@ PUBLISH_HASH = config_hash({k: config.get(k) for k in ("models", "scenes", "ladd
 
 rule publish_ladder:
     input:
-        netcdf=[RESULTS + f"/ladder/{LADDER.get('reference', 'none')}/dataset.nc",
+        # the reference's dataset: its committed copy where there is one (never re-run it here)
+        netcdf=[ladder_dataset(LADDER.get("reference", "none")),
                 RESULTS + "/ladder/speed_accuracy.nc"],
         files=expand(RESULTS + "/ladder/speed_accuracy.{ext}", ext=["png", "pdf", "md"])
         + [RESULTS + f"/ladder/compare_{m}.png" for m in LADDER.get("models", [])],
@@ -16,7 +17,7 @@ rule publish_ladder:
     params:
         config_hash=PUBLISH_HASH,
         target="studies/ladder",
-        rename={RESULTS + f"/ladder/{LADDER.get('reference', 'none')}/dataset.nc":
+        rename={ladder_dataset(LADDER.get("reference", "none")):
                 f"{LADDER.get('reference', 'none')}_dataset.nc"},
     script:
         "../scripts/publish.py"
