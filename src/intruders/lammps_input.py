@@ -157,11 +157,12 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
     return commands
 
 
-def _position(model: Model, x: float, vertical: float) -> str:
-    """LAMMPS coordinates of a point (x, vertical) in the cell's mid-plane."""
+def _position(model: Model, x: float, vertical: float, depth_offset: float = 0.0) -> str:
+    """LAMMPS coordinates of a point (x, vertical), ``depth_offset`` off the cell's mid-plane
+    (3D only)."""
     if model.dimension == 2:
         return f"{x:.9g} {vertical:.9g} 0"
-    return f"{x:.9g} {model.container.thickness_m / 2:.9g} {vertical:.9g}"
+    return f"{x:.9g} {model.container.thickness_m / 2 + depth_offset:.9g} {vertical:.9g}"
 
 
 def grain_commands(
@@ -235,10 +236,7 @@ def intruder_commands(
         offsets, atom_radius = intruder_atom_offsets(model, radius, length)
         first = atom_id
         for dx, dy, dz in offsets:
-            if model.dimension == 2:
-                where = _position(model, x + dx, z + dz)
-            else:
-                where = f"{x + dx:.9g} {model.container.thickness_m / 2 + dy:.9g} {z + dz:.9g}"
+            where = _position(model, x + dx, z + dz, dy)
             commands.append(f"create_atoms {INTRUDER_TYPE} single {where} units box")
             atom_id += 1
         last = atom_id - 1

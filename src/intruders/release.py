@@ -90,10 +90,10 @@ class Placement:
     cut: int = 0
 
 
-def place_intruders(sim: Simulation, model: Model, scene: Scene,
-                    rigid_file: Path) -> Placement:
-    """Find the free surface under the scene, remove overlapped grains (and those beyond a cut
-    cell's right wall), create the intruders."""
+def place_intruders(sim: Simulation, model: Model, scene: Scene, rigid_file: Path,
+                    width_m: float) -> Placement:
+    """Find the free surface under the scene, remove overlapped grains (and those beyond the
+    right wall of a cell cut to ``width_m``), create the intruders."""
     axis = model.vertical_axis
     particles = sim.particles()
     span = (min(i.x0_m for i in scene.intruders),
@@ -103,11 +103,10 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene,
     radii = [i.radius_m for i in scene.intruders]
     masses = [i.mass_kg for i in scene.intruders]
     doomed = overlapping_grains(particles.positions[:, [0, axis]], particles.radii, centers, radii)
-    width = scene_cell_width_m(model, scene)
     # only a cut cell loses grains: in the whole container, grains pressed into the right wall
     # reach past it by their contact overlap and must stay
-    cut = (grains_beyond(particles.positions[:, 0], particles.radii, width)
-           if width < model.container.width_m else np.array([], dtype=int))
+    cut = (grains_beyond(particles.positions[:, 0], particles.radii, width_m)
+           if width_m < model.container.width_m else np.array([], dtype=int))
     cut = np.setdiff1d(cut, doomed)
     sim.commands(delete_commands([int(particles.ids[k]) for k in np.concatenate([doomed, cut])]))
     # create_atoms numbers new atoms from the largest id left after the deletion
@@ -140,7 +139,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         sim.commands(read_bed_commands(model, str(bed_path)) + interaction_commands(model, width))
         bed_mass = float(np.sum(sim.particles().masses))
         placed = place_intruders(sim, model, scene, Path(log_path or output_path).with_suffix(
-            ".rigid"))
+            ".rigid"), width)
         centers, radii = placed.centers, placed.radii
         pending_snapshots = sorted(rel.snapshot_times_s) if snapshot_dir is not None else []
         if snapshot_dir is not None:
@@ -157,6 +156,10 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         rest_since: float | None = None
         max_overlap = 0.0
         steps_since_release = 0
+        n = len(centers)
+        # the per-intruder variables of lammps_input.intruder_commands, and the clockwise sign
+        names = {v: [f"{v}_{k}" for k in range(n)] for v in ("ix", "iz", "ivx", "ivz", "iw")}
+        sign = clockwise_sign(model)
         while True:
             if not steps_since_release:
                 sim.run(0)  # sets up the fixes that act on the new intruders
@@ -166,14 +169,9 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 state.fail("lost_atoms", f"{start_atoms - sim.natoms} particles lost at "
                            f"t = {t:.4g} s")
                 break
-            n = len(centers)
-            pos = np.column_stack([sim.variables([f"ix_{k}" for k in range(n)]),
-                                   sim.variables([f"iz_{k}" for k in range(n)])])
-            vel = np.column_stack([sim.variables([f"ivx_{k}" for k in range(n)]),
-                                   sim.variables([f"ivz_{k}" for k in range(n)])])
-            # clockwise positive (see lammps_input.clockwise_sign)
-            sign = clockwise_sign(model)
-            omega_cw = sign * sim.variables([f"iw_{k}" for k in range(n)])
+            pos = np.column_stack([sim.variables(names["ix"]), sim.variables(names["iz"])])
+            vel = np.column_stack([sim.variables(names["ivx"]), sim.variables(names["ivz"])])
+            omega_cw = sign * sim.variables(names["iw"])
             mean_spin = sim.fix_values("mean_spin", n)
             theta_cw = sign * mean_spin * (steps_since_release + 1) * model.time_step_s
             if steps_since_release == 0:
