@@ -51,6 +51,17 @@ models:
     contact: {youngs_modulus_Pa: 5.0e+8}
     steps_per_contact: 12
 
+  # The reference of the ladder: the default's beds and physics, the most faithful 2D numerics
+  # affordable here: 10x stiffer contacts (E = 0.5 GPa, nearer the paper's 5 GPa), 20 steps per
+  # Hertz contact of the smallest grains (0.97 us) and the paper's whole 47.5 cm cell (no cut:
+  # the far wall's distance changed how deep the twins sank in the 25 cm cell), for 0.5 s.
+  2d_ref:
+    extends: 2d
+    bed_from: 2d
+    contact: {youngs_modulus_Pa: 5.0e+8}
+    steps_per_contact: 20
+    release: {t_max_s: 0.5, cut_beyond_m: null}
+
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
   # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the
   # wall) and 0.5 s of release, so that the whole ladder fits this machine; 2dn is the default
