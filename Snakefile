@@ -6,9 +6,12 @@ from snakemake.utils import min_version, validate
 
 min_version("9.0")
 
+
 configfile: "config.yaml"
 
+
 validate(config, "workflow/schemas/config.schema.yaml")
+
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/bed.smk"
@@ -27,7 +30,9 @@ rule all:
         # instead of one after another (checkpoint .get() in a loop stops at the first).
         beds_for(STUDY.models_in_use),
         expand(RESULTS + "/{model}/dataset.nc", model=STUDY.models_in_use),
-        expand(RESULTS + "/{model}/bed_history.nc",
-               model=sorted({STUDY.models[m].bed_model for m in STUDY.models_in_use})),
+        expand(
+            RESULTS + "/{model}/bed_history.nc",
+            model=sorted({STUDY.models[m].bed_model for m in STUDY.models_in_use}),
+        ),
         [figure_targets(model) for model in STUDY.models_in_use],
         RESULTS + "/model_choice.md",

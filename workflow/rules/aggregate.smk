@@ -17,9 +17,15 @@ rule model_choice:
     output:
         RESULTS + "/model_choice.md",
     params:
-        rows=[(scene, *STUDY.scene_models.get(scene, (", ".join(STUDY.study_models),
-                                                       "the study's models")))
-              for scene in STUDY.study_scenes],
+        rows=[
+            (
+                scene,
+                *STUDY.scene_models.get(
+                    scene, (", ".join(STUDY.study_models), "the study's models")
+                ),
+            )
+            for scene in STUDY.study_scenes
+        ],
     run:
         lines = ["| scene | model | why |", "| --- | --- | --- |"]
         lines += [f"| {scene} | {model} | {why} |" for scene, model, why in params.rows]

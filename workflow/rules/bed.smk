@@ -5,13 +5,13 @@ rule prepare_bed:
     output:
         bed=RESULTS + "/{model}/beds/seed{seed}/poured.data",
         state=RESULTS + "/{model}/beds/seed{seed}/poured.json",
-    params:
-        model_hash=model_hash,
     log:
         RESULTS + "/logs/{model}/prepare_bed/seed{seed}.log",
     benchmark:
         RESULTS + "/benchmarks/{model}/prepare_bed/seed{seed}.tsv"
     threads: 1
+    params:
+        model_hash=model_hash,
     script:
         "../scripts/prepare_bed.py"
 
@@ -23,13 +23,13 @@ checkpoint relax:
         bed=RESULTS + "/{model}/beds/seed{seed}/relaxed.data",
         state=RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
         chunks=directory(RESULTS + "/{model}/beds/seed{seed}/relax_chunks"),
-    params:
-        model_hash=model_hash,
     log:
         RESULTS + "/logs/{model}/relax/seed{seed}.log",
     benchmark:
         RESULTS + "/benchmarks/{model}/relax/seed{seed}.tsv"
     threads: 1
+    params:
+        model_hash=model_hash,
     script:
         "../scripts/relax.py"
 
@@ -46,8 +46,11 @@ def relax_chunk_records(wildcards):
 rule bed_history:
     input:
         chunks=relax_chunk_records,
-        states=lambda wc: expand(RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
-                                 model=wc.model, seed=STUDY.seeds_for_beds(wc.model)),
+        states=lambda wc: expand(
+            RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
+            model=wc.model,
+            seed=STUDY.seeds_for_beds(wc.model),
+        ),
     output:
         RESULTS + "/{model}/bed_history.nc",
     script:

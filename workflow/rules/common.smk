@@ -25,8 +25,9 @@ wildcard_constraints:
 
 def runs_of(model):
     """Trajectory files of every (scene, seed) released with a model (study and ladder)."""
-    return [f"{RESULTS}/{model}/runs/{scene}/seed{seed}.nc"
-            for scene, seed in STUDY.runs_for(model)]
+    return [
+        f"{RESULTS}/{model}/runs/{scene}/seed{seed}.nc" for scene, seed in STUDY.runs_for(model)
+    ]
 
 
 def bed_of(wildcards):
@@ -39,8 +40,11 @@ def beds_for(models):
     """Relaxed beds that releases of these models use (every checkpoint is listed, so that
     all beds relax in parallel instead of one after another)."""
     owners = sorted({STUDY.models[m].bed_model for m in models})
-    return [f"{RESULTS}/{owner}/beds/seed{seed}/relaxed.data"
-            for owner in owners for seed in STUDY.seeds_for_beds(owner)]
+    return [
+        f"{RESULTS}/{owner}/beds/seed{seed}/relaxed.data"
+        for owner in owners
+        for seed in STUDY.seeds_for_beds(owner)
+    ]
 
 
 BED_PARTS = ("dimension", "time_step_s", "container", "bed", "contact", "relax", "engine")
@@ -63,8 +67,10 @@ def figure_targets(model):
     scenes = {scene for scene, _ in STUDY.runs_for(model) if scene in STUDY.study_scenes}
     out = [f"{RESULTS}/{model}/figures/figS1_bed.png", f"{RESULTS}/{model}/report.md"]
     if "twins" in scenes:
-        out += [f"{RESULTS}/{model}/figures/fig{n}_{q}.png"
-                for n, q in (("4", "dx"), ("5", "dz"), ("8", "dtheta"))]
+        out += [
+            f"{RESULTS}/{model}/figures/fig{n}_{q}.png"
+            for n, q in (("4", "dx"), ("5", "dz"), ("8", "dtheta"))
+        ]
         out += [f"{RESULTS}/{model}/figures/fig3_trajectories.png"]
     if sum(s.startswith("single_x0_") for s in scenes) >= 2:
         out.append(f"{RESULTS}/{model}/figures/x0_sweep.png")

@@ -5,13 +5,19 @@ LADDER = STUDY.ladder
 
 
 def ladder_runs(model):
-    return [f"{RESULTS}/{model}/runs/{scene}/seed{seed}.nc"
-            for scene in LADDER["scenes"] for seed in LADDER["seeds"]]
+    return [
+        f"{RESULTS}/{model}/runs/{scene}/seed{seed}.nc"
+        for scene in LADDER["scenes"]
+        for seed in LADDER["seeds"]
+    ]
 
 
 def ladder_benchmarks(model):
-    return [f"{RESULTS}/benchmarks/{model}/release/{scene}/seed{seed}.tsv"
-            for scene in LADDER["scenes"] for seed in LADDER["seeds"]]
+    return [
+        f"{RESULTS}/benchmarks/{model}/release/{scene}/seed{seed}.tsv"
+        for scene in LADDER["scenes"]
+        for seed in LADDER["seeds"]
+    ]
 
 
 def ladder_dataset(model):

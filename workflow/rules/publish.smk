@@ -8,8 +8,10 @@ PUBLISH_HASH = config_hash({k: config.get(k) for k in ("models", "scenes", "ladd
 rule publish_ladder:
     input:
         # the reference's dataset: its committed copy where there is one (never re-run it here)
-        netcdf=[ladder_dataset(LADDER.get("reference", "none")),
-                RESULTS + "/ladder/speed_accuracy.nc"],
+        netcdf=[
+            ladder_dataset(LADDER.get("reference", "none")),
+            RESULTS + "/ladder/speed_accuracy.nc",
+        ],
         files=expand(RESULTS + "/ladder/speed_accuracy.{ext}", ext=["png", "pdf", "md"])
         + [RESULTS + f"/ladder/compare_{m}.png" for m in LADDER.get("models", [])],
     output:
@@ -17,19 +19,25 @@ rule publish_ladder:
     params:
         config_hash=PUBLISH_HASH,
         target="studies/ladder",
-        rename={ladder_dataset(LADDER.get("reference", "none")):
-                f"{LADDER.get('reference', 'none')}_dataset.nc"},
+        rename={
+            ladder_dataset(
+                LADDER.get("reference", "none")
+            ): f"{LADDER.get('reference', 'none')}_dataset.nc"
+        },
     script:
         "../scripts/publish.py"
 
 
 rule publish_stability:
     input:
-        netcdf=expand(RESULTS + "/stability/{base}/stability.nc",
-                      base=[SWEEP["base_model"]] if SWEEP else []),
-        files=expand(RESULTS + "/stability/{base}/{name}",
-                     base=[SWEEP["base_model"]] if SWEEP else [],
-                     name=["stability_map.png", "stability_map.pdf", "stability.md"]),
+        netcdf=expand(
+            RESULTS + "/stability/{base}/stability.nc", base=[SWEEP["base_model"]] if SWEEP else []
+        ),
+        files=expand(
+            RESULTS + "/stability/{base}/{name}",
+            base=[SWEEP["base_model"]] if SWEEP else [],
+            name=["stability_map.png", "stability_map.pdf", "stability.md"],
+        ),
     output:
         RESULTS + "/published/stability.txt",
     params:

@@ -8,12 +8,12 @@ rule release:
     output:
         run=RESULTS + "/{model}/runs/{scene}/seed{seed}.nc",
         snapshots=directory(RESULTS + "/{model}/snapshots/{scene}/seed{seed}"),
-    params:
-        run_hash=run_hash,
     log:
         RESULTS + "/logs/{model}/release/{scene}/seed{seed}.log",
     benchmark:
         RESULTS + "/benchmarks/{model}/release/{scene}/seed{seed}.tsv"
     threads: 1
+    params:
+        run_hash=run_hash,
     script:
         "../scripts/release.py"

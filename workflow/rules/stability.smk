@@ -7,8 +7,11 @@ SWEEP = config.get("stability", {})
 def sweep_points():
     from intruders.stability_sweep import point_name
 
-    return [point_name(e, k) for e in SWEEP.get("youngs_modulus_Pa", [])
-            for k in SWEEP.get("steps_per_contact", [])]
+    return [
+        point_name(e, k)
+        for e in SWEEP.get("youngs_modulus_Pa", [])
+        for k in SWEEP.get("steps_per_contact", [])
+    ]
 
 
 rule stability_run:
@@ -28,8 +31,11 @@ rule stability_run:
 
 rule stability_map:
     input:
-        expand(RESULTS + "/stability/{{base}}/{point}/seed{seed}.nc", point=sweep_points(),
-               seed=SWEEP.get("seeds", [1])),
+        expand(
+            RESULTS + "/stability/{{base}}/{point}/seed{seed}.nc",
+            point=sweep_points(),
+            seed=SWEEP.get("seeds", [1]),
+        ),
     output:
         data=RESULTS + "/stability/{base}/stability.nc",
         png=RESULTS + "/stability/{base}/stability_map.png",
@@ -41,5 +47,7 @@ rule stability_map:
 
 rule stability:
     input:
-        expand(RESULTS + "/stability/{base}/stability_map.png",
-               base=[SWEEP["base_model"]] if SWEEP else []),
+        expand(
+            RESULTS + "/stability/{base}/stability_map.png",
+            base=[SWEEP["base_model"]] if SWEEP else [],
+        ),
