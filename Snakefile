@@ -29,10 +29,10 @@ rule all:
         # Every relax checkpoint is listed here too, so that all beds relax in parallel
         # instead of one after another (checkpoint .get() in a loop stops at the first).
         beds_for(STUDY.models_in_use),
-        expand(RESULTS + "/{model}/dataset.nc", model=STUDY.models_in_use),
+        expand(res("{model}/dataset.nc"), model=STUDY.models_in_use),
         expand(
-            RESULTS + "/{model}/bed_history.nc",
+            res("{model}/bed_history.nc"),
             model=sorted({STUDY.models[m].bed_model for m in STUDY.models_in_use}),
         ),
         [figure_targets(model) for model in STUDY.models_in_use],
-        RESULTS + "/model_choice.md",
+        res("model_choice.md"),

@@ -5,9 +5,11 @@ rule aggregate:
     input:
         runs=lambda wildcards: runs_of(wildcards.model),
     output:
-        RESULTS + "/{model}/dataset.nc",
+        res("{model}/dataset.nc"),
     log:
-        RESULTS + "/logs/{model}/aggregate.log",
+        res("logs/{model}/aggregate.log"),
+    conda:
+        "../../envs/intruders.yaml"
     script:
         "../scripts/aggregate.py"
 
@@ -15,7 +17,9 @@ rule aggregate:
 rule model_choice:
     """Which model runs each scene of the study, and why (``model: auto`` asks the ladder)."""
     output:
-        RESULTS + "/model_choice.md",
+        res("model_choice.md"),
+    log:
+        res("logs/model_choice.log"),
     params:
         rows=[
             (

@@ -3,12 +3,14 @@
 
 rule prepare_bed:
     output:
-        bed=RESULTS + "/{model}/beds/seed{seed}/poured.data",
-        state=RESULTS + "/{model}/beds/seed{seed}/poured.json",
+        bed=res("{model}/beds/seed{seed}/poured.data"),
+        state=res("{model}/beds/seed{seed}/poured.json"),
     log:
-        RESULTS + "/logs/{model}/prepare_bed/seed{seed}.log",
+        res("logs/{model}/prepare_bed/seed{seed}.log"),
     benchmark:
-        RESULTS + "/benchmarks/{model}/prepare_bed/seed{seed}.tsv"
+        res("benchmarks/{model}/prepare_bed/seed{seed}.tsv")
+    conda:
+        "../../envs/intruders.yaml"
     threads: 1
     params:
         model_hash=model_hash,
@@ -20,13 +22,15 @@ checkpoint relax:
     input:
         bed=rules.prepare_bed.output.bed,
     output:
-        bed=RESULTS + "/{model}/beds/seed{seed}/relaxed.data",
-        state=RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
-        chunks=directory(RESULTS + "/{model}/beds/seed{seed}/relax_chunks"),
+        bed=res("{model}/beds/seed{seed}/relaxed.data"),
+        state=res("{model}/beds/seed{seed}/bed_state.json"),
+        chunks=directory(res("{model}/beds/seed{seed}/relax_chunks")),
     log:
-        RESULTS + "/logs/{model}/relax/seed{seed}.log",
+        res("logs/{model}/relax/seed{seed}.log"),
     benchmark:
-        RESULTS + "/benchmarks/{model}/relax/seed{seed}.tsv"
+        res("benchmarks/{model}/relax/seed{seed}.tsv")
+    conda:
+        "../../envs/intruders.yaml"
     threads: 1
     params:
         model_hash=model_hash,
@@ -34,24 +38,19 @@ checkpoint relax:
         "../scripts/relax.py"
 
 
-def relax_chunk_records(wildcards):
-    """Every chunk record of every bed of the model: known only once each relax has run."""
-    records = []
-    for seed in STUDY.seeds_for_beds(wildcards.model):
-        chunk_dir = checkpoints.relax.get(model=wildcards.model, seed=seed).output.chunks
-        records += sorted(str(p) for p in Path(chunk_dir).glob("chunk_*.json"))
-    return records
-
-
 rule bed_history:
     input:
         chunks=relax_chunk_records,
         states=lambda wc: expand(
-            RESULTS + "/{model}/beds/seed{seed}/bed_state.json",
+            res("{model}/beds/seed{seed}/bed_state.json"),
             model=wc.model,
             seed=STUDY.seeds_for_beds(wc.model),
         ),
     output:
-        RESULTS + "/{model}/bed_history.nc",
+        res("{model}/bed_history.nc"),
+    log:
+        res("logs/{model}/bed_history.log"),
+    conda:
+        "../../envs/intruders.yaml"
     script:
         "../scripts/bed_history.py"

@@ -15,12 +15,20 @@ except ConfigError as error:
     raise SystemExit(f"\n{error}\n")
 
 RESULTS = config.get("results_dir", "results")
+LADDER = STUDY.ladder
+SWEEP = config.get("stability", {})
+PUBLISH_HASH = config_hash({k: config.get(k) for k in ("models", "scenes", "ladder", "stability")})
 
 
 wildcard_constraints:
     model="[A-Za-z0-9_\-]+",
     scene="[A-Za-z0-9_.\-]+",
     seed="[0-9]+",
+
+
+def res(path):
+    """A path under the results directory (``results_dir``), wildcards left as they are."""
+    return f"{RESULTS}/{path}"
 
 
 def runs_of(model):
@@ -30,10 +38,10 @@ def runs_of(model):
     ]
 
 
-def bed_of(wildcards):
-    """The relaxed bed a release uses: that of the model's bed model (``bed_from``)."""
+def bed_of(wildcards, name):
+    """A file of the relaxed bed a release uses: that of the model's bed model (``bed_from``)."""
     owner = STUDY.models[wildcards.model].bed_model
-    return f"{RESULTS}/{owner}/beds/seed{wildcards.seed}"
+    return f"{RESULTS}/{owner}/beds/seed{wildcards.seed}/{name}"
 
 
 def beds_for(models):
@@ -78,3 +86,46 @@ def figure_targets(model):
         if scene in scenes:
             out.append(f"{RESULTS}/{model}/figures/snapshots_{scene}.png")
     return out
+
+
+def relax_chunk_records(wildcards):
+    """Every chunk record of every bed of the model: known only once each relax has run."""
+    records = []
+    for seed in STUDY.seeds_for_beds(wildcards.model):
+        chunk_dir = checkpoints.relax.get(model=wildcards.model, seed=seed).output.chunks
+        records += sorted(str(p) for p in Path(chunk_dir).glob("chunk_*.json"))
+    return records
+
+
+def ladder_runs(model):
+    return [
+        f"{RESULTS}/{model}/runs/{scene}/seed{seed}.nc"
+        for scene in LADDER["scenes"]
+        for seed in LADDER["seeds"]
+    ]
+
+
+def ladder_benchmarks(model):
+    return [
+        f"{RESULTS}/benchmarks/{model}/release/{scene}/seed{seed}.tsv"
+        for scene in LADDER["scenes"]
+        for seed in LADDER["seeds"]
+    ]
+
+
+def ladder_dataset(model):
+    """A model's ladder dataset; the reference's committed copy stands in when present."""
+    committed = config.get("ladder", {}).get("reference_dataset")
+    if model == LADDER["reference"] and committed and Path(committed).exists():
+        return committed
+    return f"{RESULTS}/ladder/{model}/dataset.nc"
+
+
+def sweep_points():
+    from intruders.stability_sweep import point_name
+
+    return [
+        point_name(e, k)
+        for e in SWEEP.get("youngs_modulus_Pa", [])
+        for k in SWEEP.get("steps_per_contact", [])
+    ]

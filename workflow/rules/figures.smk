@@ -4,13 +4,17 @@
 rule figure_time_series:
     """Paper Figs. 4 (dx), 5 (dz), 8 (dtheta): twins against single intruders."""
     input:
-        RESULTS + "/{model}/dataset.nc",
+        res("{model}/dataset.nc"),
     output:
-        png=report(RESULTS + "/{model}/figures/fig{number}_{quantity}.png", category="figures"),
-        pdf=RESULTS + "/{model}/figures/fig{number}_{quantity}.pdf",
+        png=report(res("{model}/figures/fig{number}_{quantity}.png"), category="figures"),
+        pdf=res("{model}/figures/fig{number}_{quantity}.pdf"),
+    log:
+        res("logs/{model}/figures/fig{number}_{quantity}.log"),
     wildcard_constraints:
         number="4|5|8",
         quantity="dx|dz|dtheta",
+    conda:
+        "../../envs/intruders.yaml"
     script:
         "../scripts/figure_time_series.py"
 
@@ -18,10 +22,14 @@ rule figure_time_series:
 rule figure_trajectories:
     """Paper Fig. 3: paths of the twins, CMTwin, RTwin and Single at x0 = 4 cm."""
     input:
-        RESULTS + "/{model}/dataset.nc",
+        res("{model}/dataset.nc"),
     output:
-        png=report(RESULTS + "/{model}/figures/fig3_trajectories.png", category="figures"),
-        pdf=RESULTS + "/{model}/figures/fig3_trajectories.pdf",
+        png=report(res("{model}/figures/fig3_trajectories.png"), category="figures"),
+        pdf=res("{model}/figures/fig3_trajectories.pdf"),
+    log:
+        res("logs/{model}/figures/fig3_trajectories.log"),
+    conda:
+        "../../envs/intruders.yaml"
     script:
         "../scripts/figure_trajectories.py"
 
@@ -29,10 +37,14 @@ rule figure_trajectories:
 rule figure_x0_sweep:
     """Claims 1 and 7: final displacement of a single intruder against x0."""
     input:
-        RESULTS + "/{model}/dataset.nc",
+        res("{model}/dataset.nc"),
     output:
-        png=report(RESULTS + "/{model}/figures/x0_sweep.png", category="figures"),
-        pdf=RESULTS + "/{model}/figures/x0_sweep.pdf",
+        png=report(res("{model}/figures/x0_sweep.png"), category="figures"),
+        pdf=res("{model}/figures/x0_sweep.pdf"),
+    log:
+        res("logs/{model}/figures/x0_sweep.log"),
+    conda:
+        "../../envs/intruders.yaml"
     script:
         "../scripts/figure_x0_sweep.py"
 
@@ -43,8 +55,12 @@ rule figure_snapshots:
         run=lambda wc: f"{RESULTS}/{wc.model}/runs/{wc.scene}/seed{STUDY.seeds[0]}.nc",
         snapshots=lambda wc: f"{RESULTS}/{wc.model}/snapshots/{wc.scene}/seed{STUDY.seeds[0]}",
     output:
-        png=report(RESULTS + "/{model}/figures/snapshots_{scene}.png", category="figures"),
-        pdf=RESULTS + "/{model}/figures/snapshots_{scene}.pdf",
+        png=report(res("{model}/figures/snapshots_{scene}.png"), category="figures"),
+        pdf=res("{model}/figures/snapshots_{scene}.pdf"),
+    log:
+        res("logs/{model}/figures/snapshots_{scene}.log"),
+    conda:
+        "../../envs/intruders.yaml"
     params:
         width_m=lambda wc: STUDY.models[wc.model].container.width_m,
     script:
@@ -57,8 +73,12 @@ rule figure_bed:
         lambda wc: f"{RESULTS}/{STUDY.models[wc.model].bed_model}/beds/"
         f"seed{STUDY.seeds[0]}/relaxed.data",
     output:
-        png=report(RESULTS + "/{model}/figures/figS1_bed.png", category="figures"),
-        pdf=RESULTS + "/{model}/figures/figS1_bed.pdf",
+        png=report(res("{model}/figures/figS1_bed.png"), category="figures"),
+        pdf=res("{model}/figures/figS1_bed.pdf"),
+    log:
+        res("logs/{model}/figures/figS1_bed.log"),
+    conda:
+        "../../envs/intruders.yaml"
     params:
         width_m=lambda wc: STUDY.models[wc.model].container.width_m,
     script:
@@ -68,8 +88,12 @@ rule figure_bed:
 rule report:
     """The nine claims of the paper, measured: results/{model}/report.md."""
     input:
-        RESULTS + "/{model}/dataset.nc",
+        res("{model}/dataset.nc"),
     output:
-        report(RESULTS + "/{model}/report.md", category="claims"),
+        report(res("{model}/report.md"), category="claims"),
+    log:
+        res("logs/{model}/report.log"),
+    conda:
+        "../../envs/intruders.yaml"
     script:
         "../scripts/report.py"

@@ -1,8 +1,8 @@
 # Publishing: copy small products the charts need into studies/ (committed).  Each netCDF gains
 # the revision and the config hash that produced it; figures and tables are copied beside it.
 # `snakemake publish` runs all three; each part also runs alone, from its own results.
-
-PUBLISH_HASH = config_hash({k: config.get(k) for k in ("models", "scenes", "ladder", "stability")})
+# The destinations are in the source tree and deliberately not outputs (Snakemake would delete
+# committed files before a run); they are Paths, not path strings, for that reason.
 
 
 rule publish_ladder:
@@ -10,15 +10,19 @@ rule publish_ladder:
         # the reference's dataset: its committed copy where there is one (never re-run it here)
         netcdf=[
             ladder_dataset(LADDER.get("reference", "none")),
-            RESULTS + "/ladder/speed_accuracy.nc",
+            res("ladder/speed_accuracy.nc"),
         ],
-        files=expand(RESULTS + "/ladder/speed_accuracy.{ext}", ext=["png", "pdf", "md"])
-        + [RESULTS + f"/ladder/compare_{m}.png" for m in LADDER.get("models", [])],
+        files=expand(res("ladder/speed_accuracy.{ext}"), ext=["png", "pdf", "md"])
+        + [f"{RESULTS}/ladder/compare_{m}.png" for m in LADDER.get("models", [])],
     output:
-        RESULTS + "/published/ladder.txt",
+        res("published/ladder.txt"),
+    log:
+        res("logs/publish/ladder.log"),
+    conda:
+        "../../envs/intruders.yaml"
     params:
         config_hash=PUBLISH_HASH,
-        target="studies/ladder",
+        target=Path("studies", "ladder"),
         rename={
             ladder_dataset(
                 LADDER.get("reference", "none")
@@ -31,18 +35,22 @@ rule publish_ladder:
 rule publish_stability:
     input:
         netcdf=expand(
-            RESULTS + "/stability/{base}/stability.nc", base=[SWEEP["base_model"]] if SWEEP else []
+            res("stability/{base}/stability.nc"), base=[SWEEP["base_model"]] if SWEEP else []
         ),
         files=expand(
-            RESULTS + "/stability/{base}/{name}",
+            res("stability/{base}/{name}"),
             base=[SWEEP["base_model"]] if SWEEP else [],
             name=["stability_map.png", "stability_map.pdf", "stability.md"],
         ),
     output:
-        RESULTS + "/published/stability.txt",
+        res("published/stability.txt"),
+    log:
+        res("logs/publish/stability.log"),
+    conda:
+        "../../envs/intruders.yaml"
     params:
         config_hash=PUBLISH_HASH,
-        target="studies/stability",
+        target=Path("studies", "stability"),
         rename={},
     script:
         "../scripts/publish.py"
@@ -52,16 +60,20 @@ rule publish_study:
     """The default study's dataset, report and figures (PNG; the PDFs are regenerated from the
     dataset by `snakemake`), per model in use."""
     input:
-        netcdf=expand(RESULTS + "/{model}/dataset.nc", model=STUDY.models_in_use),
+        netcdf=expand(res("{model}/dataset.nc"), model=STUDY.models_in_use),
         files=[path for model in STUDY.models_in_use for path in figure_targets(model)]
-        + [RESULTS + "/model_choice.md"],
+        + [res("model_choice.md")],
     output:
-        RESULTS + "/published/study.txt",
+        res("published/study.txt"),
+    log:
+        res("logs/publish/study.log"),
+    conda:
+        "../../envs/intruders.yaml"
     params:
         config_hash=PUBLISH_HASH,
-        target="studies/default",
+        target=Path("studies", "default"),
         rename={},
-        results=RESULTS,
+        mirror=True,
         pdf=False,
     script:
         "../scripts/publish.py"
@@ -69,4 +81,4 @@ rule publish_study:
 
 rule publish:
     input:
-        expand(RESULTS + "/published/{part}.txt", part=["ladder", "stability", "study"]),
+        expand(res("published/{part}.txt"), part=["ladder", "stability", "study"]),

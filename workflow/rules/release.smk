@@ -3,15 +3,17 @@
 
 rule release:
     input:
-        bed=lambda wc: bed_of(wc) + "/relaxed.data",
-        bed_state=lambda wc: bed_of(wc) + "/bed_state.json",
+        bed=lambda wc: bed_of(wc, "relaxed.data"),
+        bed_state=lambda wc: bed_of(wc, "bed_state.json"),
     output:
-        run=RESULTS + "/{model}/runs/{scene}/seed{seed}.nc",
-        snapshots=directory(RESULTS + "/{model}/snapshots/{scene}/seed{seed}"),
+        run=res("{model}/runs/{scene}/seed{seed}.nc"),
+        snapshots=directory(res("{model}/snapshots/{scene}/seed{seed}")),
     log:
-        RESULTS + "/logs/{model}/release/{scene}/seed{seed}.log",
+        res("logs/{model}/release/{scene}/seed{seed}.log"),
     benchmark:
-        RESULTS + "/benchmarks/{model}/release/{scene}/seed{seed}.tsv"
+        res("benchmarks/{model}/release/{scene}/seed{seed}.tsv")
+    conda:
+        "../../envs/intruders.yaml"
     threads: 1
     params:
         run_hash=run_hash,

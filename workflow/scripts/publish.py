@@ -13,7 +13,9 @@ provenance = {"produced_by": "intruders workflow (snakemake publish)",
               "publish_config_hash": params.config_hash,
               "publish_git_revision": git_revision(snakemake.scriptdir + "/../..")}  # noqa: F821
 target = Path(params.target)
-results = getattr(params, "results", None)
+# mirror: keep the layout under results_dir (the study); else flat
+mirror = getattr(params, "mirror", False)
+results = snakemake.config.get("results_dir", "results") if mirror else None  # noqa: F821
 
 
 def destination(source: str) -> Path:
