@@ -20,6 +20,7 @@ include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/stability.smk"
 include: "workflow/rules/ladder.smk"
+include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/publish.smk"
 
 

@@ -153,6 +153,22 @@ stability:
   steps_per_contact: [20, 10, 5, 3, 2]
   t_max_s: 0.15
 
+# Sensitivity study (`snakemake --cores 2 sensitivity`): one knob at a time around the default,
+# final Δx, Δz, Δθ at x0 = 0 and 11.25 cm against the paper's numbers.  Each point keeps the
+# base's 12 steps per contact and its beds (the size-distribution point pours its own).
+sensitivity:
+  base_model: 2d
+  scenes: [single_x0_0cm, single_x0_11.25cm]
+  seeds: [1, 2]
+  knobs:                                      # a list, so that another config replaces it
+    - {key: contact.rolling_friction, values: [0.5, 2.0]}   # base 1.0: 2D stand-in for plates
+    - {key: contact.friction, values: [0.3, 0.8]}           # grain-grain (and -intruder), 0.5
+    - {key: contact.intruder_friction, values: [0.2, 1.0]}  # grain-intruder only (unknown)
+    - {key: contact.wall_friction, values: [0.2]}           # grain- and intruder-wall, base 0.5
+    - {key: contact.restitution, values: [0.5]}             # base 0.1 (the paper's)
+    - {key: contact.youngs_modulus_Pa, values: [5.0e+8]}    # base 5e7 (paper 5e9)
+    - {key: bed.radius_mode_m, values: [0.0029]}            # the experiment's peaked sizes
+
 ladder:
   reference: 2dn_ref
   # slab_coarse is not on it yet: pouring one of its beds (5 231 grains) took more than 15 CPU

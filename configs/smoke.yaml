@@ -51,6 +51,13 @@ ladder:
   seeds: [1]
   default_tolerance: 0.1
 
+sensitivity:                      # one point: rougher intruders (the knob the supplement names)
+  base_model: tiny
+  scenes: [single_x0_0cm]
+  seeds: [1]
+  knobs:
+    - {key: contact.intruder_friction, values: [1.0]}
+
 stability:
   base_model: tiny
   scene: twins

@@ -19,7 +19,7 @@ def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
     out = tmp_path_factory.mktemp("tiny")
     result = subprocess.run(
         snakemake_cmd + ["--cores", "2", "--configfile", TINY, "--config", f"results_dir={out}",
-                         "--", "all", f"{out}/tiny/runs/sinker/seed1.nc"],
+                         "--", "all", f"{out}/tiny/runs/sinker/seed1.nc", "sensitivity"],
         cwd=root, capture_output=True, text=True, env=clean_env, timeout=900)
     assert result.returncode == 0, result.stderr[-4000:]
     config = yaml.safe_load((root / TINY).read_text())
@@ -180,6 +180,24 @@ def test_rigid_twin_moves_as_one_body(tiny_results):
     angle = -np.unwrap(np.arctan2(ds.z_m[1] - ds.z_m[0], ds.x_m[1] - ds.x_m[0]))
     assert np.allclose(angle - angle[0], ds.theta_rad[0], atol=1e-3)  # one rotation, clockwise +
     assert np.allclose(ds.theta_rad[0], ds.theta_rad[1])
+
+
+def test_sensitivity_point_changes_one_knob_and_is_tabled(tiny_results):
+    out, _ = tiny_results
+    ds = xr.open_dataset(out.parent / "sensitivity/tiny/sensitivity.nc")
+    assert list(ds.knob.values) == ["base", "contact.intruder_friction"]
+    assert (ds.status == "ok").all()
+    point = xr.open_dataset(out.parent / "tiny__intruder_friction_1/runs/single_x0_0cm/seed1.nc")
+    base = xr.open_dataset(out / "runs/single_x0_0cm/seed1.nc")
+    assert point.attrs["time_step_s"] == base.attrs["time_step_s"]  # friction: same step
+    assert point.attrs["bed_grain_count"] == base.attrs["bed_grain_count"]  # same bed
+    assert not np.allclose(point.x_m, base.x_m)  # rougher intruders move otherwise
+    final = ds.final_dx_m.sel(scene="single_x0_0cm", seed=1)
+    assert float(final.sel(point="tiny")) == pytest.approx(
+        float(base.x_m[0, -1] - base.x0_m[0]))
+    assert (out.parent / "sensitivity/tiny/sensitivity.png").stat().st_size > 10_000
+    assert "| contact.intruder_friction | 1 |" in (
+        out.parent / "sensitivity/tiny/sensitivity.md").read_text()
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,8 @@
 
 Pouring: each batch places grains at random, non-overlapping, at rest, in a band that starts
 ``batch_gap_m`` above the current top of the bed; the batch falls and settles for
-``batch_settle_s``; the band rises with the bed.  Radii are uniform in [radius_min, radius_max].
+``batch_settle_s``; the band rises with the bed.  Radii are uniform in [radius_min, radius_max]
+(or triangular, peaked at ``radius_mode_m``).
 
 Rest criterion (relaxation): the root-mean-square grain speed ``sqrt(2 KE / M)`` falls below
 ``relax.rest_rms_speed_m_s``; checked after every chunk of ``relax.chunk_s``.
@@ -153,7 +154,7 @@ def rms_speed_m_s(particles: Particles) -> float:
 def _band_capacity(model: Model, band_height_m: float) -> float:
     """How many grains of mean size fill an insertion band of this height completely."""
     b, c = model.bed, model.container
-    mean_r = (b.radius_min_m + b.radius_max_m) / 2
+    mean_r = b.radius_moment(1)
     if model.dimension == 2:
         return c.width_m * band_height_m / (math.pi * mean_r**2)
     return c.width_m * c.thickness_m * band_height_m / (4 / 3 * math.pi * mean_r**3)
@@ -166,7 +167,7 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
     rng = np.random.default_rng(seed)
     b, c = model.bed, model.container
     target = model.target_grain_count()
-    pending = rng.uniform(b.radius_min_m, b.radius_max_m, target)
+    pending = b.draw_radii(rng, target)
     top = 0.0
     created = 0
     batches = 0

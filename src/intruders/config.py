@@ -40,6 +40,9 @@ class Study:
     #: scenes that run with one model of their own (``model:`` in the scene, or ``auto``):
     #: scene -> (model, why)
     scene_models: dict[str, tuple[str, str]] = field(default_factory=dict)
+    #: the sensitivity study: base_model, scenes (expanded), seeds, and points
+    #: {model name: (dotted key, value)} with the base as (``base``, None)
+    sensitivity: dict[str, Any] = field(default_factory=dict)
 
     @property
     def models_in_use(self) -> tuple[str, ...]:
@@ -57,7 +60,21 @@ class Study:
         if model in self.ladder_models:
             runs += [(scene, seed) for scene in self.ladder["scenes"]
                      for seed in self.ladder["seeds"] if (scene, seed) not in runs]
+        if model in self.sensitivity_models:
+            runs += [(scene, seed) for scene in self.sensitivity["scenes"]
+                     for seed in self.sensitivity["seeds"] if (scene, seed) not in runs]
         return runs
+
+    @property
+    def sensitivity_models(self) -> tuple[str, ...]:
+        """The sensitivity study's base model and its points."""
+        return tuple(self.sensitivity.get("points", {}))
+
+    @property
+    def models_released(self) -> tuple[str, ...]:
+        """Every model that releases something: study, scenes' own, ladder, sensitivity."""
+        return tuple(dict.fromkeys(
+            (*self.models_in_use, *self.ladder_models, *self.sensitivity_models)))
 
     @property
     def ladder_models(self) -> tuple[str, ...]:
@@ -68,12 +85,12 @@ class Study:
     @property
     def bed_owners(self) -> tuple[str, ...]:
         """Models whose beds must be prepared (the others borrow them)."""
-        used = {self.models[m].bed_model for m in (*self.models_in_use, *self.ladder_models)}
+        used = {self.models[m].bed_model for m in self.models_released}
         return tuple(sorted(used))
 
     def seeds_for_beds(self, model: str) -> list[int]:
         seeds = set()
-        for user in (*self.models_in_use, *self.ladder_models):
+        for user in self.models_released:
             if self.models[user].bed_model == model:
                 seeds |= {seed for _, seed in self.runs_for(user)}
         return sorted(seeds)
@@ -125,6 +142,9 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
     b, c = model.bed, model.container
     if b.radius_min_m > b.radius_max_m:
         raise ConfigError(f"{key}.bed.radius_min_m", b.radius_min_m, "exceeds bed.radius_max_m")
+    if b.radius_mode_m is not None and not b.radius_min_m <= b.radius_mode_m <= b.radius_max_m:
+        raise ConfigError(f"{key}.bed.radius_mode_m", b.radius_mode_m,
+                          "must lie between bed.radius_min_m and bed.radius_max_m")
     if b.fill_height_m >= c.height_m:
         raise ConfigError(f"{key}.bed.fill_height_m", b.fill_height_m,
                           f"must be below container.height_m = {c.height_m}")
@@ -209,6 +229,8 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
             models[name] = replace(models[name], time_step_s=step_bounds(
                 models[name]).limiting_time_s / float(data["steps_per_contact"]))
         check_model(models[name], installed)
+    sensitivity = _sensitivity_points(config.get("sensitivity") or {}, raw_models, models,
+                                      installed)
     for name, model in models.items():
         if model.bed_from is None:
             continue
@@ -264,7 +286,58 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         for scene_name in ladder["scenes"]:
             for model_name in (ladder["reference"], *ladder["models"]):
                 check_scene(scenes[scene_name], models[model_name])
-    return Study(models, scenes, seeds, study_models, tuple(study_scenes), ladder, scene_models)
+    if sensitivity:
+        sensitivity["seeds"] = list(parse_seeds(sensitivity.get("seeds", list(seeds))))
+        wanted = sensitivity.get("scenes", [])
+        sensitivity["scenes"] = [s for entry in wanted for s in groups.get(entry, [entry])]
+        for scene_name in sensitivity["scenes"]:
+            if scene_name not in scenes:
+                raise ConfigError("sensitivity.scenes", scene_name, "names no scene in scenes")
+            for model_name in sensitivity["points"]:
+                check_scene(scenes[scene_name], models[model_name])
+    return Study(models, scenes, seeds, study_models, tuple(study_scenes), ladder, scene_models,
+                 sensitivity)
+
+
+def _sensitivity_points(section: dict[str, Any], raw_models: dict[str, dict[str, Any]],
+                        models: dict[str, Model],
+                        installed: dict[str, frozenset[str]] | None) -> dict[str, Any]:
+    """Add the sensitivity study's points to ``models``; return the resolved section."""
+    if not section:
+        return {}
+    from intruders.models import _SECTIONS, deep_merge  # noqa: PLC0415
+    from intruders.sensitivity import check_knob, knob_points  # noqa: PLC0415
+
+    base_name = section.get("base_model")
+    if base_name not in models:
+        raise ConfigError("sensitivity.base_model", base_name, "names no model in models")
+    base = models[base_name]
+    base_data = resolve_model_dict(base_name, raw_models)
+    base_limit = step_bounds(base).limiting_time_s
+    points: dict[str, tuple[str, Any]] = {base_name: ("base", None)}
+    for name, key, value in knob_points(section):
+        why = check_knob(key, _SECTIONS)
+        if why:
+            raise ConfigError(f"sensitivity.knobs.{key}", value, why)
+        group, _, parameter = key.partition(".")
+        data = deep_merge(base_data, {group: {parameter: value}})
+        data.pop("steps_per_contact", None)
+        if group == "bed":
+            data.pop("bed_from", None)  # another bed: the point pours its own
+        else:
+            data["bed_from"] = base.bed_model
+        model = model_from_dict(name, data)
+        # the base's steps per contact: the step follows the contact time, exactly the base's
+        # step when the knob leaves the contact time alone
+        ratio = step_bounds(model).limiting_time_s / base_limit
+        model = replace(model, time_step_s=base.time_step_s * ratio)
+        check_model(model, installed)
+        if name in models:
+            raise ConfigError(f"sensitivity.knobs.{key}", value,
+                              f"its point's name {name} is already a model")
+        models[name] = model
+        points[name] = (key, value)
+    return {**section, "points": points}
 
 
 def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_scenes: list[str],

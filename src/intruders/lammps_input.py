@@ -68,6 +68,18 @@ def contact_args(model: Model, friction: float | None = None) -> str:
     )
 
 
+def _intruder_pair_commands(model: Model) -> list[str]:
+    """Grain-intruder contacts with their own friction, when the model sets one.
+
+    ``pair_coeff * 2`` covers grain-intruder and intruder-intruder pairs (contacts inside one
+    rigid clump are excluded anyway); the walls keep ``wall_friction``.
+    """
+    mu = model.contact.intruder_friction
+    if mu is None:
+        return []
+    return [f"pair_coeff * {INTRUDER_TYPE} {contact_args(model, friction=mu)}"]
+
+
 def _wall_args(model: Model) -> str:
     return contact_args(model, friction=model.contact.wall_friction)
 
@@ -130,6 +142,7 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
         "neigh_modify delay 0 every 1 check yes",
         f"pair_style {_styled(model, 'granular')}",
         f"pair_coeff * * {contact_args(model)}",
+        *_intruder_pair_commands(model),
         f"fix side_walls all wall/gran granular {wall} xplane 0 {width_m:.8g}",
     ]
     if model.dimension == 2:

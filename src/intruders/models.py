@@ -24,6 +24,8 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
+import numpy as np
+
 GRAVITY_M_S2 = 9.81
 
 NORMAL_MODELS = ("hertz/material", "dmt", "jkr")
@@ -45,6 +47,9 @@ class Contact:
     rolling_stiffness_N_m: float = 0.0
     rolling_damping_N_s_m: float = 0.0
     rolling_friction: float = 0.0
+    #: friction coefficient of grain-intruder (and intruder-intruder) contacts; None: ``friction``.
+    #: The paper's supplement names it as unknown and likely to govern rotation.
+    intruder_friction: float | None = None
 
 
 @dataclass(frozen=True)
@@ -66,11 +71,43 @@ class Bed:
     density_kg_m3: float = 14.0
     packing_fraction_3d: float = 0.65
     packing_fraction_2d: float = 0.84
+    #: None: radii uniform in [radius_min, radius_max] (the paper's DEM).  A value: triangular
+    #: distribution peaked there, for the experiment's beads (diameters 2-6.5 mm peaking at 5.8 mm).
+    radius_mode_m: float | None = None
     batch_band_height_m: float = 0.12
     batch_area_fraction: float = 0.6
     batch_gap_m: float = 0.005
     batch_settle_s: float = 0.1
     max_batches: int = 200
+
+
+    def radius_moment(self, k: int) -> float:
+        """Mean of r**k (m**k) over the grain radius distribution (uniform or triangular)."""
+        a, b = self.radius_min_m, self.radius_max_m
+        if self.radius_mode_m is None:
+            if k == 1:
+                return (a + b) / 2  # exactly the expression the beds were poured with
+            if b == a:
+                return a**k
+            return (b ** (k + 1) - a ** (k + 1)) / ((k + 1) * (b - a))
+        r = np.linspace(a, b, 4001)
+        pdf = triangular_pdf(r, a, self.radius_mode_m, b)
+        return float(np.trapezoid(pdf * r**k, r))
+
+    def draw_radii(self, rng: np.random.Generator, count: int) -> np.ndarray:
+        """Grain radii (m) in the order they are poured."""
+        if self.radius_mode_m is None:
+            return rng.uniform(self.radius_min_m, self.radius_max_m, count)
+        return rng.triangular(self.radius_min_m, self.radius_mode_m, self.radius_max_m, count)
+
+
+def triangular_pdf(r: np.ndarray, low: float, mode: float, high: float) -> np.ndarray:
+    """Density (1/m) of the triangular distribution on [low, high] peaked at ``mode``."""
+    rising = np.where(mode > low, 2 * (r - low) / ((high - low) * max(mode - low, 1e-300)), 0.0)
+    falling = np.where(high > mode, 2 * (high - r) / ((high - low) * max(high - mode, 1e-300)),
+                       0.0)
+    pdf = np.where(r < mode, rising, falling)
+    return np.where((r >= low) & (r <= high), pdf, 0.0)
 
 
 @dataclass(frozen=True)
@@ -182,9 +219,11 @@ class Model:
         b, c = self.bed, self.container
         a, r = b.radius_min_m, b.radius_max_m
         if self.dimension == 2:
-            mean_area = math.pi * (a * a + a * r + r * r) / 3.0
+            mean_area = (math.pi * (a * a + a * r + r * r) / 3.0 if b.radius_mode_m is None
+                         else math.pi * b.radius_moment(2))
             return math.ceil(b.packing_fraction_2d * c.width_m * b.fill_height_m / mean_area)
-        mean_volume = 4.0 / 3.0 * math.pi * (a + r) * (a * a + r * r) / 4.0
+        mean_volume = (4.0 / 3.0 * math.pi * (a + r) * (a * a + r * r) / 4.0
+                       if b.radius_mode_m is None else 4.0 / 3.0 * math.pi * b.radius_moment(3))
         volume = c.width_m * c.thickness_m * b.fill_height_m
         return math.ceil(b.packing_fraction_3d * volume / mean_volume)
 

@@ -129,3 +129,14 @@ def sweep_points():
         for e in SWEEP.get("youngs_modulus_Pa", [])
         for k in SWEEP.get("steps_per_contact", [])
     ]
+
+
+def sensitivity_runs():
+    """Trajectory files of the sensitivity study: every point, scene and seed."""
+    section = STUDY.sensitivity
+    return [
+        res(f"{point}/runs/{scene}/seed{seed}.nc")
+        for point in section.get("points", {})
+        for scene in section.get("scenes", [])
+        for seed in section.get("seeds", [])
+    ]

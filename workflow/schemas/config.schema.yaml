@@ -27,6 +27,29 @@ properties:
       youngs_modulus_Pa: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       steps_per_contact: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2}
       t_max_s: {$ref: "#/definitions/positive"}
+  sensitivity:
+    description: One knob at a time around base_model; knobs are dotted model keys -> values.
+    type: object
+    additionalProperties: false
+    required: [base_model, scenes, knobs]
+    properties:
+      base_model: {type: string}
+      scenes: {type: array, items: {type: string}, minItems: 1}
+      seeds:
+        oneOf:
+          - {type: integer, minimum: 1}
+          - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      knobs:
+        description: each a dotted model key (e.g. contact.friction) and the values it takes
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [key, values]
+          properties:
+            key: {type: string}
+            values: {type: array, minItems: 1}
   ladder:
     type: object
     additionalProperties: false
@@ -76,6 +99,7 @@ properties:
             radius_min_m: {$ref: "#/definitions/positive"}
             radius_max_m: {$ref: "#/definitions/positive"}
             density_kg_m3: {$ref: "#/definitions/positive"}
+            radius_mode_m: {type: [number, "null"], exclusiveMinimum: 0}
             packing_fraction_3d: {type: number, exclusiveMinimum: 0, maximum: 1}
             packing_fraction_2d: {type: number, exclusiveMinimum: 0, maximum: 1}
             batch_band_height_m: {$ref: "#/definitions/positive"}
@@ -96,6 +120,7 @@ properties:
             rolling_stiffness_N_m: {type: number, minimum: 0}
             rolling_damping_N_s_m: {type: number, minimum: 0}
             rolling_friction: {type: number, minimum: 0}
+            intruder_friction: {type: [number, "null"], minimum: 0}
         relax:
           type: object
           additionalProperties: false

@@ -1,0 +1,232 @@
+"""One knob at a time around a base model: which physics choices move the paper's numbers.
+
+Each point is the base model with one model parameter changed (a dotted key of the model config,
+e.g. ``contact.rolling_friction``).  Its step keeps the base's number of steps per Hertz contact
+(``dt = t_c / k``, :mod:`intruders.stability`), so that a stiffer point is resolved as finely as
+the base, and a knob that leaves the contact time alone keeps the base's step exactly.  Points
+release on the base model's relaxed beds; a ``bed.*`` knob pours beds of its own.  What is
+compared is each run's final Δx, Δz and Δθ (the last sample, m and rad), mean and spread over
+seeds, with the paper's single-intruder numbers (:data:`PAPER_TARGETS`) as targets within
+:data:`TARGET_TOLERANCE`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+#: The paper's numbers (its Figs. 2, 4, 5 and the predecessor Díaz-Melián et al. 2020), m.
+#: "Barely any Δx" at x0 = 11.25 cm is a target of 0 with an absolute tolerance (below).
+PAPER_TARGETS: dict[tuple[str, str], float] = {
+    ("single_x0_0cm", "dx"): 0.05,
+    ("single_x0_0cm", "dz"): -0.14,
+    ("single_x0_11.25cm", "dx"): 0.0,
+    ("single_x0_11.25cm", "dz"): -0.15,
+}
+#: relative tolerance of a target (the fidelity issue's ±30 %)
+TARGET_TOLERANCE = 0.30
+#: what "barely any Δx" allows, m (the claims report's threshold)
+BARELY_M = 0.01
+
+QUANTITIES = {"dx": "final Δx", "dz": "final Δz", "dtheta": "final Δθ"}
+#: dataset variable of each quantity (SI unit in the name)
+VARIABLE = {"dx": "final_dx_m", "dz": "final_dz_m", "dtheta": "final_dtheta_rad"}
+
+
+def _value_text(value: Any) -> str:
+    """A wildcard-safe rendering of a knob value: 0.5 -> 0p5, 5e+08 -> 5e08."""
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, float) and value.is_integer() and abs(value) < 1e4:
+        value = int(value)
+    text = f"{value:g}" if isinstance(value, (int, float)) else str(value)
+    return text.replace(".", "p").replace("+", "").replace("-", "m")
+
+
+def point_name(base: str, key: str, value: Any) -> str:
+    """Model name of a sensitivity point, e.g. ``2d__rolling_friction_0p5``."""
+    return f"{base}__{key.split('.')[-1]}_{_value_text(value)}"
+
+
+def knob_points(section: Mapping[str, Any]) -> list[tuple[str, str, Any]]:
+    """(model name, dotted key, value) of every point of a ``sensitivity`` config section."""
+    base = section["base_model"]
+    return [(point_name(base, knob["key"], value), knob["key"], value)
+            for knob in section.get("knobs", []) for value in knob["values"]]
+
+
+def check_knob(key: str, sections: Mapping[str, type]) -> str | None:
+    """Why a dotted key names no model parameter (None when it does)."""
+    section, _, name = key.partition(".")
+    if section not in sections:
+        return f"its section {section!r} is none of {sorted(sections)}"
+    if name not in {f.name for f in fields(sections[section])}:
+        return f"{section} has no parameter {name!r}"
+    return None
+
+
+def base_value(model: Any, key: str) -> Any:
+    """The base model's value of a dotted key."""
+    section, _, name = key.partition(".")
+    return getattr(getattr(model, section), name)
+
+
+def final_values(run: xr.Dataset) -> dict[str, float]:
+    """Final Δx, Δz (m) and Δθ (rad) of a run's first intruder (NaN unless the run is ok)."""
+    if run.attrs.get("status") != "ok" or run.sizes.get("time", 0) == 0:
+        return {q: math.nan for q in QUANTITIES}
+    last = run.isel(intruder=0, time=-1)
+    first = run.isel(intruder=0, time=0)
+    return {"dx": float(last.x_m - run.x0_m.isel(intruder=0)),
+            "dz": float(last.z_m - run.z0_m.isel(intruder=0)),
+            "dtheta": float(last.theta_rad - first.theta_rad)}
+
+
+def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping[str, tuple],
+                        scenes: list[str], seeds: list[int]) -> xr.Dataset:
+    """Final values in dims (point, scene, seed) with each point's knob and value.
+
+    ``runs`` maps a point name to its run files; ``knobs`` maps it to (dotted key, value); the
+    base model's point has key ``base``.
+    """
+    points = list(runs)
+    shape = (len(points), len(scenes), len(seeds))
+    data = {q: np.full(shape, np.nan) for q in QUANTITIES}
+    status = np.full(shape, "missing", dtype=object)
+    cpu = np.full(shape, np.nan)
+    packing = np.full((len(points), len(seeds)), np.nan)
+    for i, point in enumerate(points):
+        for path in runs[point]:
+            with xr.open_dataset(path) as handle:
+                run = handle.load()
+            j, k = scenes.index(run.attrs["scene"]), seeds.index(int(run.attrs["seed"]))
+            status[i, j, k] = run.attrs.get("status", "")
+            cpu[i, j, k] = float(run.attrs.get("cpu_s", np.nan))
+            packing[i, k] = float(run.attrs.get("bed_packing_fraction", np.nan))
+            for q, value in final_values(run).items():
+                data[q][i, j, k] = value
+    units = {"dx": "m", "dz": "m", "dtheta": "rad"}
+    ds = xr.Dataset(
+        {VARIABLE[q]: (("point", "scene", "seed"), data[q],
+                        {"units": units[q], "long_name": QUANTITIES[q] + " of the first intruder"})
+         for q in QUANTITIES},
+        coords={"point": points, "scene": scenes, "seed": seeds,
+                "knob": ("point", [knobs[p][0] for p in points]),
+                "value": ("point", [float(knobs[p][1]) if knobs[p][1] is not None else np.nan
+                                    for p in points])},
+    )
+    ds["status"] = (("point", "scene", "seed"), status.astype(str))
+    ds["cpu_s"] = (("point", "scene", "seed"), cpu, {"units": "s"})
+    ds["bed_packing_fraction"] = (("point", "seed"), packing,
+                                  {"long_name": "area (2D) or volume (3D) fraction of the bed"})
+    for q in QUANTITIES:
+        ok = ds[VARIABLE[q]]
+        ds[VARIABLE[q] + "_mean"] = ok.mean("seed").assign_attrs(units=units[q])
+        ds[VARIABLE[q] + "_std"] = ok.std("seed", ddof=1).assign_attrs(units=units[q])
+    for (scene, q), target in PAPER_TARGETS.items():
+        ds.attrs[f"paper_{scene}_{q}_m"] = target
+    ds.attrs["target_tolerance"] = TARGET_TOLERANCE
+    return ds
+
+
+def meets_target(value: float, target: float) -> bool:
+    """Within ±30 % of the paper's number (within 1 cm where the paper says "barely any")."""
+    if target == 0.0:
+        return abs(value) <= BARELY_M
+    return abs(value - target) <= TARGET_TOLERANCE * abs(target)
+
+
+def effects(ds: xr.Dataset) -> list[tuple[str, str, str, float, float]]:
+    """(knob, scene, quantity, largest change of the mean from the base, base seed spread),
+    largest first relative to the spread: the tornado's bars."""
+    base = ds.sel(point=ds.point[ds.knob == "base"][0])
+    rows = []
+    for knob in dict.fromkeys(str(k) for k in ds.knob.values if k != "base"):
+        sub = ds.sel(point=ds.point[ds.knob == knob])
+        for scene in ds.scene.values:
+            for q in QUANTITIES:
+                mean = VARIABLE[q] + "_mean"
+                change = sub[mean].sel(scene=scene) - base[mean].sel(scene=scene)
+                if not np.isfinite(change).any():
+                    continue
+                biggest = float(change[np.nanargmax(np.abs(change.values))])
+                rows.append((knob, str(scene), q, biggest,
+                             float(base[VARIABLE[q] + "_std"].sel(scene=scene))))
+    return sorted(rows, key=lambda r: -abs(r[3]) / max(r[4], 1e-9))
+
+
+def summary_markdown(ds: xr.Dataset, base: str) -> str:
+    """Each point's final values against the paper's targets, and the knobs ranked."""
+    lines = [f"# Sensitivity around `{base}` (one knob at a time)", "",
+             "Final values of the first intruder, mean ± seed std (cm, rad); a ✓ marks a number "
+             f"within ±{TARGET_TOLERANCE:.0%} of the paper's (within 1 cm for 'barely any').", ""]
+    header = "| knob | value | runs ok |"
+    rule = "| --- | --- | --- |"
+    for scene in ds.scene.values:
+        for q in QUANTITIES:
+            header += f" {scene} {q} |"
+            rule += " --- |"
+    lines += [header, rule]
+    for point in ds.point.values:
+        row = ds.sel(point=point)
+        ok = int((row.status == "ok").sum())
+        text = f"| {str(row.knob.values)} | {float(row.value):g} | {ok}/{row.status.size} |"
+        for scene in ds.scene.values:
+            for q in QUANTITIES:
+                scale = 1.0 if q == "dtheta" else 100.0
+                mean = float(row[VARIABLE[q] + "_mean"].sel(scene=scene))
+                std = float(row[VARIABLE[q] + "_std"].sel(scene=scene))
+                target = PAPER_TARGETS.get((str(scene), q))
+                mark = " ✓" if target is not None and meets_target(mean, target) else ""
+                text += f" {mean * scale:.2f} ± {std * scale:.2f}{mark} |"
+        lines.append(text)
+    lines += ["", "Paper: " + "; ".join(f"{s} {q} {v * 100:+.0f} cm"
+                                        for (s, q), v in PAPER_TARGETS.items()) + ".", "",
+              "## Knobs ranked (largest change of a mean from the base, over the base's seed "
+              "spread)", "", "| knob | scene | quantity | change | base spread | ratio |",
+              "| --- | --- | --- | --- | --- | --- |"]
+    for knob, scene, q, change, spread in effects(ds):
+        scale, unit = (1.0, "rad") if q == "dtheta" else (100.0, "cm")
+        ratio = abs(change) / spread if spread > 0 else math.inf
+        lines.append(f"| {knob} | {scene} | {q} | {change * scale:+.2f} {unit} | "
+                     f"{spread * scale:.2f} {unit} | {ratio:.1f} |")
+    packing = ds.bed_packing_fraction.sel(point=ds.point[ds.knob == "base"][0])
+    lines += ["", f"Bed packing (area fraction, base beds): {float(packing.mean()):.3f} "
+              f"± {float(packing.std()):.3f}."]
+    return "\n".join(lines) + "\n"
+
+
+def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
+                               out: Any) -> xr.Dataset:
+    """The dataset (netCDF), the figure (PNG/PDF) and the markdown summary of the study.
+
+    ``run_paths`` are ``{results}/{point}/runs/{scene}/seed{seed}.nc``: grouped by point.
+    """
+    from intruders.study_figures import sensitivity_figure  # noqa: PLC0415
+    from intruders.trajectory import write_atomic  # noqa: PLC0415
+
+    section = study.sensitivity
+    scenes, seeds = list(section["scenes"]), list(section["seeds"])
+    runs: dict[str, list[str]] = {point: [] for point in section["points"]}
+    for path in run_paths:
+        runs[Path(path).parts[-4]].append(str(path))
+    ds = sensitivity_dataset(runs, section["points"], scenes, seeds)
+    base = study.models[section["base_model"]]
+    ds.attrs.update(base_model=base.name, base_time_step_s=base.time_step_s)
+    base_values = {}
+    for key, _ in section["points"].values():
+        if key != "base":
+            value = base_value(base, key)
+            base_values[key] = float(value) if value is not None else None
+    for key, value in base_values.items():
+        ds.attrs[f"base_{key}"] = value if value is not None else "none"
+    write_atomic(ds, out.data)
+    sensitivity_figure(ds, base_values, out.png)
+    Path(out.summary).write_text(summary_markdown(ds, base.name))
+    return ds

@@ -1,0 +1,67 @@
+"""Figures of the studies built on many models: the sensitivity study's small multiples."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from intruders.figures import COLORS, plt, save
+from intruders.sensitivity import PAPER_TARGETS, TARGET_TOLERANCE, VARIABLE
+
+_ROWS = (("dx", 100.0, "final Δx (cm)"), ("dz", 100.0, "final Δz (cm)"),
+         ("dtheta", 1.0, "final Δθ (rad, clockwise +)"))
+
+
+def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: str | Path) -> None:
+    """One column per knob, one row per quantity: final values against the knob's value.
+
+    Each scene is a line through the base point (open marker at the base's value), with the seed
+    spread as error bars; the paper's numbers are dashed lines with their ±30 % band.
+    """
+    knobs = list(dict.fromkeys(str(k) for k in ds.knob.values if k != "base"))
+    base_point = ds.point.values[list(ds.knob.values).index("base")]
+    fig, axes = plt.subplots(len(_ROWS), len(knobs), figsize=(2.6 * len(knobs) + 1, 7.5),
+                             squeeze=False, sharey="row")
+    for col, knob in enumerate(knobs):
+        points = [p for p, k in zip(ds.point.values, ds.knob.values, strict=True) if k == knob]
+        values = [float(ds.value.sel(point=p)) for p in points]
+        base_value = base_values.get(knob)
+        xs = [*values, base_value if base_value is not None else np.nan]
+        order = np.argsort(xs)
+        for row, (q, scale, label) in enumerate(_ROWS):
+            ax = axes[row, col]
+            for s, scene in enumerate(ds.scene.values):
+                color = COLORS[(s + 1) % len(COLORS)]
+                means = [float(ds[VARIABLE[q] + "_mean"].sel(point=p, scene=scene)) for p in points]
+                stds = [float(ds[VARIABLE[q] + "_std"].sel(point=p, scene=scene)) for p in points]
+                means.append(float(ds[VARIABLE[q] + "_mean"].sel(point=base_point, scene=scene)))
+                stds.append(float(ds[VARIABLE[q] + "_std"].sel(point=base_point, scene=scene)))
+                x = np.asarray(xs)[order]
+                y = np.asarray(means)[order] * scale
+                e = np.nan_to_num(np.asarray(stds)[order] * scale)
+                ax.errorbar(x, y, yerr=e, fmt="o-", color=color, capsize=3, ms=5,
+                            label=str(scene) if col == 0 and row == 0 else None)
+                if base_value is not None:
+                    ax.plot(base_value, means[-1] * scale, "o", mfc="white", mec=color, ms=8)
+                target = PAPER_TARGETS.get((str(scene), q))
+                if target is not None:
+                    ax.axhline(target * scale, color=color, ls="--", lw=0.8)
+                    if target != 0:
+                        band = TARGET_TOLERANCE * abs(target) * scale
+                        ax.axhspan(target * scale - band, target * scale + band, color=color,
+                                   alpha=0.08, lw=0)
+            if knob.endswith("_Pa"):
+                ax.set_xscale("log")
+            if row == len(_ROWS) - 1:
+                ax.set_xlabel(knob.replace(".", ".\n"), fontsize=8)
+            if col == 0:
+                ax.set_ylabel(label)
+            ax.tick_params(labelsize=7)
+    axes[0, 0].legend(frameon=False, fontsize=7)
+    fig.suptitle(f"Sensitivity around {ds.attrs.get('base_model', '')}: one knob at a time "
+                 f"(open marker: base; dashed: paper, band ±{TARGET_TOLERANCE:.0%}; "
+                 f"bars: seed std)", fontsize=9)
+    fig.tight_layout()
+    save(fig, path_png)

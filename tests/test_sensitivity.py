@@ -1,0 +1,130 @@
+"""The sensitivity study: points as models, their steps and beds, the table and the figure."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from intruders.config import ConfigError, load_study
+from intruders.lammps_input import interaction_commands
+from intruders.models import Bed
+from intruders.sensitivity import (
+    meets_target,
+    point_name,
+    sensitivity_dataset,
+    summary_markdown,
+)
+from intruders.stability import step_bounds
+
+
+def test_point_names_are_wildcard_safe():
+    assert point_name("2d", "contact.friction", 0.3) == "2d__friction_0p3"
+    assert point_name("2d", "contact.youngs_modulus_Pa", 5.0e8) == "2d__youngs_modulus_Pa_5e08"
+    assert point_name("2d", "bed.radius_mode_m", 0.0029) == "2d__radius_mode_m_0p0029"
+
+
+def test_points_keep_the_base_steps_per_contact_and_beds(default_config):
+    study = load_study(default_config, check_engine=False)
+    base = study.models["2d"]
+    k_base = step_bounds(base).limiting_time_s / base.time_step_s
+    friction = study.models["2d__friction_0p3"]
+    assert friction.contact.friction == 0.3 and friction.time_step_s == base.time_step_s
+    assert friction.bed_model == "2d"
+    stiff = study.models["2d__youngs_modulus_Pa_5e08"]
+    assert stiff.time_step_s < base.time_step_s / 2
+    assert step_bounds(stiff).limiting_time_s / stiff.time_step_s == pytest.approx(k_base)
+    peaked = study.models["2d__radius_mode_m_0p0029"]
+    assert peaked.bed_model == peaked.name  # another size distribution pours its own beds
+    assert peaked.name in study.bed_owners
+    assert ("single_x0_11.25cm", 2) in study.runs_for("2d__friction_0p3")
+
+
+def test_a_knob_that_names_nothing_is_refused(default_config):
+    default_config["sensitivity"]["knobs"].append({"key": "contact.frction", "values": [0.3]})
+    with pytest.raises(ConfigError) as info:
+        load_study(default_config, check_engine=False)
+    assert info.value.key == "sensitivity.knobs.contact.frction"
+    assert "no parameter 'frction'" in str(info.value)
+
+
+def test_a_bad_knob_value_is_refused_by_the_model_checks(default_config):
+    default_config["sensitivity"]["knobs"].append({"key": "contact.restitution",
+                                                   "values": [1.5]})
+    with pytest.raises(ConfigError) as info:
+        load_study(default_config, check_engine=False)
+    assert info.value.key == "models.2d__restitution_1p5.contact.restitution"
+
+
+def test_peaked_radii_follow_their_distribution():
+    bed = Bed(radius_min_m=0.001, radius_max_m=0.00325, radius_mode_m=0.0029)
+    radii = bed.draw_radii(np.random.default_rng(3), 100_000)
+    assert radii.min() >= 0.001 and radii.max() <= 0.00325
+    assert radii.mean() == pytest.approx(bed.radius_moment(1), rel=5e-3)
+    assert (radii**3).mean() == pytest.approx(bed.radius_moment(3), rel=1e-2)
+    histogram, edges = np.histogram(radii, bins=9, range=(0.001, 0.00325))
+    assert edges[np.argmax(histogram)] <= 0.0029 <= edges[np.argmax(histogram) + 1]
+    uniform = Bed(radius_min_m=0.001, radius_max_m=0.003)
+    assert uniform.radius_moment(2) == pytest.approx((0.001**2 + 0.001 * 0.003 + 0.003**2) / 3)
+
+
+def test_intruder_friction_has_its_own_pair_coefficients(default_config):
+    study = load_study(default_config, check_engine=False)
+    plain = interaction_commands(study.models["2d"])
+    rough = interaction_commands(study.models["2d__intruder_friction_1"])
+    assert not any(c.startswith("pair_coeff * 2") for c in plain)
+    extra = [c for c in rough if c.startswith("pair_coeff * 2")]
+    assert len(extra) == 1 and "mindlin NULL 1.0 1 " in extra[0]
+
+
+def _run(path, scene, seed, dx, dz, status="ok"):
+    time = np.linspace(0.0, 0.5, 6)
+    ds = xr.Dataset(
+        {"x_m": (("intruder", "time"), [0.0375 + dx * time / 0.5]),
+         "z_m": (("intruder", "time"), [0.25 + dz * time / 0.5]),
+         "theta_rad": (("intruder", "time"), [0.1 * time])},
+        coords={"intruder": ["Single"], "time": time, "x0_m": ("intruder", [0.0375]),
+                "z0_m": ("intruder", [0.25])},
+        attrs={"scene": scene, "seed": seed, "status": status, "cpu_s": 10.0,
+               "bed_packing_fraction": 0.8})
+    ds.to_netcdf(path)
+    return str(path)
+
+
+def test_table_marks_the_paper_targets_and_ranks_knobs(tmp_path):
+    scenes, seeds = ["single_x0_0cm", "single_x0_11.25cm"], [1, 2]
+    runs = {"2d": [], "2d__friction_0p3": []}
+    for point, dx0 in (("2d", 0.03), ("2d__friction_0p3", 0.05)):
+        for scene in scenes:
+            for seed in seeds:
+                dx = dx0 + 0.002 * seed if scene == "single_x0_0cm" else 0.002 * seed
+                status = "overlap" if (point, scene, seed) == ("2d", "single_x0_11.25cm", 2) \
+                    else "ok"
+                runs[point].append(_run(tmp_path / f"{point}_{scene}_{seed}.nc", scene, seed,
+                                        dx, -0.14, status))
+    knobs = {"2d": ("base", None), "2d__friction_0p3": ("contact.friction", 0.3)}
+    ds = sensitivity_dataset(runs, knobs, scenes, seeds)
+    assert ds.final_dx_m_mean.sel(point="2d", scene="single_x0_0cm") == pytest.approx(0.033)
+    assert np.isnan(ds.final_dx_m.sel(point="2d", scene="single_x0_11.25cm", seed=2))
+    assert str(ds.status.sel(point="2d", scene="single_x0_11.25cm", seed=2).values) == "overlap"
+    assert ds.final_dtheta_rad.sel(point="2d", scene="single_x0_0cm", seed=1) == pytest.approx(0.05)
+    text = summary_markdown(ds, "2d")
+    assert "| contact.friction | 0.3 | 4/4 | 5.30 ± 0.14 ✓ |" in text
+    assert "| base | nan | 3/4 | 3.30 ± 0.14 |" in text  # 3.3 cm is outside 5 cm ± 30 %
+    assert meets_target(-0.10, -0.14) and not meets_target(-0.09, -0.14)
+    assert meets_target(0.009, 0.0) and not meets_target(0.011, 0.0)
+
+
+def test_figure_is_drawn(tmp_path):
+    from intruders.study_figures import sensitivity_figure
+
+    scenes, seeds = ["single_x0_0cm"], [1]
+    runs = {"b": [_run(tmp_path / "b.nc", scenes[0], 1, 0.03, -0.1)],
+            "p": [_run(tmp_path / "p.nc", scenes[0], 1, 0.04, -0.12)]}
+    ds = sensitivity_dataset(runs, {"b": ("base", None), "p": ("contact.friction", 0.3)},
+                             scenes, seeds)
+    out = SimpleNamespace(png=tmp_path / "fig.png")
+    sensitivity_figure(ds, {"contact.friction": 0.5}, out.png)
+    assert out.png.stat().st_size > 10_000 and out.png.with_suffix(".pdf").exists()

@@ -1,0 +1,28 @@
+# The sensitivity study: the base model and one-knob-changed points, each releasing the study's
+# scenes on the base model's beds (a bed knob pours its own), then the table and the figure.
+# Target: `snakemake --cores 2 sensitivity`.
+
+
+rule sensitivity_table:
+    input:
+        runs=sensitivity_runs(),
+    output:
+        data=res("sensitivity/{base}/sensitivity.nc"),
+        png=report(res("sensitivity/{base}/sensitivity.png"), category="sensitivity"),
+        pdf=res("sensitivity/{base}/sensitivity.pdf"),
+        summary=res("sensitivity/{base}/sensitivity.md"),
+    log:
+        res("logs/sensitivity/{base}/table.log"),
+    conda:
+        "../../envs/intruders.yaml"
+    script:
+        "../scripts/sensitivity.py"
+
+
+rule sensitivity:
+    input:
+        beds_for(STUDY.sensitivity_models),
+        expand(
+            res("sensitivity/{base}/sensitivity.png"),
+            base=[STUDY.sensitivity["base_model"]] if STUDY.sensitivity else [],
+        ),
