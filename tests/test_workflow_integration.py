@@ -191,7 +191,8 @@ def test_sensitivity_point_changes_one_knob_and_is_tabled(tiny_results):
     base = xr.open_dataset(out / "runs/single_x0_0cm/seed1.nc")
     assert point.attrs["time_step_s"] == base.attrs["time_step_s"]  # friction: same step
     assert point.attrs["bed_grain_count"] == base.attrs["bed_grain_count"]  # same bed
-    assert not np.allclose(point.x_m, base.x_m)  # rougher intruders move otherwise
+    n = min(point.sizes["time"], base.sizes["time"])
+    assert not np.allclose(point.x_m[:, :n], base.x_m[:, :n])  # rougher intruders move otherwise
     final = ds.final_dx_m.sel(scene="single_x0_0cm", seed=1)
     assert float(final.sel(point="tiny")) == pytest.approx(
         float(base.x_m[0, -1] - base.x0_m[0]))

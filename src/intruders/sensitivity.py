@@ -158,7 +158,13 @@ def effects(ds: xr.Dataset) -> list[tuple[str, str, str, float, float]]:
                 biggest = float(change[np.nanargmax(np.abs(change.values))])
                 rows.append((knob, str(scene), q, biggest,
                              float(base[VARIABLE[q] + "_std"].sel(scene=scene))))
-    return sorted(rows, key=lambda r: -abs(r[3]) / max(r[4], 1e-9))
+    def rank(row: tuple[str, str, str, float, float]) -> tuple[int, float]:
+        spread = row[4]
+        if np.isfinite(spread) and spread > 0:
+            return (0, -abs(row[3]) / spread)
+        return (1, -abs(row[3]))  # one seed: no spread, ranked after, by size alone
+
+    return sorted(rows, key=rank)
 
 
 def summary_markdown(ds: xr.Dataset, base: str) -> str:
@@ -193,9 +199,9 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
               "| --- | --- | --- | --- | --- | --- |"]
     for knob, scene, q, change, spread in effects(ds):
         scale, unit = (1.0, "rad") if q == "dtheta" else (100.0, "cm")
-        ratio = abs(change) / spread if spread > 0 else math.inf
+        ratio = f"{abs(change) / spread:.1f}" if np.isfinite(spread) and spread > 0 else "n/a"
         lines.append(f"| {knob} | {scene} | {q} | {change * scale:+.2f} {unit} | "
-                     f"{spread * scale:.2f} {unit} | {ratio:.1f} |")
+                     f"{spread * scale:.2f} {unit} | {ratio} |")
     packing = ds.bed_packing_fraction.sel(point=ds.point[ds.knob == "base"][0])
     lines += ["", f"Bed packing (area fraction, base beds): {float(packing.mean()):.3f} "
               f"± {float(packing.std()):.3f}."]
