@@ -188,6 +188,16 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
             f"{float(mean.sel(quantity='dx')):.3f} | "
             f"{float(mean.sel(quantity='dz')):.3f} | {float(mean.sel(quantity='dtheta')):.3f} | "
             f"{float(row.error):.3f} | {'yes' if bool(row.on_pareto_front) else ''} |")
+    lines += ["", "Per scene (nRMSE dx / dz; the noise floor in the last row):", "",
+              "| model | " + " | ".join(str(s) for s in table.scene.values) + " |",
+              "| --- |" + " --- |" * table.sizes["scene"]]
+    for m in [*table.model.values, None]:
+        cells = []
+        for scene in table.scene.values:
+            row = (table.noise_floor if m is None else table.nrmse.sel(model=m)).sel(scene=scene)
+            dx, dz = (float(row.sel(quantity=q)) for q in ("dx", "dz"))
+            cells.append(f"{dx:.3f} / {dz:.3f}")
+        lines.append(f"| {m if m is not None else 'noise floor'} | " + " | ".join(cells) + " |")
     floor = table.noise_floor.mean("scene")
     lines += ["", "Noise floor (mean over scenes): " + ", ".join(
         f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",
