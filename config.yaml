@@ -168,6 +168,7 @@ sensitivity:
     - {key: contact.restitution, values: [0.5]}             # base 0.1 (the paper's)
     - {key: contact.youngs_modulus_Pa, values: [5.0e+8]}    # base 5e7 (paper 5e9)
     - {key: bed.radius_mode_m, values: [0.0029]}            # the experiment's peaked sizes
+    - {key: release.cut_beyond_m, values: [0.5]}            # base 0.175; 0.5: the whole cell
 
 ladder:
   reference: 2dn_ref
