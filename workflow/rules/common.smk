@@ -114,10 +114,15 @@ def ladder_benchmarks(model):
 
 
 def ladder_dataset(model):
-    """A model's ladder dataset; the reference's committed copy stands in when present."""
-    committed = config.get("ladder", {}).get("reference_dataset")
-    if model == LADDER["reference"] and committed and Path(committed).exists():
-        return committed
+    """A model's ladder dataset; a committed copy stands in when present (the reference's,
+    and those of rungs whose runs are costly: ``ladder.committed_datasets``)."""
+    section = config.get("ladder", {})
+    committed = dict(section.get("committed_datasets") or {})
+    if section.get("reference_dataset"):
+        committed[LADDER["reference"]] = section["reference_dataset"]
+    path = committed.get(model)
+    if path and Path(path).exists():
+        return path
     return f"{RESULTS}/ladder/{model}/dataset.nc"
 
 

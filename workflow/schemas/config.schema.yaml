@@ -57,6 +57,10 @@ properties:
     properties:
       reference: {type: string}
       reference_dataset: {type: string}
+      committed_datasets:
+        description: rung -> committed ladder dataset that stands in for its runs
+        type: object
+        additionalProperties: {type: string}
       table: {type: string}
       default_tolerance: {$ref: "#/definitions/positive"}
       models: {type: array, items: {type: string}, minItems: 1}
