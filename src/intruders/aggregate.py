@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from intruders.files import load_dataset
 from intruders.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
@@ -35,7 +36,7 @@ def _pad(values: np.ndarray, length: int, hold: bool) -> np.ndarray:
 
 def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
     """Combine run files of one model; every file must belong to ``model``."""
-    runs = [xr.load_dataset(p) for p in paths]
+    runs = [load_dataset(p) for p in paths]
     if not runs:
         raise ValueError(f"no runs to aggregate for model {model}")
     for run in runs:
@@ -128,7 +129,7 @@ def attach_benchmarks(ds: xr.Dataset, run_paths: Iterable[str | Path],
 
     cpu = np.full((ds.sizes["scene"], ds.sizes["seed"]), np.nan)
     for run_path, bench in zip(run_paths, benchmark_paths, strict=True):
-        attrs = xr.open_dataset(run_path).attrs
+        attrs = load_dataset(run_path).attrs
         i = list(ds.scene.values).index(attrs["scene"])
         j = list(ds.seed.values).index(int(attrs["seed"]))
         cpu[i, j] = benchmark_cpu_s(bench)

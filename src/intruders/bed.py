@@ -7,6 +7,10 @@ Pouring: each batch places grains at random, non-overlapping, at rest, in a band
 
 Rest criterion (relaxation): the root-mean-square grain speed ``sqrt(2 KE / M)`` falls below
 ``relax.rest_rms_speed_m_s``; checked after every chunk of ``relax.chunk_s``.
+
+Relaxation writes restarts (:mod:`intruders.restart`) every ``restart.interval_s`` of simulated
+time, at a chunk's end, and a rerun of a killed job resumes from the newest.  Pouring does not:
+its random insertion state lives in Python and a poured bed costs little next to its relaxation.
 """
 
 from __future__ import annotations
@@ -18,15 +22,19 @@ from pathlib import Path
 
 import numpy as np
 
+from intruders.files import check_data_file, read_json, replacing, write_text
 from intruders.lammps_input import (
     GRAIN_TYPE,
     box_commands,
     grain_commands,
     interaction_commands,
     read_bed_commands,
+    read_restart_commands,
     write_bed_commands,
 )
-from intruders.models import Model
+from intruders.models import Model, model_identity
+from intruders.progress import Progress
+from intruders.restart import RestartStore, file_digest
 from intruders.simulation import Particles, Simulation
 from intruders.stability import check_time_step
 
@@ -120,7 +128,7 @@ class BedState:
     status: str = "ok"
 
     def write(self, path: str | Path) -> None:
-        Path(path).write_text(json.dumps(asdict(self), indent=2) + "\n")
+        write_text(path, json.dumps(asdict(self), indent=2) + "\n")
 
 
 def packing_fraction(particles: Particles, model: Model, surface_m: float) -> float:
@@ -173,6 +181,7 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
     batches = 0
     with Simulation(log_path) as sim:
         sim.commands(box_commands(model) + interaction_commands(model))
+        progress = Progress(sim.note, "pour", target, "grains")
         while len(pending):
             if batches >= b.max_batches:
                 raise RuntimeError(f"bed of model {model.name} not full after {batches} batches")
@@ -197,7 +206,9 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
             axis = model.vertical_axis
             # the band rises with the bed; a percentile ignores the odd grain still bouncing
             top = float(np.percentile(particles.positions[:, axis] + particles.radii, 99.5))
-        sim.commands(write_bed_commands(str(bed_path)))
+            progress.update(created, sim.steps_run)
+        with replacing(bed_path) as tmp:
+            sim.commands(write_bed_commands(str(tmp)))
         particles = sim.particles()
         surface = surface_height_m(particles, model)
         state = BedState(
@@ -213,37 +224,73 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
 
 def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | Path,
               state_path: str | Path, chunk_dir: str | Path,
-              log_path: str | Path | None = None) -> BedState:
+              log_path: str | Path | None = None, restarts: bool = True) -> BedState:
     """Run chunks of ``relax.chunk_s`` until the rest criterion holds (or ``max_chunks``).
 
     Each chunk leaves ``chunk_NNN.json`` in ``chunk_dir``: the number of chunks depends on the bed,
-    which is why ``relax`` is a Snakemake checkpoint.
+    which is why ``relax`` is a Snakemake checkpoint.  With ``restarts`` (and
+    ``model.restart.interval_s``) it writes restarts beside ``bed_path`` and resumes from one
+    left by a killed process of the same relaxation.
     """
     check_time_step(model)
+    check_data_file(poured_bed)
     chunk_dir = Path(chunk_dir)
     chunk_dir.mkdir(parents=True, exist_ok=True)
     r = model.relax
-    with Simulation(log_path) as sim:
-        sim.commands(read_bed_commands(model, str(poured_bed)) + interaction_commands(model))
-        start_atoms = sim.natoms
+    chunk_steps = model.steps(r.chunk_s)
+    store = None
+    if restarts and model.restart.interval_s:
+        store = RestartStore(bed_path, model_identity(model), seed, file_digest(poured_bed))
+        store.clear_stale()
+    checkpoint = store.latest() if store else None
+    with Simulation(log_path, append=checkpoint is not None) as sim:
+        if checkpoint is None:
+            sim.commands(read_bed_commands(model, str(poured_bed)) + interaction_commands(model))
+            saved: dict = {"chunks": 0, "records": [], "start_atoms": sim.natoms,
+                           "steps_run": 0, "engine_cpu_s": 0.0}
+        else:
+            saved = checkpoint.state
+            sim.commands(read_restart_commands(str(checkpoint.restart_file))
+                         + interaction_commands(model))
+            sim.setup_from_restart(checkpoint.forces(), disc=model.dimension == 2)
+            sim.steps_run = saved["steps_run"]
+        start_atoms, chunks, records = saved["start_atoms"], saved["chunks"], saved["records"]
+        for record in records:  # a killed job's chunk records went with its outputs
+            _write_record(chunk_dir, record)
+        progress = Progress(sim.note, "relax", r.max_chunks * r.chunk_s, "s simulated at most",
+                            done=chunks * r.chunk_s, steps=sim.steps_run)
+        if checkpoint is not None:
+            progress.resumed()
+        restart_every = model.steps(model.restart.interval_s) if store else 0
+        last_restart = chunks * chunk_steps
         at_rest = False
-        chunks = 0
+        speed = float("nan")
         while chunks < r.max_chunks:
-            sim.run(model.steps(r.chunk_s))
+            sim.run(chunk_steps)
             chunks += 1
             particles = sim.particles()
             speed = rms_speed_m_s(particles)
             record = {"chunk": chunks, "time_s": sim.time_s, "rms_speed_m_s": speed,
                       "kinetic_energy_J": sim.kinetic_energy_J(), "grain_count": sim.natoms}
-            (chunk_dir / f"chunk_{chunks:03d}.json").write_text(json.dumps(record) + "\n")
+            records.append(record)
+            _write_record(chunk_dir, record)
+            progress.update(chunks * r.chunk_s, sim.steps_run)
             if not np.isfinite(speed) or sim.natoms < start_atoms:
                 break
             if speed < r.rest_rms_speed_m_s:
                 at_rest = True
                 break
+            if store and chunks < r.max_chunks and chunks * chunk_steps - last_restart >= \
+                    restart_every:
+                last_restart = chunks * chunk_steps
+                store.save(sim, chunks * chunk_steps, {
+                    "chunks": chunks, "records": records, "start_atoms": start_atoms,
+                    "steps_run": sim.steps_run,
+                    "engine_cpu_s": saved["engine_cpu_s"] + sim.engine_cpu_s})
         if at_rest:
             sim.commands(["velocity all set 0 0 0 units box"])
-        sim.commands(write_bed_commands(str(bed_path)))
+        with replacing(bed_path) as tmp:
+            sim.commands(write_bed_commands(str(tmp)))
         particles = sim.particles()
         surface = surface_height_m(particles, model)
         if sim.natoms < start_atoms:
@@ -255,23 +302,30 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
         state = BedState(
             model=model.name, seed=seed, grain_count=sim.natoms, surface_height_m=surface,
             packing_fraction=packing_fraction(particles, model, surface),
-            rms_speed_m_s=speed, time_s=sim.time_s, cpu_s=sim.engine_cpu_s, steps=sim.steps_run,
+            rms_speed_m_s=speed, time_s=sim.time_s,
+            cpu_s=saved["engine_cpu_s"] + sim.engine_cpu_s, steps=sim.steps_run,
             chunks=chunks, at_rest=at_rest, status=status,
         )
     state.write(state_path)
+    if store:
+        store.remove()
     return state
+
+
+def _write_record(chunk_dir: Path, record: dict) -> None:
+    write_text(chunk_dir / f"chunk_{record['chunk']:03d}.json", json.dumps(record) + "\n")
 
 
 def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa: ANN201
     """Relaxation records of all beds: rms speed per chunk (dims seed, chunk) and bed states."""
     import xarray as xr  # noqa: PLC0415
 
-    states = [json.loads(Path(p).read_text()) for p in state_paths]
+    states = [read_json(p) for p in state_paths]
     seeds = [s["seed"] for s in states]
     by_seed: dict[int, list[dict]] = {s: [] for s in seeds}
     for path in chunk_paths:
         seed = int(Path(path).parent.parent.name.removeprefix("seed"))
-        by_seed.setdefault(seed, []).append(json.loads(Path(path).read_text()))
+        by_seed.setdefault(seed, []).append(read_json(path))
     n_chunks = max((len(v) for v in by_seed.values()), default=0)
     speed = np.full((len(seeds), n_chunks), np.nan)
     for i, seed in enumerate(seeds):

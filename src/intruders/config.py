@@ -127,7 +127,7 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
     if model.dimension not in (2, 3):
         raise ConfigError(f"{key}.dimension", model.dimension, "must be 2 or 3")
     _positive(f"{key}.time_step_s", model.time_step_s)
-    for section in ("container", "bed", "contact", "relax", "release", "shell"):
+    for section in ("container", "bed", "contact", "relax", "release", "shell", "restart"):
         for name, value in asdict(getattr(model, section)).items():
             where = f"{key}.{section}.{name}"
             if isinstance(value, tuple):

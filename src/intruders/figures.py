@@ -19,17 +19,16 @@ import xarray as xr  # noqa: E402
 from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
+from intruders.files import load_dataset, save_figure  # noqa: E402
+
 COLORS = ["black", "tab:red", "tab:blue", "tab:green", "tab:purple", "tab:orange"]
 QUANTITY = {"dx": ("dx_m", 100.0, "Δx (cm)"), "dz": ("dz_m", 100.0, "Δz (cm)"),
             "dtheta": ("dtheta_rad", 1.0, "Δθ (rad, clockwise +)")}
 
 
 def save(fig: plt.Figure, path_png: str | Path) -> None:
-    """Write the figure as PNG and as PDF beside it."""
-    path_png = Path(path_png)
-    path_png.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path_png, dpi=150)
-    fig.savefig(path_png.with_suffix(".pdf"))
+    """Write the figure as PNG and as PDF beside it, each via a temporary name."""
+    save_figure(fig, path_png, dpi=150)
     plt.close(fig)
 
 
@@ -162,7 +161,7 @@ def snapshots(run_path: str | Path, snapshot_dir: str | Path, path_png: str | Pa
     """Paper Figs. 2, 6, 7: particles at the snapshot times, and the intruders' paths.
 
     ``width_m`` is the container's; a run in a cut cell draws its own width (``cell_width_m``)."""
-    run = xr.load_dataset(run_path)
+    run = load_dataset(run_path)
     width_m = float(run.attrs.get("cell_width_m", width_m))
     dumps = sorted(Path(snapshot_dir).glob("t*.dump"))
     panels = len(dumps) + int(trajectory_panel)

@@ -119,6 +119,13 @@ def read_bed_commands(model: Model, data_path: str) -> list[str]:
     return preamble_commands(model) + [f"read_data {data_path}"]
 
 
+def read_restart_commands(restart_path: str) -> list[str]:
+    """Load a restart written by ``write_restart``: box, atoms, groups, pair coefficients and
+    per-atom contact history come from the file.  ``newton`` does not (the input script's
+    setting wins, and its default is on), so it is set as every stage sets it."""
+    return ["newton off", f"read_restart {restart_path}"]
+
+
 def write_bed_commands(data_path: str) -> list[str]:
     """Save the bed as a LAMMPS data file: text, portable across LAMMPS versions, and unlike a
     restart it lets later stages ``create_atoms`` (restarts carry per-atom contact history)."""
@@ -241,7 +248,6 @@ def intruder_commands(
     running`` over every step gives the mean spin since the release (theta = mean * t, with
     :func:`clockwise_sign`).
     """
-    up = "y" if model.dimension == 2 else "z"
     commands = []
     atom_id = first_id
     for k, ((x, z), radius, mass, length) in enumerate(
@@ -261,10 +267,21 @@ def intruder_commands(
             f"group intruder_{k} id {first}:{last}",
         ]
     commands.append(f"group intruders type {INTRUDER_TYPE}")
-    commands.append("compute spin all property/atom omegax omegay omegaz")
+    return commands + intruder_observer_commands(model, len(centers))
+
+
+def intruder_observer_commands(model: Model, count: int) -> list[str]:
+    """What the sampling reads of ``count`` intruders (see :func:`intruder_commands`).
+
+    A resumed run re-creates these after ``read_restart`` (which keeps atoms and groups, not
+    computes, variables or fixes); its running spin mean then counts from the restart step on,
+    and the release adds the integral saved with the restart.
+    """
+    up = "y" if model.dimension == 2 else "z"
+    commands = ["compute spin all property/atom omegax omegay omegaz"]
     spin_axis = 3 if model.dimension == 2 else 2
     names = []
-    for k in range(len(centers)):
+    for k in range(count):
         group = f"intruder_{k}"
         commands += [
             f"compute spin_{k} {group} reduce ave c_spin[{spin_axis}]",

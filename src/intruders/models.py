@@ -21,7 +21,7 @@ Physics choices made here (see also ``docs/physics.md``):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 import numpy as np
@@ -172,6 +172,18 @@ class Engine:
 
 
 @dataclass(frozen=True)
+class Restart:
+    """Restart files, so that a killed relax or release resumes instead of starting over.
+
+    Written every ``interval_s`` of simulated time (None: never).  They cost disk and a moment of
+    wall time, never physics: a run that writes them is bit-identical to one that does not, which
+    is why this section stays out of every config hash (:func:`model_identity`).
+    """
+
+    interval_s: float | None = 0.05
+
+
+@dataclass(frozen=True)
 class Model:
     """A complete simulation model; see the module docstring for the physics conventions."""
 
@@ -190,6 +202,7 @@ class Model:
     release: Release = field(default_factory=Release)
     shell: Shell = field(default_factory=Shell)
     engine: Engine = field(default_factory=Engine)
+    restart: Restart = field(default_factory=Restart)
 
     @property
     def vertical_axis(self) -> int:
@@ -245,7 +258,20 @@ _SECTIONS = {
     "release": Release,
     "shell": Shell,
     "engine": Engine,
+    "restart": Restart,
 }
+
+#: sections that control how a run is carried out but never what it computes
+RUN_CONTROL = ("restart",)
+
+
+def model_identity(model: Model) -> dict[str, Any]:
+    """The model as a dict without its run-control sections: what config hashes are taken of,
+    so that e.g. a new restart interval neither re-runs nor re-labels anything."""
+    data = asdict(model)
+    for key in RUN_CONTROL:
+        data.pop(key, None)
+    return data
 
 
 def deep_merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:

@@ -10,7 +10,7 @@ from typing import Any
 
 from intruders.config import config_hash
 from intruders.engine import lammps_version
-from intruders.models import Model
+from intruders.models import Model, model_identity
 from intruders.scenes import Scene
 
 
@@ -31,8 +31,8 @@ def run_provenance(model: Model, scene: Scene, seed: int,
                    workflow_dir: str | Path) -> dict[str, Any]:
     """Attributes identifying exactly what produced a run."""
     return {
-        "config_hash": config_hash(asdict(model), asdict(scene), seed),
-        "model_config_hash": config_hash(asdict(model)),
+        "config_hash": config_hash(model_identity(model), asdict(scene), seed),
+        "model_config_hash": config_hash(model_identity(model)),
         "lammps_version": lammps_version(),
         "git_revision": git_revision(str(workflow_dir)),
     }

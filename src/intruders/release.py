@@ -4,12 +4,18 @@ Steps: read the relaxed bed; find the free surface under the scene's footprint; 
 intruders would overlap; create the intruders at rest; run in sampling chunks until the intruders
 rest or ``release.t_max_s``; write one netCDF.  Every run ends with a classified status
 (:mod:`intruders.status`) instead of a crash or silent NaNs.
+
+Restarts (:mod:`intruders.restart`): every ``restart.interval_s`` of simulated time, at a sample,
+the run saves a LAMMPS restart and its Python state (samples so far, rest detection, overlap
+record, pending snapshots, the spin integral behind theta); a rerun of a killed job resumes from
+the newest.  What a resumed run reproduces, and why not bit for bit: ``docs/restarts.md``.
 """
 
 from __future__ import annotations
 
+import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +23,7 @@ import numpy as np
 
 from intruders import status as run_status
 from intruders.bed import surface_height_m
+from intruders.files import check_data_file
 from intruders.lammps_input import (
     GRAIN_TYPE,
     clockwise_sign,
@@ -24,13 +31,17 @@ from intruders.lammps_input import (
     dump_commands,
     interaction_commands,
     intruder_commands,
+    intruder_observer_commands,
     read_bed_commands,
+    read_restart_commands,
     rigid_bodies,
     rigid_body_commands,
     rigid_body_infile,
     snapshot_commands,
 )
-from intruders.models import GRAVITY_M_S2, Model
+from intruders.models import GRAVITY_M_S2, Model, model_identity
+from intruders.progress import Progress
+from intruders.restart import Checkpoint, RestartStore, file_digest
 from intruders.scenes import Scene
 from intruders.simulation import Simulation
 from intruders.stability import check_time_step, step_bounds
@@ -77,6 +88,15 @@ class Samples:
         return {name: np.array(v, dtype=float).reshape(len(self.time_s), n_intruders)
                 for name, v in self.values.items()}
 
+    def to_json(self) -> dict[str, Any]:
+        return {"time_s": self.time_s,
+                "values": {k: [a.tolist() for a in v] for k, v in self.values.items()}}
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> Samples:
+        return cls(list(data["time_s"]),
+                   {k: [np.array(a, dtype=float) for a in v] for k, v in data["values"].items()})
+
 
 @dataclass
 class Placement:
@@ -88,6 +108,10 @@ class Placement:
     removed: int
     first_id: int
     cut: int = 0
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> Placement:
+        return cls(**{**data, "centers": [tuple(c) for c in data["centers"]]})
 
 
 def place_intruders(sim: Simulation, model: Model, scene: Scene, rigid_file: Path,
@@ -120,127 +144,251 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene, rigid_file: Pat
     return Placement(surface, centers, radii, len(doomed), first_id, len(cut))
 
 
+@dataclass
+class ReleaseState:
+    """What the Python side carries from sample to sample; saved with every restart."""
+
+    placed: Placement
+    start_atoms: int
+    energy_cap_J: float
+    pending_snapshots: list[float]
+    steps: int = 0  # since the release
+    samples: Samples = field(default_factory=Samples)
+    run: run_status.RunState = field(default_factory=run_status.RunState)
+    rest_since: float | None = None
+    max_overlap: float = 0.0
+    next_restart: int = 0  # step (since release) at or after which the next restart is due
+    #: theta's running spin sum (rad/s, one term per step) is ``spin_offset`` plus the running
+    #: mean times the terms it has counted since step ``spin_from`` (a resumed run's fix counts
+    #: its setup step too, which ``spin_offset`` takes back out); None: the release's own fix,
+    #: counting from step 0
+    spin_offset: list[float] | None = None
+    spin_from: int = 0
+    steps_run: int = 0  # by earlier processes of this run (a resumed one)
+    engine_cpu_s: float = 0.0
+    cpu_s: float = 0.0
+
+    def to_json(self) -> dict[str, Any]:
+        data = {k: v for k, v in asdict(self).items() if k not in ("samples", "run", "placed")}
+        return {**data, "samples": self.samples.to_json(), "run": asdict(self.run),
+                "placed": asdict(self.placed)}
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> ReleaseState:
+        return cls(**{**data, "samples": Samples.from_json(data["samples"]),
+                      "run": run_status.RunState(**data["run"]),
+                      "placed": Placement.from_json(data["placed"])})
+
+    def theta(self, sign: float, mean_spin: np.ndarray, dt_s: float) -> np.ndarray:
+        """Rotation since release from the running spin mean (exactly the integral per step)."""
+        if self.steps == 0:
+            return np.zeros(len(mean_spin))
+        if self.spin_offset is None:
+            return sign * mean_spin * (self.steps + 1) * dt_s
+        return sign * self.spin_sum(mean_spin) * dt_s
+
+    def spin_sum(self, mean_spin: np.ndarray) -> np.ndarray:
+        """The per-step spin sum since the release, from the running mean read now."""
+        if self.spin_offset is None:
+            return mean_spin * (self.steps + 1)
+        return np.array(self.spin_offset) + mean_spin * (self.steps - self.spin_from + 1)
+
+
+def _resume(sim: Simulation, model: Model, scene: Scene, width: float,
+            checkpoint: Checkpoint) -> ReleaseState:
+    """Rebuild the run from a restart: LAMMPS keeps atoms, groups, contact history and (in its
+    ``.rigid`` file) the bodies; computes, variables and fixes are re-created in their order."""
+    state = ReleaseState.from_json(checkpoint.state)
+    n = len(state.placed.centers)
+    sim.commands(read_restart_commands(str(checkpoint.restart_file))
+                 + interaction_commands(model, width))
+    sim.commands(intruder_observer_commands(model, n))
+    bodies = rigid_bodies(model, n, scene.rigid)
+    if bodies:
+        sim.commands(rigid_body_commands(model, str(checkpoint.rigid_file), bodies))
+    sim.setup_from_restart(checkpoint.forces(), disc=model.dimension == 2)
+    # the new mean_spin has counted the restart step at setup, which the saved sum has already
+    state.spin_offset = (np.array(state.spin_offset) - sim.fix_values("mean_spin", n)).tolist()
+    state.spin_from = state.steps
+    sim.steps_run = state.steps_run
+    return state
+
+
 def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 output_path: str | Path, log_path: str | Path | None = None,
                 snapshot_dir: str | Path | None = None,
                 extra_attrs: dict[str, Any] | None = None,
-                enforce_step_bound: bool = True) -> dict[str, Any]:
+                enforce_step_bound: bool = True, restarts: bool = True) -> dict[str, Any]:
     """Run one (model, scene, seed) release and write its trajectory netCDF; return its attrs.
 
     The step is checked against the analytic bounds before anything starts; stability sweeps pass
-    ``enforce_step_bound=False`` to run past the bound and record how the run fails.
+    ``enforce_step_bound=False`` to run past the bound and record how the run fails.  With
+    ``restarts`` (and ``model.restart.interval_s`` set) the run writes restarts beside its
+    output and, if an earlier process of the same run left one, resumes from it.
     """
     bounds = check_time_step(model) if enforce_step_bound else step_bounds(model)
     cpu_start = time.process_time()
     rel = model.release
     axis = model.vertical_axis
     width = scene_cell_width_m(model, scene)
-    with Simulation(log_path) as sim:
-        sim.commands(read_bed_commands(model, str(bed_path)) + interaction_commands(model, width))
-        bed_mass = float(np.sum(sim.particles().masses))
-        placed = place_intruders(sim, model, scene, Path(log_path or output_path).with_suffix(
-            ".rigid"), width)
-        centers, radii = placed.centers, placed.radii
-        pending_snapshots = sorted(rel.snapshot_times_s) if snapshot_dir is not None else []
-        if snapshot_dir is not None:
-            Path(snapshot_dir).mkdir(parents=True, exist_ok=True)
-            if rel.movie_interval_s:
-                sim.commands(dump_commands(str(Path(snapshot_dir) / "movie.dump"),
-                                           model.steps(rel.movie_interval_s)))
-        start_atoms = sim.natoms
-        total_mass = bed_mass + sum(i.mass_kg for i in scene.intruders)
-        energy_cap = total_mass * GRAVITY_M_S2 * model.container.height_m
+    check_data_file(bed_path)
+    movie = snapshot_dir is not None and rel.movie_interval_s
+    store = None
+    if restarts and model.restart.interval_s and not movie:
+        store = RestartStore(output_path, model_identity(model), asdict(scene), seed,
+                             enforce_step_bound, snapshot_dir is not None, file_digest(bed_path))
+        store.clear_stale()
+    checkpoint = store.latest() if store else None
+    snapshots_to = store.staging if store else snapshot_dir
+    snapshots_to = None if snapshot_dir is None else Path(snapshots_to)
+    with Simulation(log_path, append=checkpoint is not None) as sim:
+        if checkpoint is None:
+            sim.commands(read_bed_commands(model, str(bed_path))
+                         + interaction_commands(model, width))
+            bed_mass = float(np.sum(sim.particles().masses))
+            placed = place_intruders(sim, model, scene, Path(log_path or output_path).with_suffix(
+                ".rigid"), width)
+            if snapshots_to is not None:
+                snapshots_to.mkdir(parents=True, exist_ok=True)
+                if movie:
+                    sim.commands(dump_commands(str(Path(snapshot_dir) / "movie.dump"),
+                                               model.steps(rel.movie_interval_s)))
+            total_mass = bed_mass + sum(i.mass_kg for i in scene.intruders)
+            state = ReleaseState(
+                placed, sim.natoms, total_mass * GRAVITY_M_S2 * model.container.height_m,
+                sorted(rel.snapshot_times_s) if snapshot_dir is not None else [])
+        else:
+            state = _resume(sim, model, scene, width, checkpoint)
+        centers, radii = state.placed.centers, state.placed.radii
         steps_per_sample = model.steps(rel.sample_interval_s)
-        samples = Samples()
-        state = run_status.RunState()
-        rest_since: float | None = None
-        max_overlap = 0.0
-        steps_since_release = 0
+        restart_every = model.steps(model.restart.interval_s) if store else 0
+        if checkpoint is None:
+            state.next_restart = restart_every
         n = len(centers)
         # the per-intruder variables of lammps_input.intruder_commands, and the clockwise sign
         names = {v: [f"{v}_{k}" for k in range(n)] for v in ("ix", "iz", "ivx", "ivz", "iw")}
         sign = clockwise_sign(model)
+        unit = "s simulated at most" if rel.stop_at_rest else "s simulated"
+        progress = Progress(sim.note, f"release {scene.name}", rel.t_max_s, unit,
+                            done=state.steps * model.time_step_s, steps=sim.steps_run)
+        if checkpoint is not None:
+            progress.resumed()
+        sampling = checkpoint is None  # a resumed run has its last sample already
         while True:
-            if not steps_since_release:
-                sim.run(0)  # sets up the fixes that act on the new intruders
-            p = sim.particles()
-            t = steps_since_release * model.time_step_s
-            if sim.natoms < start_atoms:
-                state.fail("lost_atoms", f"{start_atoms - sim.natoms} particles lost at "
-                           f"t = {t:.4g} s")
+            if sampling and _sample(sim, model, state, names, sign, width, axis,
+                                    snapshots_to, cpu_start):
                 break
-            pos = np.column_stack([sim.variables(names["ix"]), sim.variables(names["iz"])])
-            vel = np.column_stack([sim.variables(names["ivx"]), sim.variables(names["ivz"])])
-            omega_cw = sign * sim.variables(names["iw"])
-            mean_spin = sim.fix_values("mean_spin", n)
-            theta_cw = sign * mean_spin * (steps_since_release + 1) * model.time_step_s
-            if steps_since_release == 0:
-                theta_cw = np.zeros(n)
-            while pending_snapshots and t >= pending_snapshots[0] - rel.sample_interval_s / 2:
-                sim.commands(snapshot_commands(
-                    str(Path(snapshot_dir) / f"t{pending_snapshots.pop(0):.3f}s.dump")))
-            samples.add(t, x_m=pos[:, 0], z_m=pos[:, 1], theta_rad=theta_cw,
-                        vx_m_s=vel[:, 0], vz_m_s=vel[:, 1], omega_rad_s=omega_cw)
-            lowest = float(np.min(pos[:, 1] - np.array(radii)))
-            if rel.bottom_gap_m is not None and lowest < rel.bottom_gap_m:
-                # it reached the bottom of the cell (the paper's 4x drop does); resting there it
-                # would pinch the last grains against the floor, which says nothing more
-                state.stop_reason = "bottom"
-                break
-            grains = p.types == GRAIN_TYPE
-            overlap = run_status.deepest_overlap_fraction(
-                p.positions[:, [0, axis]], p.radii, grains, pos, np.array(radii), width,
-                positions=p.positions if model.dimension == 3 else None)
-            max_overlap = max(max_overlap, overlap)
-            verdict = run_status.classify_sample(
-                positions=p.positions, natoms=sim.natoms, start_atoms=start_atoms,
-                kinetic_energy_J=sim.kinetic_energy_J(), energy_cap_J=energy_cap,
-                intruder_positions=pos, width_m=width,
-                overlap_fraction=overlap, max_overlap_fraction=rel.max_overlap_fraction,
-            )
-            if verdict is not None:
-                state.fail(*verdict)
-                break
-            speed = np.max(np.hypot(vel[:, 0], vel[:, 1]) + np.abs(omega_cw) * np.array(radii))
-            if rel.stop_at_rest and t >= rel.t_min_s and speed < rel.rest_speed_m_s:
-                rest_since = t if rest_since is None else rest_since
-                if t - rest_since >= rel.rest_hold_s:
-                    state.stop_reason = "rest"
-                    break
-            else:
-                rest_since = None
-            if t >= rel.t_max_s - 1e-12:
-                state.stop_reason = "t_max"
-                break
-            if rel.max_cpu_s is not None and time.process_time() - cpu_start > rel.max_cpu_s:
-                state.fail("timeout", f"CPU budget of {rel.max_cpu_s:g} s spent at t = {t:.4g} s")
-                break
+            sampling = True
+            progress.update(state.steps * model.time_step_s, sim.steps_run)
+            if store and state.steps and state.steps >= state.next_restart:
+                state.next_restart = state.steps + restart_every
+                store.save(sim, state.steps, _saved(state, sim, cpu_start))
             try:
                 sim.run(steps_per_sample)
             except Exception as error:  # LAMMPS stops on non-numeric coordinates and the like
-                state.fail("unstable", f"LAMMPS stopped at t = {t:.4g} s: {error}")
+                t = state.steps * model.time_step_s
+                state.run.fail("unstable", f"LAMMPS stopped at t = {t:.4g} s: {error}")
                 break
-            steps_since_release += steps_per_sample
-        engine_cpu = sim.engine_cpu_s
+            state.steps += steps_per_sample
+        engine_cpu = state.engine_cpu_s + sim.engine_cpu_s
         steps = sim.steps_run
         natoms = sim.natoms
-    arrays = samples.as_arrays(len(centers))
+    arrays = state.samples.as_arrays(n)
+    placed = state.placed
     attrs = {
-        "scene": scene.name, "model": model.name, "seed": seed, "status": state.status,
-        "status_detail": state.detail, "stop_reason": state.stop_reason,
+        "scene": scene.name, "model": model.name, "seed": seed, "status": state.run.status,
+        "status_detail": state.run.detail, "stop_reason": state.run.stop_reason,
         "steps": steps, "time_step_s": model.time_step_s,
-        "cpu_s": time.process_time() - cpu_start, "engine_cpu_s": engine_cpu,
+        "cpu_s": state.cpu_s + time.process_time() - cpu_start, "engine_cpu_s": engine_cpu,
         "particles": natoms, "grains_removed": placed.removed,
         "cell_width_m": width, "grains_cut": placed.cut,
         "surface_height_m": placed.surface_m,
-        "rigid": int(scene.rigid), "max_overlap_fraction": max_overlap,
+        "rigid": int(scene.rigid), "max_overlap_fraction": state.max_overlap,
         "contact_time_s": bounds.contact_time_s, "rayleigh_time_s": bounds.rayleigh_time_s,
         "step_verdict": bounds.verdict, **(extra_attrs or {}),
     }
-    ds = run_dataset(np.array(samples.time_s), scene.labels, arrays,
+    ds = run_dataset(np.array(state.samples.time_s), scene.labels, arrays,
                      x0_m=np.array([c[0] for c in centers]),
                      z0_m=np.array([c[1] for c in centers]),
                      mass_kg=np.array([i.mass_kg for i in scene.intruders]), attrs=attrs,
                      radius_m=np.array(radii))
     write_atomic(ds, output_path)
+    if store:
+        if snapshot_dir is not None:
+            Path(snapshot_dir).mkdir(parents=True, exist_ok=True)
+            for staged in sorted(store.staging.glob("*")):
+                os.replace(staged, Path(snapshot_dir) / staged.name)
+        store.remove()
     return attrs
+
+
+def _saved(state: ReleaseState, sim: Simulation, cpu_start: float) -> dict[str, Any]:
+    """The state to save with a restart, with the counters of this process folded in and the
+    spin integral taken from the running mean now."""
+    data = state.to_json()
+    total = state.spin_sum(sim.fix_values("mean_spin", len(state.placed.centers)))
+    data.update(spin_offset=total.tolist(), spin_from=state.steps, steps_run=sim.steps_run,
+                engine_cpu_s=state.engine_cpu_s + sim.engine_cpu_s,
+                cpu_s=state.cpu_s + time.process_time() - cpu_start)
+    return data
+
+
+def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str, list[str]],
+            sign: float, width: float, axis: int, snapshots_to: Path | None,
+            cpu_start: float) -> bool:
+    """Take the sample at the current step, check the run; True when the run must stop."""
+    rel = model.release
+    radii = state.placed.radii
+    if not state.steps:
+        sim.run(0)  # sets up the fixes that act on the new intruders
+    p = sim.particles()
+    t = state.steps * model.time_step_s
+    if sim.natoms < state.start_atoms:
+        state.run.fail("lost_atoms", f"{state.start_atoms - sim.natoms} particles lost at "
+                       f"t = {t:.4g} s")
+        return True
+    pos = np.column_stack([sim.variables(names["ix"]), sim.variables(names["iz"])])
+    vel = np.column_stack([sim.variables(names["ivx"]), sim.variables(names["ivz"])])
+    omega_cw = sign * sim.variables(names["iw"])
+    theta_cw = state.theta(sign, sim.fix_values("mean_spin", len(radii)), model.time_step_s)
+    pending = state.pending_snapshots
+    while pending and t >= pending[0] - rel.sample_interval_s / 2:
+        sim.commands(snapshot_commands(str(snapshots_to / f"t{pending.pop(0):.3f}s.dump")))
+    state.samples.add(t, x_m=pos[:, 0], z_m=pos[:, 1], theta_rad=theta_cw,
+                      vx_m_s=vel[:, 0], vz_m_s=vel[:, 1], omega_rad_s=omega_cw)
+    lowest = float(np.min(pos[:, 1] - np.array(radii)))
+    if rel.bottom_gap_m is not None and lowest < rel.bottom_gap_m:
+        # it reached the bottom of the cell (the paper's 4x drop does); resting there it
+        # would pinch the last grains against the floor, which says nothing more
+        state.run.stop_reason = "bottom"
+        return True
+    grains = p.types == GRAIN_TYPE
+    overlap = run_status.deepest_overlap_fraction(
+        p.positions[:, [0, axis]], p.radii, grains, pos, np.array(radii), width,
+        positions=p.positions if model.dimension == 3 else None)
+    state.max_overlap = max(state.max_overlap, overlap)
+    verdict = run_status.classify_sample(
+        positions=p.positions, natoms=sim.natoms, start_atoms=state.start_atoms,
+        kinetic_energy_J=sim.kinetic_energy_J(), energy_cap_J=state.energy_cap_J,
+        intruder_positions=pos, width_m=width,
+        overlap_fraction=overlap, max_overlap_fraction=rel.max_overlap_fraction,
+    )
+    if verdict is not None:
+        state.run.fail(*verdict)
+        return True
+    speed = np.max(np.hypot(vel[:, 0], vel[:, 1]) + np.abs(omega_cw) * np.array(radii))
+    if rel.stop_at_rest and t >= rel.t_min_s and speed < rel.rest_speed_m_s:
+        state.rest_since = t if state.rest_since is None else state.rest_since
+        if t - state.rest_since >= rel.rest_hold_s:
+            state.run.stop_reason = "rest"
+            return True
+    else:
+        state.rest_since = None
+    if t >= rel.t_max_s - 1e-12:
+        state.run.stop_reason = "t_max"
+        return True
+    cpu = state.cpu_s + time.process_time() - cpu_start
+    if rel.max_cpu_s is not None and cpu > rel.max_cpu_s:
+        state.run.fail("timeout", f"CPU budget of {rel.max_cpu_s:g} s spent at t = {t:.4g} s")
+        return True
+    return False

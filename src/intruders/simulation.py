@@ -1,6 +1,8 @@
 """A running LAMMPS instance: feeds commands, times the engine, reads particles back.
 
 Commands are also appended to ``<log>.in`` so every run leaves a replayable input beside its log.
+A run that resumes from a restart appends to both instead of starting them over, so the log of
+a killed and resumed job tells the whole story.
 """
 
 from __future__ import annotations
@@ -32,14 +34,18 @@ class Particles:
 class Simulation:
     """Thin wrapper over an in-process LAMMPS instance."""
 
-    def __init__(self, log_path: str | Path | None = None) -> None:
+    def __init__(self, log_path: str | Path | None = None, append: bool = False) -> None:
         self.log_path = Path(log_path) if log_path is not None else None
-        self.lmp: Any = open_lammps(self.log_path)
+        self._script = self.log_path.with_suffix(".in") if self.log_path else None
+        if append and self.log_path is not None:
+            self.lmp: Any = open_lammps(None)
+            self.lmp.command(f"log {self.log_path} append")
+        else:
+            self.lmp = open_lammps(self.log_path)
         self.engine_cpu_s = 0.0
         self.steps_run = 0
         self._has_run = False
-        self._script = self.log_path.with_suffix(".in") if self.log_path else None
-        if self._script:
+        if self._script and not (append and self._script.exists()):
             self._script.write_text("")
 
     def commands(self, commands: list[str]) -> None:
@@ -56,6 +62,67 @@ class Simulation:
         self.commands([run_command(steps, first=not self._has_run)])
         self._has_run = True
         self.steps_run += steps
+
+    def write_restart(self, path: str | Path) -> None:
+        """A LAMMPS restart file of the current state (kept out of the replayable input: it is
+        bookkeeping, and between runs it leaves the trajectory bit-identical, as measured)."""
+        start = time.process_time()
+        self.lmp.command(f"write_restart {path}")
+        self.engine_cpu_s += time.process_time() - start
+
+    def note(self, text: str) -> None:
+        """A line in the LAMMPS log (progress, resume notices); the input records it as a
+        comment."""
+        if self._script:
+            with self._script.open("a") as handle:
+                handle.write(f"# {text}\n")
+        self.lmp.command(f'print """{text}"""')
+
+    def forces(self) -> dict[str, np.ndarray]:
+        """Force and torque on every atom, by id: what the next step's first half-kick uses and a
+        restart file does not keep."""
+        nlocal = int(self.lmp.extract_global("nlocal"))
+        grab = self.lmp.numpy.extract_atom
+        return {name: np.array(grab(name, nelem=nlocal), copy=True)
+                for name in ("id", "f", "torque")}
+
+    def setup_from_restart(self, saved: dict[str, np.ndarray], disc: bool) -> None:
+        """The first setup after ``read_restart``, made as close to the uninterrupted run as
+        LAMMPS allows (``docs/restarts.md``).
+
+        Setup evaluates forces, and granular forces depend on velocity: the run had evaluated
+        them with the half-step velocity, the restart holds the full-step one, and the setup pass
+        rescales the tangential history of sliding contacts with whatever velocity it sees.  So
+        setup runs on the half-step velocities rebuilt from the saved forces; then the full-step
+        velocities come back and the saved forces replace the setup's, for the first half-kick.
+        """
+        grab = self.lmp.numpy.extract_atom
+        nlocal = int(self.lmp.extract_global("nlocal"))
+        ids = np.array(grab("id", nelem=nlocal), copy=True)
+        order = np.argsort(saved["id"])
+        at = order[np.searchsorted(saved["id"][order], ids)]
+        f, torque = saved["f"][at], saved["torque"][at]
+        v, omega = grab("v", nelem=nlocal), grab("omega", nelem=nlocal)
+        mass, radius = grab("rmass", nelem=nlocal), grab("radius", nelem=nlocal)
+        full = {i: (vel.copy(), om.copy()) for i, vel, om in zip(ids, v, omega, strict=True)}
+        half_dt = 0.5 * float(self.lmp.extract_global("dt"))
+        inertia = (0.5 if disc else 0.4) * radius**2 * mass
+        v[:] = v - (half_dt / mass)[:, None] * f
+        omega[:] = omega - (half_dt / inertia)[:, None] * torque
+        self.run(0)
+        nlocal = int(self.lmp.extract_global("nlocal"))
+        ids = np.array(grab("id", nelem=nlocal), copy=True)  # setup sorts atoms
+        at = order[np.searchsorted(saved["id"][order], ids)]
+        v, omega = grab("v", nelem=nlocal), grab("omega", nelem=nlocal)
+        for k, i in enumerate(ids):
+            v[k], omega[k] = full[i]
+        grab("f", nelem=nlocal)[:] = saved["f"][at]
+        grab("torque", nelem=nlocal)[:] = saved["torque"][at]
+
+    @property
+    def timestep(self) -> int:
+        """LAMMPS's step counter (continues across a restart)."""
+        return int(self.lmp.extract_global("ntimestep"))
 
     @property
     def natoms(self) -> int:

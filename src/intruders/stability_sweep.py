@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from intruders.files import load_dataset
 from intruders.models import Model
 from intruders.stability import step_bounds
 
@@ -55,7 +56,7 @@ def normalised_rmse(curve: np.ndarray, reference: np.ndarray) -> float:
 
 def sweep_dataset(paths: Iterable[str | Path], config: dict[str, Any]) -> xr.Dataset:
     """Sweep runs in dims (youngs_modulus, steps_per_contact, seed), with status and bias."""
-    runs = [xr.load_dataset(p) for p in paths]
+    runs = [load_dataset(p) for p in paths]
     e_values = sorted({float(r.attrs["sweep_E_Pa"]) for r in runs})
     k_values = sorted({float(r.attrs["sweep_k"]) for r in runs}, reverse=True)
     seeds = sorted({int(r.attrs["seed"]) for r in runs})

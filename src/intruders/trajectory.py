@@ -6,12 +6,13 @@ as seen with the near wall on the left (the paper's "normal" rotation is clockwi
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import xarray as xr
+
+from intruders.files import write_netcdf
 
 VARIABLES: dict[str, tuple[str, str]] = {
     "x_m": ("m", "horizontal position of the intruder centre, from the near wall"),
@@ -55,15 +56,5 @@ def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.nda
 
 
 def write_atomic(ds: xr.Dataset, path: str | Path) -> None:
-    """Write netCDF to a temporary name, then rename: no half-written file is ever visible."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    clean = ds.copy()
-    for key, value in list(clean.attrs.items()):
-        if isinstance(value, bool):
-            clean.attrs[key] = int(value)
-        elif value is None:
-            clean.attrs[key] = ""
-    clean.to_netcdf(tmp)
-    os.replace(tmp, path)
+    """Write netCDF to a temporary name, then rename (:func:`intruders.files.write_netcdf`)."""
+    write_netcdf(ds, path)

@@ -8,6 +8,7 @@ sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 from dataclasses import asdict  # noqa: E402
 
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
+from intruders.models import model_identity  # noqa: E402
 
 try:
     STUDY = load_study(config)
@@ -67,7 +68,8 @@ def model_hash(wildcards):
 
 def run_hash(wildcards):
     """Hash of the resolved model and scene of a release."""
-    return config_hash(asdict(STUDY.models[wildcards.model]), asdict(STUDY.scenes[wildcards.scene]))
+    model = model_identity(STUDY.models[wildcards.model])
+    return config_hash(model, asdict(STUDY.scenes[wildcards.scene]))
 
 
 def figure_targets(model):

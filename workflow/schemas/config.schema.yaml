@@ -160,6 +160,12 @@ properties:
           properties:
             neighbor_skin_m: {$ref: "#/definitions/positive"}
             suffix: {type: [string, "null"]}
+        restart:
+          description: restart files of relax and release (cost only, never physics)
+          type: object
+          additionalProperties: false
+          properties:
+            interval_s: {type: [number, "null"], exclusiveMinimum: 0}
   scenes:
     type: object
     minProperties: 1
