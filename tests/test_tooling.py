@@ -1,7 +1,9 @@
-"""Tooling stays clean: Snakemake's linter and snakefmt accept the workflow (seconds)."""
+"""Tooling stays clean: Snakemake's linter and snakefmt accept the workflow, and its HTML
+report holds the figures and the claims table (seconds each)."""
 
 from __future__ import annotations
 
+import base64
 import subprocess
 import sys
 from pathlib import Path
@@ -19,3 +21,22 @@ def test_rule_files_are_snakefmt_formatted(root):
     result = subprocess.run([str(snakefmt), "--check", "Snakefile", "workflow/rules"], cwd=root,
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr[-3000:]
+
+
+def test_snakemake_report_holds_the_figures_and_the_claims_table(tiny_results, tmp_path, root,
+                                                                 snakemake_cmd, clean_env):
+    out, _ = tiny_results
+    report = tmp_path / "report.html"
+    result = subprocess.run(
+        snakemake_cmd + ["--configfile", "configs/smoke.yaml", "--config",
+                         f"results_dir={out.parent}", "--report", str(report)],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    html = report.read_text()
+    for name in ("fig3_trajectories.png", "fig4_dx.png", "fig5_dz.png", "fig8_dtheta.png",
+                 "x0_sweep.png", "snapshots_twins.png", "figS1_bed.png"):
+        assert name in html, name
+    start = html.index("data:text/html;charset=utf8;filename=claims.html;base64,")
+    encoded = html[start:].split(",", 1)[1].split('"', 1)[0]
+    claims = base64.b64decode(encoded).decode()
+    assert claims.count("<tr>") == 10 and "<b>agrees</b>" in claims

@@ -9,21 +9,8 @@ import subprocess
 import numpy as np
 import pytest
 import xarray as xr
-import yaml
 
 TINY = "configs/smoke.yaml"
-
-
-@pytest.fixture(scope="module")
-def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
-    out = tmp_path_factory.mktemp("tiny")
-    result = subprocess.run(
-        snakemake_cmd + ["--cores", "2", "--configfile", TINY, "--config", f"results_dir={out}",
-                         "--", "all", f"{out}/tiny/runs/sinker/seed1.nc", "sensitivity"],
-        cwd=root, capture_output=True, text=True, env=clean_env, timeout=900)
-    assert result.returncode == 0, result.stderr[-4000:]
-    config = yaml.safe_load((root / TINY).read_text())
-    return out / "tiny", config
 
 
 def test_every_run_finishes_ok_with_provenance(tiny_results):

@@ -7,6 +7,8 @@ or every run of it failed).  Thresholds for "about" are stated in each check.
 
 from __future__ import annotations
 
+import html
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -220,3 +222,36 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "") ->
     if wall_note:
         lines += ["", wall_note]
     return "\n".join(lines) + "\n"
+
+
+def report_html(markdown: str) -> str:
+    """The claims report as a standalone HTML page, for Snakemake's HTML report (which shows
+    HTML inline but markdown only as a download).  Handles exactly what
+    :func:`report_markdown` writes: a heading, paragraphs, one table, bold and code spans."""
+
+    def inline(text: str) -> str:
+        text = html.escape(text.replace("\\|", "|"))
+        text = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", text)
+        return re.sub(r"`(.+?)`", r"<code>\1</code>", text)
+
+    body, rows = [], []
+    for line in markdown.splitlines() + [""]:
+        if line.startswith("|"):
+            cells = [c.strip() for c in re.split(r"(?<!\\)\|", line)[1:-1]]
+            if not all(set(c) <= {"-", " "} for c in cells):
+                rows.append(cells)
+            continue
+        if rows:
+            head = "".join(f"<th>{inline(c)}</th>" for c in rows[0])
+            rest = "".join("<tr>" + "".join(f"<td>{inline(c)}</td>" for c in r) + "</tr>"
+                           for r in rows[1:])
+            body.append(f"<table><tr>{head}</tr>{rest}</table>")
+            rows = []
+        if line.startswith("# "):
+            body.append(f"<h1>{inline(line[2:])}</h1>")
+        elif line.strip():
+            body.append(f"<p>{inline(line)}</p>")
+    style = ("body{font-family:sans-serif;font-size:14px} table{border-collapse:collapse} "
+             "td,th{border:1px solid #bbb;padding:4px;vertical-align:top}")
+    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><style>{style}</style></head>"
+            f"<body>{''.join(body)}</body></html>\n")

@@ -364,12 +364,10 @@ def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_sc
             if not table_path.exists():
                 raise ConfigError(f"scenes.{entry}.model", "auto",
                                   f"needs the ladder's table {table_path}: run `snakemake ladder`")
-            import xarray as xr  # noqa: PLC0415
-
+            from intruders.files import load_dataset  # noqa: PLC0415
             from intruders.ladder import select_model  # noqa: PLC0415
 
-            with xr.open_dataset(table_path) as table:
-                pick, why = select_model(table.load(), float(tolerance), scene)
+            pick, why = select_model(load_dataset(table_path), float(tolerance), scene)
             if pick is None:
                 raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
             if pick not in models:

@@ -20,6 +20,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from intruders.files import write_text
+
 QUANTITIES = ("dx", "dz", "dtheta")
 VARIABLE = {"dx": "dx_m", "dz": "dz_m", "dtheta": "dtheta_rad"}
 
@@ -202,5 +204,5 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     lines += ["", "Noise floor (mean over scenes): " + ", ".join(
         f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",
         f"Choice at tolerance {tolerance:g}: **{choice or 'none'}**: {why}."]
-    Path(out.summary).write_text("\n".join(lines) + "\n")
+    write_text(out.summary, "\n".join(lines) + "\n")
     return table

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from intruders.files import load_dataset
+from intruders.files import load_dataset, write_text
 from intruders.models import Model
 from intruders.stability import step_bounds
 
@@ -168,4 +168,4 @@ def map_products(run_paths: list[str], sweep: dict[str, Any], study: Any, out: A
             for k in row.steps_per_contact.values)
         k_text = f"{t_c / dt:.3g}" if dt else "-"
         lines.append(f"| {e:.0e} | {dt if dt else 'none'} | {k_text} | {statuses} |")
-    Path(out.summary).write_text("\n".join(lines) + "\n")
+    write_text(out.summary, "\n".join(lines) + "\n")

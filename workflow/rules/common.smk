@@ -8,11 +8,12 @@ sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 from dataclasses import asdict  # noqa: E402
 
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
+from intruders.files import CorruptInputError  # noqa: E402
 from intruders.models import model_identity  # noqa: E402
 
 try:
     STUDY = load_study(config)
-except ConfigError as error:
+except (ConfigError, CorruptInputError) as error:
     raise SystemExit(f"\n{error}\n")
 
 RESULTS = config.get("results_dir", "results")

@@ -6,7 +6,11 @@ rule figure_time_series:
     input:
         res("{model}/dataset.nc"),
     output:
-        png=report(res("{model}/figures/fig{number}_{quantity}.png"), category="figures"),
+        png=report(
+            res("{model}/figures/fig{number}_{quantity}.png"),
+            category="figures",
+            caption="../report/figure.rst",
+        ),
         pdf=res("{model}/figures/fig{number}_{quantity}.pdf"),
     log:
         res("logs/{model}/figures/fig{number}_{quantity}.log"),
@@ -24,7 +28,11 @@ rule figure_trajectories:
     input:
         res("{model}/dataset.nc"),
     output:
-        png=report(res("{model}/figures/fig3_trajectories.png"), category="figures"),
+        png=report(
+            res("{model}/figures/fig3_trajectories.png"),
+            category="figures",
+            caption="../report/figure.rst",
+        ),
         pdf=res("{model}/figures/fig3_trajectories.pdf"),
     log:
         res("logs/{model}/figures/fig3_trajectories.log"),
@@ -39,7 +47,9 @@ rule figure_x0_sweep:
     input:
         res("{model}/dataset.nc"),
     output:
-        png=report(res("{model}/figures/x0_sweep.png"), category="figures"),
+        png=report(
+            res("{model}/figures/x0_sweep.png"), category="figures", caption="../report/figure.rst"
+        ),
         pdf=res("{model}/figures/x0_sweep.pdf"),
     log:
         res("logs/{model}/figures/x0_sweep.log"),
@@ -55,7 +65,11 @@ rule figure_snapshots:
         run=lambda wc: f"{RESULTS}/{wc.model}/runs/{wc.scene}/seed{STUDY.seeds[0]}.nc",
         snapshots=lambda wc: f"{RESULTS}/{wc.model}/snapshots/{wc.scene}/seed{STUDY.seeds[0]}",
     output:
-        png=report(res("{model}/figures/snapshots_{scene}.png"), category="figures"),
+        png=report(
+            res("{model}/figures/snapshots_{scene}.png"),
+            category="figures",
+            caption="../report/figure.rst",
+        ),
         pdf=res("{model}/figures/snapshots_{scene}.pdf"),
     log:
         res("logs/{model}/figures/snapshots_{scene}.log"),
@@ -73,7 +87,11 @@ rule figure_bed:
         lambda wc: f"{RESULTS}/{STUDY.models[wc.model].bed_model}/beds/"
         f"seed{STUDY.seeds[0]}/relaxed.data",
     output:
-        png=report(res("{model}/figures/figS1_bed.png"), category="figures"),
+        png=report(
+            res("{model}/figures/figS1_bed.png"),
+            category="figures",
+            caption="../report/figure.rst",
+        ),
         pdf=res("{model}/figures/figS1_bed.pdf"),
     log:
         res("logs/{model}/figures/figS1_bed.log"),
@@ -90,7 +108,8 @@ rule report:
     input:
         res("{model}/dataset.nc"),
     output:
-        report(res("{model}/report.md"), category="claims"),
+        md=res("{model}/report.md"),
+        html=report(res("{model}/claims.html"), category="claims", caption="../report/claims.rst"),
     log:
         res("logs/{model}/report.log"),
     conda:

@@ -1,10 +1,8 @@
 """Snakemake script: copy products into studies/ with provenance; list them in the output."""
 
-import shutil
 from pathlib import Path
 
-import xarray as xr
-
+from intruders.files import copy_file, load_dataset, write_text
 from intruders.provenance import git_revision
 from intruders.trajectory import write_atomic
 
@@ -29,7 +27,7 @@ def destination(source: str) -> Path:
 
 written = []
 for source in inp.netcdf:
-    ds = xr.load_dataset(source)
+    ds = load_dataset(source)
     ds.attrs.update(provenance)
     for name in ds.data_vars:  # committed copies are compressed (lossless)
         if ds[name].dtype.kind == "f":
@@ -38,11 +36,10 @@ for source in inp.netcdf:
     written.append(destination(source))
 for source in inp.files:
     path = destination(source)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copy(source, path)
+    copy_file(source, path)
     written.append(path)
     pdf = Path(source).with_suffix(".pdf")
     if Path(source).suffix == ".png" and pdf.exists() and getattr(params, "pdf", True):
-        shutil.copy(pdf, path.with_suffix(".pdf"))
+        copy_file(pdf, path.with_suffix(".pdf"))
         written.append(path.with_suffix(".pdf"))
-Path(snakemake.output[0]).write_text("\n".join(str(p) for p in written) + "\n")  # noqa: F821
+write_text(snakemake.output[0], "\n".join(str(p) for p in written) + "\n")  # noqa: F821

@@ -1,11 +1,10 @@
 """Snakemake script: error against cost over the ladder, chart, table and summary."""
 
-import xarray as xr
-
+from intruders.files import load_dataset
 from intruders.ladder import write_ladder_products
 
 params = snakemake.params  # noqa: F821
 paths = snakemake.input.datasets  # noqa: F821
-datasets = {m: xr.load_dataset(p) for m, p in zip(params.models, paths, strict=True)}
+datasets = {m: load_dataset(p) for m, p in zip(params.models, paths, strict=True)}
 write_ladder_products(datasets, params.reference, params.scenes, params.tolerance,
                       snakemake.output)  # noqa: F821

@@ -1,0 +1,113 @@
+"""No half-written outputs, damaged inputs named, restart bookkeeping, progress cadence (no LAMMPS,
+well under a second)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from intruders.files import (
+    CorruptInputError,
+    check_data_file,
+    load_dataset,
+    read_json,
+    replacing,
+    write_json,
+    write_netcdf,
+)
+from intruders.progress import Progress
+from intruders.restart import RestartStore, restart_root
+
+DATA = """LAMMPS data file via write_data
+
+2 atoms
+1 atom types
+
+0 1 xlo xhi
+
+Atoms # sphere
+
+1 1 0.002 1000 0.1 0.1 0 0 0 0
+2 1 0.002 1000 0.2 0.1 0 0 0 0
+
+Velocities
+
+1 0 0 0 0 0 0
+2 0 0 0 0 0 0
+"""
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
+    path = tmp_path / "out.json"
+    write_json(path, {"a": 1})
+    with pytest.raises(RuntimeError), replacing(path) as tmp:
+        tmp.write_text("{half")
+        raise RuntimeError("killed")
+    assert read_json(path) == {"a": 1}
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out.json"]
+
+
+def test_damaged_inputs_are_reported_with_their_name(tmp_path):
+    nc = tmp_path / "run.nc"
+    write_netcdf(xr.Dataset({"x": ("t", np.arange(1000.0))}, attrs={"flag": True}), nc)
+    assert int(load_dataset(nc).attrs["flag"]) == 1
+    nc.write_bytes(nc.read_bytes()[:200])
+    with pytest.raises(CorruptInputError, match=f"corrupted or truncated input {nc}"):
+        load_dataset(nc)
+    js = tmp_path / "state.json"
+    js.write_text('{"chunks": 3, "rec')
+    with pytest.raises(CorruptInputError, match=f"{js}: not valid JSON"):
+        read_json(js)
+    data = tmp_path / "bed.data"
+    data.write_text(DATA)
+    assert check_data_file(data) == 2
+    data.write_text(DATA[: DATA.index("2 1 0.002")])
+    with pytest.raises(CorruptInputError, match=f"{data}: header says 2 atoms, the Atoms"):
+        check_data_file(data)
+
+
+class FakeSim:
+    def write_restart(self, path: Path) -> None:
+        Path(path).write_text("restart")
+
+    def forces(self) -> dict[str, np.ndarray]:
+        return {"id": np.array([2, 1]), "f": np.ones((2, 3)), "torque": np.zeros((2, 3))}
+
+
+def test_restarts_are_kept_per_key_and_removed_when_done(tmp_path):
+    product = tmp_path / "runs/twins/seed1.nc"
+    assert restart_root(product) == tmp_path / "runs/twins/restart/seed1"
+    stale = RestartStore(product, "old config")
+    stale.save(FakeSim(), 10, {"steps": 10})
+    store = RestartStore(product, "new config")
+    assert store.latest() is None
+    store.clear_stale()
+    assert not stale.directory.exists()
+    store.save(FakeSim(), 100, {"steps": 100})
+    store.save(FakeSim(), 200, {"steps": 200})
+    latest = store.latest()
+    assert latest.state == {"steps": 200} and latest.restart_file.read_text() == "restart"
+    assert np.array_equal(latest.forces()["id"], [2, 1])
+    assert len(list(store.directory.glob("step*"))) == 1  # only the newest is kept
+    (store.directory / ".step000000000300.tmp").mkdir()  # a restart killed while written
+    assert store.latest().state == {"steps": 200}
+    store.remove()
+    assert not (tmp_path / "runs/twins/restart").exists()
+
+
+def test_progress_reports_every_tenth_and_on_a_wall_clock():
+    lines, now = [], [0.0]
+    progress = Progress(lines.append, "release twins", 1.0, "s simulated",
+                        every_wall_s=60.0, clock=lambda: now[0])
+    for k in range(1, 101):
+        now[0] += 1.0
+        progress.update(k / 100, steps=k * 250)
+    assert len(lines) == 10
+    assert lines[0] == ("progress release twins: 0.1 of 1 s simulated (10 %), 250 steps/s, "
+                        "about 0:01:30 left")
+    slow = Progress(lines.append, "relax", 1.0, every_wall_s=5.0, clock=lambda: now[0])
+    now[0] += 6.0
+    assert slow.update(0.01, steps=10) is not None  # a slow run still speaks up
