@@ -133,3 +133,25 @@ def test_schema_rejects_unknown_keys_naming_them(root, tmp_path, default_config,
                             capture_output=True, text=True, env=clean_env, timeout=300)
     assert result.returncode != 0
     assert "time_stp_s" in result.stdout + result.stderr
+
+
+def test_restart_interval_is_checked_and_kept_out_of_every_hash(root, default_config):
+    import dataclasses
+
+    import jsonschema
+
+    from intruders.models import model_identity
+
+    name = next(iter(default_config["models"]))
+    study = load_study(default_config, check_engine=False)
+    assert study.models[name].restart.interval_s == 0.05  # the default
+    other = dataclasses.replace(study.models[name], restart=dataclasses.replace(
+        study.models[name].restart, interval_s=None))
+    assert model_identity(other) == model_identity(study.models[name])
+    default_config["models"][name]["restart"] = {"interval_s": -1.0}
+    err = error_of(default_config)
+    assert err.key == f"models.{name}.restart.interval_s" and err.value == -1.0
+    schema = yaml.safe_load((root / "workflow/schemas/config.schema.yaml").read_text())
+    default_config["models"][name]["restart"] = {"interval_s": "often"}
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(default_config, schema)
