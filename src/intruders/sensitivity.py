@@ -21,6 +21,8 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from intruders.files import load_dataset, write_text
+
 #: The paper's numbers (its Figs. 2, 4, 5 and the predecessor Díaz-Melián et al. 2020), m.
 #: "Barely any Δx" at x0 = 11.25 cm is a target of 0 with an absolute tolerance (below).
 PAPER_TARGETS: dict[tuple[str, str], float] = {
@@ -103,8 +105,7 @@ def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping
     packing = np.full((len(points), len(seeds)), np.nan)
     for i, point in enumerate(points):
         for path in runs[point]:
-            with xr.open_dataset(path) as handle:
-                run = handle.load()
+            run = load_dataset(path)
             j, k = scenes.index(run.attrs["scene"]), seeds.index(int(run.attrs["seed"]))
             status[i, j, k] = run.attrs.get("status", "")
             cpu[i, j, k] = float(run.attrs.get("cpu_s", np.nan))
@@ -234,5 +235,5 @@ def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
         ds.attrs[f"base_{key}"] = value if value is not None else "none"
     write_atomic(ds, out.data)
     sensitivity_figure(ds, base_values, out.png)
-    Path(out.summary).write_text(summary_markdown(ds, base.name))
+    write_text(out.summary, summary_markdown(ds, base.name))
     return ds
