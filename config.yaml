@@ -155,18 +155,19 @@ stability:
 
 # Sensitivity study (`snakemake --cores 2 sensitivity`): one knob at a time around the default,
 # final Δx, Δz, Δθ at x0 = 0 and 11.25 cm against the paper's numbers.  Each point keeps the
-# base's 12 steps per contact and its beds (the size-distribution point pours its own).
+# base's 12 steps per contact and its beds (the size-distribution point pours its own).  The
+# stiffness is not a knob here: the ladder's pair 2d_ref / 2d__cut_beyond_m_0p5 measures it in
+# the whole cell, and the stability study at three stiffnesses (this machine's time went there).
 sensitivity:
   base_model: 2d
   scenes: [single_x0_0cm, single_x0_11.25cm]
   seeds: [1, 2]
   knobs:                                      # a list, so that another config replaces it
     - {key: contact.rolling_friction, values: [0.5, 2.0]}   # base 1.0: 2D stand-in for plates
-    - {key: contact.friction, values: [0.3, 0.8]}           # grain-grain (and -intruder), 0.5
-    - {key: contact.intruder_friction, values: [0.2, 1.0]}  # grain-intruder only (unknown)
+    - {key: contact.friction, values: [0.3]}                # grain-grain (and -intruder), 0.5
+    - {key: contact.intruder_friction, values: [1.0]}       # grain-intruder only (unknown)
     - {key: contact.wall_friction, values: [0.2]}           # grain- and intruder-wall, base 0.5
     - {key: contact.restitution, values: [0.5]}             # base 0.1 (the paper's)
-    - {key: contact.youngs_modulus_Pa, values: [5.0e+8]}    # base 5e7 (paper 5e9)
     - {key: bed.radius_mode_m, values: [0.0029]}            # the experiment's peaked sizes
     - {key: release.cut_beyond_m, values: [0.5]}            # base 0.175; 0.5: the whole cell
 
