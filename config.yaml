@@ -172,16 +172,22 @@ sensitivity:
     - {key: release.cut_beyond_m, values: [0.5]}            # base 0.175; 0.5: the whole cell
 
 ladder:
-  reference: 2dn_ref
+  # The reference: the default's beds in the paper's whole cell, 10x stiffer, 20 steps per
+  # contact (2d_ref).  The former reference (2dn_ref, the same numerics in a 25 cm cell) is a rung
+  # now; its committed dataset stands in for its runs.  2d__cut_beyond_m_0p5 is a point of the
+  # sensitivity study: the default (E = 50 MPa, 4 us) released in the whole cell.
+  reference: 2d_ref
   # slab_coarse is not on it yet: pouring one of its beds (5 231 grains) took more than 15 CPU
   # min here and its six releases would take ~45 CPU min more (add it with a longer session)
-  models: [2d, 2dn, 2dn_step12, 2dn_soft, 2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains]
+  models: [2d, 2d__cut_beyond_m_0p5, 2dn_ref, 2dn, 2dn_step12, 2dn_soft, 2dn_coarse_step,
+           2dn_truncated, 2dn_coarse_grains]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]
   # at least the noise floor: with two seeds, errors below ~0.12 cannot be told from seed scatter
   default_tolerance: 0.15
-  # committed copy of the reference's ladder dataset (provenance in its attributes)
-  reference_dataset: studies/ladder/2dn_ref_dataset.nc
+  # committed copies of ladder datasets (provenance in their attributes)
+  reference_dataset: studies/ladder/2d_ref_dataset.nc
+  committed_datasets: {2dn_ref: studies/ladder/2dn_ref_dataset.nc}
 
 scenes:
   single:                     # x0 sweep: one scene per value, named single_x0_<x0>cm
