@@ -5,11 +5,13 @@
 seeds: 3            # an integer N means seeds 1..N; or a list, e.g. [3, 7]
 
 study:
-  models: [2d]
+  models: [2d_full]   # the ladder's pick at its default tolerance (tests/test_ladder.py checks it)
   scenes: [single, twins, rigid_twin, quartet_horizontal, quartet_vertical, drop_1x, drop_4x]
 
 models:
-  # 2D disks in the paper's cell (47.5 cm wide), filled to 25 cm like the ladder's reference.
+  # 2D disks poured in the paper's cell (47.5 cm wide), filled to 25 cm, released in a cell cut
+  # 17.5 cm beyond the scene's farthest intruder: the former default (studies/default/2d), half
+  # the cost of the whole cell, but the cut holds intruders up (the ladder: nRMSE 0.37).
   # Mass convention, contact law and other physics choices: src/intruders/models.py and
   # docs/physics.md.  The step, 4 us, is 12 steps per Hertz contact of the smallest grains: past
   # the a-priori soft bound (20, recorded as `warn`), inside the stable region the stability
@@ -41,12 +43,21 @@ models:
               rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2, cut_beyond_m: 0.175,
               bottom_gap_m: 0.0065}
 
+  # The default: the 2d physics released in the paper's whole 47.5 cm cell.  The ladder picks it
+  # (studies/ladder/speed_accuracy.md): worst nRMSE 0.136 against 2d_ref at 2.7x less CPU, where
+  # the cut cell of `2d` errs by 0.374 (the far wall 17.5 cm beyond the intruder holds it up: it
+  # sank 11 cm instead of 18 at x0 = 0).
+  2d_full:
+    extends: 2d
+    bed_from: 2d
+    release: {cut_beyond_m: null}
+
   # The default with 10x stiffer contacts (E = 0.5 GPa, as the ladder's reference), on the same
   # beds, still 12 steps per contact (1.6 us): for the 4x-dense drop, whose weight squeezed
   # grains beyond 25 % of their radius at E = 50 MPa in every seed (0.28-0.31 s, 2-6 cm above the
   # floor).  A scene names it with `model: 2d_stiff`.
   2d_stiff:
-    extends: 2d
+    extends: 2d_full
     bed_from: 2d
     contact: {youngs_modulus_Pa: 5.0e+8}
     steps_per_contact: 12
@@ -174,13 +185,13 @@ sensitivity:
 ladder:
   # The reference: the default's beds in the paper's whole cell, 10x stiffer, 20 steps per
   # contact (2d_ref).  The former reference (2dn_ref, the same numerics in a 25 cm cell) is a rung
-  # now; its committed dataset stands in for its runs.  2d__cut_beyond_m_0p5 is a point of the
-  # sensitivity study: the default (E = 50 MPa, 4 us) released in the whole cell.
+  # now; its committed dataset stands in for its runs.  (2d__cut_beyond_m_0p5, the sensitivity
+  # study's whole-cell point, is the same physics as 2d_full: the same commands, the same runs.)
   reference: 2d_ref
   # slab_coarse is not on it yet: pouring one of its beds (5 231 grains) took more than 15 CPU
   # min here and its six releases would take ~45 CPU min more (add it with a longer session)
-  models: [2d, 2d__cut_beyond_m_0p5, 2dn_ref, 2dn, 2dn_step12, 2dn_soft, 2dn_coarse_step,
-           2dn_truncated, 2dn_coarse_grains]
+  models: [2d_full, 2d, 2dn_ref, 2dn, 2dn_step12, 2dn_soft, 2dn_coarse_step, 2dn_truncated,
+           2dn_coarse_grains]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]
   # at least the noise floor: with two seeds, errors below ~0.12 cannot be told from seed scatter
