@@ -164,8 +164,9 @@ stability:
   steps_per_contact: [20, 10, 5, 3, 2]
   t_max_s: 0.15
 
-# Sensitivity study (`snakemake --cores 2 sensitivity`): one knob at a time around the default,
-# final Δx, Δz, Δθ at x0 = 0 and 11.25 cm against the paper's numbers.  Each point keeps the
+# Sensitivity study (`snakemake --cores 2 sensitivity`): one knob at a time around `2d` (the
+# former default, in its cut cell; the cell itself is a knob), final Δx, Δz, Δθ at x0 = 0 and
+# 11.25 cm against the paper's numbers.  Each point keeps the
 # base's 12 steps per contact and its beds (the size-distribution point pours its own).  The
 # stiffness is not a knob here: the ladder's pair 2d_ref / 2d__cut_beyond_m_0p5 measures it in
 # the whole cell, and the stability study at three stiffnesses (this machine's time went there).
@@ -179,7 +180,8 @@ sensitivity:
     - {key: contact.intruder_friction, values: [1.0]}       # grain-intruder only (unknown)
     - {key: contact.wall_friction, values: [0.2]}           # grain- and intruder-wall, base 0.5
     - {key: contact.restitution, values: [0.5]}             # base 0.1 (the paper's)
-    - {key: bed.radius_mode_m, values: [0.0029]}            # the experiment's peaked sizes
+    # not run yet (its two beds and four releases did not fit the session that built this):
+    # - {key: bed.radius_mode_m, values: [0.0029]}          # the experiment's peaked sizes
     - {key: release.cut_beyond_m, values: [0.5]}            # base 0.175; 0.5: the whole cell
 
 ladder:

@@ -111,3 +111,16 @@ def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
                          table, "cheap_bad", tmp_path / "compare.png")
     assert (tmp_path / "compare.png").stat().st_size > 10_000
     assert (tmp_path / "compare.pdf").exists()
+
+
+def test_the_default_model_is_the_one_the_data_picks(default_config, root):
+    """The committed ladder table, read at the default tolerance, picks the default study's model
+    against the configured reference (re-publish the ladder after changing either)."""
+    ladder = default_config["ladder"]
+    path = root / ladder.get("table", "studies/ladder/speed_accuracy.nc")
+    with xr.open_dataset(path) as table:
+        table = table.load()
+    assert table.attrs["reference"] == ladder["reference"]
+    assert set(table.model.values) == {ladder["reference"], *ladder["models"]}
+    pick, why = select_model(table, ladder["default_tolerance"])
+    assert default_config["study"]["models"] == [pick], why

@@ -27,6 +27,10 @@ def test_point_names_are_wildcard_safe():
 
 
 def test_points_keep_the_base_steps_per_contact_and_beds(default_config):
+    default_config["sensitivity"]["knobs"] = [
+        {"key": "contact.friction", "values": [0.3]},
+        {"key": "contact.youngs_modulus_Pa", "values": [5.0e8]},
+        {"key": "bed.radius_mode_m", "values": [0.0029]}]
     study = load_study(default_config, check_engine=False)
     base = study.models["2d"]
     k_base = step_bounds(base).limiting_time_s / base.time_step_s
