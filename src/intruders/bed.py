@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from intruders import parallel
 from intruders.files import check_data_file, read_json, replacing, write_text
 from intruders.lammps_input import (
     GRAIN_TYPE,
@@ -214,7 +215,8 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
         state = BedState(
             model=model.name, seed=seed, grain_count=sim.natoms, surface_height_m=surface,
             packing_fraction=packing_fraction(particles, model, surface),
-            rms_speed_m_s=rms_speed_m_s(particles), time_s=sim.time_s, cpu_s=sim.engine_cpu_s,
+            rms_speed_m_s=rms_speed_m_s(particles), time_s=sim.time_s,
+            cpu_s=parallel.total(sim.engine_cpu_s),
             steps=sim.steps_run, batches=batches,
             status="ok" if sim.natoms == created else "lost_atoms",
         )
@@ -286,7 +288,7 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
                 store.save(sim, chunks * chunk_steps, {
                     "chunks": chunks, "records": records, "start_atoms": start_atoms,
                     "steps_run": sim.steps_run,
-                    "engine_cpu_s": saved["engine_cpu_s"] + sim.engine_cpu_s})
+                    "engine_cpu_s": saved["engine_cpu_s"] + parallel.total(sim.engine_cpu_s)})
         if at_rest:
             sim.commands(["velocity all set 0 0 0 units box"])
         with replacing(bed_path) as tmp:
@@ -303,7 +305,7 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
             model=model.name, seed=seed, grain_count=sim.natoms, surface_height_m=surface,
             packing_fraction=packing_fraction(particles, model, surface),
             rms_speed_m_s=speed, time_s=sim.time_s,
-            cpu_s=saved["engine_cpu_s"] + sim.engine_cpu_s, steps=sim.steps_run,
+            cpu_s=saved["engine_cpu_s"] + parallel.total(sim.engine_cpu_s), steps=sim.steps_run,
             chunks=chunks, at_rest=at_rest, status=status,
         )
     state.write(state_path)

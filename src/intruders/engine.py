@@ -55,8 +55,13 @@ def open_lammps(log_path: str | os.PathLike[str] | None = None) -> Any:
     preload_mpi()
     import lammps  # noqa: PLC0415  (import only after libmpi is loaded)
 
+    from intruders.parallel import record_world  # noqa: PLC0415
+
     log = str(log_path) if log_path is not None else "none"
-    return lammps.lammps(cmdargs=["-screen", "none", "-log", log, "-nocite"])
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", log, "-nocite"])
+    # several ranks when launched by srun/mpiexec (intruders.parallel): which one is this
+    record_world(lmp.extract_setting("world_rank"), lmp.extract_setting("world_size"))
+    return lmp
 
 
 @functools.cache

@@ -12,10 +12,13 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
+
+from intruders import parallel
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -38,6 +41,15 @@ def replacing(path: str | Path) -> Iterator[Path]:
     with a dot; on failure it is removed, so readers only ever see a complete file or none.
     """
     path = Path(path)
+    if not parallel.is_root():
+        # another MPI rank of the same job: rank 0 writes the product (LAMMPS itself writes from
+        # rank 0 only); what this rank writes goes to a scratch folder and is dropped
+        scratch = Path(tempfile.mkdtemp(prefix=f"intruders-rank{parallel.rank()}-"))
+        try:
+            yield scratch / path.name
+        finally:
+            shutil.rmtree(scratch, ignore_errors=True)
+        return
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}")
     try:

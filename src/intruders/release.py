@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from intruders import parallel
 from intruders import status as run_status
 from intruders.bed import surface_height_m
 from intruders.files import check_data_file
@@ -139,7 +140,9 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene, rigid_file: Pat
     sim.commands(intruder_commands(model, first_id, centers, radii, masses, lengths))
     bodies = rigid_bodies(model, len(centers), scene.rigid)
     if bodies:
-        rigid_file.write_text(rigid_body_infile(model, bodies, centers, radii, masses, lengths))
+        if parallel.is_root():  # LAMMPS reads it on rank 0
+            rigid_file.write_text(rigid_body_infile(model, bodies, centers, radii, masses,
+                                                    lengths))
         sim.commands(rigid_body_commands(model, str(rigid_file), bodies))
     return Placement(surface, centers, radii, len(doomed), first_id, len(cut))
 
@@ -290,7 +293,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 state.run.fail("unstable", f"LAMMPS stopped at t = {t:.4g} s: {error}")
                 break
             state.steps += steps_per_sample
-        engine_cpu = state.engine_cpu_s + sim.engine_cpu_s
+        engine_cpu = state.engine_cpu_s + parallel.total(sim.engine_cpu_s)
         steps = sim.steps_run
         natoms = sim.natoms
     arrays = state.samples.as_arrays(n)
@@ -299,7 +302,8 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         "scene": scene.name, "model": model.name, "seed": seed, "status": state.run.status,
         "status_detail": state.run.detail, "stop_reason": state.run.stop_reason,
         "steps": steps, "time_step_s": model.time_step_s,
-        "cpu_s": state.cpu_s + time.process_time() - cpu_start, "engine_cpu_s": engine_cpu,
+        "cpu_s": state.cpu_s + parallel.total(time.process_time() - cpu_start),
+        "engine_cpu_s": engine_cpu, "mpi_tasks": parallel.size(),
         "particles": natoms, "grains_removed": placed.removed,
         "cell_width_m": width, "grains_cut": placed.cut,
         "surface_height_m": placed.surface_m,
@@ -313,7 +317,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                      mass_kg=np.array([i.mass_kg for i in scene.intruders]), attrs=attrs,
                      radius_m=np.array(radii))
     write_atomic(ds, output_path)
-    if store:
+    if store and parallel.is_root():
         if snapshot_dir is not None:
             Path(snapshot_dir).mkdir(parents=True, exist_ok=True)
             for staged in sorted(store.staging.glob("*")):
@@ -328,8 +332,8 @@ def _saved(state: ReleaseState, sim: Simulation, cpu_start: float) -> dict[str, 
     data = state.to_json()
     total = state.spin_sum(sim.fix_values("mean_spin", len(state.placed.centers)))
     data.update(spin_offset=total.tolist(), spin_from=state.steps, steps_run=sim.steps_run,
-                engine_cpu_s=state.engine_cpu_s + sim.engine_cpu_s,
-                cpu_s=state.cpu_s + time.process_time() - cpu_start)
+                engine_cpu_s=state.engine_cpu_s + parallel.total(sim.engine_cpu_s),
+                cpu_s=state.cpu_s + parallel.total(time.process_time() - cpu_start))
     return data
 
 
@@ -388,7 +392,7 @@ def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str,
         state.run.stop_reason = "t_max"
         return True
     cpu = state.cpu_s + time.process_time() - cpu_start
-    if rel.max_cpu_s is not None and cpu > rel.max_cpu_s:
+    if rel.max_cpu_s is not None and parallel.any_rank(cpu > rel.max_cpu_s):
         state.run.fail("timeout", f"CPU budget of {rel.max_cpu_s:g} s spent at t = {t:.4g} s")
         return True
     return False

@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from intruders import parallel
 from intruders.config import config_hash
 from intruders.files import CorruptInputError, read_json, write_json
 
@@ -84,7 +85,7 @@ class RestartStore:
 
     def clear_stale(self) -> None:
         """Delete restarts of any other key: they belong to a config or bed that has changed."""
-        if self.root.is_dir():
+        if parallel.is_root() and self.root.is_dir():
             for entry in self.root.iterdir():
                 if entry.name != self.key:
                     shutil.rmtree(entry, ignore_errors=True)
@@ -104,13 +105,19 @@ class RestartStore:
         return None
 
     def save(self, sim: Any, step: int, state: dict[str, Any]) -> Path:
-        """Write a restart of ``sim`` at ``step`` with ``state``; keep only this one."""
+        """Write a restart of ``sim`` at ``step`` with ``state``; keep only this one.  On several
+        MPI ranks all take part in the restart and the forces, rank 0 alone writes them."""
         final = self.directory / f"step{step:012d}"
         tmp = self.directory / f".step{step:012d}.tmp"
-        shutil.rmtree(tmp, ignore_errors=True)
-        tmp.mkdir(parents=True)
+        root = parallel.is_root()
+        if root:
+            shutil.rmtree(tmp, ignore_errors=True)
+            tmp.mkdir(parents=True)
         sim.write_restart(tmp / "state.restart")
-        np.savez(tmp / "forces.npz", **sim.forces())
+        forces = sim.forces()
+        if not root:
+            return final
+        np.savez(tmp / "forces.npz", **forces)
         write_json(tmp / "state.json", state)
         shutil.rmtree(final, ignore_errors=True)
         os.replace(tmp, final)
@@ -121,6 +128,8 @@ class RestartStore:
 
     def remove(self) -> None:
         """Forget this run's restarts (it has completed), and the empty folders above them."""
+        if not parallel.is_root():
+            return
         shutil.rmtree(self.directory, ignore_errors=True)
         for folder in (self.root, self.root.parent):
             try:

@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from intruders import parallel
 from intruders.engine import open_lammps
 from intruders.lammps_input import run_command
 
@@ -45,6 +46,8 @@ class Simulation:
         self.engine_cpu_s = 0.0
         self.steps_run = 0
         self._has_run = False
+        if not parallel.is_root():
+            self._script = None  # rank 0 alone writes (intruders.parallel)
         if self._script and not (append and self._script.exists()):
             self._script.write_text("")
 
@@ -73,6 +76,8 @@ class Simulation:
     def note(self, text: str) -> None:
         """A line in the LAMMPS log (progress, resume notices); the input records it as a
         comment."""
+        if not parallel.is_root():
+            return  # when to report is each rank's own clock: rank 0 alone prints, as it logs
         if self._script:
             with self._script.open("a") as handle:
                 handle.write(f"# {text}\n")
@@ -80,7 +85,10 @@ class Simulation:
 
     def forces(self) -> dict[str, np.ndarray]:
         """Force and torque on every atom, by id: what the next step's first half-kick uses and a
-        restart file does not keep."""
+        restart file does not keep (on several ranks: gathered, every rank gets all)."""
+        if parallel.size() > 1:
+            return {"id": self._gather("id", 0, 1).astype(np.int64),
+                    "f": self._gather("f", 1, 3), "torque": self._gather("torque", 1, 3)}
         nlocal = int(self.lmp.extract_global("nlocal"))
         grab = self.lmp.numpy.extract_atom
         return {name: np.array(grab(name, nelem=nlocal), copy=True)
@@ -137,7 +145,10 @@ class Simulation:
         return float(self.lmp.extract_compute("kinetic", 0, 0))
 
     def particles(self) -> Particles:
-        """Copy out all local particles, sorted by id."""
+        """Copy out all particles, sorted by id (on several ranks: gathered from all of them, so
+        that every rank sees the same particles and takes the same decisions)."""
+        if parallel.size() > 1:
+            return self._gathered_particles()
         nlocal = int(self.lmp.extract_global("nlocal"))
         grab = self.lmp.numpy.extract_atom
 
@@ -154,6 +165,24 @@ class Simulation:
             omegas=arr("omega").reshape(nlocal, 3)[order],
             radii=arr("radius")[order],
             masses=arr("rmass")[order],
+        )
+
+    def _gather(self, name: str, dtype: int, count: int) -> np.ndarray:
+        """A per-atom quantity of all ranks' atoms (in rank order; sort by the gathered ids)."""
+        values = np.ctypeslib.as_array(self.lmp.gather_atoms_concat(name, dtype, count))
+        return values.reshape(self.natoms, count) if count > 1 else values.copy()
+
+    def _gathered_particles(self) -> Particles:
+        ids = self._gather("id", 0, 1).astype(np.int64)
+        order = np.argsort(ids)
+        return Particles(
+            ids=ids[order],
+            types=self._gather("type", 0, 1)[order],
+            positions=self._gather("x", 1, 3)[order],
+            velocities=self._gather("v", 1, 3)[order],
+            omegas=self._gather("omega", 1, 3)[order],
+            radii=self._gather("radius", 1, 1)[order],
+            masses=self._gather("rmass", 1, 1)[order],
         )
 
     def fix_values(self, fix_id: str, count: int) -> np.ndarray:

@@ -2,6 +2,9 @@
 
 from intruders.bed import pour_bed
 from intruders.config import load_study
+from intruders.parallel import relaunch_under_mpi
+
+relaunch_under_mpi(snakemake)  # noqa: F821  (tasks > 1: on every MPI rank, then exit)
 
 study = load_study(snakemake.config, check_engine=False)  # noqa: F821
 wc = snakemake.wildcards  # noqa: F821

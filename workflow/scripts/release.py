@@ -3,8 +3,11 @@
 import json
 
 from intruders.config import load_study
+from intruders.parallel import relaunch_under_mpi
 from intruders.provenance import run_provenance
 from intruders.release import release_run
+
+relaunch_under_mpi(snakemake)  # noqa: F821  (tasks > 1: on every MPI rank, then exit)
 
 study = load_study(snakemake.config, check_engine=False)  # noqa: F821
 wc = snakemake.wildcards  # noqa: F821

@@ -1,8 +1,11 @@
 """Snakemake script: one stability sweep point (past the step bound on purpose)."""
 
 from intruders.config import load_study
+from intruders.parallel import relaunch_under_mpi
 from intruders.release import release_run
 from intruders.stability_sweep import parse_point, sweep_model
+
+relaunch_under_mpi(snakemake)  # noqa: F821  (tasks > 1: on every MPI rank, then exit)
 
 study = load_study(snakemake.config, check_engine=False)  # noqa: F821
 wc = snakemake.wildcards  # noqa: F821
