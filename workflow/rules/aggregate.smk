@@ -9,7 +9,7 @@ rule aggregate:
     log:
         res("logs/{model}/aggregate.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/aggregate.py"
 

@@ -9,8 +9,10 @@ rule prepare_bed:
         res("logs/{model}/prepare_bed/seed{seed}.log"),
     benchmark:
         res("benchmarks/{model}/prepare_bed/seed{seed}.tsv")
+    resources:
+        **lammps_resources("prepare_bed"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/lammps.yaml"
     threads: 1
     params:
         model_hash=model_hash,
@@ -29,8 +31,10 @@ checkpoint relax:
         res("logs/{model}/relax/seed{seed}.log"),
     benchmark:
         res("benchmarks/{model}/relax/seed{seed}.tsv")
+    resources:
+        **lammps_resources("relax"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/lammps.yaml"
     threads: 1
     params:
         model_hash=model_hash,
@@ -51,6 +55,6 @@ rule bed_history:
     log:
         res("logs/{model}/bed_history.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/bed_history.py"

@@ -1,22 +1,33 @@
 # Shared set-up: the resolved, checked study and path helpers.
 
+import os
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(workflow.basedir) / "src"))
+SRC = str(Path(workflow.basedir) / "src")
+sys.path.insert(0, SRC)
+# scripts run in their own interpreter (a conda environment with --sdm conda has no pip install
+# of this package): they find it here too
+os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [SRC, os.environ.get("PYTHONPATH")]))
 
 from dataclasses import asdict  # noqa: E402
+from importlib.util import find_spec  # noqa: E402
+
+from intruders.cluster import Sizing  # noqa: E402
 
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
 from intruders.models import model_identity  # noqa: E402
 
 try:
-    STUDY = load_study(config)
+    # the engine's styles are checked where it is importable: under --sdm conda it may live in
+    # the jobs' environment only (envs/lammps.yaml), and a missing style stops the first job
+    STUDY = load_study(config, check_engine=find_spec("lammps") is not None)
 except (ConfigError, CorruptInputError) as error:
     raise SystemExit(f"\n{error}\n")
 
 RESULTS = config.get("results_dir", "results")
+SIZING = Sizing.from_config(STUDY, config)
 LADDER = STUDY.ladder
 SWEEP = config.get("stability", {})
 PUBLISH_HASH = config_hash({k: config.get(k) for k in ("models", "scenes", "ladder", "stability")})
@@ -148,3 +159,25 @@ def sensitivity_runs():
         for scene in section.get("scenes", [])
         for seed in section.get("seeds", [])
     ]
+
+
+def lammps_resources(rule):
+    """Resources of a LAMMPS job (``intruders.cluster``): MPI ranks ``tasks`` and launcher
+    ``mpi`` (``srun`` when more than one rank), ``runtime`` (min) and ``mem_mb``, measured or
+    estimated per model (and scene), growing with each retry's ``attempt``."""
+
+    def size(wildcards, attempt):
+        if rule == "stability_run":
+            from intruders.stability_sweep import parse_point, sweep_model
+
+            e, k = parse_point(wildcards.point)
+            model = sweep_model(STUDY.models[wildcards.base], e, k, float(SWEEP["t_max_s"]))
+            return SIZING.resources(
+                rule, wildcards.base, SWEEP["scene"], attempt, model=model, point=wildcards.point
+            )
+        return SIZING.resources(rule, wildcards.model, wildcards.get("scene"), attempt)
+
+    def resource(key):
+        return lambda wildcards, attempt: size(wildcards, attempt)[key]
+
+    return {key: resource(key) for key in ("tasks", "mpi", "runtime", "mem_mb")}

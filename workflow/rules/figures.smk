@@ -18,7 +18,7 @@ rule figure_time_series:
         number="4|5|8",
         quantity="dx|dz|dtheta",
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/figure_time_series.py"
 
@@ -37,7 +37,7 @@ rule figure_trajectories:
     log:
         res("logs/{model}/figures/fig3_trajectories.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/figure_trajectories.py"
 
@@ -54,7 +54,7 @@ rule figure_x0_sweep:
     log:
         res("logs/{model}/figures/x0_sweep.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/figure_x0_sweep.py"
 
@@ -74,7 +74,7 @@ rule figure_snapshots:
     log:
         res("logs/{model}/figures/snapshots_{scene}.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     params:
         width_m=lambda wc: STUDY.models[wc.model].container.width_m,
     script:
@@ -96,7 +96,7 @@ rule figure_bed:
     log:
         res("logs/{model}/figures/figS1_bed.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     params:
         width_m=lambda wc: STUDY.models[wc.model].container.width_m,
     script:
@@ -113,6 +113,6 @@ rule report:
     log:
         res("logs/{model}/report.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/report.py"

@@ -11,7 +11,7 @@ rule aggregate_ladder:
     log:
         res("logs/ladder/{model}/aggregate.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/aggregate_ladder.py"
 
@@ -27,7 +27,7 @@ rule speed_accuracy:
     log:
         res("logs/ladder/speed_accuracy.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     params:
         models=list(STUDY.ladder_models),
         reference=LADDER.get("reference"),
@@ -49,7 +49,7 @@ rule figure_reference_comparison:
     log:
         res("logs/ladder/compare_{model}.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/figure_reference_comparison.py"
 

@@ -19,7 +19,7 @@ rule publish_ladder:
     log:
         res("logs/publish/ladder.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     params:
         config_hash=PUBLISH_HASH,
         target=Path("studies", "ladder"),
@@ -47,7 +47,7 @@ rule publish_stability:
     log:
         res("logs/publish/stability.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     params:
         config_hash=PUBLISH_HASH,
         target=Path("studies", "stability"),
@@ -68,7 +68,7 @@ rule publish_study:
     log:
         res("logs/publish/study.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     params:
         config_hash=PUBLISH_HASH,
         target=Path("studies", "default"),

@@ -12,8 +12,10 @@ rule release:
         res("logs/{model}/release/{scene}/seed{seed}.log"),
     benchmark:
         res("benchmarks/{model}/release/{scene}/seed{seed}.tsv")
+    resources:
+        **lammps_resources("release"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/lammps.yaml"
     threads: 1
     params:
         run_hash=run_hash,

@@ -14,7 +14,7 @@ rule sensitivity_table:
     log:
         res("logs/sensitivity/{base}/table.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/sensitivity.py"
 

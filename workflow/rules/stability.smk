@@ -13,8 +13,10 @@ rule stability_run:
         res("benchmarks/stability/{base}/{point}/seed{seed}.tsv")
     wildcard_constraints:
         point=r"E[0-9.e+\-]+_k[0-9.]+",
+    resources:
+        **lammps_resources("stability_run"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/lammps.yaml"
     script:
         "../scripts/stability_run.py"
 
@@ -34,7 +36,7 @@ rule stability_map:
     log:
         res("logs/stability/{base}/map.log"),
     conda:
-        "../../envs/intruders.yaml"
+        "../../envs/analysis.yaml"
     script:
         "../scripts/stability_map.py"
 

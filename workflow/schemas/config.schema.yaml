@@ -5,6 +5,8 @@ required: [models, scenes]
 additionalProperties: false
 definitions:
   positive: {type: number, exclusiveMinimum: 0}
+  count:  # `--config 'cluster={tasks: {paper: 32}}'` hands nested numbers over as strings
+    oneOf: [{type: integer, minimum: 1}, {type: string, pattern: "^[1-9][0-9]*$"}]
   section:
     type: object
 properties:
@@ -16,6 +18,16 @@ properties:
     oneOf:
       - {type: integer, minimum: 1}
       - {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true}
+  cluster:
+    description: >-
+      MPI ranks of the LAMMPS jobs on a cluster (intruders.cluster): 2D models one, 3D models one
+      per particles_per_task particles, at most max_tasks; tasks names a model's count outright.
+    type: object
+    additionalProperties: false
+    properties:
+      tasks: {type: object, additionalProperties: {$ref: "#/definitions/count"}}
+      particles_per_task: {$ref: "#/definitions/count"}
+      max_tasks: {$ref: "#/definitions/count"}
   stability:
     type: object
     additionalProperties: false

@@ -1,0 +1,20 @@
+# The LAMMPS jobs (prepare_bed, relax, release, stability_run) under `--sdm conda`: conda-forge
+# only, no pip.  conda-forge's lammps carries the GRANULAR and RIGID packages this workflow uses
+# (pair granular, fix wall/gran, fix pour, fix rigid) and its Python module; the mpich build, so
+# that `srun -n N` starts N ranks that talk through the cluster's PMI.  Where the main Snakemake
+# process has no engine of its own, the styles are not checked up front: a missing one stops the
+# first job with LAMMPS's message.  The `intruders` package itself comes from the repository's
+# src/ (the workflow puts it on PYTHONPATH).
+channels:
+  - conda-forge
+  - nodefaults
+dependencies:
+  - python=3.11
+  - lammps[version='>=2023.08.02', build='*mpich*']
+  - mpich
+  - mpi4py
+  - numpy>=1.26
+  - xarray>=2024.1
+  - netcdf4>=1.6
+  - pyyaml>=6
+  - jsonschema>=4
