@@ -8,6 +8,7 @@ executable (run as a subprocess), :func:`subprocess_env` returns an environment 
 
 from __future__ import annotations
 
+import atexit
 import ctypes
 import functools
 import os
@@ -61,7 +62,16 @@ def open_lammps(log_path: str | os.PathLike[str] | None = None) -> Any:
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", log, "-nocite"])
     # several ranks when launched by srun/mpiexec (intruders.parallel): which one is this
     record_world(lmp.extract_setting("world_rank"), lmp.extract_setting("world_size"))
+    _finalize_mpi_at_exit(lmp.lib)
     return lmp
+
+
+@functools.cache
+def _finalize_mpi_at_exit(lib: Any) -> None:
+    """LAMMPS initialises MPI on first use; finalise it when the process ends.  Without this every
+    process leaves its ``/dev/shm/mpich_shm_*`` segment behind, and the ranks of a later SLURM
+    step with the same job id attach to the stale one and hang in ``MPI_Init``."""
+    atexit.register(lib.lammps_mpi_finalize)
 
 
 @functools.cache
