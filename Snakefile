@@ -26,6 +26,7 @@ include: "workflow/rules/ladder.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/publish.smk"
 
+
 # On a cluster these run where Snakemake runs (trivial, or writing into the repository's studies/)
 localrules:
     model_choice,

@@ -128,5 +128,5 @@ def test_snakemake_lint_finds_no_rule_without_an_environment(root, snakemake_cmd
     result = subprocess.run(snakemake_cmd + ["--lint"], cwd=root, capture_output=True, text=True,
                             env=clean_env, timeout=300)
     lints = result.stdout + result.stderr
-    assert "Lints for rule" in lints  # it ran (other lints are not this issue's)
     assert "Specify a conda environment or container" not in lints
+    assert result.returncode == 0, lints[-3000:]

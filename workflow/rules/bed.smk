@@ -9,11 +9,11 @@ rule prepare_bed:
         res("logs/{model}/prepare_bed/seed{seed}.log"),
     benchmark:
         res("benchmarks/{model}/prepare_bed/seed{seed}.tsv")
-    resources:
-        **lammps_resources("prepare_bed"),
     conda:
         "../../envs/lammps.yaml"
     threads: 1
+    resources:
+        **lammps_resources("prepare_bed"),
     params:
         model_hash=model_hash,
     script:
@@ -31,11 +31,11 @@ checkpoint relax:
         res("logs/{model}/relax/seed{seed}.log"),
     benchmark:
         res("benchmarks/{model}/relax/seed{seed}.tsv")
-    resources:
-        **lammps_resources("relax"),
     conda:
         "../../envs/lammps.yaml"
     threads: 1
+    resources:
+        **lammps_resources("relax"),
     params:
         model_hash=model_hash,
     script:

@@ -7,8 +7,8 @@ from pathlib import Path
 SRC = str(Path(workflow.basedir) / "src")
 sys.path.insert(0, SRC)
 # scripts run in their own interpreter (a conda environment with --sdm conda has no pip install
-# of this package): they find it here too
-os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [SRC, os.environ.get("PYTHONPATH")]))
+# of this package): they find it here too (set for them, not read from the user: no envvars)
+os.environ.update(PYTHONPATH=os.pathsep.join(filter(None, [SRC, os.getenv("PYTHONPATH")])))
 
 from dataclasses import asdict  # noqa: E402
 from importlib.util import find_spec  # noqa: E402
@@ -161,21 +161,26 @@ def sensitivity_runs():
     ]
 
 
-def lammps_resources(rule):
+def lammps_resources(rule_name):
     """Resources of a LAMMPS job (``intruders.cluster``): MPI ranks ``tasks`` and launcher
     ``mpi`` (``srun`` when more than one rank), ``runtime`` (min) and ``mem_mb``, measured or
     estimated per model (and scene), growing with each retry's ``attempt``."""
 
     def size(wildcards, attempt):
-        if rule == "stability_run":
+        if rule_name == "stability_run":
             from intruders.stability_sweep import parse_point, sweep_model
 
             e, k = parse_point(wildcards.point)
             model = sweep_model(STUDY.models[wildcards.base], e, k, float(SWEEP["t_max_s"]))
             return SIZING.resources(
-                rule, wildcards.base, SWEEP["scene"], attempt, model=model, point=wildcards.point
+                rule_name,
+                wildcards.base,
+                SWEEP["scene"],
+                attempt,
+                model=model,
+                point=wildcards.point,
             )
-        return SIZING.resources(rule, wildcards.model, wildcards.get("scene"), attempt)
+        return SIZING.resources(rule_name, wildcards.model, wildcards.get("scene"), attempt)
 
     def resource(key):
         return lambda wildcards, attempt: size(wildcards, attempt)[key]

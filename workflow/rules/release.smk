@@ -12,11 +12,11 @@ rule release:
         res("logs/{model}/release/{scene}/seed{seed}.log"),
     benchmark:
         res("benchmarks/{model}/release/{scene}/seed{seed}.tsv")
-    resources:
-        **lammps_resources("release"),
     conda:
         "../../envs/lammps.yaml"
     threads: 1
+    resources:
+        **lammps_resources("release"),
     params:
         run_hash=run_hash,
     script:

@@ -13,10 +13,10 @@ rule stability_run:
         res("benchmarks/stability/{base}/{point}/seed{seed}.tsv")
     wildcard_constraints:
         point=r"E[0-9.e+\-]+_k[0-9.]+",
-    resources:
-        **lammps_resources("stability_run"),
     conda:
         "../../envs/lammps.yaml"
+    resources:
+        **lammps_resources("stability_run"),
     script:
         "../scripts/stability_run.py"
 
