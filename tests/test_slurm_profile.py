@@ -4,11 +4,14 @@ re-launches itself on several MPI ranks, and the conda environments the rules na
 from __future__ import annotations
 
 import re
+import shutil
 import subprocess
+import sys
 from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+import xarray as xr
 import yaml
 
 from intruders import parallel
@@ -130,3 +133,33 @@ def test_snakemake_lint_finds_no_rule_without_an_environment(root, snakemake_cmd
     lints = result.stdout + result.stderr
     assert "Specify a conda environment or container" not in lints
     assert result.returncode == 0, lints[-3000:]
+
+
+def test_a_release_on_two_ranks_writes_once_from_rank_0(tiny_results, tmp_path, clean_env):
+    """The MPI path without SLURM: mpiexec (the mpich wheel's) runs a short tiny release on two
+    ranks; rank 0 alone writes the netCDF and the LAMMPS input, the run records both ranks."""
+    out, config = tiny_results
+    mpiexec = shutil.which("mpiexec", path=str(Path(sys.executable).parent))
+    if mpiexec is None:
+        pytest.skip("no mpiexec beside this interpreter")
+    config_file = tmp_path / "config.yaml"
+    config_file.write_text(yaml.safe_dump(config))
+    code = f"""
+import dataclasses, yaml
+from intruders.config import load_study
+from intruders.release import release_run
+study = load_study(yaml.safe_load(open({str(config_file)!r})), check_engine=False)
+model = study.models["tiny"]
+model = dataclasses.replace(model, release=dataclasses.replace(model.release, t_max_s=0.02))
+release_run(model, study.scenes["twins"], 1, {str(out / "beds/seed1/relaxed.data")!r},
+            {str(tmp_path / "run.nc")!r}, log_path={str(tmp_path / "run.log")!r})
+"""
+    result = subprocess.run([mpiexec, "-n", "2", sys.executable, "-c", code], cwd=tmp_path,
+                            capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    ds = xr.open_dataset(tmp_path / "run.nc")
+    assert ds.attrs["status"] == "ok" and ds.attrs["mpi_tasks"] == 2
+    assert re.search(r"(1 by 2|2 by 1) by 1 MPI processor grid", (tmp_path / "run.log").read_text())
+    # one of each, no temporary left over by either rank
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["config.yaml", "run.in", "run.log",
+                                                          "run.nc"]
