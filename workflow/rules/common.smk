@@ -30,7 +30,10 @@ RESULTS = config.get("results_dir", "results")
 SIZING = Sizing.from_config(STUDY, config)
 LADDER = STUDY.ladder
 SWEEP = config.get("stability", {})
-PUBLISH_HASH = config_hash({k: config.get(k) for k in ("models", "scenes", "ladder", "stability")})
+SENSITIVITY_BASE = [STUDY.sensitivity["base_model"]] if STUDY.sensitivity else []
+PUBLISH_HASH = config_hash(
+    {k: config.get(k) for k in ("models", "scenes", "ladder", "stability", "sensitivity")}
+)
 
 
 wildcard_constraints:

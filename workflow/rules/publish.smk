@@ -56,6 +56,28 @@ rule publish_stability:
         "../scripts/publish.py"
 
 
+rule publish_sensitivity:
+    input:
+        netcdf=expand(res("sensitivity/{base}/sensitivity.nc"), base=SENSITIVITY_BASE),
+        files=expand(
+            res("sensitivity/{base}/{name}"),
+            base=SENSITIVITY_BASE,
+            name=["sensitivity.png", "sensitivity.pdf", "sensitivity.md"],
+        ),
+    output:
+        res("published/sensitivity.txt"),
+    log:
+        res("logs/publish/sensitivity.log"),
+    conda:
+        "../../envs/analysis.yaml"
+    params:
+        config_hash=PUBLISH_HASH,
+        target=Path("studies", "sensitivity"),
+        rename={},
+    script:
+        "../scripts/publish.py"
+
+
 rule publish_study:
     """The default study's dataset, report and figures (PNG; the PDFs are regenerated from the
     dataset by `snakemake`), per model in use."""
@@ -81,4 +103,7 @@ rule publish_study:
 
 rule publish:
     input:
-        expand(res("published/{part}.txt"), part=["ladder", "stability", "study"]),
+        expand(
+            res("published/{part}.txt"),
+            part=["ladder", "stability", "study"] + (["sensitivity"] if SENSITIVITY_BASE else []),
+        ),

@@ -24,5 +24,5 @@ rule sensitivity:
         beds_for(STUDY.sensitivity_models),
         expand(
             res("sensitivity/{base}/sensitivity.png"),
-            base=[STUDY.sensitivity["base_model"]] if STUDY.sensitivity else [],
+            base=SENSITIVITY_BASE,
         ),
