@@ -12,6 +12,7 @@ from intruders.config import ConfigError, load_study
 from intruders.lammps_input import interaction_commands
 from intruders.models import Bed
 from intruders.sensitivity import (
+    base_value,
     meets_target,
     point_name,
     sensitivity_dataset,
@@ -132,3 +133,9 @@ def test_figure_is_drawn(tmp_path):
     out = SimpleNamespace(png=tmp_path / "fig.png")
     sensitivity_figure(ds, {"contact.friction": 0.5}, out.png)
     assert out.png.stat().st_size > 10_000 and out.png.with_suffix(".pdf").exists()
+
+
+def test_an_unset_intruder_friction_is_the_grain_friction(default_config):
+    study = load_study(default_config, check_engine=False)
+    assert base_value(study.models["2d"], "contact.intruder_friction") == 0.5
+    assert base_value(study.models["2d"], "contact.rolling_friction") == 1.0

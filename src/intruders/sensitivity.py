@@ -73,10 +73,17 @@ def check_knob(key: str, sections: Mapping[str, type]) -> str | None:
     return None
 
 
+#: parameters whose None means "the value of another one"
+FALLBACK = {"contact.intruder_friction": "contact.friction"}
+
+
 def base_value(model: Any, key: str) -> Any:
-    """The base model's value of a dotted key."""
+    """The base model's value of a dotted key (following :data:`FALLBACK` for a None)."""
     section, _, name = key.partition(".")
-    return getattr(getattr(model, section), name)
+    value = getattr(getattr(model, section), name)
+    if value is None and key in FALLBACK:
+        return base_value(model, FALLBACK[key])
+    return value
 
 
 def final_values(run: xr.Dataset) -> dict[str, float]:
