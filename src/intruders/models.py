@@ -80,9 +80,12 @@ class Bed:
     batch_settle_s: float = 0.1
     max_batches: int = 200
 
-
     def radius_moment(self, k: int) -> float:
-        """Mean of r**k (m**k) over the grain radius distribution (uniform or triangular)."""
+        """Mean of r**k (m**k) over the grain radius distribution (uniform or triangular).
+
+        Both densities are linear in r on each piece, so the moment is exact piecewise:
+        the integral of r**k (c0 + c1 r) over [lo, hi].
+        """
         a, b = self.radius_min_m, self.radius_max_m
         if self.radius_mode_m is None:
             if k == 1:
@@ -90,24 +93,22 @@ class Bed:
             if b == a:
                 return a**k
             return (b ** (k + 1) - a ** (k + 1)) / ((k + 1) * (b - a))
-        r = np.linspace(a, b, 4001)
-        pdf = triangular_pdf(r, a, self.radius_mode_m, b)
-        return float(np.trapezoid(pdf * r**k, r))
+        m = self.radius_mode_m
+        height = 2.0 / (b - a)  # the density at the mode
+        total = 0.0
+        for lo, hi, zero in ((a, m, a), (m, b, b)):  # the density is 0 at ``zero``
+            if hi > lo:
+                c1 = height / (m - zero)
+                c0 = -c1 * zero
+                total += (c0 * (hi ** (k + 1) - lo ** (k + 1)) / (k + 1)
+                          + c1 * (hi ** (k + 2) - lo ** (k + 2)) / (k + 2))
+        return total
 
     def draw_radii(self, rng: np.random.Generator, count: int) -> np.ndarray:
         """Grain radii (m) in the order they are poured."""
         if self.radius_mode_m is None:
             return rng.uniform(self.radius_min_m, self.radius_max_m, count)
         return rng.triangular(self.radius_min_m, self.radius_mode_m, self.radius_max_m, count)
-
-
-def triangular_pdf(r: np.ndarray, low: float, mode: float, high: float) -> np.ndarray:
-    """Density (1/m) of the triangular distribution on [low, high] peaked at ``mode``."""
-    rising = np.where(mode > low, 2 * (r - low) / ((high - low) * max(mode - low, 1e-300)), 0.0)
-    falling = np.where(high > mode, 2 * (high - r) / ((high - low) * max(high - mode, 1e-300)),
-                       0.0)
-    pdf = np.where(r < mode, rising, falling)
-    return np.where((r >= low) & (r <= high), pdf, 0.0)
 
 
 @dataclass(frozen=True)
