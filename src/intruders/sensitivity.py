@@ -143,6 +143,11 @@ def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping
     return ds
 
 
+def base_point(ds: xr.Dataset) -> str:
+    """Name of the base model's point in a sensitivity dataset."""
+    return str(ds.point.values[list(ds.knob.values).index("base")])
+
+
 def meets_target(value: float, target: float) -> bool:
     """Within ±30 % of the paper's number (within 1 cm where the paper says "barely any")."""
     if target == 0.0:
@@ -153,7 +158,7 @@ def meets_target(value: float, target: float) -> bool:
 def effects(ds: xr.Dataset) -> list[tuple[str, str, str, float, float]]:
     """(knob, scene, quantity, largest change of the mean from the base, base seed spread),
     largest first relative to the spread: the tornado's bars."""
-    base = ds.sel(point=ds.point[ds.knob == "base"][0])
+    base = ds.sel(point=base_point(ds))
     rows = []
     for knob in dict.fromkeys(str(k) for k in ds.knob.values if k != "base"):
         sub = ds.sel(point=ds.point[ds.knob == knob])
@@ -210,7 +215,7 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
         ratio = f"{abs(change) / spread:.1f}" if np.isfinite(spread) and spread > 0 else "n/a"
         lines.append(f"| {knob} | {scene} | {q} | {change * scale:+.2f} {unit} | "
                      f"{spread * scale:.2f} {unit} | {ratio} |")
-    packing = ds.bed_packing_fraction.sel(point=ds.point[ds.knob == "base"][0])
+    packing = ds.bed_packing_fraction.sel(point=base_point(ds))
     lines += ["", f"Bed packing (area fraction, base beds): {float(packing.mean()):.3f} "
               f"± {float(packing.std()):.3f}."]
     return "\n".join(lines) + "\n"

@@ -8,7 +8,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.figures import COLORS, plt, save
-from intruders.sensitivity import PAPER_TARGETS, TARGET_TOLERANCE, VARIABLE
+from intruders.sensitivity import PAPER_TARGETS, TARGET_TOLERANCE, VARIABLE, base_point
 
 _ROWS = (("dx", 100.0, "final Δx (cm)"), ("dz", 100.0, "final Δz (cm)"),
          ("dtheta", 1.0, "final Δθ (rad, clockwise +)"))
@@ -21,7 +21,7 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
     spread as error bars; the paper's numbers are dashed lines with their ±30 % band.
     """
     knobs = list(dict.fromkeys(str(k) for k in ds.knob.values if k != "base"))
-    base_point = ds.point.values[list(ds.knob.values).index("base")]
+    base = base_point(ds)
     fig, axes = plt.subplots(len(_ROWS), len(knobs), figsize=(2.6 * len(knobs) + 1, 7.5),
                              squeeze=False, sharey="row")
     for col, knob in enumerate(knobs):
@@ -36,8 +36,8 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
                 color = COLORS[(s + 1) % len(COLORS)]
                 means = [float(ds[VARIABLE[q] + "_mean"].sel(point=p, scene=scene)) for p in points]
                 stds = [float(ds[VARIABLE[q] + "_std"].sel(point=p, scene=scene)) for p in points]
-                means.append(float(ds[VARIABLE[q] + "_mean"].sel(point=base_point, scene=scene)))
-                stds.append(float(ds[VARIABLE[q] + "_std"].sel(point=base_point, scene=scene)))
+                means.append(float(ds[VARIABLE[q] + "_mean"].sel(point=base, scene=scene)))
+                stds.append(float(ds[VARIABLE[q] + "_std"].sel(point=base, scene=scene)))
                 x = np.asarray(xs)[order]
                 y = np.asarray(means)[order] * scale
                 e = np.nan_to_num(np.asarray(stds)[order] * scale)
