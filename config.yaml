@@ -73,6 +73,22 @@ models:
     steps_per_contact: 20
     release: {t_max_s: 0.5, cut_beyond_m: null}
 
+  # Calibration candidates (the fidelity issue; `snakemake --cores 2 calibration`): the
+  # reference's numerics (2d_ref) with a larger rolling resistance, the one contact parameter the
+  # paper gives no value for (the 2D stand-in for the plates and the grains' shapes).  The
+  # sensitivity study measured it as the knob that moves the depth most without leaving the
+  # paper's grain friction (rolling 1.0 -> 2.0: Δz -10.9 -> -7.2 cm at x0 = 0 in the cut cell);
+  # 2d_ref itself overshoots the depth (-22.4 cm against the paper's -14).  Same beds (poured
+  # with rolling 1.0): only the release sees the new value.
+  2d_ref_roll1p5:
+    extends: 2d_ref
+    bed_from: 2d
+    contact: {rolling_friction: 1.5}
+  2d_ref_roll2:
+    extends: 2d_ref
+    bed_from: 2d
+    contact: {rolling_friction: 2.0}
+
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
   # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the
   # wall) and 0.5 s of release, so that the whole ladder fits this machine; 2dn is the default
@@ -183,6 +199,20 @@ sensitivity:
     # not run yet (its two beds and four releases did not fit the session that built this):
     # - {key: bed.radius_mode_m, values: [0.0029]}          # the experiment's peaked sizes
     - {key: release.cut_beyond_m, values: [0.5]}            # base 0.175; 0.5: the whole cell
+
+# Calibration (`snakemake --cores 2 calibration`): candidate references against the paper's
+# numbers (intruders.calibration.TARGETS: single x0 = 0 and 11.25 cm final Δx and Δz, CMTwin's Δx
+# over Single(4 cm)'s, when the twins stop sinking, the bed packing; the rotation's order).  A
+# candidate may name fewer scenes (a bracket, not a contender); `chosen` is the calibrated
+# reference (tests/test_calibration.py checks the committed table picks the same).
+calibration:
+  scenes: [single_x0_0cm, single_x0_11.25cm, twins, single_x0_4cm]
+  seeds: [1, 2]
+  candidates:
+    - {model: 2d_ref}
+    - {model: 2d_ref_roll1p5, scenes: [single_x0_0cm, single_x0_11.25cm]}
+    - {model: 2d_ref_roll2}
+  chosen: 2d_ref_roll2
 
 ladder:
   # The reference: the default's beds in the paper's whole cell, 10x stiffer, 20 steps per

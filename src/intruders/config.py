@@ -43,6 +43,8 @@ class Study:
     #: the sensitivity study: base_model, scenes (expanded), seeds, and points
     #: {model name: (dotted key, value)} with the base as (``base``, None)
     sensitivity: dict[str, Any] = field(default_factory=dict)
+    #: the calibration: candidates {model: [scenes]}, seeds and the chosen reference
+    calibration: dict[str, Any] = field(default_factory=dict)
 
     @property
     def models_in_use(self) -> tuple[str, ...]:
@@ -63,6 +65,9 @@ class Study:
         if model in self.sensitivity_models:
             runs += [(scene, seed) for scene in self.sensitivity["scenes"]
                      for seed in self.sensitivity["seeds"] if (scene, seed) not in runs]
+        for scene in self.calibration.get("candidates", {}).get(model, []):
+            runs += [(scene, seed) for seed in self.calibration["seeds"]
+                     if (scene, seed) not in runs]
         return runs
 
     @property
@@ -74,7 +79,8 @@ class Study:
     def models_released(self) -> tuple[str, ...]:
         """Every model that releases something: study, scenes' own, ladder, sensitivity."""
         return tuple(dict.fromkeys(
-            (*self.models_in_use, *self.ladder_models, *self.sensitivity_models)))
+            (*self.models_in_use, *self.ladder_models, *self.sensitivity_models,
+             *self.calibration.get("candidates", {}))))
 
     @property
     def ladder_models(self) -> tuple[str, ...]:
@@ -295,8 +301,33 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
                 raise ConfigError("sensitivity.scenes", scene_name, "names no scene in scenes")
             for model_name in sensitivity["points"]:
                 check_scene(scenes[scene_name], models[model_name])
+    calibration = _calibration(config.get("calibration") or {}, groups, scenes, models, seeds)
     return Study(models, scenes, seeds, study_models, tuple(study_scenes), ladder, scene_models,
-                 sensitivity)
+                 sensitivity, calibration)
+
+
+def _calibration(section: dict[str, Any], groups: dict[str, list[str]],
+                 scenes: dict[str, Scene], models: dict[str, Model],
+                 seeds: tuple[int, ...]) -> dict[str, Any]:
+    """The calibration section resolved: each candidate's scenes (its own or the section's)."""
+    if not section:
+        return {}
+    expand = lambda names: [s for entry in names for s in groups.get(entry, [entry])]  # noqa: E731
+    wanted = expand(section.get("scenes", []))
+    candidates: dict[str, list[str]] = {}
+    for entry in section.get("candidates", []):
+        name = entry.get("model")
+        if name not in models:
+            raise ConfigError("calibration.candidates.model", name, "names no model in models")
+        candidates[name] = expand(entry.get("scenes", wanted))
+        for scene in candidates[name]:
+            if scene not in scenes:
+                raise ConfigError("calibration.scenes", scene, "names no scene in scenes")
+            check_scene(scenes[scene], models[name])
+    if section.get("chosen") not in candidates:
+        raise ConfigError("calibration.chosen", section.get("chosen"), "names no candidate")
+    return {"candidates": candidates, "chosen": section["chosen"],
+            "seeds": list(parse_seeds(section.get("seeds", list(seeds))))}
 
 
 def _sensitivity_points(section: dict[str, Any], raw_models: dict[str, dict[str, Any]],

@@ -1,4 +1,5 @@
-"""Figures of the studies built on many models: the sensitivity study's small multiples."""
+"""Figures of the studies built on many models: the sensitivity study's small multiples and
+the calibration's targets against candidates."""
 
 from __future__ import annotations
 
@@ -63,5 +64,45 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
     fig.suptitle(f"Sensitivity around {ds.attrs.get('base_model', '')}: one knob at a time "
                  f"(open marker: base; dashed: paper, band ±{TARGET_TOLERANCE:.0%}; "
                  f"bars: seed std)", fontsize=9)
+    fig.tight_layout()
+    save(fig, path_png)
+
+
+def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
+    """One panel per target: each candidate's seed mean (bar: seed std, dots: seeds) against
+    the paper's number (dashed) and what counts as met (band); last panel: the rotations."""
+    from intruders.calibration import TARGETS, TOLERANCE  # noqa: PLC0415
+
+    candidates = [str(c) for c in ds.candidate.values]
+    x = np.arange(len(candidates))
+    fig, axes = plt.subplots(2, 4, figsize=(13, 6.5), squeeze=False)
+    for ax, target in zip(axes.flat, TARGETS, strict=False):
+        scale = 100.0 if target.unit == "m" else 1.0
+        values = ds.value.sel(target=target.name).values * scale
+        mean = ds["mean"].sel(target=target.name).values * scale
+        std = np.nan_to_num(ds["std"].sel(target=target.name).values * scale)
+        ax.errorbar(x, mean, yerr=std, fmt="o", color=COLORS[0], capsize=4, ms=7)
+        for k in range(values.shape[1]):
+            ax.plot(x + 0.12, values[:, k], ".", color="0.5")
+        band = (target.band if target.band is not None else TOLERANCE * abs(target.paper)) * scale
+        ax.axhline(target.paper * scale, color="k", ls="--", lw=0.8)
+        ax.axhspan(target.paper * scale - band, target.paper * scale + band, color="k",
+                   alpha=0.08, lw=0)
+        unit = {"m": "cm", "1": "", "s": "s"}[target.unit]
+        ax.set_title(target.description, fontsize=8)
+        ax.set_ylabel(unit)
+        ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
+    ax = axes.flat[len(TARGETS)]
+    for b, body in enumerate(("single_x0_0cm", "NearTwin", "FarTwin")):
+        values = ds.value.sel(target=f"dtheta_{body}").values
+        ax.errorbar(x + 0.15 * (b - 1), np.nanmean(values, axis=1),
+                    yerr=np.nan_to_num(ds["std"].sel(target=f"dtheta_{body}").values),
+                    fmt="o", color=COLORS[(b + 1) % len(COLORS)], capsize=3, label=body)
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_title("final Δθ (rad, clockwise +)", fontsize=8)
+    ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
+    ax.legend(frameon=False, fontsize=7)
+    fig.suptitle(f"Calibration against the paper (dashed; band: ±{TOLERANCE:.0%} or the "
+                 f"paper's band); chosen: {ds.attrs.get('chosen', '')}", fontsize=9)
     fig.tight_layout()
     save(fig, path_png)

@@ -32,7 +32,10 @@ LADDER = STUDY.ladder
 SWEEP = config.get("stability", {})
 SENSITIVITY_BASE = [STUDY.sensitivity["base_model"]] if STUDY.sensitivity else []
 PUBLISH_HASH = config_hash(
-    {k: config.get(k) for k in ("models", "scenes", "ladder", "stability", "sensitivity")}
+    {
+        k: config.get(k)
+        for k in ("models", "scenes", "ladder", "stability", "sensitivity", "calibration")
+    }
 )
 
 
@@ -150,6 +153,17 @@ def sweep_points():
         point_name(e, k)
         for e in SWEEP.get("youngs_modulus_Pa", [])
         for k in SWEEP.get("steps_per_contact", [])
+    ]
+
+
+def calibration_runs():
+    """Trajectory files of the calibration: every candidate's scenes and seeds."""
+    section = STUDY.calibration
+    return [
+        res(f"{model}/runs/{scene}/seed{seed}.nc")
+        for model, scenes in section.get("candidates", {}).items()
+        for scene in scenes
+        for seed in section.get("seeds", [])
     ]
 
 

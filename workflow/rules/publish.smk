@@ -78,6 +78,27 @@ rule publish_sensitivity:
         "../scripts/publish.py"
 
 
+rule publish_calibration:
+    input:
+        netcdf=res("calibration/calibration.nc"),
+        files=expand(
+            res("calibration/{name}"),
+            name=["calibration.png", "calibration.pdf", "calibration.md"],
+        ),
+    output:
+        res("published/calibration.txt"),
+    log:
+        res("logs/publish/calibration.log"),
+    conda:
+        "../../envs/analysis.yaml"
+    params:
+        config_hash=PUBLISH_HASH,
+        target=Path("studies", "calibration"),
+        rename={},
+    script:
+        "../scripts/publish.py"
+
+
 rule publish_study:
     """The default study's dataset, report and figures (PNG; the PDFs are regenerated from the
     dataset by `snakemake`), per model in use."""
@@ -105,5 +126,7 @@ rule publish:
     input:
         expand(
             res("published/{part}.txt"),
-            part=["ladder", "stability", "study"] + (["sensitivity"] if SENSITIVITY_BASE else []),
+            part=["ladder", "stability", "study"]
+            + (["sensitivity"] if SENSITIVITY_BASE else [])
+            + (["calibration"] if STUDY.calibration else []),
         ),

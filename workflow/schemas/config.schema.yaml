@@ -62,6 +62,30 @@ properties:
           properties:
             key: {type: string}
             values: {type: array, minItems: 1}
+  calibration:
+    description: >-
+      Candidate reference models released on the calibration scenes and measured against the
+      paper's numbers (intruders.calibration); chosen names the calibrated reference.
+    type: object
+    additionalProperties: false
+    required: [candidates, scenes, chosen]
+    properties:
+      scenes: {type: array, items: {type: string}, minItems: 1}
+      seeds:
+        oneOf:
+          - {type: integer, minimum: 1}
+          - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      chosen: {type: string}
+      candidates:
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [model]
+          properties:
+            model: {type: string}
+            scenes: {type: array, items: {type: string}, minItems: 1}
   ladder:
     type: object
     additionalProperties: false

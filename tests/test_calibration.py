@@ -1,0 +1,128 @@
+"""The calibration: targets measured per seed, the verdicts, the choice, and the committed table."""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from intruders.calibration import (
+    BY_NAME,
+    best_candidate,
+    calibration_dataset,
+    settle_time_s,
+    summary_markdown,
+    verdicts,
+)
+from intruders.config import ConfigError, load_study
+from intruders.models import Model
+
+TIME = np.linspace(0.0, 0.5, 11)
+
+
+def _run(path, scene, seed, dx, dz, dtheta, status="ok"):
+    """A run whose intruders move linearly to (dx, dz) by 0.25 s and then rest."""
+    ramp = np.minimum(TIME / 0.25, 1.0)
+    dx, dz, dtheta = (np.atleast_1d(v) for v in (dx, dz, dtheta))
+    n = dx.size
+    x0 = 0.0375 + 0.075 * np.arange(n)
+    ds = xr.Dataset(
+        {"x_m": (("intruder", "time"), x0[:, None] + dx[:, None] * ramp),
+         "z_m": (("intruder", "time"), 0.25 + dz[:, None] * ramp),
+         "theta_rad": (("intruder", "time"), dtheta[:, None] * ramp)},
+        coords={"intruder": [f"I{k}" for k in range(n)], "time": TIME, "x0_m": ("intruder", x0),
+                "z0_m": ("intruder", np.full(n, 0.25)), "mass_kg": ("intruder", np.ones(n))},
+        attrs={"scene": scene, "seed": seed, "status": status, "cpu_s": 10.0,
+               "bed_packing_fraction": 0.84})
+    ds.to_netcdf(path)
+    return str(path)
+
+
+def _candidate(tmp_path, name, single_dx, single_dz, status="ok"):
+    paths = []
+    for seed in (1, 2):
+        e = 0.002 * seed
+        paths += [
+            _run(tmp_path / f"{name}_s0_{seed}.nc", "single_x0_0cm", seed, single_dx + e,
+                 single_dz, 0.1, status),
+            _run(tmp_path / f"{name}_s11_{seed}.nc", "single_x0_11.25cm", seed, 0.005,
+                 single_dz - 0.01, 0.0),
+            _run(tmp_path / f"{name}_s4_{seed}.nc", "single_x0_4cm", seed, 0.01, single_dz, 0.0),
+            _run(tmp_path / f"{name}_tw_{seed}.nc", "twins", seed, [0.05, 0.07], [-0.1, -0.12],
+                 [0.3, 0.5])]
+    return paths
+
+
+def test_targets_are_measured_per_seed_and_judged(tmp_path):
+    runs = {"good": _candidate(tmp_path, "good", 0.05, -0.14),
+            "deep": _candidate(tmp_path, "deep", 0.07, -0.22)}
+    model = Model(name="m", dimension=2)
+    ds = calibration_dataset(runs, {"good": model, "deep": model}, [1, 2])
+    good = ds["mean"].sel(candidate="good")
+    assert float(good.sel(target="single_x0_0cm_dx")) == pytest.approx(0.053)
+    assert float(good.sel(target="twin_single_dx_ratio")) == pytest.approx(6.0)
+    # the twins' centre reaches 90 % of its final depth at 0.9 * 0.25 s, the next sample 0.25 s
+    assert float(good.sel(target="twins_settle_time")) == pytest.approx(0.25)
+    # 2D: measured 0.84 at the assumed 0.84 is the assumed 3D packing
+    assert float(good.sel(target="packing_3d_equivalent")) == pytest.approx(0.65)
+    assert float(good.sel(target="rotation_order")) == 1.0
+    judged = verdicts(ds, "good")
+    assert judged["single_x0_0cm_dz"] and judged["single_x0_11.25cm_dx"]
+    assert not verdicts(ds, "deep")["single_x0_0cm_dz"]
+    assert best_candidate(ds) == "good"
+    text = summary_markdown(ds, "good")
+    assert "| Single x0 = 0: final Δz | -14.00 cm ± 30% | -14.00 ± 0.00 cm ✓ | -22.00 ± 0.00 " \
+           "cm ✗ |" in text
+    assert "2/2 seeds" in text
+
+
+def test_a_failed_run_is_not_measured(tmp_path):
+    runs = {"bad": _candidate(tmp_path, "bad", 0.05, -0.14, status="overlap")}
+    ds = calibration_dataset(runs, {"bad": Model(name="m", dimension=2)}, [1, 2])
+    assert np.isnan(ds["mean"].sel(candidate="bad", target="single_x0_0cm_dx"))
+    assert verdicts(ds, "bad")["single_x0_0cm_dx"] is None
+    assert "overlap" in ds.attrs["bad_runs_not_ok"]
+
+
+def test_band_and_relative_tolerance():
+    assert BY_NAME["single_x0_0cm_dz"].met(-0.10) and not BY_NAME["single_x0_0cm_dz"].met(-0.09)
+    assert BY_NAME["single_x0_11.25cm_dx"].met(-0.009)
+    assert not BY_NAME["single_x0_11.25cm_dx"].met(0.011)
+    assert not BY_NAME["packing_3d_equivalent"].met(0.605)
+
+
+def test_settle_time_of_a_rising_centre_is_not_defined(tmp_path):
+    run = xr.open_dataset(_run(tmp_path / "up.nc", "twins", 1, [0.0, 0.0], [0.02, 0.02],
+                               [0.0, 0.0]))
+    assert np.isnan(settle_time_s(run))
+
+
+def test_the_calibration_figure_is_drawn(tmp_path):
+    from intruders.study_figures import calibration_figure
+
+    runs = {"a": _candidate(tmp_path, "a", 0.05, -0.14)}
+    ds = calibration_dataset(runs, {"a": Model(name="m", dimension=2)}, [1, 2])
+    calibration_figure(ds, tmp_path / "c.png")
+    assert (tmp_path / "c.png").stat().st_size > 10_000
+
+
+def test_bad_calibration_config_names_the_key(default_config):
+    config = copy.deepcopy(default_config)
+    config["calibration"]["chosen"] = "nonesuch"
+    with pytest.raises(ConfigError, match="calibration.chosen"):
+        load_study(config, check_engine=False)
+    config = copy.deepcopy(default_config)
+    config["calibration"]["candidates"].append({"model": "2d_reff"})
+    with pytest.raises(ConfigError, match="calibration.candidates.model = '2d_reff'"):
+        load_study(config, check_engine=False)
+
+
+def test_candidates_release_their_own_scenes(default_config):
+    study = load_study(default_config, check_engine=False)
+    section = study.calibration
+    for model, scenes in section["candidates"].items():
+        runs = study.runs_for(model)
+        assert all((scene, seed) in runs for scene in scenes for seed in section["seeds"])
+    assert set(section["candidates"]) <= set(study.models_released)
