@@ -45,3 +45,25 @@ def test_claim_8_compares_the_columns_centre_with_the_rows():
 def test_missing_scenes_are_not_measured():
     verdicts = [c.verdict for c in evaluate(quartets([0.0] * 4, [0.0] * 4, (0.0, 0.0)))]
     assert verdicts[0] == verdicts[1] == verdicts[8] == "not measured"
+
+
+def test_fidelity_note_cites_the_calibration_and_the_ladder():
+    from intruders.calibration import TARGETS
+    from intruders.claims import fidelity_note
+
+    names = [t.name for t in TARGETS]
+    values = np.array([[[t.paper, t.paper] for t in TARGETS],
+                       [[t.paper * 3 + 1, t.paper * 3 + 1] for t in TARGETS]])
+    calibration = xr.Dataset({"mean": (("candidate", "target"), values.mean(axis=2))},
+                             coords={"candidate": ["good", "bad"], "target": names},
+                             attrs={"chosen": "good"})
+    ladder = xr.Dataset({"error": ("model", [0.0, 0.12]), "speedup": ("model", [1.0, 3.0]),
+                         "cpu_s_per_run": ("model", [600.0, 200.0])},
+                        coords={"model": ["good", "cheap"]}, attrs={"reference": "good"})
+    note = fidelity_note("cheap", calibration, ladder)
+    assert f"{len(TARGETS)} of {len(TARGETS)}" in note and "missed: none" in note
+    assert "worst nRMSE of Δx, Δz 0.120 at 3.0x" in note
+    calibration.attrs["chosen"] = "bad"
+    assert f"0 of {len(TARGETS)}" in fidelity_note("other", calibration, ladder)
+    assert "not on the ladder" in fidelity_note("other", calibration, ladder)
+    assert fidelity_note("other", None, None) == ""

@@ -224,6 +224,34 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "") ->
     return "\n".join(lines) + "\n"
 
 
+def fidelity_note(model: str, calibration: xr.Dataset | None,
+                  ladder: xr.Dataset | None) -> str:
+    """How far to trust the model: the calibrated reference's verdicts against the paper's
+    numbers (studies/calibration) and this model's error against that reference (the ladder)."""
+    from intruders.calibration import TARGETS, verdicts  # noqa: PLC0415
+
+    lines = ["## Fidelity", ""]
+    if calibration is not None:
+        chosen = str(calibration.attrs.get("chosen", ""))
+        if chosen in calibration.candidate.values:
+            judged = verdicts(calibration, chosen)
+            met = [t.description for t in TARGETS if judged[t.name]]
+            missed = [t.description for t in TARGETS if judged[t.name] is False]
+            lines.append(f"Calibrated reference `{chosen}` (studies/calibration/calibration.md): "
+                         f"{len(met)} of {len(TARGETS)} of the paper's numbers within their "
+                         f"tolerance; missed: {'; '.join(missed) if missed else 'none'}.")
+    if ladder is not None and model in ladder.model.values:
+        row = ladder.sel(model=model)
+        lines.append(f"Against the ladder's reference `{ladder.attrs.get('reference', '')}`: "
+                     f"worst nRMSE of Δx, Δz {float(row.error):.3f} at "
+                     f"{float(row.speedup):.1f}x less CPU ({float(row.cpu_s_per_run):.0f} CPU s "
+                     "per run; studies/ladder/speed_accuracy.md).")
+    elif ladder is not None:
+        lines.append(f"`{model}` is not on the ladder: its error against the reference is not "
+                     "measured.")
+    return "\n".join(lines) if len(lines) > 2 else ""
+
+
 def report_html(markdown: str) -> str:
     """The claims report as a standalone HTML page, for Snakemake's HTML report (which shows
     HTML inline but markdown only as a download).  Handles exactly what
@@ -249,6 +277,8 @@ def report_html(markdown: str) -> str:
             rows = []
         if line.startswith("# "):
             body.append(f"<h1>{inline(line[2:])}</h1>")
+        elif line.startswith("## "):
+            body.append(f"<h2>{inline(line[3:])}</h2>")
         elif line.strip():
             body.append(f"<p>{inline(line)}</p>")
     style = ("body{font-family:sans-serif;font-size:14px} table{border-collapse:collapse} "

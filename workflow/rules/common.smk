@@ -156,6 +156,22 @@ def sweep_points():
     ]
 
 
+COMMITTED_TABLES = {
+    "calibration": "studies/calibration/calibration.nc",
+    "ladder": (config.get("ladder") or {}).get("table", "studies/ladder/speed_accuracy.nc"),
+}
+
+
+def committed_table(name):
+    """A committed study table the claims report cites, or "" where the checkout has none."""
+    path = COMMITTED_TABLES[name]
+    return path if Path(path).exists() else ""
+
+
+def committed_tables():
+    return [path for path in map(committed_table, COMMITTED_TABLES) if path]
+
+
 def calibration_runs():
     """Trajectory files of the calibration: every candidate's scenes and seeds."""
     section = STUDY.calibration

@@ -104,9 +104,11 @@ rule figure_bed:
 
 
 rule report:
-    """The nine claims of the paper, measured: results/{model}/report.md."""
+    """The nine claims of the paper, measured: results/{model}/report.md, with the committed
+    calibration's and ladder's tables (where present) saying how far to trust the model."""
     input:
-        res("{model}/dataset.nc"),
+        dataset=res("{model}/dataset.nc"),
+        tables=committed_tables(),
     output:
         md=res("{model}/report.md"),
         html=report(res("{model}/claims.html"), category="claims", caption="../report/claims.rst"),
@@ -114,5 +116,8 @@ rule report:
         res("logs/{model}/report.log"),
     conda:
         "../../envs/analysis.yaml"
+    params:
+        calibration=committed_table("calibration"),
+        ladder=committed_table("ladder"),
     script:
         "../scripts/report.py"
