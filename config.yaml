@@ -88,6 +88,14 @@ models:
     extends: 2d_ref
     bed_from: 2d
     contact: {rolling_friction: 2.0}
+  # Rolling resistance alone saturates (2.0 sank only 13 % less than 1.0 at x0 = 0): the grains
+  # have stopped rolling and the bed yields by sliding.  Grain friction, the sensitivity study's
+  # strongest knob (0.5 -> 0.3 more than doubled the depth), is the paper's DEM value, not a
+  # measured one for expanded-polystyrene beads; 0.8 is the candidate.
+  2d_ref_roll2_mu0p8:
+    extends: 2d_ref_roll2
+    bed_from: 2d
+    contact: {friction: 0.8}
 
   # --- The model ladder (`snakemake --cores 2 ladder`): one knob changed per rung. ---
   # The rungs share a 25 cm wide cell filled to 25 cm (the ladder scenes sit within 15 cm of the
@@ -212,6 +220,7 @@ calibration:
     - {model: 2d_ref}
     - {model: 2d_ref_roll1p5, scenes: [single_x0_0cm, single_x0_11.25cm]}
     - {model: 2d_ref_roll2}
+    - {model: 2d_ref_roll2_mu0p8}
   chosen: 2d_ref_roll2
 
 ladder:

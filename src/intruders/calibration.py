@@ -183,6 +183,7 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
     for candidate in candidates:
         model = models[candidate]
         ds.attrs[f"{candidate}_rolling_friction"] = model.contact.rolling_friction
+        ds.attrs[f"{candidate}_friction"] = model.contact.friction
         ds.attrs[f"{candidate}_youngs_modulus_Pa"] = model.contact.youngs_modulus_Pa
         ds.attrs[f"{candidate}_time_step_s"] = model.time_step_s
         ds.attrs[f"{candidate}_runs_not_ok"] = "; ".join(status.get(candidate, [])) or "none"
@@ -215,8 +216,9 @@ def _fmt(target: str, mean: float, std: float) -> str:
         return "not measured"
     unit = BY_NAME[target].unit if target in BY_NAME else "rad"
     scale, shown = (100.0, "cm") if unit == "m" else (1.0, "" if unit == "1" else unit)
-    spread = f" ± {std * scale:.2f}" if math.isfinite(std) else ""
-    return f"{mean * scale:.2f}{spread} {shown}".rstrip()
+    digits = 3 if target == "packing_3d_equivalent" else 2
+    spread = f" ± {std * scale:.{digits}f}" if math.isfinite(std) else ""
+    return f"{mean * scale:.{digits}f}{spread} {shown}".rstrip()
 
 
 def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
@@ -258,10 +260,18 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
         measured = order[np.isfinite(order)]
         cells.append(f"{int(measured.sum())}/{measured.size} seeds" if measured.size else "—")
     lines.append("| Far > Near > Single(0), Near > 0 | " + " | ".join(cells) + " |")
-    lines += ["", "| candidate | rolling friction | E (Pa) | step (s) | CPU s per seed | runs not "
-              "ok |", "| --- | --- | --- | --- | --- | --- |"]
+    cells = []
+    for c in candidates:
+        near, single = (float(ds["mean"].sel(candidate=c, target=f"dtheta_{b}"))
+                        for b in ("NearTwin", "single_x0_0cm"))
+        cells.append(f"{near / single:.1f}" if math.isfinite(near / single) and single else "—")
+    lines.append("| mean NearTwin / mean Single(0) (paper: about 2) | " + " | ".join(cells)
+                 + " |")
+    lines += ["", "| candidate | rolling friction | grain friction | E (Pa) | step (s) | CPU s per "
+              "seed, all its scenes | runs not ok |", "| --- | --- | --- | --- | --- | --- | --- |"]
     for c in candidates:
         lines.append(f"| `{c}` | {ds.attrs[f'{c}_rolling_friction']:g} | "
+                     f"{ds.attrs[f'{c}_friction']:g} | "
                      f"{ds.attrs[f'{c}_youngs_modulus_Pa']:.3g} | "
                      f"{ds.attrs[f'{c}_time_step_s']:.3g} | "
                      f"{float(ds.cpu_s.sel(candidate=c).mean()):.0f} | "

@@ -3,6 +3,7 @@ the calibration's targets against candidates."""
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -89,18 +90,20 @@ def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
         ax.axhspan(target.paper * scale - band, target.paper * scale + band, color="k",
                    alpha=0.08, lw=0)
         unit = {"m": "cm", "1": "", "s": "s"}[target.unit]
-        ax.set_title(target.description, fontsize=8)
+        ax.set_title("\n".join(textwrap.wrap(target.description, 42)), fontsize=8)
         ax.set_ylabel(unit)
         ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
+        ax.set_xlim(-0.5, len(candidates) - 0.5)
     ax = axes.flat[len(TARGETS)]
     for b, body in enumerate(("single_x0_0cm", "NearTwin", "FarTwin")):
-        values = ds.value.sel(target=f"dtheta_{body}").values
-        ax.errorbar(x + 0.15 * (b - 1), np.nanmean(values, axis=1),
+        mean = ds["mean"].sel(target=f"dtheta_{body}").values
+        ax.errorbar(x + 0.15 * (b - 1), mean,
                     yerr=np.nan_to_num(ds["std"].sel(target=f"dtheta_{body}").values),
                     fmt="o", color=COLORS[(b + 1) % len(COLORS)], capsize=3, label=body)
     ax.axhline(0.0, color="k", lw=0.6)
     ax.set_title("final Δθ (rad, clockwise +)", fontsize=8)
     ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
+    ax.set_xlim(-0.5, len(candidates) - 0.5)
     ax.legend(frameon=False, fontsize=7)
     fig.suptitle(f"Calibration against the paper (dashed; band: ±{TOLERANCE:.0%} or the "
                  f"paper's band); chosen: {ds.attrs.get('chosen', '')}", fontsize=9)
