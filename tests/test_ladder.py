@@ -124,3 +124,21 @@ def test_the_default_model_is_the_one_the_data_picks(default_config, root):
     assert set(table.model.values) == {ladder["reference"], *ladder["models"]}
     pick, why = select_model(table, ladder["default_tolerance"])
     assert default_config["study"]["models"] == [pick], why
+
+
+def test_products_name_each_rung_physics(tmp_path):
+    from types import SimpleNamespace
+
+    from intruders.ladder import write_ladder_products
+    from intruders.models import Contact, Model, describe
+
+    datasets = {"ref": fake_dataset(1.0, 1000.0, noise=0.001), "good": fake_dataset(0.95, 100.0)}
+    model = Model(name="m", dimension=2, time_step_s=4e-6, contact=Contact(rolling_friction=2.0))
+    line = describe(model)
+    assert "rolling 2" in line and "dt 4 us" in line and "mu 0.5" in line
+    out = SimpleNamespace(table=tmp_path / "t.nc", png=tmp_path / "t.png",
+                          summary=tmp_path / "t.md")
+    table = write_ladder_products(datasets, "ref", ["twins"], 0.15, out,
+                                  {"ref": "the reference", "good": line})
+    assert str(table.description.sel(model="good").values) == line
+    assert f"| good | {line} |" in out.summary.read_text()

@@ -161,8 +161,10 @@ def select_model(table: xr.Dataset, tolerance: float,
 
 
 def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
-                          scenes: Iterable[str], tolerance: float, out) -> xr.Dataset:  # noqa: ANN001
-    """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice."""
+                          scenes: Iterable[str], tolerance: float, out,  # noqa: ANN001
+                          descriptions: Mapping[str, str] | None = None) -> xr.Dataset:
+    """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice;
+    ``descriptions`` (model -> physics and numerics in one line) label the rungs."""
     from intruders.figures import speed_accuracy_chart  # noqa: PLC0415
     from intruders.trajectory import write_atomic  # noqa: PLC0415
 
@@ -175,6 +177,9 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     table.attrs["git_revisions"] = "; ".join(f"{m}: {r}" for m, r in provenance.items())
     choice, why = select_model(table, tolerance)
     table.attrs.update(default_tolerance=tolerance, chosen_model=choice or "", choice_reason=why)
+    descriptions = dict(descriptions or {})
+    if descriptions:
+        table["description"] = ("model", [descriptions.get(str(m), "") for m in table.model.values])
     write_atomic(table, out.table)
     speed_accuracy_chart(table, front, out.png)
     lines = [f"# Speed against accuracy (reference `{reference}`)", "",
@@ -200,6 +205,9 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
             dx, dz = (float(row.sel(quantity=q)) for q in ("dx", "dz"))
             cells.append(f"{dx:.3f} / {dz:.3f}")
         lines.append(f"| {m if m is not None else 'noise floor'} | " + " | ".join(cells) + " |")
+    if descriptions:
+        lines += ["", "What each rung is:", "", "| model | physics and numerics |", "| --- | --- |"]
+        lines += [f"| {m} | {descriptions.get(str(m), '')} |" for m in table.model.values]
     floor = table.noise_floor.mean("scene")
     lines += ["", "Noise floor (mean over scenes): " + ", ".join(
         f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",

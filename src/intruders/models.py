@@ -266,6 +266,17 @@ _SECTIONS = {
 RUN_CONTROL = ("restart",)
 
 
+def describe(model: Model) -> str:
+    """One line of what sets a model apart on a chart: physics first, then numerics (SI)."""
+    c, b = model.contact, model.bed
+    cell = f"{model.container.width_m * 100:g} cm cell"
+    if model.release.cut_beyond_m is not None:
+        cell += f" cut {model.release.cut_beyond_m * 100:g} cm beyond"
+    return (f"{model.dimension}D, mu {c.friction:g}, rolling {c.rolling_friction:g}, "
+            f"E {c.youngs_modulus_Pa:.2g} Pa, dt {model.time_step_s * 1e6:.2g} us, grains "
+            f"{b.radius_min_m * 1e3:g}-{b.radius_max_m * 1e3:g} mm, {cell}")
+
+
 def model_identity(model: Model) -> dict[str, Any]:
     """The model as a dict without its run-control sections: what config hashes are taken of,
     so that e.g. a new restart interval neither re-runs nor re-labels anything."""

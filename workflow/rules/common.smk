@@ -17,7 +17,7 @@ from intruders.cluster import Sizing  # noqa: E402
 
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
-from intruders.models import model_identity  # noqa: E402
+from intruders.models import describe, model_identity  # noqa: E402
 
 try:
     # the engine's styles are checked where it is importable: under --sdm conda it may live in

@@ -33,6 +33,7 @@ rule speed_accuracy:
         reference=LADDER.get("reference"),
         scenes=LADDER.get("scenes"),
         tolerance=config.get("ladder", {}).get("default_tolerance", 0.1),
+        descriptions={m: describe(STUDY.models[m]) for m in STUDY.ladder_models},
     script:
         "../scripts/speed_accuracy.py"
 
