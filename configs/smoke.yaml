@@ -58,6 +58,14 @@ sensitivity:                      # one point: rougher intruders (the knob the s
   knobs:
     - {key: contact.intruder_friction, values: [1.0]}
 
+calibration:                      # the study's own runs and the ladder reference's twins
+  scenes: [single_x0_0cm, single_x0_4cm, twins]
+  seeds: [1]
+  candidates:
+    - {model: tiny}
+    - {model: tiny_ref, scenes: [twins]}
+  chosen: tiny
+
 stability:
   base_model: tiny
   scene: twins

@@ -188,6 +188,22 @@ def test_sensitivity_point_changes_one_knob_and_is_tabled(tiny_results):
         out.parent / "sensitivity/tiny/sensitivity.md").read_text()
 
 
+def test_calibration_tables_the_candidates_runs(tiny_results):
+    out, _ = tiny_results
+    ds = xr.open_dataset(out.parent / "calibration/calibration.nc")
+    assert list(ds.candidate.values) == ["tiny", "tiny_ref"]
+    base = xr.open_dataset(out / "runs/single_x0_0cm/seed1.nc")
+    dz = float(ds["mean"].sel(candidate="tiny", target="single_x0_0cm_dz"))
+    assert dz == pytest.approx(float(base.z_m[0, -1] - base.z0_m[0]))
+    # tiny_ref ran only the twins: its single targets are not measured, its twins' settling is
+    assert np.isnan(ds["mean"].sel(candidate="tiny_ref", target="single_x0_0cm_dz"))
+    assert np.isfinite(ds["mean"].sel(candidate="tiny_ref", target="twins_settle_time"))
+    assert ds.attrs["chosen"] == "tiny"
+    text = (out.parent / "calibration/calibration.md").read_text()
+    assert "Chosen reference: `tiny`" in text
+    assert (out.parent / "calibration/calibration.png").stat().st_size > 10_000
+
+
 @pytest.fixture(scope="module")
 def slab_results(root, tmp_path_factory, snakemake_cmd, clean_env):
     """The 3D path: a tiny slab (spheres between plates), twins and the rigid twin as clumps."""
