@@ -188,6 +188,12 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
                 raise RuntimeError(f"bed of model {model.name} not full after {batches} batches")
             z_lo = top + b.batch_gap_m
             z_hi = min(z_lo + b.batch_band_height_m, c.height_m - 2 * b.radius_max_m)
+            if z_hi - z_lo < 2 * b.radius_max_m:
+                raise RuntimeError(
+                    f"bed of model {model.name}, seed {seed}: the poured grains reach "
+                    f"{top:.3f} m, no room left below the container's top ({c.height_m} m) for "
+                    f"the {len(pending)} grains still to pour (the bed is far looser than "
+                    f"bed.packing_fraction_2d/3d expects)")
             y_range = None if model.dimension == 2 else (0.0, c.thickness_m)
             cap = max(1, int(b.batch_area_fraction * _band_capacity(model, z_hi - z_lo)))
             rows, left = plan_batch(rng, pending[:cap], (0.0, c.width_m), (z_lo, z_hi), y_range)
