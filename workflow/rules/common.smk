@@ -163,13 +163,10 @@ COMMITTED_TABLES = {
 
 
 def committed_table(name):
-    """A committed study table the claims report cites, or "" where the checkout has none."""
+    """A committed study table the claims report cites: [path], or [] where the checkout has
+    none."""
     path = COMMITTED_TABLES[name]
-    return path if Path(path).exists() else ""
-
-
-def committed_tables():
-    return [path for path in map(committed_table, COMMITTED_TABLES) if path]
+    return [path] if Path(path).exists() else []
 
 
 def calibration_runs():

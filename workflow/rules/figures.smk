@@ -108,7 +108,8 @@ rule report:
     calibration's and ladder's tables (where present) saying how far to trust the model."""
     input:
         dataset=res("{model}/dataset.nc"),
-        tables=committed_tables(),
+        calibration=committed_table("calibration"),
+        ladder=committed_table("ladder"),
     output:
         md=res("{model}/report.md"),
         html=report(res("{model}/claims.html"), category="claims", caption="../report/claims.rst"),
@@ -116,8 +117,5 @@ rule report:
         res("logs/{model}/report.log"),
     conda:
         "../../envs/analysis.yaml"
-    params:
-        calibration=committed_table("calibration"),
-        ladder=committed_table("ladder"),
     script:
         "../scripts/report.py"

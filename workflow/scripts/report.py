@@ -5,9 +5,9 @@ from intruders.claims import evaluate, fidelity_note, report_html, report_markdo
 from intruders.files import load_dataset, write_text
 
 ds = load_dataset(snakemake.input.dataset)  # noqa: F821
-tables = {key: load_dataset(path) if path else None  # noqa: F821
-          for key, path in (("calibration", snakemake.params.calibration),  # noqa: F821
-                            ("ladder", snakemake.params.ladder))}  # noqa: F821
+tables = {key: load_dataset(paths[0]) if len(paths) else None
+          for key, paths in (("calibration", snakemake.input.calibration),  # noqa: F821
+                             ("ladder", snakemake.input.ladder))}  # noqa: F821
 note = fidelity_note(snakemake.wildcards.model, tables["calibration"], tables["ladder"])  # noqa: F821
 markdown = report_markdown(ds, evaluate(ds), note)
 write_text(snakemake.output.md, markdown)  # noqa: F821
