@@ -250,7 +250,7 @@ calibration:
   seeds: [1, 2]
   candidates:
     - {model: 2d_ref, scenes: [single_x0_0cm, twins, single_x0_4cm]}   # the ladder's runs
-    - {model: 2d_ref_roll2}
+    - {model: 2d_ref_roll2, scenes: [single_x0_0cm, single_x0_11.25cm]}  # enough to drop it
     - {model: 2d_ref_roll2_mu0p8}
   chosen: 2d_ref_roll2_mu0p8
 
