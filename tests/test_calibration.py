@@ -126,3 +126,16 @@ def test_candidates_release_their_own_scenes(default_config):
         runs = study.runs_for(model)
         assert all((scene, seed) in runs for scene in scenes for seed in section["seeds"])
     assert set(section["candidates"]) <= set(study.models_released)
+def test_the_chosen_reference_is_the_one_the_committed_table_picks(default_config, root):
+    """The committed calibration table picks the configured reference, and the ladder measures
+    against it (re-publish both after changing either)."""
+    with xr.open_dataset(root / "studies/calibration/calibration.nc") as table:
+        table = table.load()
+    chosen = default_config["calibration"]["chosen"]
+    assert best_candidate(table) == chosen
+    assert table.attrs["chosen"] == chosen
+    assert default_config["ladder"]["reference"] == chosen
+    assert set(table.candidate.values) == {c["model"] for c in
+                                           default_config["calibration"]["candidates"]}
+
+

@@ -80,7 +80,7 @@ rule publish_sensitivity:
 
 rule publish_calibration:
     input:
-        netcdf=res("calibration/calibration.nc"),
+        netcdf=[res("calibration/calibration.nc")],
         files=expand(
             res("calibration/{name}"),
             name=["calibration.png", "calibration.pdf", "calibration.md"],
