@@ -26,8 +26,10 @@ EXTRA = {
     "models": {"tiny_mpi": {"extends": "tiny", "bed_from": "tiny", "release": {"t_max_s": 0.02}}},
     "study": {"models": ["tiny", "tiny_mpi"], "scenes": ["twins"]},
     "cluster": {"tasks": {"tiny_mpi": 2}},
-    # tiny is the smoke sensitivity study's base too: its dataset would gather that scene as well
+    # tiny is the smoke sensitivity study's base and a calibration candidate too: its dataset
+    # would gather their scenes as well
     "sensitivity": {"scenes": ["twins"]},
+    "calibration": {"scenes": ["twins"]},
 }
 # attributes that depend on the process, not on the physics
 TIMING = {"cpu_s", "engine_cpu_s"}
