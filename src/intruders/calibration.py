@@ -25,6 +25,8 @@ from intruders.files import load_dataset, write_text
 
 #: relative tolerance of a target (the fidelity issue's ±30 %)
 TOLERANCE = 0.30
+#: what "barely any Δx" allows, m (the claims report's threshold)
+BARELY_M = 0.01
 #: the 3D packing the 2D mass convention stands for (intruders.models.Bed.packing_fraction_3d)
 PACKING_3D = 0.65
 
@@ -42,17 +44,20 @@ class Target:
     #: scenes it needs
     scenes: tuple[str, ...] = ()
 
+    @property
+    def allowed(self) -> float:
+        """How far from the paper's number still counts as met."""
+        return self.band if self.band is not None else TOLERANCE * abs(self.paper)
+
     def met(self, value: float) -> bool | None:
         """Whether a value meets the target (None when it was not measured)."""
         if not math.isfinite(value):
             return None
-        allowed = self.band if self.band is not None else TOLERANCE * abs(self.paper)
-        return abs(value - self.paper) <= allowed
+        return abs(value - self.paper) <= self.allowed
 
     def miss(self, value: float) -> float:
         """How far a value is from the paper's, in units of what is allowed (<= 1: met)."""
-        allowed = self.band if self.band is not None else TOLERANCE * abs(self.paper)
-        return abs(value - self.paper) / allowed if math.isfinite(value) else math.inf
+        return abs(value - self.paper) / self.allowed if math.isfinite(value) else math.inf
 
 
 TARGETS: tuple[Target, ...] = (
@@ -61,7 +66,7 @@ TARGETS: tuple[Target, ...] = (
     Target("single_x0_0cm_dz", "Single x0 = 0: final Δz", -0.14, "m",
            scenes=("single_x0_0cm",)),
     Target("single_x0_11.25cm_dx", "Single x0 = 11.25 cm: final Δx (barely any: ±1 cm)", 0.0, "m",
-           band=0.01, scenes=("single_x0_11.25cm",)),
+           band=BARELY_M, scenes=("single_x0_11.25cm",)),
     Target("single_x0_11.25cm_dz", "Single x0 = 11.25 cm: final Δz", -0.15, "m",
            scenes=("single_x0_11.25cm",)),
     Target("twin_single_dx_ratio", "CMTwin final Δx / Single(x0 = 4 cm) final Δx", 6.0, "1",
@@ -77,10 +82,15 @@ ROTATION = {"single_x0_0cm": ("single_x0_0cm", 0), "NearTwin": ("twins", 0),
             "FarTwin": ("twins", 1)}
 
 
-def _final(run: xr.Dataset, intruder: int, axis: str) -> float:
-    """Final displacement (m) along ``x`` or ``z`` of one intruder."""
-    return float(run[f"{axis}_m"].isel(intruder=intruder, time=-1)
-                 - run[f"{axis}0_m"].isel(intruder=intruder))
+def final_values(run: xr.Dataset, intruder: int = 0) -> dict[str, float]:
+    """Final Δx, Δz (m) and Δθ (rad) of one intruder of a run: its last sample against its
+    release (NaN unless the run ended ``ok``)."""
+    if not _ok(run):
+        return {"dx": math.nan, "dz": math.nan, "dtheta": math.nan}
+    last, first = run.isel(intruder=intruder, time=-1), run.isel(intruder=intruder, time=0)
+    return {"dx": float(last.x_m - run.x0_m.isel(intruder=intruder)),
+            "dz": float(last.z_m - run.z0_m.isel(intruder=intruder)),
+            "dtheta": float(last.theta_rad - first.theta_rad)}
 
 
 def _cm_series(run: xr.Dataset, axis: str) -> xr.DataArray:
@@ -121,12 +131,12 @@ def seed_values(runs: Mapping[str, xr.Dataset], model: Any) -> dict[str, float]:
     twins, single4 = runs.get("twins"), runs.get("single_x0_4cm")
     for name, run in (("single_x0_0cm", single0), ("single_x0_11.25cm", single11)):
         if _ok(run):
-            values[f"{name}_dx"] = _final(run, 0, "x")
-            values[f"{name}_dz"] = _final(run, 0, "z")
+            final = final_values(run)
+            values[f"{name}_dx"], values[f"{name}_dz"] = final["dx"], final["dz"]
     if _ok(twins):
         values["twins_settle_time"] = settle_time_s(twins)
         if _ok(single4):
-            single_dx = _final(single4, 0, "x")
+            single_dx = final_values(single4)["dx"]
             cm_dx = float(_cm_series(twins, "x").isel(time=-1))
             values["twin_single_dx_ratio"] = cm_dx / single_dx if single_dx > 0 else nan
     packings = [packing_3d_equivalent(run, model) for run in runs.values() if run is not None]
@@ -134,9 +144,7 @@ def seed_values(runs: Mapping[str, xr.Dataset], model: Any) -> dict[str, float]:
         values["packing_3d_equivalent"] = float(np.nanmean(packings))
     for body, (scene, index) in ROTATION.items():
         run = runs.get(scene)
-        values[f"dtheta_{body}"] = (float(run.theta_rad.isel(intruder=index, time=-1)
-                                          - run.theta_rad.isel(intruder=index, time=0))
-                                    if _ok(run) else nan)
+        values[f"dtheta_{body}"] = final_values(run, index)["dtheta"] if _ok(run) else nan
     near, far, single = (values[f"dtheta_{b}"] for b in ("NearTwin", "FarTwin", "single_x0_0cm"))
     values["rotation_order"] = (float(far > near > 0 and near > single)
                                 if all(map(math.isfinite, (near, far, single))) else nan)
@@ -207,8 +215,8 @@ def score(ds: xr.Dataset, candidate: str) -> tuple[int, float]:
 
 def best_candidate(ds: xr.Dataset) -> str:
     """The candidate meeting most targets (ties: the smaller summed miss)."""
-    return max((str(c) for c in ds.candidate.values),
-               key=lambda c: (score(ds, c)[0], -score(ds, c)[1]))
+    scores = {str(c): score(ds, str(c)) for c in ds.candidate.values}
+    return max(scores, key=lambda c: (scores[c][0], -scores[c][1]))
 
 
 def _fmt(target: str, mean: float, std: float) -> str:

@@ -12,7 +12,6 @@ seeds, with the paper's single-intruder numbers (:data:`PAPER_TARGETS`) as targe
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Mapping
 from dataclasses import fields
 from pathlib import Path
@@ -21,20 +20,15 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from intruders.calibration import BARELY_M, TARGETS, TOLERANCE, final_values
 from intruders.files import load_dataset, write_text
 
-#: The paper's numbers (its Figs. 2, 4, 5 and the predecessor Díaz-Melián et al. 2020), m.
-#: "Barely any Δx" at x0 = 11.25 cm is a target of 0 with an absolute tolerance (below).
+#: The paper's single-intruder numbers (m), from the calibration's targets: one definition.
+#: "Barely any Δx" at x0 = 11.25 cm is a target of 0 with an absolute tolerance (BARELY_M).
 PAPER_TARGETS: dict[tuple[str, str], float] = {
-    ("single_x0_0cm", "dx"): 0.05,
-    ("single_x0_0cm", "dz"): -0.14,
-    ("single_x0_11.25cm", "dx"): 0.0,
-    ("single_x0_11.25cm", "dz"): -0.15,
-}
-#: relative tolerance of a target (the fidelity issue's ±30 %)
-TARGET_TOLERANCE = 0.30
-#: what "barely any Δx" allows, m (the claims report's threshold)
-BARELY_M = 0.01
+    (t.scenes[0], t.name.rsplit("_", 1)[1]): t.paper for t in TARGETS
+    if t.name.startswith("single_x0_") and t.name.endswith(("_dx", "_dz"))}
+TARGET_TOLERANCE = TOLERANCE
 
 QUANTITIES = {"dx": "final Δx", "dz": "final Δz", "dtheta": "final Δθ"}
 #: dataset variable of each quantity (SI unit in the name)
@@ -84,17 +78,6 @@ def base_value(model: Any, key: str) -> Any:
     if value is None and key in FALLBACK:
         return base_value(model, FALLBACK[key])
     return value
-
-
-def final_values(run: xr.Dataset) -> dict[str, float]:
-    """Final Δx, Δz (m) and Δθ (rad) of a run's first intruder (NaN unless the run is ok)."""
-    if run.attrs.get("status") != "ok" or run.sizes.get("time", 0) == 0:
-        return {q: math.nan for q in QUANTITIES}
-    last = run.isel(intruder=0, time=-1)
-    first = run.isel(intruder=0, time=0)
-    return {"dx": float(last.x_m - run.x0_m.isel(intruder=0)),
-            "dz": float(last.z_m - run.z0_m.isel(intruder=0)),
-            "dtheta": float(last.theta_rad - first.theta_rad)}
 
 
 def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping[str, tuple],
