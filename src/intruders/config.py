@@ -295,7 +295,7 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
     if sensitivity:
         sensitivity["seeds"] = list(parse_seeds(sensitivity.get("seeds", list(seeds))))
         wanted = sensitivity.get("scenes", [])
-        sensitivity["scenes"] = [s for entry in wanted for s in groups.get(entry, [entry])]
+        sensitivity["scenes"] = expand_entries(wanted, groups)
         for scene_name in sensitivity["scenes"]:
             if scene_name not in scenes:
                 raise ConfigError("sensitivity.scenes", scene_name, "names no scene in scenes")
@@ -306,20 +306,24 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
                  sensitivity, calibration)
 
 
+def expand_entries(entries: list[str], groups: dict[str, list[str]]) -> list[str]:
+    """Scene names of config entries: a scene group (``single``) stands for its scenes."""
+    return [scene for entry in entries for scene in groups.get(entry, [entry])]
+
+
 def _calibration(section: dict[str, Any], groups: dict[str, list[str]],
                  scenes: dict[str, Scene], models: dict[str, Model],
                  seeds: tuple[int, ...]) -> dict[str, Any]:
     """The calibration section resolved: each candidate's scenes (its own or the section's)."""
     if not section:
         return {}
-    expand = lambda names: [s for entry in names for s in groups.get(entry, [entry])]  # noqa: E731
-    wanted = expand(section.get("scenes", []))
+    wanted = expand_entries(section.get("scenes", []), groups)
     candidates: dict[str, list[str]] = {}
     for entry in section.get("candidates", []):
         name = entry.get("model")
         if name not in models:
             raise ConfigError("calibration.candidates.model", name, "names no model in models")
-        candidates[name] = expand(entry.get("scenes", wanted))
+        candidates[name] = expand_entries(entry.get("scenes", wanted), groups)
         for scene in candidates[name]:
             if scene not in scenes:
                 raise ConfigError("calibration.scenes", scene, "names no scene in scenes")
