@@ -2,9 +2,18 @@
 # DAG: prepare_bed -> relax (checkpoint) -> release -> aggregate -> figures.
 # Wildcards are exactly {model}, {scene}, {seed}; a bed depends on (model, seed) only.
 
+import sys
+
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
+sys.path.insert(0, f"{workflow.basedir}/src")
+from intruders.config import ConfigError, read_config_file  # noqa: E402
+
+try:  # a YAML error or an empty file, named with its file and line (Snakemake's says neither)
+    read_config_file(f"{workflow.basedir}/config.yaml")
+except ConfigError as error:
+    raise SystemExit(f"\n{error}\n")
 
 
 configfile: "config.yaml"

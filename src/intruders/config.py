@@ -15,8 +15,9 @@ from pathlib import Path
 from typing import Any
 
 from intruders.models import NORMAL_MODELS, Model, model_from_dict, resolve_model_dict
+from intruders.safety import ENGINE_SUFFIXES, MODEL_NAME, SCENE_NAME, name_problem, path_problem
 from intruders.scenes import Scene, expand_scenes, overlapping_pairs
-from intruders.stability import step_bounds
+from intruders.stability import StepRefused, check_time_step, step_bounds
 
 
 class ConfigError(ValueError):
@@ -25,6 +26,14 @@ class ConfigError(ValueError):
     def __init__(self, key: str, value: Any, reason: str) -> None:
         self.key, self.value, self.reason = key, value, reason
         super().__init__(f"config error: {key} = {value!r}: {reason}")
+
+
+class ConfigFileError(ConfigError):
+    """A config file that is not a YAML mapping: the message names the file and the line."""
+
+    def __init__(self, path: str | Path, where: str, reason: str) -> None:
+        self.key, self.value, self.reason = str(path), where, reason
+        ValueError.__init__(self, f"config error: {path}{', ' + where if where else ''}: {reason}")
 
 
 @dataclass(frozen=True)
@@ -102,6 +111,31 @@ class Study:
         return sorted(seeds)
 
 
+def read_config_file(path: str | Path) -> dict[str, Any]:
+    """A YAML config file as a dict, or :class:`ConfigError` naming the file and the line.
+
+    Snakemake's own loader says only "not valid JSON or YAML"; the Snakefile reads its
+    ``config.yaml`` through this first, so that a syntax error or an empty file is found with
+    where it is.
+    """
+    import yaml  # noqa: PLC0415  (the package's simulation side does not need it)
+
+    text = Path(path).read_text(encoding="utf-8")
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "somewhere"
+        problem = getattr(error, "problem", None) or str(error)
+        raise ConfigFileError(path, where, f"YAML syntax error: {problem}") from None
+    if data is None:
+        raise ConfigFileError(path, "", "the file is empty (a config maps keys to values)")
+    if not isinstance(data, dict):
+        raise ConfigFileError(path, "line 1", f"a config maps keys to values at its top level, "
+                              f"this file holds a {type(data).__name__}")
+    return data
+
+
 def parse_seeds(value: Any) -> tuple[int, ...]:
     """``seeds: N`` means 1..N; a list gives the seeds themselves.  All must be positive ints."""
     if isinstance(value, bool):
@@ -127,8 +161,10 @@ def _positive(key: str, value: Any) -> None:
         raise ConfigError(key, value, "must be finite")
 
 
-def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None) -> None:
-    """Semantic checks of one model; ``installed`` are the engine's styles (None skips)."""
+def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None,
+                step_set_by: tuple[str, Any] | None = None) -> None:
+    """Semantic checks of one model; ``installed`` are the engine's styles (None skips);
+    ``step_set_by`` is the (key, value) that set the step, where not ``time_step_s`` itself."""
     key = f"models.{model.name}"
     if model.dimension not in (2, 3):
         raise ConfigError(f"{key}.dimension", model.dimension, "must be 2 or 3")
@@ -160,6 +196,15 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
     if model.contact.normal_model not in NORMAL_MODELS:
         raise ConfigError(f"{key}.contact.normal_model", model.contact.normal_model,
                           f"unknown normal contact model (known: {NORMAL_MODELS})")
+    if model.engine.suffix is not None and model.engine.suffix not in ENGINE_SUFFIXES:
+        raise ConfigError(f"{key}.engine.suffix", model.engine.suffix,
+                          f"must be one of {ENGINE_SUFFIXES} or null")
+    _check_cross_keys(model)
+    try:
+        check_time_step(model)  # the very check every job runs first: here it stops `-n` too
+    except StepRefused as refused:
+        where, value = step_set_by or ("time_step_s", model.time_step_s)
+        raise ConfigError(f"{key}.{where}", value, str(refused).partition(": ")[2]) from None
     if installed is not None:
         from intruders.lammps_input import required_styles  # noqa: PLC0415
 
@@ -170,6 +215,96 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
                 raise ConfigError(f"{key}.{culprit}", value,
                                   f"needs {category} style '{style}', which the installed "
                                   "LAMMPS lacks")
+
+
+def _check_cross_keys(model: Model) -> None:
+    """Rules between keys of one model: the run's times, the grains against the container."""
+    key = f"models.{model.name}"
+    r, b, c = model.release, model.bed, model.container
+    # the rest rule's times matter only where the rule is on
+    timed = ("sample_interval_s", "t_min_s", "rest_hold_s") if r.stop_at_rest else (
+        "sample_interval_s",)
+    for name in timed:
+        if getattr(r, name) > r.t_max_s:
+            raise ConfigError(f"{key}.release.{name}", getattr(r, name),
+                              f"exceeds release.t_max_s = {r.t_max_s}")
+    if r.movie_interval_s is not None and r.movie_interval_s > r.t_max_s:
+        raise ConfigError(f"{key}.release.movie_interval_s", r.movie_interval_s,
+                          f"exceeds release.t_max_s = {r.t_max_s}")
+    if not 0.0 < r.max_overlap_fraction <= 1.0:
+        raise ConfigError(f"{key}.release.max_overlap_fraction", r.max_overlap_fraction,
+                          "must lie in (0, 1]")
+    if 2 * b.radius_max_m >= c.width_m:
+        raise ConfigError(f"{key}.bed.radius_max_m", b.radius_max_m,
+                          f"a grain must fit in the container's width ({c.width_m} m)")
+    if model.dimension == 3 and 2 * b.radius_max_m >= c.thickness_m:
+        raise ConfigError(f"{key}.bed.radius_max_m", b.radius_max_m,
+                          f"a grain must fit between the plates ({c.thickness_m} m apart)")
+
+
+def check_snapshot_times(name: str, data: dict[str, Any], model: Model) -> None:
+    """Snapshot times a model sets itself must lie within its run (the defaults, the paper's
+    0-0.62 s, are taken where the run reaches them)."""
+    times = (data.get("release") or {}).get("snapshot_times_s")
+    for t in times or ():
+        if not 0.0 <= t <= model.release.t_max_s:
+            raise ConfigError(f"models.{name}.release.snapshot_times_s", t,
+                              f"must lie within the run, 0 to release.t_max_s = "
+                              f"{model.release.t_max_s}")
+
+
+def check_config_values(config: dict[str, Any]) -> None:
+    """Before anything is resolved: every number finite, every name a name, every path safe.
+
+    JSON-schema bounds let NaN through (every comparison with NaN is false), and a name or path
+    from config reaches folder names and LAMMPS commands (:mod:`intruders.safety`).
+    """
+    _check_finite("", config)
+    for name, spec in (config.get("models") or {}).items():
+        _check_name(f"models.{name}", name, MODEL_NAME)
+        for ref in ("extends", "bed_from"):
+            if isinstance(spec, dict) and spec.get(ref) is not None:
+                _check_name(f"models.{name}.{ref}", spec[ref], MODEL_NAME)
+    for name, spec in (config.get("scenes") or {}).items():
+        _check_name(f"scenes.{name}", name, SCENE_NAME)
+        labels = spec.get("labels") if isinstance(spec, dict) else None
+        for label in labels or []:
+            _check_name(f"scenes.{name}.labels", label, SCENE_NAME)
+        if labels and len(set(labels)) != len(labels):
+            raise ConfigError(f"scenes.{name}.labels", labels, "labels must be distinct")
+        for k, member in enumerate((spec or {}).get("intruders") or []):
+            if isinstance(member, dict) and "label" in member:
+                _check_name(f"scenes.{name}.intruders[{k}].label", member["label"], SCENE_NAME)
+    if "results_dir" in config:
+        why = path_problem(config["results_dir"])
+        if why:
+            raise ConfigError("results_dir", config["results_dir"], why)
+    ladder = config.get("ladder") or {}
+    paths = {f"ladder.{k}": ladder[k] for k in ("reference_dataset", "table") if k in ladder}
+    paths |= {f"ladder.committed_datasets.{m}": v
+              for m, v in (ladder.get("committed_datasets") or {}).items()}
+    for where, value in paths.items():
+        why = path_problem(value)
+        if why:
+            raise ConfigError(where, value, why)
+
+
+def _check_name(key: str, value: Any, pattern: Any) -> None:
+    why = name_problem(value, pattern)
+    if why:
+        raise ConfigError(key, value, why)
+
+
+def _check_finite(key: str, value: Any) -> None:
+    """NaN or infinity anywhere in the config stops it, with the dotted key."""
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ConfigError(key or "config", value, "must be a finite number")
+    if isinstance(value, dict):
+        for name, item in value.items():
+            _check_finite(f"{key}.{name}" if key else str(name), item)
+    elif isinstance(value, list):
+        for index, item in enumerate(value):
+            _check_finite(f"{key}[{index}]", item)
 
 
 def check_scene(scene: Scene, model: Model) -> None:
@@ -213,6 +348,7 @@ def check_scene(scene: Scene, model: Model) -> None:
 
 def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
     """Resolve and check the whole configuration; raise :class:`ConfigError` on the first fault."""
+    check_config_values(config)
     seeds = parse_seeds(config.get("seeds", 1))
     raw_models: dict[str, dict[str, Any]] = config.get("models", {})
     models: dict[str, Model] = {}
@@ -232,9 +368,12 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
                               str(cycle)) from None
         models[name] = model_from_dict(name, data)
         if "steps_per_contact" in data:
+            _positive(f"models.{name}.steps_per_contact", data["steps_per_contact"])
             models[name] = replace(models[name], time_step_s=step_bounds(
                 models[name]).limiting_time_s / float(data["steps_per_contact"]))
-        check_model(models[name], installed)
+        check_model(models[name], installed, ("steps_per_contact", data["steps_per_contact"])
+                    if "steps_per_contact" in data else None)
+        check_snapshot_times(name, data, models[name])
     sensitivity = _sensitivity_points(config.get("sensitivity") or {}, raw_models, models,
                                       installed)
     for name, model in models.items():
@@ -256,6 +395,10 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
             raise ConfigError(f"scenes.{name}.kind", spec.get("kind"), str(err)) from None
         groups[name] = [scene.name for scene in expanded]
         for scene in expanded:
+            _check_name(f"scenes.{name}", scene.name, SCENE_NAME)
+            if scene.name in scenes:
+                raise ConfigError(f"scenes.{name}", scene.name,
+                                  "this scene name is made by another scene entry too")
             scenes[scene.name] = scene
     study = config.get("study", {})
     study_models = tuple(study.get("models", list(models)))

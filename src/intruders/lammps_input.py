@@ -17,6 +17,7 @@ import numpy as np
 
 from intruders.clumps import cylinder_clump
 from intruders.models import GRAVITY_M_S2, Model
+from intruders.safety import ENGINE_SUFFIXES, UnsafeTextError, lammps_path
 
 GRAIN_TYPE = 1
 INTRUDER_TYPE = 2
@@ -25,6 +26,8 @@ INTRUDER_TYPE = 2
 def _styled(model: Model, style: str) -> str:
     """Append the model's accelerator suffix (e.g. ``/omp``) to a style where asked."""
     suffix = model.engine.suffix
+    if suffix and suffix not in ENGINE_SUFFIXES:
+        raise UnsafeTextError(f"engine suffix {suffix!r} is none of {ENGINE_SUFFIXES}")
     return f"{style}/{suffix}" if suffix else style
 
 
@@ -116,20 +119,20 @@ def box_commands(model: Model) -> list[str]:
 
 def read_bed_commands(model: Model, data_path: str) -> list[str]:
     """Load a bed written by :func:`write_bed_commands` (a portable LAMMPS data file)."""
-    return preamble_commands(model) + [f"read_data {data_path}"]
+    return preamble_commands(model) + [f"read_data {lammps_path(data_path)}"]
 
 
 def read_restart_commands(restart_path: str) -> list[str]:
     """Load a restart written by ``write_restart``: box, atoms, groups, pair coefficients and
     per-atom contact history come from the file.  ``newton`` does not (the input script's
     setting wins, and its default is on), so it is set as every stage sets it."""
-    return ["newton off", f"read_restart {restart_path}"]
+    return ["newton off", f"read_restart {lammps_path(restart_path)}"]
 
 
 def write_bed_commands(data_path: str) -> list[str]:
     """Save the bed as a LAMMPS data file: text, portable across LAMMPS versions, and unlike a
     restart it lets later stages ``create_atoms`` (restarts carry per-atom contact history)."""
-    return [f"write_data {data_path} nocoeff nofix"]
+    return [f"write_data {lammps_path(data_path)} nocoeff nofix"]
 
 
 def interaction_commands(model: Model, width_m: float | None = None) -> list[str]:
@@ -296,6 +299,30 @@ def intruder_observer_commands(model: Model, count: int) -> list[str]:
     return commands
 
 
+#: how often (steps) the guard looks; at the steps used here (0.3-6 us) an intruder falling at
+#: 3 m/s moves under 0.4 mm between looks, far less than any bottom gap (6.5 mm by default)
+GUARD_EVERY_STEPS = 20
+
+
+def guard_commands(model: Model, radii: Sequence[float], width_m: float) -> list[str]:
+    """Stop the run (``fix halt ... error continue``) as soon as an intruder's lowest point is
+    within ``release.bottom_gap_m`` of the floor or its centre leaves the cell [0, ``width_m``].
+
+    The same quantities the sampling checks (:mod:`intruders.release`), from the same variables
+    ``ix_k``, ``iz_k``, but looked at every :data:`GUARD_EVERY_STEPS` steps instead of only at
+    samples: a run cannot report ``ok`` after driving an intruder into the floor between two
+    samples.  The next sample is taken where the guard stopped, and classifies the run.
+    """
+    gap = model.release.bottom_gap_m
+    terms = []
+    for k, radius in enumerate(radii):
+        if gap is not None:
+            terms.append(f"(v_iz_{k}-{radius:.9g} < {gap:.9g})")
+        terms += [f"(v_ix_{k} < 0)", f"(v_ix_{k} > {width_m:.9g})"]
+    return [f'variable guard equal "{" || ".join(terms)}"',
+            f"fix guard all halt {GUARD_EVERY_STEPS} v_guard > 0.5 error continue message no"]
+
+
 def rigid_bodies(model: Model, count: int, glued: bool) -> list[list[int]]:
     """Which intruders form each rigid body: all in one when ``glued`` (the rigid twin); in 3D
     each clump is its own body otherwise; 2D disks need none."""
@@ -326,7 +353,7 @@ def rigid_body_commands(model: Model, infile_path: str, bodies: Sequence[Sequenc
         "unfix integrate",
         f"fix integrate free {_styled(model, 'nve/sphere')}{disc}",
         f"fix rigid_body intruders rigid group {len(groups)} {' '.join(groups)} "
-        f"infile {infile_path}",
+        f"infile {lammps_path(infile_path)}",
     ]
     if model.dimension == 2:
         commands += ["unfix planar", "fix planar all enforce2d"]
@@ -389,11 +416,12 @@ def run_command(steps: int, first: bool) -> str:
 def dump_commands(path: str, every_steps: int) -> list[str]:
     """A LAMMPS text dump of all particles every few steps (OVITO opens it)."""
     return [
-        f"dump movie all custom {every_steps} {path} id type x y z radius vx vy vz",
+        f"dump movie all custom {every_steps} {lammps_path(path)} id type x y z radius vx vy vz",
         "dump_modify movie sort id",
     ]
 
 
 def snapshot_commands(path: str) -> list[str]:
     """One LAMMPS text dump of all particles now (id, type, position, radius, velocity)."""
-    return [f"write_dump all custom {path} id type x y z radius vx vy vz modify sort id"]
+    return [f"write_dump all custom {lammps_path(path)} id type x y z radius vx vy vz "
+            "modify sort id"]

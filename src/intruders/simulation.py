@@ -17,6 +17,7 @@ import numpy as np
 from intruders import parallel
 from intruders.engine import open_lammps
 from intruders.lammps_input import run_command
+from intruders.safety import check_command, lammps_path
 
 
 @dataclass
@@ -40,7 +41,7 @@ class Simulation:
         self._script = self.log_path.with_suffix(".in") if self.log_path else None
         if append and self.log_path is not None:
             self.lmp: Any = open_lammps(None)
-            self.lmp.command(f"log {self.log_path} append")
+            self.lmp.command(f"log {lammps_path(self.log_path)} append")
         else:
             self.lmp = open_lammps(self.log_path)
         self.engine_cpu_s = 0.0
@@ -52,25 +53,37 @@ class Simulation:
             self._script.write_text("")
 
     def commands(self, commands: list[str]) -> None:
-        """Execute commands in order (and record them)."""
+        """Execute commands in order (and record them).
+
+        Each is checked to be one line and handed to LAMMPS on its own (``command``, never
+        ``commands_list``, which splits a string at embedded newlines): one string can never
+        become two commands (:mod:`intruders.safety`).
+        """
+        for command in commands:
+            check_command(command)
         if self._script:
             with self._script.open("a") as handle:
                 handle.write("\n".join(commands) + "\n")
         start = time.process_time()
-        self.lmp.commands_list(commands)
+        for command in commands:
+            self.lmp.command(command)
         self.engine_cpu_s += time.process_time() - start
 
-    def run(self, steps: int) -> None:
-        """Advance ``steps`` time steps; the first call does the full setup."""
+    def run(self, steps: int) -> int:
+        """Advance ``steps`` time steps (the first call does the full setup); return how many
+        were run: fewer when a ``fix halt`` guard stopped the run early."""
+        before = self.timestep
         self.commands([run_command(steps, first=not self._has_run)])
         self._has_run = True
-        self.steps_run += steps
+        advanced = self.timestep - before
+        self.steps_run += advanced
+        return advanced
 
     def write_restart(self, path: str | Path) -> None:
         """A LAMMPS restart file of the current state (kept out of the replayable input: it is
         bookkeeping, and between runs it leaves the trajectory bit-identical, as measured)."""
         start = time.process_time()
-        self.lmp.command(f"write_restart {path}")
+        self.lmp.command(f"write_restart {lammps_path(path)}")
         self.engine_cpu_s += time.process_time() - start
 
     def note(self, text: str) -> None:
@@ -81,7 +94,8 @@ class Simulation:
         if self._script:
             with self._script.open("a") as handle:
                 handle.write(f"# {text}\n")
-        self.lmp.command(f'print """{text}"""')
+        quoted = text.replace('"', "'")  # a quote in a note cannot close the print's quotes
+        self.lmp.command(check_command(f'print """{quoted}"""'))
 
     def forces(self) -> dict[str, np.ndarray]:
         """Force and torque on every atom, by id: what the next step's first half-kick uses and a
