@@ -32,16 +32,14 @@ models:
               friction: 0.5, wall_friction: 0.5, rolling_friction: 1.0,
               rolling_stiffness_N_m: 1.0e+4, rolling_damping_N_s_m: 0.0}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
-    # at rest: every intruder slower than 1 cm/s (centre speed + |omega| R) for 50 ms after 0.2 s;
-    # resting intruders in a 2D bed still jitter at a few mm/s, so 2 mm/s was never reached.
-    # 0.625 s covers the paper's last snapshot (0.620 s).  The cell is cut 17.5 cm beyond the
+    # at rest (after 0.2 s): every intruder within 0.5 mm of where it is, centre and rim, over
+    # the last 0.1 s (the defaults; intruders.rest).  0.625 s covers the paper's last snapshot (0.620 s).  The cell is cut 17.5 cm beyond the
     # scene's farthest intruder (the 25 cm ladder cell for a single at the wall): only the
     # horizontal quartet needs the whole 47.5 cm.  An intruder whose lowest point comes within one
     # largest grain diameter (6.5 mm) of the floor has reached the bottom (the 4x drop does, as
     # in the paper): the run stops there, ok.
-    release: {t_max_s: 0.625, sample_interval_s: 1.0e-3, stop_at_rest: true,
-              rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2, cut_beyond_m: 0.175,
-              bottom_gap_m: 0.0065}
+    release: {t_max_s: 0.625, sample_interval_s: 1.0e-3, stop_at_rest: true, t_min_s: 0.2,
+              cut_beyond_m: 0.175, bottom_gap_m: 0.0065}
 
   # The default: the calibrated physics (grain friction 0.8, rolling resistance 2.0: see
   # `calibration`) at the cheap numerics of `2d` (E = 50 MPa, 12 steps per contact), released in
@@ -181,8 +179,7 @@ models:
     contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
               friction: 0.5, wall_friction: 0.5}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
-    release: {t_max_s: 0.5, sample_interval_s: 1.0e-3, stop_at_rest: true,
-              rest_speed_m_s: 1.0e-2, rest_hold_s: 0.05, t_min_s: 0.2}
+    release: {t_max_s: 0.5, sample_interval_s: 1.0e-3, stop_at_rest: true, t_min_s: 0.2}
     shell: {lattice_spacing_m: 0.0015}
   # The slab with grains twice as large (radius 2-6.5 mm, ~8x fewer) and 3 mm clump spheres:
   # the cheapest 3D rung (estimated 430 CPU s per release; a bed took over 15 CPU min).

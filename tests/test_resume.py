@@ -70,7 +70,9 @@ def test_a_killed_release_resumes_from_its_restart(tiny_results, tmp_path, root,
     resumed = load_dataset(target)
     assert np.array_equal(reference.time, resumed.time)
     for key, value in reference.attrs.items():
-        if key not in ("cpu_s", "engine_cpu_s", "max_overlap_fraction"):
+        # the deepest overlap and the last 0.1 s of motion are measured on the trajectory,
+        # which after the resume drifts by chaos (below CHAOS_M, checked below)
+        if key not in ("cpu_s", "engine_cpu_s", "max_overlap_fraction", "trailing_motion_m"):
             assert np.all(resumed.attrs[key] == value), key
     t = reference.time.values
     before = t <= resumed_at + 1e-9

@@ -1,8 +1,9 @@
 """All runs of a model in one xarray Dataset with dims (scene, seed, intruder, time).
 
-Runs end at different times (the stop-at-rest rule): a run that stopped because its intruders were
-at rest is held at its final state up to the longest run (they are at rest, so this is what a
-longer run would record); a failed run is padded with NaN and its ``status`` says why.
+Runs end at different times (the stop-at-rest rule): the positions of a run that ended ok (at
+rest, at the bottom, or at t_max) are held at their final values up to the longest run, its
+velocities are NaN after its end (``run_end_time_s``; ``run_at_rest`` says whether it ended at
+rest); a failed run is padded with NaN and its ``status`` says why.
 Derived: displacements from the start (dx, dz, dtheta), the common centre of mass of each scene's
 intruders, and ensemble mean and standard deviation over seeds (NaN-aware).
 """
@@ -19,9 +20,14 @@ from intruders.files import load_dataset
 from intruders.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
-                     "config_hash", "surface_height_m", "cell_width_m", "step_verdict")
+                     "config_hash", "surface_height_m", "cell_width_m", "step_verdict",
+                     "at_rest", "trailing_motion_m")
 NUMERIC_RUN_ATTRS = ("cpu_s", "engine_cpu_s", "steps", "particles", "surface_height_m",
-                     "cell_width_m")
+                     "cell_width_m", "at_rest", "trailing_motion_m")
+
+
+#: what is held at its last value after an ok run's end (positions); the rest is NaN there
+HELD_VARIABLES = ("x_m", "z_m", "theta_rad")
 
 
 def _pad(values: np.ndarray, length: int, hold: bool) -> np.ndarray:
@@ -53,6 +59,7 @@ def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
     z0 = np.full(shape[:3], np.nan)
     mass = np.full(shape[:3], np.nan)
     labels = np.full((len(scenes), n_intruders), "", dtype=object)
+    end_time = np.full(shape[:2], np.nan)
     per_run: dict[str, np.ndarray] = {k: np.full(shape[:2], np.nan, dtype=object)
                                       for k in RUN_ATTRS_PER_RUN}
     for run in runs:
@@ -60,7 +67,11 @@ def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
         n = run.sizes["intruder"]
         hold = run.attrs.get("status") == "ok"
         for name in VARIABLES:
-            data[name][i, j, :n] = _pad(run[name].values, len(time), hold)
+            # after a run's end its positions are held (an ok run ended at rest, at the bottom
+            # or at t_max), its velocities are missing: nothing moves on as if still moving
+            held = hold and name in HELD_VARIABLES
+            data[name][i, j, :n] = _pad(run[name].values, len(time), held)
+        end_time[i, j] = float(run["time"].values[-1]) if run.sizes["time"] else np.nan
         x0[i, j, :n], z0[i, j, :n] = run["x0_m"].values, run["z0_m"].values
         mass[i, j, :n] = run["mass_kg"].values
         labels[i, :n] = run["intruder"].values
@@ -93,6 +104,9 @@ def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
             ds[f"run_{key}"] = (("scene", "seed"), values.astype(float))
         else:
             ds[f"run_{key}"] = (("scene", "seed"), values.astype(str))
+    ds["run_end_time_s"] = (("scene", "seed"), end_time, {
+        "units": "s", "long_name": "time of the run's last sample: later positions are held "
+        "at their last value (ok runs), later velocities are NaN"})
     ds["run_cpu_s"].attrs.update(units="s", long_name="CPU seconds of the release run")
     ds["run_cell_width_m"].attrs.update(units="m", long_name="width of the cell the run used "
                                         "(the container, or its cut at release)")

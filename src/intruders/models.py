@@ -126,9 +126,14 @@ class Release:
 
     t_max_s: float = 0.8
     sample_interval_s: float = 1.0e-3
+    #: stop once the intruders are at rest (after ``t_min_s``): every intruder's centre and rim
+    #: stayed within ``rest_displacement_m`` of where they are now over the trailing
+    #: ``rest_hold_s`` (:mod:`intruders.rest`).  0.5 mm over 0.1 s is a mean drift below 5 mm/s,
+    #: half the smallest grain radius of the paper's beds; resting intruders jitter by far less.
+    #: A run capped at ``t_max_s`` records whether it was at rest then (``at_rest``).
     stop_at_rest: bool = True
-    rest_speed_m_s: float = 2.0e-3
-    rest_hold_s: float = 0.05
+    rest_displacement_m: float = 5.0e-4
+    rest_hold_s: float = 0.1
     t_min_s: float = 0.2
     max_overlap_fraction: float = 0.25
     snapshot_times_s: tuple[float, ...] = (0.0, 0.208, 0.416, 0.620)

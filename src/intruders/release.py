@@ -13,6 +13,7 @@ the newest.  What a resumed run reproduces, and why not bit for bit: ``docs/rest
 
 from __future__ import annotations
 
+import bisect
 import os
 import time
 from dataclasses import asdict, dataclass, field
@@ -21,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from intruders import parallel
+from intruders import parallel, rest
 from intruders import status as run_status
 from intruders.bed import surface_height_m
 from intruders.files import check_data_file
@@ -30,6 +31,7 @@ from intruders.lammps_input import (
     clockwise_sign,
     delete_commands,
     dump_commands,
+    guard_commands,
     interaction_commands,
     intruder_commands,
     intruder_observer_commands,
@@ -144,6 +146,7 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene, rigid_file: Pat
             rigid_file.write_text(rigid_body_infile(model, bodies, centers, radii, masses,
                                                     lengths))
         sim.commands(rigid_body_commands(model, str(rigid_file), bodies))
+    sim.commands(guard_commands(model, radii, width_m))
     return Placement(surface, centers, radii, len(doomed), first_id, len(cut))
 
 
@@ -158,7 +161,6 @@ class ReleaseState:
     steps: int = 0  # since the release
     samples: Samples = field(default_factory=Samples)
     run: run_status.RunState = field(default_factory=run_status.RunState)
-    rest_since: float | None = None
     max_overlap: float = 0.0
     next_restart: int = 0  # step (since release) at or after which the next restart is due
     #: theta's running spin sum (rad/s, one term per step) is ``spin_offset`` plus the running
@@ -209,6 +211,7 @@ def _resume(sim: Simulation, model: Model, scene: Scene, width: float,
     bodies = rigid_bodies(model, n, scene.rigid)
     if bodies:
         sim.commands(rigid_body_commands(model, str(checkpoint.rigid_file), bodies))
+    sim.commands(guard_commands(model, state.placed.radii, width))
     sim.setup_from_restart(checkpoint.forces(), disc=model.dimension == 2)
     # the new mean_spin has counted the restart step at setup, which the saved sum has already
     state.spin_offset = (np.array(state.spin_offset) - sim.fix_values("mean_spin", n)).tolist()
@@ -287,17 +290,19 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 state.next_restart = state.steps + restart_every
                 store.save(sim, state.steps, _saved(state, sim, cpu_start))
             try:
-                sim.run(steps_per_sample)
+                # fewer steps when the guard (lammps_input.guard_commands) saw an intruder reach
+                # the bottom or leave the cell: the next sample is taken right there
+                state.steps += sim.run(steps_per_sample)
             except Exception as error:  # LAMMPS stops on non-numeric coordinates and the like
                 t = state.steps * model.time_step_s
                 state.run.fail("unstable", f"LAMMPS stopped at t = {t:.4g} s: {error}")
                 break
-            state.steps += steps_per_sample
         engine_cpu = state.engine_cpu_s + parallel.total(sim.engine_cpu_s)
         steps = sim.steps_run
         natoms = sim.natoms
     arrays = state.samples.as_arrays(n)
     placed = state.placed
+    motion = _trailing_motion(state, rel.rest_hold_s)
     attrs = {
         "scene": scene.name, "model": model.name, "seed": seed, "status": state.run.status,
         "status_detail": state.run.detail, "stop_reason": state.run.stop_reason,
@@ -309,7 +314,11 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         "surface_height_m": placed.surface_m,
         "rigid": int(scene.rigid), "max_overlap_fraction": state.max_overlap,
         "contact_time_s": bounds.contact_time_s, "rayleigh_time_s": bounds.rayleigh_time_s,
-        "step_verdict": bounds.verdict, **(extra_attrs or {}),
+        "step_verdict": bounds.verdict,
+        # "final" means at rest: whether the intruders were, by the release's rest rule, when
+        # the run ended (a run capped at t_max while moving is kept for its time series only)
+        "at_rest": int(rest.at_rest(motion, rel.rest_displacement_m)),
+        "trailing_motion_m": motion, **(extra_attrs or {}),
     }
     ds = run_dataset(np.array(state.samples.time_s), scene.labels, arrays,
                      x0_m=np.array([c[0] for c in centers]),
@@ -335,6 +344,18 @@ def _saved(state: ReleaseState, sim: Simulation, cpu_start: float) -> dict[str, 
                 engine_cpu_s=state.engine_cpu_s + parallel.total(sim.engine_cpu_s),
                 cpu_s=state.cpu_s + parallel.total(time.process_time() - cpu_start))
     return data
+
+
+def _trailing_motion(state: ReleaseState, hold_s: float) -> float:
+    """The intruders' largest excursion over the trailing window (:mod:`intruders.rest`)."""
+    times = state.samples.time_s
+    if not times:
+        return float("nan")
+    # the window's samples only (and one before it), not the whole record at every sample
+    first = max(0, bisect.bisect_left(times, times[-1] - hold_s - 1e-12) - 1)
+    values = {k: np.array(state.samples.values[k][first:]) for k in ("x_m", "z_m", "theta_rad")}
+    return rest.trailing_motion_m(np.array(times[first:]), values["x_m"], values["z_m"],
+                                  values["theta_rad"], np.array(state.placed.radii), hold_s)
 
 
 def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str, list[str]],
@@ -380,16 +401,16 @@ def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str,
     if verdict is not None:
         state.run.fail(*verdict)
         return True
-    speed = np.max(np.hypot(vel[:, 0], vel[:, 1]) + np.abs(omega_cw) * np.array(radii))
-    if rel.stop_at_rest and t >= rel.t_min_s and speed < rel.rest_speed_m_s:
-        state.rest_since = t if state.rest_since is None else state.rest_since
-        if t - state.rest_since >= rel.rest_hold_s:
-            state.run.stop_reason = "rest"
-            return True
-    else:
-        state.rest_since = None
+    resting = rest.at_rest(_trailing_motion(state, rel.rest_hold_s), rel.rest_displacement_m)
+    if rel.stop_at_rest and t >= rel.t_min_s and resting:
+        state.run.stop_reason = "rest"
+        return True
     if t >= rel.t_max_s - 1e-12:
         state.run.stop_reason = "t_max"
+        if not resting:
+            state.run.detail = (f"still moving at t_max = {rel.t_max_s:g} s (by more than "
+                                f"{rel.rest_displacement_m:g} m over the last "
+                                f"{rel.rest_hold_s:g} s: trailing_motion_m)")
         return True
     cpu = state.cpu_s + time.process_time() - cpu_start
     if rel.max_cpu_s is not None and parallel.any_rank(cpu > rel.max_cpu_s):

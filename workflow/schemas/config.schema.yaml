@@ -175,7 +175,7 @@ properties:
             t_max_s: {$ref: "#/definitions/positive"}
             sample_interval_s: {$ref: "#/definitions/positive"}
             stop_at_rest: {type: boolean}
-            rest_speed_m_s: {$ref: "#/definitions/positive"}
+            rest_displacement_m: {$ref: "#/definitions/positive"}
             rest_hold_s: {$ref: "#/definitions/positive"}
             t_min_s: {type: number, minimum: 0}
             max_overlap_fraction: {type: number, exclusiveMinimum: 0}
