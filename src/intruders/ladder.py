@@ -21,6 +21,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.files import write_text
+from intruders.statistics import hold_interp, nrmse, nrmse_interval
 
 QUANTITIES = ("dx", "dz", "dtheta")
 VARIABLE = {"dx": "dx_m", "dz": "dz_m", "dtheta": "dtheta_rad"}
@@ -41,11 +42,12 @@ def _ensemble(ds: xr.Dataset, scene: str, quantity: str) -> tuple[xr.DataArray, 
     return sub.mean("seed"), sub.std("seed", ddof=1)
 
 
-def _on_grid(curve: xr.DataArray, time: np.ndarray) -> np.ndarray:
-    """Curve values at ``time``; past the curve's end its last value is held (runs at rest)."""
-    values = curve.values
-    t = curve.time.values
-    return np.stack([np.interp(time, t, v) for v in values])
+def _seed_curves(ds: xr.Dataset, scene: str, quantity: str) -> xr.DataArray:
+    """(seed, intruder, time) of a quantity over the scene's intruders, NaN where a run failed."""
+    sub = ds[VARIABLE[quantity]].sel(scene=scene)
+    sub = sub.where(ds.run_status.sel(scene=scene) == "ok")
+    n = int((ds.intruder_label.sel(scene=scene) != "").sum())
+    return sub.isel(intruder=slice(0, n)).transpose("seed", "intruder", "time")
 
 
 def scene_error(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
@@ -55,20 +57,30 @@ def scene_error(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
     mod_mean, _ = _ensemble(model_ds, scene, quantity)
     time = ref_mean.time.values
     ref = ref_mean.values
-    mod = _on_grid(mod_mean, time)
-    errors, floors = [], []
+    mod = hold_interp(mod_mean.values, mod_mean.time.values, time)
     n_seeds = int((reference_ds.run_status.sel(scene=scene) == "ok").sum())
     if not (model_ds.run_status.sel(scene=scene) == "ok").any():
         return float("nan"), float("nan")  # every run failed: no error, the status says why
+    floors = []
     for k in range(ref.shape[0]):
         scale = np.nanmax(np.abs(ref[k]))
-        if not np.isfinite(scale) or scale == 0:
-            continue
-        errors.append(np.sqrt(np.nanmean((mod[k] - ref[k]) ** 2)) / scale)
-        floors.append(np.sqrt(np.nanmean(ref_std.values[k] ** 2) * 2 / max(n_seeds, 1)) / scale)
-    if not errors:
+        if np.isfinite(scale) and scale != 0:
+            floors.append(np.sqrt(np.nanmean(ref_std.values[k] ** 2) * 2 / max(n_seeds, 1))
+                          / scale)
+    if not floors:
         return float("nan"), float("nan")
-    return float(np.mean(errors)), float(np.mean(floors))
+    return nrmse(mod, ref), float(np.mean(floors))
+
+
+def scene_error_interval(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
+                         quantity: str, resamples: int = 2000) -> tuple[float, float, float]:
+    """(nRMSE, bootstrap 90 % low, high) of one scene and quantity; seeds drawn jointly where the
+    model ran on the reference's beds (the same seeds: the rungs reuse its beds)."""
+    model = _seed_curves(model_ds, scene, quantity)
+    reference = _seed_curves(reference_ds, scene, quantity)
+    paired = list(model.seed.values) == list(reference.seed.values)
+    return nrmse_interval(model.values, model.time.values, reference.values,
+                          reference.time.values, paired, resamples)
 
 
 def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,

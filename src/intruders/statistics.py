@@ -1,0 +1,216 @@
+"""Uncertainty as data: seed means with their interval, paired differences, a bootstrap nRMSE,
+and the one rule that turns an interval and a band into a verdict.
+
+Seeds are the replicates: each seed pours its own bed, and every scene of a model releases on
+that seed's bed, so two scenes (or two models on shared beds) are compared seed by seed
+(:func:`paired_difference`), which removes the bed's share of the scatter.  Intervals are 90 %
+(:data:`LEVEL`) two-sided Student-t intervals of the mean (spread: seed std with ddof 1); the
+t quantiles are tabulated (:data:`T_95`) so nothing beyond numpy is needed.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+#: two-sided confidence level of every interval
+LEVEL = 0.90
+#: Student-t 0.95 quantiles (two-sided 90 %) by degrees of freedom; beyond 30 interpolated in
+#: 1/df towards the normal 1.644854
+T_95: dict[int, float] = {
+    1: 6.313752, 2: 2.919986, 3: 2.353363, 4: 2.131847, 5: 2.015048, 6: 1.943180,
+    7: 1.894579, 8: 1.859548, 9: 1.833113, 10: 1.812461, 11: 1.795885, 12: 1.782288,
+    13: 1.770933, 14: 1.761310, 15: 1.753050, 16: 1.745884, 17: 1.739607, 18: 1.734064,
+    19: 1.729133, 20: 1.724718, 21: 1.720743, 22: 1.717144, 23: 1.713872, 24: 1.710882,
+    25: 1.708141, 26: 1.705618, 27: 1.703288, 28: 1.701131, 29: 1.699127, 30: 1.697261,
+    40: 1.683851, 60: 1.670649, 120: 1.657651}
+Z_95 = 1.644854
+
+AGREES, DISAGREES, INCONCLUSIVE = "agrees", "disagrees", "inconclusive"
+NOT_MEASURED, NOT_COMPARABLE = "not measured", "not comparable"
+#: a qualitative "greater than zero" / "less than zero" as a band
+POSITIVE: tuple[float, float] = (0.0, math.inf)
+NEGATIVE: tuple[float, float] = (-math.inf, 0.0)
+
+
+def t_quantile(df: int) -> float:
+    """The 0.95 quantile of Student's t with ``df`` degrees of freedom (df >= 1)."""
+    if df < 1:
+        raise ValueError(f"a t interval needs at least 1 degree of freedom, not {df}")
+    if df in T_95:
+        return T_95[df]
+    known = sorted(T_95) + [math.inf]
+    upper = next(k for k in known if k > df)
+    lower = max(k for k in known if k < df)
+    t_low, t_up = T_95[lower], T_95.get(upper, Z_95)
+    w = (1 / lower - 1 / df) / (1 / lower - (0.0 if math.isinf(upper) else 1 / upper))
+    return t_low + w * (t_up - t_low)
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A seed mean with its spread and 90 % interval (NaN bounds: fewer than two seeds)."""
+
+    mean: float
+    std: float
+    n: int
+    low: float
+    high: float
+
+    @property
+    def has_interval(self) -> bool:
+        return math.isfinite(self.low) and math.isfinite(self.high)
+
+    def text(self, scale: float = 1.0, unit: str = "", digits: int = 2) -> str:
+        """"3.20 ± 0.51 cm [2.34, 4.06]" (mean ± seed std [90 % interval]); n = 1: no interval."""
+        if self.n == 0:
+            return "not measured"
+        suffix = f" {unit}" if unit else ""
+        if not self.has_interval:
+            return f"{self.mean * scale:.{digits}f}{suffix} (1 seed: no interval)"
+        return (f"{self.mean * scale:.{digits}f} ± {self.std * scale:.{digits}f}{suffix} "
+                f"[{self.low * scale:.{digits}f}, {self.high * scale:.{digits}f}]")
+
+
+def seed_estimate(values: Iterable[float]) -> Estimate:
+    """Mean, seed std (ddof 1) and t-based 90 % interval of the finite values (one per seed)."""
+    x = np.asarray(list(values), dtype=float)
+    x = x[np.isfinite(x)]
+    n = int(x.size)
+    if n == 0:
+        return Estimate(math.nan, math.nan, 0, math.nan, math.nan)
+    mean = float(x.mean())
+    if n == 1:
+        return Estimate(mean, math.nan, 1, math.nan, math.nan)
+    std = float(x.std(ddof=1))
+    half = t_quantile(n - 1) * std / math.sqrt(n)
+    return Estimate(mean, std, n, mean - half, mean + half)
+
+
+def paired_difference(a: Sequence[float], b: Sequence[float]) -> Estimate:
+    """The interval of the mean of per-seed differences a − b (seeds where both are measured):
+    what is shared by a seed's bed cancels."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if a.shape != b.shape:
+        raise ValueError(f"paired values need one per seed each: {a.shape} against {b.shape}")
+    return seed_estimate(a - b)
+
+
+def paired_ratio(a: Sequence[float], b: Sequence[float]) -> Estimate:
+    """The interval of the mean of per-seed ratios a / b (a seed with b = 0 is not measured)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return seed_estimate(np.where(b != 0, a / b, np.nan))
+
+
+def verdict(estimate: Estimate, band: tuple[float, float]) -> str:
+    """Agrees, disagrees or inconclusive: the 90 % interval against the band [low, high].
+
+    Decided before any data: **agrees** when the whole interval lies inside the band,
+    **disagrees** when the whole interval lies outside it (the two are disjoint), **inconclusive**
+    otherwise, and always with fewer than two seeds (no interval).  So a verdict never rests on a
+    point estimate: an interval straddling a band's edge says the seeds cannot decide, and more
+    seeds, not a wider cut, settle it.  A qualitative sign is the band (0, inf) or (-inf, 0).
+    """
+    if estimate.n == 0:
+        return NOT_MEASURED
+    if not estimate.has_interval:
+        return INCONCLUSIVE
+    low, high = band
+    if low <= estimate.low and estimate.high <= high:
+        return AGREES
+    if estimate.high < low or estimate.low > high:
+        return DISAGREES
+    return INCONCLUSIVE
+
+
+#: precedence of parts when a statement has several: one decided failure fails it; otherwise a
+#: part that could not be judged leaves it unjudged; it agrees only when every part agrees
+_PRECEDENCE = (DISAGREES, NOT_MEASURED, NOT_COMPARABLE, INCONCLUSIVE, AGREES)
+
+
+def combine(verdicts: Iterable[str]) -> str:
+    """One verdict of a statement made of parts (all must agree; any disagreeing part fails)."""
+    found = set(verdicts)
+    if not found:
+        return NOT_MEASURED
+    return next(v for v in _PRECEDENCE if v in found)
+
+
+def hold_interp(values: np.ndarray, t: np.ndarray, time: np.ndarray) -> np.ndarray:
+    """Rows of ``values`` (..., t) at ``time``; past a curve's end its last value is held (runs
+    that ended at rest)."""
+    values = np.asarray(values, dtype=float)
+    flat = values.reshape(-1, values.shape[-1])
+    out = np.stack([np.interp(time, t, v) for v in flat])
+    return out.reshape(values.shape[:-1] + (len(time),))
+
+
+def nrmse(model: np.ndarray, reference: np.ndarray) -> float:
+    """The paper supplement's error, averaged over intruders: for each intruder (row, on the same
+    time grid), the RMS over time of model − reference over the reference's largest |value|.
+    Rows whose reference is zero or missing throughout are skipped; none left: NaN."""
+    model, reference = np.atleast_2d(model), np.atleast_2d(reference)
+    errors = []
+    for mod, ref in zip(model, reference, strict=True):
+        scale = np.nanmax(np.abs(ref)) if np.isfinite(ref).any() else math.nan
+        if not math.isfinite(scale) or scale == 0:
+            continue
+        errors.append(math.sqrt(np.nanmean((mod - ref) ** 2)) / scale)
+    return float(np.mean(errors)) if errors else math.nan
+
+
+def bootstrap_interval(statistic: Callable[[np.ndarray], float], n: int,
+                       resamples: int = 2000, seed: int = 0) -> tuple[float, float]:
+    """Percentile 90 % interval of ``statistic(indices)`` over seed indices drawn with
+    replacement from ``range(n)``; the RNG is seeded, so the interval is reproducible."""
+    if n < 2:
+        return math.nan, math.nan
+    rng = np.random.default_rng(seed)
+    draws = np.array([statistic(rng.integers(0, n, n)) for _ in range(resamples)])
+    draws = draws[np.isfinite(draws)]
+    if draws.size == 0:
+        return math.nan, math.nan
+    tail = (1 - LEVEL) / 2 * 100
+    low, high = np.percentile(draws, [tail, 100 - tail])
+    return float(low), float(high)
+
+
+def nrmse_interval(model: np.ndarray, model_time: np.ndarray, reference: np.ndarray,
+                   reference_time: np.ndarray, paired: bool, resamples: int = 2000,
+                   seed: int = 0) -> tuple[float, float, float]:
+    """(nRMSE, bootstrap low, high) of the model's ensemble mean against the reference's.
+
+    ``model`` and ``reference`` are (seed, intruder, time), NaN where a run failed.  ``paired``:
+    the seeds are the same beds (rungs on the reference's beds), so one draw of seeds serves
+    both ensembles; otherwise each ensemble is drawn on its own.
+    """
+    model, reference = np.asarray(model, float), np.asarray(reference, float)
+    if paired and model.shape[0] != reference.shape[0]:
+        raise ValueError("paired ensembles need the same seeds")
+
+    def error(mod_seeds: np.ndarray, ref_seeds: np.ndarray) -> float:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # a draw of failed runs only: NaN
+            mod = np.nanmean(model[mod_seeds], axis=0)
+            ref = np.nanmean(reference[ref_seeds], axis=0)
+        return nrmse(hold_interp(mod, model_time, reference_time), ref)
+
+    everything = error(np.arange(model.shape[0]), np.arange(reference.shape[0]))
+    n_mod, n_ref = model.shape[0], reference.shape[0]
+    if paired:
+        low, high = bootstrap_interval(lambda k: error(k, k), n_ref, resamples, seed)
+    else:
+        rng = np.random.default_rng(seed + 1)
+
+        def independent(k: np.ndarray) -> float:
+            return error(rng.integers(0, n_mod, n_mod), k)
+
+        low, high = (bootstrap_interval(independent, n_ref, resamples, seed)
+                     if n_mod >= 2 else (math.nan, math.nan))
+    return everything, low, high
+

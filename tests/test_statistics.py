@@ -1,0 +1,150 @@
+"""The interval code on synthetic data with known answers, and the one verdict rule."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from intruders.ladder import scene_error
+from intruders.statistics import (
+    NEGATIVE,
+    POSITIVE,
+    Estimate,
+    bootstrap_interval,
+    combine,
+    nrmse,
+    nrmse_interval,
+    paired_difference,
+    paired_ratio,
+    seed_estimate,
+    t_quantile,
+    verdict,
+)
+
+
+def test_t_interval_matches_a_hand_computed_one():
+    # 1, 2, 3, 4, 5: mean 3, std (ddof 1) sqrt(2.5), t(0.95, 4) = 2.131847
+    e = seed_estimate([1.0, 2.0, 3.0, 4.0, 5.0])
+    half = 2.131847 * math.sqrt(2.5) / math.sqrt(5)
+    assert (e.mean, e.std, e.n) == (3.0, pytest.approx(math.sqrt(2.5)), 5)
+    assert (e.low, e.high) == (pytest.approx(3 - half), pytest.approx(3 + half))
+    assert e.text() == "3.00 ± 1.58 [1.49, 4.51]"
+
+
+def test_t_quantiles_between_the_table_and_the_normal():
+    assert t_quantile(1) == pytest.approx(6.313752)
+    assert t_quantile(35) == pytest.approx(1.689572, abs=1e-4)  # not tabulated
+    assert t_quantile(10_000) == pytest.approx(1.644854, abs=1e-3)
+    with pytest.raises(ValueError):
+        t_quantile(0)
+
+
+def test_failed_seeds_drop_out_and_one_seed_has_no_interval():
+    e = seed_estimate([0.02, np.nan])
+    assert e.n == 1 and not e.has_interval and "no interval" in e.text(100, "cm")
+    assert seed_estimate([np.nan]).n == 0
+    assert verdict(e, (0.0, 1.0)) == "inconclusive"
+    assert verdict(seed_estimate([]), (0.0, 1.0)) == "not measured"
+
+
+def test_a_paired_design_removes_the_shared_bed_effect():
+    """Each seed's bed adds the same offset to both scenes: unpaired, the offsets' scatter hides a
+    1 cm difference; paired, it is exact."""
+    bed = np.array([-0.05, 0.03, 0.01, -0.02, 0.04])
+    a, b = 0.10 + bed, 0.09 + bed
+    unpaired = seed_estimate(a).low - seed_estimate(b).high
+    assert unpaired < 0  # the two intervals overlap
+    paired = paired_difference(a, b)
+    assert paired.mean == pytest.approx(0.01) and paired.std == pytest.approx(0.0, abs=1e-12)
+    assert verdict(paired, POSITIVE) == "agrees"
+    # seeds where either scene failed leave the pairs
+    assert paired_difference([1.0, np.nan, 3.0], [0.5, 2.0, np.nan]).n == 1
+    with pytest.raises(ValueError):
+        paired_difference([1.0], [1.0, 2.0])
+    assert paired_ratio([6.0, 6.6], [1.0, 1.1]).mean == pytest.approx(6.0)
+    assert paired_ratio([6.0], [0.0]).n == 0
+
+
+@pytest.mark.parametrize(("low", "high", "expected"), [
+    (4.0, 6.0, "agrees"), (3.5, 6.5, "agrees"),      # inside, touching the edges
+    (7.0, 8.0, "disagrees"), (1.0, 3.4, "disagrees"),  # wholly outside
+    (6.0, 7.0, "inconclusive"), (3.0, 7.0, "inconclusive")])  # straddling one or both edges
+def test_verdict_is_the_interval_against_the_band(low, high, expected):
+    estimate = Estimate((low + high) / 2, 1.0, 3, low, high)
+    assert verdict(estimate, (3.5, 6.5)) == expected
+
+
+def test_a_sign_is_a_half_line_band():
+    assert verdict(Estimate(1.0, 0.1, 3, 0.5, 1.5), POSITIVE) == "agrees"
+    assert verdict(Estimate(1.0, 0.1, 3, 0.5, 1.5), NEGATIVE) == "disagrees"
+    assert verdict(Estimate(0.1, 0.1, 3, -0.5, 0.7), POSITIVE) == "inconclusive"
+
+
+def test_combining_parts():
+    assert combine(["agrees", "agrees"]) == "agrees"
+    assert combine(["agrees", "inconclusive"]) == "inconclusive"
+    assert combine(["not comparable", "inconclusive"]) == "not comparable"
+    assert combine(["not comparable", "disagrees"]) == "disagrees"
+    assert combine([]) == "not measured"
+
+
+def test_nrmse_is_the_supplements_and_the_ladders():
+    t = np.linspace(0, 1, 11)
+    ref = np.vstack([t, 2 * t])            # largest |value| 1 and 2
+    mod = ref + np.array([[0.1], [0.4]])   # RMS 0.1 and 0.4: nRMSE 0.1 and 0.2
+    assert nrmse(mod, ref) == pytest.approx(0.15)
+    assert math.isnan(nrmse(np.zeros((1, 3)), np.zeros((1, 3))))
+
+
+def test_bootstrap_is_deterministic_and_brackets_the_mean():
+    values = np.array([1.0, 2.0, 4.0, 8.0, 16.0])
+
+    def mean(k: np.ndarray) -> float:
+        return float(values[k].mean())
+
+    first = bootstrap_interval(mean, values.size, seed=3)
+    assert first == bootstrap_interval(mean, values.size, seed=3)
+    assert first[0] < values.mean() < first[1]
+    assert all(math.isnan(v) for v in bootstrap_interval(mean, 1))
+
+
+def test_nrmse_interval_of_a_paired_ensemble():
+    """A model that is the reference plus a per-seed bed effect shared by both: paired, every
+    draw cancels the bed and the error is the constant offset alone."""
+    t = np.linspace(0, 1, 21)
+    bed = np.array([0.3, -0.2, 0.1, -0.1, 0.05])[:, None, None]
+    reference = np.broadcast_to(t, (5, 1, t.size)) + bed * t * (1 - t)  # largest |value|: 1
+    model = reference + 0.1
+    error, low, high = nrmse_interval(model, t, reference, t, paired=True, resamples=200)
+    assert error == pytest.approx(0.1)
+    assert (low, high) == (pytest.approx(0.1), pytest.approx(0.1))
+    _, low_u, high_u = nrmse_interval(model, t, reference, t, paired=False, resamples=200)
+    assert high_u - low_u > high - low  # drawn apart, the beds' scatter widens it
+
+
+def test_the_ladder_error_is_the_shared_nrmse(tiny_ensemble):
+    model, reference = tiny_ensemble
+    error, floor = scene_error(model, reference, "twins", "dx")
+    assert error == pytest.approx(nrmse(model.dx_m.sel(scene="twins").mean("seed").values,
+                                        reference.dx_m.sel(scene="twins").mean("seed").values))
+    assert floor > 0
+
+
+@pytest.fixture
+def tiny_ensemble():
+    import xarray as xr
+
+    t = np.linspace(0, 0.5, 6)
+    rng = np.random.default_rng(1)
+
+    def ds(offset: float) -> xr.Dataset:
+        dx = offset + t[None, None, None, :] * (1 + 0.1 * rng.standard_normal((1, 3, 2, 1)))
+        return xr.Dataset(
+            {"dx_m": (("scene", "seed", "intruder", "time"), dx),
+             "run_status": (("scene", "seed"), np.full((1, 3), "ok")),
+             "intruder_label": (("scene", "intruder"), np.array([["N", "F"]]))},
+            coords={"scene": ["twins"], "seed": [1, 2, 3], "intruder": [0, 1], "time": t})
+
+    return ds(0.01), ds(0.0)
