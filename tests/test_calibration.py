@@ -18,6 +18,7 @@ from intruders.calibration import (
 )
 from intruders.config import ConfigError, load_study
 from intruders.models import Model
+from intruders.paper import number
 
 TIME = np.linspace(0.0, 0.5, 11)
 
@@ -69,28 +70,35 @@ def test_targets_are_measured_per_seed_and_judged(tmp_path):
     assert float(good.sel(target="packing_3d_equivalent")) == pytest.approx(0.65)
     assert float(good.sel(target="rotation_order")) == 1.0
     judged = verdicts(ds, "good")
-    assert judged["single_x0_0cm_dz"] and judged["single_x0_11.25cm_dx"]
-    assert not verdicts(ds, "deep")["single_x0_0cm_dz"]
+    assert judged["single_x0_0cm_dz"] == judged["single_x0_11.25cm_dx"] == "agrees"
+    # 5.2 and 5.4 cm: the mean 5.3 cm is near 5 cm, and so is the whole interval [4.67, 5.93]
+    assert judged["single_x0_0cm_dx"] == "agrees"
+    assert verdicts(ds, "deep")["single_x0_0cm_dz"] == "disagrees"
+    # 7.2 and 7.4 cm: the whole interval [6.67, 7.93] cm lies beyond the band's edge at 6.5 cm
+    assert verdicts(ds, "deep")["single_x0_0cm_dx"] == "disagrees"
     assert best_candidate(ds) == "good"
     text = summary_markdown(ds, "good")
-    assert "| Single x0 = 0: final Δz | -14.00 cm ± 30% | -14.00 ± 0.00 cm ✓ | -22.00 ± 0.00 " \
-           "cm ✗ |" in text
-    assert "2/2 seeds" in text
+    assert "| Single x0 = 0: final Δz | -14 cm ± 30% (figure) | -14.00 ± 0.00 cm [-14.00, " \
+           "-14.00] ✓ | -22.00 ± 0.00 cm [-22.00, -22.00] ✗ |" in text
+    assert "| Single x0 = 0: final Δx | 5 cm ± 30% (main text) | 5.30 ± 0.14 cm [4.67, 5.93] ✓ " \
+           "| 7.30 ± 0.14 cm [6.67, 7.93] ✗ |" in text
+    assert "2/2 seeds; **agrees**" in text
 
 
 def test_a_failed_run_is_not_measured(tmp_path):
     runs = {"bad": _candidate(tmp_path, "bad", 0.05, -0.14, status="overlap")}
     ds = calibration_dataset(runs, {"bad": Model(name="m", dimension=2)}, [1, 2])
     assert np.isnan(ds["mean"].sel(candidate="bad", target="single_x0_0cm_dx"))
-    assert verdicts(ds, "bad")["single_x0_0cm_dx"] is None
+    assert verdicts(ds, "bad")["single_x0_0cm_dx"] == "not measured"
     assert "overlap" in ds.attrs["bad_runs_not_ok"]
 
 
-def test_band_and_relative_tolerance():
-    assert BY_NAME["single_x0_0cm_dz"].met(-0.10) and not BY_NAME["single_x0_0cm_dz"].met(-0.09)
-    assert BY_NAME["single_x0_11.25cm_dx"].met(-0.009)
-    assert not BY_NAME["single_x0_11.25cm_dx"].met(0.011)
-    assert not BY_NAME["packing_3d_equivalent"].met(0.605)
+def test_targets_are_the_papers_numbers_with_their_bands():
+    assert BY_NAME["single_x0_0cm_dz"].band == pytest.approx((-0.182, -0.098))
+    assert BY_NAME["single_x0_11.25cm_dx"].band == pytest.approx((-0.01, 0.01))
+    assert BY_NAME["packing_3d_equivalent"].band == pytest.approx((0.64, 0.66))
+    assert BY_NAME["twins_settle_time"].band == pytest.approx((0.14, 0.26))
+    assert all(BY_NAME[t] is number(t) for t in BY_NAME)  # the paper's, not a copy
 
 
 def test_settle_time_of_a_rising_centre_is_not_defined(tmp_path):

@@ -11,12 +11,13 @@ import xarray as xr
 from intruders.config import ConfigError, load_study
 from intruders.lammps_input import interaction_commands
 from intruders.models import Bed
+from intruders.paper import number
 from intruders.sensitivity import (
     base_value,
-    meets_target,
     point_name,
     sensitivity_dataset,
     summary_markdown,
+    target_verdict,
 )
 from intruders.stability import step_bounds
 
@@ -116,10 +117,21 @@ def test_table_marks_the_paper_targets_and_ranks_knobs(tmp_path):
     assert str(ds.status.sel(point="2d", scene="single_x0_11.25cm", seed=2).values) == "overlap"
     assert ds.final_dtheta_rad.sel(point="2d", scene="single_x0_0cm", seed=1) == pytest.approx(0.05)
     text = summary_markdown(ds, "2d")
+    # 5.2 and 5.4 cm: the two seeds' interval [4.67, 5.93] cm lies inside 5 cm ± 30 %
     assert "| contact.friction | 0.3 | 4/4 | 5.30 ± 0.14 ✓ |" in text
-    assert "| base | nan | 3/4 | 3.30 ± 0.14 |" in text  # 3.3 cm is outside 5 cm ± 30 %
-    assert meets_target(-0.10, -0.14) and not meets_target(-0.09, -0.14)
-    assert meets_target(0.009, 0.0) and not meets_target(0.011, 0.0)
+    # 3.2 and 3.4 cm: the mean is outside the band, but the interval [2.67, 3.93] reaches into it
+    assert "| base | nan | 3/4 | 3.30 ± 0.14 ? |" in text
+
+
+def test_targets_are_judged_by_the_seeds_interval():
+    deep = number("single_x0_0cm_dz")  # -14 cm ± 30 %: [-18.2, -9.8] cm
+    assert target_verdict(np.array([-0.13, -0.14, -0.15]), deep) == "agrees"
+    assert target_verdict(np.array([-0.22, -0.23, -0.24]), deep) == "disagrees"
+    assert target_verdict(np.array([-0.09, -0.11, -0.13]), deep) == "inconclusive"
+    assert target_verdict(np.array([-0.14, np.nan]), deep) == "inconclusive"  # one seed
+    barely = number("single_x0_11.25cm_dx")  # 0 ± 1 cm
+    assert target_verdict(np.array([0.004, 0.005, 0.006]), barely) == "agrees"
+    assert target_verdict(np.array([0.014, 0.015, 0.016]), barely) == "disagrees"
 
 
 def test_figure_is_drawn(tmp_path):

@@ -1,96 +1,55 @@
 """Calibration of the reference against the paper's measured numbers (the fidelity issue).
 
-Each candidate model releases the calibration scenes; every target is measured per seed and
-compared with the paper's number: within ±30 % (:data:`TOLERANCE`), or within an absolute band
-where the paper gives a band ("barely any Δx": 1 cm; packing 0.65 ± 0.01).  The candidate that
-meets most targets (ties: the smaller summed relative miss) is the calibrated reference; the
-config names it and a test checks the committed table agrees.
+Each candidate model releases the calibration scenes; every target (a number of
+:mod:`intruders.paper`, with its band) is measured per seed and judged by the one interval rule,
+:func:`intruders.statistics.verdict`: the seeds' 90 % interval inside the band agrees, wholly
+outside disagrees, otherwise inconclusive.  The candidate with most agreeing targets (ties: the
+smaller summed miss of its means) is the calibrated reference; the config names it and a test
+checks the committed table agrees.
 
-Rotation is not a ±30 % target (the paper's DEM got it only qualitatively, its supplement says):
-its statement "both twins clockwise, FarTwin > NearTwin > Single(x0 = 0)" is checked seed by seed.
+Rotation is not a banded target (the paper's DEM got it only qualitatively, its supplement says):
+its statement "both twins clockwise, FarTwin > NearTwin > Single(x0 = 0)" is judged on paired
+per-seed differences by the same rule.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import xarray as xr
 
-from intruders.files import load_dataset, write_text
-
-#: relative tolerance of a target (the fidelity issue's ±30 %)
-TOLERANCE = 0.30
-#: what "barely any Δx" allows, m (the claims report's threshold)
-BARELY_M = 0.01
-#: the 3D packing the 2D mass convention stands for (intruders.models.Bed.packing_fraction_3d)
-PACKING_3D = 0.65
-
-
-@dataclass(frozen=True)
-class Target:
-    """One number the paper measured: what it is, its value, how close counts as met."""
-
-    name: str
-    description: str
-    paper: float
-    unit: str
-    #: absolute band (None: ±TOLERANCE relative)
-    band: float | None = None
-    #: scenes it needs
-    scenes: tuple[str, ...] = ()
-
-    @property
-    def allowed(self) -> float:
-        """How far from the paper's number still counts as met."""
-        return self.band if self.band is not None else TOLERANCE * abs(self.paper)
-
-    def met(self, value: float) -> bool | None:
-        """Whether a value meets the target (None when it was not measured)."""
-        if not math.isfinite(value):
-            return None
-        return abs(value - self.paper) <= self.allowed
-
-    def miss(self, value: float) -> float:
-        """How far a value is from the paper's, in units of what is allowed (<= 1: met)."""
-        return abs(value - self.paper) / self.allowed if math.isfinite(value) else math.inf
-
-
-TARGETS: tuple[Target, ...] = (
-    Target("single_x0_0cm_dx", "Single x0 = 0: final Δx", 0.05, "m",
-           scenes=("single_x0_0cm",)),
-    Target("single_x0_0cm_dz", "Single x0 = 0: final Δz", -0.14, "m",
-           scenes=("single_x0_0cm",)),
-    Target("single_x0_11.25cm_dx", "Single x0 = 11.25 cm: final Δx (barely any: ±1 cm)", 0.0, "m",
-           band=BARELY_M, scenes=("single_x0_11.25cm",)),
-    Target("single_x0_11.25cm_dz", "Single x0 = 11.25 cm: final Δz", -0.15, "m",
-           scenes=("single_x0_11.25cm",)),
-    Target("twin_single_dx_ratio", "CMTwin final Δx / Single(x0 = 4 cm) final Δx", 6.0, "1",
-           scenes=("twins", "single_x0_4cm")),
-    Target("twins_settle_time", "twins stop sinking: time CMTwin reaches 90 % of its final Δz",
-           0.2, "s", scenes=("twins",)),
-    Target("packing_3d_equivalent", "bed packing (2D: the 3D packing of equal weight per area)",
-           PACKING_3D, "1", band=0.01),
+from intruders.files import load_dataset
+from intruders.paper import NEAR_TWIN_OVER_SINGLE_ROTATION, RELATIVE_BAND, Stated, number
+from intruders.statistics import (
+    AGREES,
+    DISAGREES,
+    INCONCLUSIVE,
+    NOT_MEASURED,
+    POSITIVE,
+    combine,
+    paired_difference,
+    seed_estimate,
+    verdict,
 )
+from intruders.trajectory import final_values, settle_time_of
+
+#: the paper's numbers the calibration judges, and the scenes each needs
+TARGET_SCENES: dict[str, tuple[str, ...]] = {
+    "single_x0_0cm_dx": ("single_x0_0cm",), "single_x0_0cm_dz": ("single_x0_0cm",),
+    "single_x0_11.25cm_dx": ("single_x0_11.25cm",), "single_x0_11.25cm_dz": ("single_x0_11.25cm",),
+    "twin_single_dx_ratio": ("twins", "single_x0_4cm"), "twins_settle_time": ("twins",),
+    "packing_3d_equivalent": ()}
+TARGETS: tuple[Stated, ...] = tuple(number(name) for name in TARGET_SCENES)
 BY_NAME = {t.name: t for t in TARGETS}
+#: a miss (distance from the paper's number over the band's half-width) counts at most this much
+MISS_CAP = 10.0
 #: the rotation bodies, their scene and intruder index
 ROTATION = {"single_x0_0cm": ("single_x0_0cm", 0), "NearTwin": ("twins", 0),
             "FarTwin": ("twins", 1)}
-
-
-def final_values(run: xr.Dataset, intruder: int = 0) -> dict[str, float]:
-    """Final Δx, Δz (m) and Δθ (rad) of one intruder of a run: its last sample against its
-    release (NaN unless the run ended ``ok``)."""
-    if not _ok(run):
-        return {"dx": math.nan, "dz": math.nan, "dtheta": math.nan}
-    last, first = run.isel(intruder=intruder, time=-1), run.isel(intruder=intruder, time=0)
-    return {"dx": float(last.x_m - run.x0_m.isel(intruder=intruder)),
-            "dz": float(last.z_m - run.z0_m.isel(intruder=intruder)),
-            "dtheta": float(last.theta_rad - first.theta_rad)}
 
 
 def _cm_series(run: xr.Dataset, axis: str) -> xr.DataArray:
@@ -102,12 +61,7 @@ def _cm_series(run: xr.Dataset, axis: str) -> xr.DataArray:
 
 def settle_time_s(run: xr.Dataset, fraction: float = 0.9) -> float:
     """First time the common centre of mass has sunk ``fraction`` of its final Δz (s)."""
-    dz = _cm_series(run, "z")
-    final = float(dz.isel(time=-1))
-    if final >= 0:
-        return math.nan
-    reached = np.nonzero(dz.values <= fraction * final)[0]
-    return float(run.time.values[reached[0]])
+    return settle_time_of(run.time.values, _cm_series(run, "z").values, fraction)
 
 
 def packing_3d_equivalent(run: xr.Dataset, model: Any) -> float:
@@ -180,8 +134,12 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
         {"value": (("candidate", "target", "seed"), data,
                    {"long_name": "measured value per seed (SI: m, s, rad, or 1)"})},
         coords={"candidate": candidates, "target": names, "seed": seeds,
-                "paper": ("target", [BY_NAME[n].paper if n in BY_NAME else np.nan
+                "paper": ("target", [BY_NAME[n].value if n in BY_NAME else np.nan
                                      for n in names]),
+                "band_low": ("target", [BY_NAME[n].band[0] if n in BY_NAME else np.nan
+                                        for n in names]),
+                "band_high": ("target", [BY_NAME[n].band[1] if n in BY_NAME else np.nan
+                                         for n in names]),
                 "unit": ("target", [BY_NAME[n].unit if n in BY_NAME else
                                     ("1" if n == "rotation_order" else "rad") for n in names])})
     ds["mean"] = ds.value.mean("seed")
@@ -195,28 +153,57 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
         ds.attrs[f"{candidate}_youngs_modulus_Pa"] = model.contact.youngs_modulus_Pa
         ds.attrs[f"{candidate}_time_step_s"] = model.time_step_s
         ds.attrs[f"{candidate}_runs_not_ok"] = "; ".join(status.get(candidate, [])) or "none"
-    ds.attrs["tolerance"] = TOLERANCE
+    ds.attrs["tolerance"] = RELATIVE_BAND
     return ds
 
 
-def verdicts(ds: xr.Dataset, candidate: str) -> dict[str, bool | None]:
-    """Which targets a candidate's seed mean meets (None: not measured)."""
-    row = ds["mean"].sel(candidate=candidate)
-    return {t.name: t.met(float(row.sel(target=t.name))) for t in TARGETS}
+def _seeds(ds: xr.Dataset, candidate: str, target: str) -> np.ndarray:
+    return ds.value.sel(candidate=candidate, target=target).values
 
 
-def score(ds: xr.Dataset, candidate: str) -> tuple[int, float]:
-    """(targets met, summed miss over measured targets): more met first, then the smaller miss."""
+def verdicts(ds: xr.Dataset, candidate: str) -> dict[str, str]:
+    """Each target's verdict for a candidate: its seeds' interval against the paper's band."""
+    return {t.name: verdict(seed_estimate(_seeds(ds, candidate, t.name)), t.band)
+            for t in TARGETS}
+
+
+def rotation_parts(near: np.ndarray, far: np.ndarray, single: np.ndarray) -> list[str]:
+    """"Both twins clockwise, FarTwin > NearTwin > Single(0)", per seed (one bed per seed):
+    verdicts of NearTwin's Δθ above 0, of the paired Far − Near above 0 and of the paired
+    Near − Single(0) above 0."""
+    return [verdict(seed_estimate(near), POSITIVE),
+            verdict(paired_difference(far, near), POSITIVE),
+            verdict(paired_difference(near, single), POSITIVE)]
+
+
+def rotation_verdict(ds: xr.Dataset, candidate: str) -> str:
+    """The rotation statement for a candidate: :func:`rotation_parts`, combined."""
+    near, far, single = (_seeds(ds, candidate, f"dtheta_{b}")
+                         for b in ("NearTwin", "FarTwin", "single_x0_0cm"))
+    return combine(rotation_parts(near, far, single))
+
+
+def score(ds: xr.Dataset, candidate: str) -> tuple[int, int, float]:
+    """(targets agreeing, disagreeing, summed miss of the means over what each band allows; a
+    target not measured misses by MISS_CAP)."""
+    judged = verdicts(ds, candidate)
     row = ds["mean"].sel(candidate=candidate)
-    met = sum(bool(v) for v in verdicts(ds, candidate).values())
-    miss = sum(min(t.miss(float(row.sel(target=t.name))), 10.0) for t in TARGETS)
-    return met, miss
+    miss = 0.0
+    for t in TARGETS:
+        mean = float(row.sel(target=t.name))
+        miss += min(abs(mean - t.value) / t.allowed, MISS_CAP) if math.isfinite(mean) else MISS_CAP
+    return (sum(v == AGREES for v in judged.values()),
+            sum(v == DISAGREES for v in judged.values()), miss)
 
 
 def best_candidate(ds: xr.Dataset) -> str:
-    """The candidate meeting most targets (ties: the smaller summed miss)."""
+    """The candidate with most agreeing targets; ties (with few seeds, most are: inconclusive
+    agrees with nothing) go to the smaller summed miss of the means, as before the intervals."""
     scores = {str(c): score(ds, str(c)) for c in ds.candidate.values}
-    return max(scores, key=lambda c: (scores[c][0], -scores[c][1]))
+    return max(scores, key=lambda c: (scores[c][0], -scores[c][2]))
+
+
+MARK = {AGREES: " ✓", DISAGREES: " ✗", INCONCLUSIVE: " ?", NOT_MEASURED: ""}
 
 
 def _fmt(target: str, mean: float, std: float) -> str:
@@ -229,29 +216,38 @@ def _fmt(target: str, mean: float, std: float) -> str:
     return f"{mean * scale:.{digits}f}{spread} {shown}".rstrip()
 
 
+def _cell(ds: xr.Dataset, candidate: str, target: Stated) -> str:
+    """Mean ± seed std [90 % interval] and the verdict's mark."""
+    estimate = seed_estimate(_seeds(ds, candidate, target.name))
+    if estimate.n == 0:
+        return "not measured"
+    scale = 100.0 if target.unit == "m" else 1.0
+    digits = 3 if target.name == "packing_3d_equivalent" else 2
+    interval = (f" [{estimate.low * scale:.{digits}f}, {estimate.high * scale:.{digits}f}]"
+                if estimate.has_interval else "")
+    return (_fmt(target.name, estimate.mean, estimate.std) + interval
+            + MARK[verdict(estimate, target.band)])
+
+
 def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
-    """Targets against candidates, with ✓/✗, the score and the rotation check."""
+    """Targets against candidates, with intervals and verdicts, the score and the rotation."""
     candidates = [str(c) for c in ds.candidate.values]
     lines = ["# Calibration of the reference against the paper", "",
-             f"Mean ± seed std over seeds {list(map(int, ds.seed.values))} (final values: last "
-             f"sample); ✓ within ±{TOLERANCE:.0%} of the paper's number or its band.  Chosen "
-             f"reference: `{chosen}`; the best by targets met: `{best_candidate(ds)}`.", "",
+             f"Mean ± seed std (ddof 1) [90 % t interval] over seeds "
+             f"{list(map(int, ds.seed.values))} (final values: last sample).  ✓ the whole "
+             "interval lies inside the paper's band (±30 % unless the paper gives one), ✗ wholly "
+             "outside, ? inconclusive (the interval straddles an edge of the band, or one seed).  "
+             f"Chosen reference: `{chosen}`; the best by targets agreeing: "
+             f"`{best_candidate(ds)}`.", "",
              "| target | paper | " + " | ".join(f"`{c}`" for c in candidates) + " |",
              "| --- | --- |" + " --- |" * len(candidates)]
     for target in TARGETS:
-        band = (f" ± {target.band * (100 if target.unit == 'm' else 1):g}" if target.band
-                else f" ± {TOLERANCE:.0%}")
-        paper = _fmt(target.name, target.paper, math.nan) + band
-        cells = []
-        for c in candidates:
-            mean = float(ds["mean"].sel(candidate=c, target=target.name))
-            std = float(ds["std"].sel(candidate=c, target=target.name))
-            mark = {True: " ✓", False: " ✗", None: ""}[target.met(mean)]
-            cells.append(_fmt(target.name, mean, std) + mark)
-        lines.append(f"| {target.description} | {paper} | " + " | ".join(cells) + " |")
-    lines.append("| targets met | | " + " | ".join(
-        f"{score(ds, c)[0]}/{len(TARGETS)} (miss {score(ds, c)[1]:.1f})" for c in candidates)
-        + " |")
+        cells = [_cell(ds, c, target) for c in candidates]
+        lines.append(f"| {target.description} | {target.text()} | " + " | ".join(cells) + " |")
+    scores = {c: score(ds, c) for c in candidates}
+    lines.append("| agrees / disagrees | | " + " | ".join(
+        f"{scores[c][0]}/{len(TARGETS)} / {scores[c][1]} (miss {scores[c][2]:.1f})"
+        for c in candidates) + " |")
     lines += ["", "## Rotation (final Δθ, rad, clockwise +; the paper: both twins clockwise, "
               "FarTwin > NearTwin > Single(x0 = 0))", "",
               "| body | " + " | ".join(f"`{c}`" for c in candidates) + " |",
@@ -266,14 +262,17 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
     for c in candidates:
         order = ds.value.sel(candidate=c, target="rotation_order").values
         measured = order[np.isfinite(order)]
-        cells.append(f"{int(measured.sum())}/{measured.size} seeds" if measured.size else "—")
-    lines.append("| Far > Near > Single(0), Near > 0 | " + " | ".join(cells) + " |")
+        seeds = f"{int(measured.sum())}/{measured.size} seeds" if measured.size else "—"
+        cells.append(f"{seeds}; **{rotation_verdict(ds, c)}**")
+    lines.append("| Far > Near > Single(0), Near > 0 (seeds in that order; verdict by paired "
+                 "intervals) | " + " | ".join(cells) + " |")
     cells = []
     for c in candidates:
         near, single = (float(ds["mean"].sel(candidate=c, target=f"dtheta_{b}"))
                         for b in ("NearTwin", "single_x0_0cm"))
         cells.append(f"{near / single:.1f}" if math.isfinite(near / single) and single else "—")
-    lines.append("| mean NearTwin / mean Single(0) (paper: about 2) | " + " | ".join(cells)
+    lines.append(f"| mean NearTwin / mean Single(0) (source, not the published text: about "
+                 f"{NEAR_TWIN_OVER_SINGLE_ROTATION:g}) | " + " | ".join(cells)
                  + " |")
     lines += ["", "| candidate | rolling friction | grain friction | E (Pa) | step (s) | CPU s per "
               "seed, all its scenes | runs not ok |", "| --- | --- | --- | --- | --- | --- | --- |"]
@@ -285,23 +284,3 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
                      f"{float(ds.cpu_s.sel(candidate=c).mean()):.0f} | "
                      f"{ds.attrs[f'{c}_runs_not_ok']} |")
     return "\n".join(lines) + "\n"
-
-
-def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out: Any) -> xr.Dataset:
-    """The dataset (netCDF), the figure (PNG/PDF) and the markdown table of the calibration.
-
-    ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc``: grouped by model.
-    """
-    from intruders.study_figures import calibration_figure  # noqa: PLC0415
-    from intruders.trajectory import write_atomic  # noqa: PLC0415
-
-    section = study.calibration
-    runs: dict[str, list[str]] = {c: [] for c in section["candidates"]}
-    for path in run_paths:
-        runs[Path(path).parts[-4]].append(str(path))
-    ds = calibration_dataset(runs, study.models, list(section["seeds"]))
-    ds.attrs["chosen"] = section["chosen"]
-    write_atomic(ds, out.data)
-    calibration_figure(ds, out.png)
-    write_text(out.summary, summary_markdown(ds, section["chosen"]))
-    return ds

@@ -6,8 +6,9 @@ e.g. ``contact.rolling_friction``).  Its step keeps the base's number of steps p
 the base, and a knob that leaves the contact time alone keeps the base's step exactly.  Points
 release on the base model's relaxed beds; a ``bed.*`` knob pours beds of its own.  What is
 compared is each run's final Δx, Δz and Δθ (the last sample, m and rad), mean and spread over
-seeds, with the paper's single-intruder numbers (:data:`PAPER_TARGETS`) as targets within
-:data:`TARGET_TOLERANCE`.
+seeds, with the paper's single-intruder numbers (:data:`PAPER_TARGETS`, from
+:mod:`intruders.paper`) judged by the seeds' interval against each number's band
+(:func:`intruders.statistics.verdict`).
 """
 
 from __future__ import annotations
@@ -20,15 +21,16 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from intruders.calibration import BARELY_M, TARGETS, TOLERANCE, final_values
-from intruders.files import load_dataset, write_text
+from intruders.files import load_dataset
+from intruders.paper import BY_NAME, Stated
+from intruders.statistics import AGREES, DISAGREES, INCONCLUSIVE, seed_estimate, verdict
+from intruders.trajectory import final_values
 
-#: The paper's single-intruder numbers (m), from the calibration's targets: one definition.
-#: "Barely any Δx" at x0 = 11.25 cm is a target of 0 with an absolute tolerance (BARELY_M).
-PAPER_TARGETS: dict[tuple[str, str], float] = {
-    (t.scenes[0], t.name.rsplit("_", 1)[1]): t.paper for t in TARGETS
-    if t.name.startswith("single_x0_") and t.name.endswith(("_dx", "_dz"))}
-TARGET_TOLERANCE = TOLERANCE
+#: The paper's single-intruder numbers by (scene, quantity): those of intruders.paper whose name
+#: is "<scene>_<dx|dz>" of a single scene ("barely any Δx" keeps its ±1 cm band there).
+PAPER_TARGETS: dict[tuple[str, str], Stated] = {
+    tuple(name.rsplit("_", 1)): stated for name, stated in BY_NAME.items()
+    if name.startswith("single_x0_") and name.endswith(("_dx", "_dz"))}
 
 QUANTITIES = {"dx": "final Δx", "dz": "final Δz", "dtheta": "final Δθ"}
 #: dataset variable of each quantity (SI unit in the name)
@@ -121,8 +123,8 @@ def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping
         ds[VARIABLE[q] + "_mean"] = ok.mean("seed").assign_attrs(units=units[q])
         ds[VARIABLE[q] + "_std"] = ok.std("seed", ddof=1).assign_attrs(units=units[q])
     for (scene, q), target in PAPER_TARGETS.items():
-        ds.attrs[f"paper_{scene}_{q}_m"] = target
-    ds.attrs["target_tolerance"] = TARGET_TOLERANCE
+        ds.attrs[f"paper_{scene}_{q}_m"] = target.value
+        ds.attrs[f"paper_{scene}_{q}_band_m"] = list(target.band)
     return ds
 
 
@@ -131,11 +133,12 @@ def base_point(ds: xr.Dataset) -> str:
     return str(ds.point.values[list(ds.knob.values).index("base")])
 
 
-def meets_target(value: float, target: float) -> bool:
-    """Within ±30 % of the paper's number (within 1 cm where the paper says "barely any")."""
-    if target == 0.0:
-        return abs(value) <= BARELY_M
-    return abs(value - target) <= TARGET_TOLERANCE * abs(target)
+def target_verdict(values: np.ndarray, target: Stated) -> str:
+    """A point's seeds against the paper's number: the interval rule of intruders.statistics."""
+    return verdict(seed_estimate(values), target.band)
+
+
+MARK = {AGREES: " ✓", DISAGREES: " ✗", INCONCLUSIVE: " ?"}
 
 
 def effects(ds: xr.Dataset) -> list[tuple[str, str, str, float, float]]:
@@ -166,8 +169,9 @@ def effects(ds: xr.Dataset) -> list[tuple[str, str, str, float, float]]:
 def summary_markdown(ds: xr.Dataset, base: str) -> str:
     """Each point's final values against the paper's targets, and the knobs ranked."""
     lines = [f"# Sensitivity around `{base}` (one knob at a time)", "",
-             "Final values of the first intruder, mean ± seed std (cm, rad); a ✓ marks a number "
-             f"within ±{TARGET_TOLERANCE:.0%} of the paper's (within 1 cm for 'barely any').", ""]
+             "Final values of the first intruder, mean ± seed std (ddof 1; cm, rad).  Against the "
+             "paper's numbers: ✓ the seeds' 90 % t interval lies inside the paper's band (±30 %; "
+             "±1 cm for 'barely any'), ✗ wholly outside it, ? inconclusive.", ""]
     header = "| knob | value | runs ok |"
     rule = "| --- | --- | --- |"
     for scene in ds.scene.values:
@@ -185,10 +189,11 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
                 mean = float(row[VARIABLE[q] + "_mean"].sel(scene=scene))
                 std = float(row[VARIABLE[q] + "_std"].sel(scene=scene))
                 target = PAPER_TARGETS.get((str(scene), q))
-                mark = " ✓" if target is not None and meets_target(mean, target) else ""
+                seeds = row[VARIABLE[q]].sel(scene=scene).values
+                mark = MARK.get(target_verdict(seeds, target), "") if target is not None else ""
                 text += f" {mean * scale:.2f} ± {std * scale:.2f}{mark} |"
         lines.append(text)
-    lines += ["", "Paper: " + "; ".join(f"{s} {q} {v * 100:+.0f} cm"
+    lines += ["", "Paper: " + "; ".join(f"{s} {q} {v.text()}"
                                         for (s, q), v in PAPER_TARGETS.items()) + ".", "",
               "## Knobs ranked (largest change of a mean from the base, over the base's seed "
               "spread)", "", "| knob | scene | quantity | change | base spread | ratio |",
@@ -200,35 +205,5 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
                      f"{spread * scale:.2f} {unit} | {ratio} |")
     packing = ds.bed_packing_fraction.sel(point=base_point(ds))
     lines += ["", f"Bed packing (area fraction, base beds): {float(packing.mean()):.3f} "
-              f"± {float(packing.std()):.3f}."]
+              f"± {float(packing.std(ddof=1)):.3f}."]
     return "\n".join(lines) + "\n"
-
-
-def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
-                               out: Any) -> xr.Dataset:
-    """The dataset (netCDF), the figure (PNG/PDF) and the markdown summary of the study.
-
-    ``run_paths`` are ``{results}/{point}/runs/{scene}/seed{seed}.nc``: grouped by point.
-    """
-    from intruders.study_figures import sensitivity_figure  # noqa: PLC0415
-    from intruders.trajectory import write_atomic  # noqa: PLC0415
-
-    section = study.sensitivity
-    scenes, seeds = list(section["scenes"]), list(section["seeds"])
-    runs: dict[str, list[str]] = {point: [] for point in section["points"]}
-    for path in run_paths:
-        runs[Path(path).parts[-4]].append(str(path))
-    ds = sensitivity_dataset(runs, section["points"], scenes, seeds)
-    base = study.models[section["base_model"]]
-    ds.attrs.update(base_model=base.name, base_time_step_s=base.time_step_s)
-    base_values = {}
-    for key, _ in section["points"].values():
-        if key != "base":
-            value = base_value(base, key)
-            base_values[key] = float(value) if value is not None else None
-    for key, value in base_values.items():
-        ds.attrs[f"base_{key}"] = value if value is not None else "none"
-    write_atomic(ds, out.data)
-    sensitivity_figure(ds, base_values, out.png)
-    write_text(out.summary, summary_markdown(ds, base.name))
-    return ds

@@ -9,8 +9,10 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from intruders.calibration import TARGETS
 from intruders.figures import COLORS, plt, save
-from intruders.sensitivity import PAPER_TARGETS, TARGET_TOLERANCE, VARIABLE, base_point
+from intruders.paper import RELATIVE_BAND
+from intruders.sensitivity import PAPER_TARGETS, VARIABLE, base_point
 
 _ROWS = (("dx", 100.0, "final Δx (cm)"), ("dz", 100.0, "final Δz (cm)"),
          ("dtheta", 1.0, "final Δθ (rad, clockwise +)"))
@@ -20,7 +22,7 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
     """One column per knob, one row per quantity: final values against the knob's value.
 
     Each scene is a line through the base point (open marker at the base's value), with the seed
-    spread as error bars; the paper's numbers are dashed lines with their ±30 % band.
+    spread as error bars; the paper's numbers are dashed lines with their band (intruders.paper).
     """
     knobs = list(dict.fromkeys(str(k) for k in ds.knob.values if k != "base"))
     base = base_point(ds)
@@ -49,11 +51,9 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
                     ax.plot(base_value, means[-1] * scale, "o", mfc="white", mec=color, ms=8)
                 target = PAPER_TARGETS.get((str(scene), q))
                 if target is not None:
-                    ax.axhline(target * scale, color=color, ls="--", lw=0.8)
-                    if target != 0:
-                        band = TARGET_TOLERANCE * abs(target) * scale
-                        ax.axhspan(target * scale - band, target * scale + band, color=color,
-                                   alpha=0.08, lw=0)
+                    ax.axhline(target.value * scale, color=color, ls="--", lw=0.8)
+                    low, high = target.band
+                    ax.axhspan(low * scale, high * scale, color=color, alpha=0.08, lw=0)
             if knob.endswith("_Pa"):
                 ax.set_xscale("log")
             if row == len(_ROWS) - 1:
@@ -63,7 +63,7 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
             ax.tick_params(labelsize=7)
     axes[0, 0].legend(frameon=False, fontsize=7)
     fig.suptitle(f"Sensitivity around {ds.attrs.get('base_model', '')}: one knob at a time "
-                 f"(open marker: base; dashed: paper, band ±{TARGET_TOLERANCE:.0%}; "
+                 f"(open marker: base; dashed: paper, band ±{RELATIVE_BAND:.0%} or 1 cm; "
                  f"bars: seed std)", fontsize=9)
     fig.tight_layout()
     save(fig, path_png)
@@ -71,9 +71,7 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
 
 def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
     """One panel per target: each candidate's seed mean (bar: seed std, dots: seeds) against
-    the paper's number (dashed) and what counts as met (band); last panel: the rotations."""
-    from intruders.calibration import TARGETS, TOLERANCE  # noqa: PLC0415
-
+    the paper's number (dashed) and its band; last panel: the rotations."""
     candidates = [str(c) for c in ds.candidate.values]
     x = np.arange(len(candidates))
     fig, axes = plt.subplots(2, 4, figsize=(13, 6.5), squeeze=False)
@@ -85,10 +83,9 @@ def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
         ax.errorbar(x, mean, yerr=std, fmt="o", color=COLORS[0], capsize=4, ms=7)
         for k in range(values.shape[1]):
             ax.plot(x + 0.12, values[:, k], ".", color="0.5")
-        band = (target.band if target.band is not None else TOLERANCE * abs(target.paper)) * scale
-        ax.axhline(target.paper * scale, color="k", ls="--", lw=0.8)
-        ax.axhspan(target.paper * scale - band, target.paper * scale + band, color="k",
-                   alpha=0.08, lw=0)
+        low, high = target.band
+        ax.axhline(target.value * scale, color="k", ls="--", lw=0.8)
+        ax.axhspan(low * scale, high * scale, color="k", alpha=0.08, lw=0)
         unit = {"m": "cm", "1": "", "s": "s"}[target.unit]
         ax.set_title("\n".join(textwrap.wrap(target.description, 42)), fontsize=8)
         ax.set_ylabel(unit)
@@ -105,7 +102,7 @@ def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
     ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
     ax.set_xlim(-0.5, len(candidates) - 0.5)
     ax.legend(frameon=False, fontsize=7)
-    fig.suptitle(f"Calibration against the paper (dashed; band: ±{TOLERANCE:.0%} or the "
+    fig.suptitle(f"Calibration against the paper (dashed; band: ±{RELATIVE_BAND:.0%} or the "
                  f"paper's band); chosen: {ds.attrs.get('chosen', '')}", fontsize=9)
     fig.tight_layout()
     save(fig, path_png)

@@ -6,6 +6,7 @@ as seen with the near wall on the left (the paper's "normal" rotation is clockwi
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -58,3 +59,24 @@ def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.nda
 def write_atomic(ds: xr.Dataset, path: str | Path) -> None:
     """Write netCDF to a temporary name, then rename (:func:`intruders.files.write_netcdf`)."""
     write_netcdf(ds, path)
+
+
+def final_values(run: xr.Dataset, intruder: int = 0) -> dict[str, float]:
+    """Final Δx, Δz (m) and Δθ (rad) of one intruder of a run: its last sample against its
+    release (NaN unless the run ended ``ok``)."""
+    if run.attrs.get("status") != "ok" or run.sizes.get("time", 0) == 0:
+        return {"dx": math.nan, "dz": math.nan, "dtheta": math.nan}
+    last, first = run.isel(intruder=intruder, time=-1), run.isel(intruder=intruder, time=0)
+    return {"dx": float(last.x_m - run.x0_m.isel(intruder=intruder)),
+            "dz": float(last.z_m - run.z0_m.isel(intruder=intruder)),
+            "dtheta": float(last.theta_rad - first.theta_rad)}
+
+
+def settle_time_of(time_s: np.ndarray, dz_m: np.ndarray, fraction: float = 0.9) -> float:
+    """First time a sinking displacement reaches ``fraction`` of its final value (s); NaN when it
+    ends at or above its start (nothing sank) or is missing."""
+    dz = np.asarray(dz_m, dtype=float)
+    if dz.size == 0 or not math.isfinite(dz[-1]) or dz[-1] >= 0:
+        return math.nan
+    reached = np.nonzero(dz <= fraction * dz[-1])[0]
+    return float(np.asarray(time_s)[reached[0]])

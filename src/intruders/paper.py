@@ -1,0 +1,119 @@
+"""The paper's numbers in one place: Espinosa et al., "Intruders cooperatively interact with a
+wall into granular matter", Granular Matter 24:39 (2022).
+
+Each :class:`Stated` number carries its value (SI), the band within which a measurement counts as
+the paper's number, and where the paper states it, so that a verdict can say what it was judged
+against.  The band is ±30 % of the value (:data:`RELATIVE_BAND`) unless the paper gives one;
+"barely any" displacement is ±1 cm (:data:`BARELY_M`), defined here once.  Claims, calibration and
+sensitivity read these; nobody keeps a copy.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+#: relative half-width of a band where the paper gives none ("about", "≈", "~")
+RELATIVE_BAND = 0.30
+#: what "barely any" displacement allows, m (either side of zero)
+BARELY_M = 0.01
+
+MAIN_TEXT = "main text"
+FIGURE = "figure"
+SUPPLEMENT = "supplement"
+
+
+@dataclass(frozen=True)
+class Stated:
+    """One number the paper states, with the band that counts as agreeing with it."""
+
+    name: str
+    description: str
+    value: float
+    unit: str
+    #: where the paper states it: main text, figure or supplement
+    source: str
+    #: the sentence or figure it comes from, and any caveat on reading it
+    where: str
+    #: absolute half-width of the band (None: ±RELATIVE_BAND of the value)
+    half_width: float | None = None
+
+    @property
+    def allowed(self) -> float:
+        """Half-width of the band, in the number's unit."""
+        if self.half_width is not None:
+            return self.half_width
+        return RELATIVE_BAND * abs(self.value)
+
+    @property
+    def band(self) -> tuple[float, float]:
+        """(low, high) of what counts as the paper's number."""
+        return self.value - self.allowed, self.value + self.allowed
+
+    @property
+    def band_text(self) -> str:
+        """The band as the reports show it: "± 30 %" or "± 1 cm"."""
+        if self.half_width is None:
+            return f"± {RELATIVE_BAND:.0%}"
+        scale, unit = _shown(self.unit)
+        return f"± {self.half_width * scale:g}{(' ' + unit) if unit else ''}"
+
+    def text(self) -> str:
+        """Value and band for a report, e.g. "+5 cm ± 30 % (main text)"."""
+        scale, unit = _shown(self.unit)
+        return f"{self.value * scale:g}{(' ' + unit) if unit else ''} {self.band_text} " \
+               f"({self.source})"
+
+
+def _shown(unit: str) -> tuple[float, str]:
+    """Scale and unit a value of ``unit`` is shown in (lengths in cm)."""
+    return {"m": (100.0, "cm"), "1": (1.0, "")}.get(unit, (1.0, unit))
+
+
+NUMBERS: tuple[Stated, ...] = (
+    Stated("single_x0_0cm_dx", "Single x0 = 0: final Δx", 0.05, "m", MAIN_TEXT,
+           "'a difference of nearly 5 cm, equivalent to the final separation of a single "
+           "intruder, when released at x0 = 0 cm'"),
+    Stated("single_x0_0cm_dz", "Single x0 = 0: final Δz", -0.14, "m", FIGURE,
+           "approximate: read off the predecessor experiment's video (Díaz et al., PRL 125, "
+           "078002, 2020) and Fig. 5(b); the paper states no number"),
+    Stated("single_x0_11.25cm_dx", "Single x0 = 11.25 cm: final Δx (barely any: ±1 cm)", 0.0,
+           "m", MAIN_TEXT, "'barely any lateral displacement'", half_width=BARELY_M),
+    Stated("single_x0_11.25cm_dz", "Single x0 = 11.25 cm: final Δz", -0.15, "m", MAIN_TEXT,
+           "'a much greater penetration depth (~15 cm)'"),
+    Stated("twin_single_dx_ratio", "CMTwin final Δx / Single(x0 = 4 cm) final Δx", 6.0, "1",
+           MAIN_TEXT, "'approximately 6 times larger than that for Single' (Fig. 4(b))"),
+    Stated("cmtwin_dx", "CMTwin final Δx", 0.06, "m", MAIN_TEXT,
+           "derived: 6 times Single(4 cm) and 'a difference of nearly 5 cm' give 6 cm"),
+    Stated("single_x0_4cm_dx", "Single x0 = 4 cm: final Δx", 0.01, "m", MAIN_TEXT,
+           "derived: CMTwin's 6 cm over the ratio 6 gives 1 cm ('hardly feels the wall')"),
+    Stated("rtwin_cmtwin_dx_ratio", "RTwin final Δx / CMTwin final Δx", 1.0, "1", MAIN_TEXT,
+           "'the center of mass of RTwin is horizontally repelled approximately the same amount "
+           "as CMTwin'"),
+    Stated("twins_settle_time", "twins stop sinking: time CMTwin reaches 90 % of its final Δz",
+           0.2, "s", MAIN_TEXT, "'after which [0.2 s] the twins basically stop moving "
+           "downwards' (Fig. 5(b))"),
+    Stated("packing_3d_equivalent", "bed packing (2D: the 3D packing of equal weight per area)",
+           0.65, "1", SUPPLEMENT, "'a packing fraction of 0.65 ± 0.01'", half_width=0.01),
+)
+BY_NAME: dict[str, Stated] = {n.name: n for n in NUMBERS}
+
+#: NearTwin is "almost frozen" while FarTwin moves between these times, s (main text, Fig. 5(a))
+NEAR_FROZEN_S: tuple[float, float] = (0.04, 0.10)
+#: the DEM snapshots of the quartets, s (captions of Figs. 6 and 7)
+SNAPSHOT_TIMES_S: tuple[float, ...] = (0.0, 0.208, 0.416, 0.620)
+#: the supplement's nRMSE of its DEM against the experiment (twins, normalised by each curve's
+#: largest value): NearTwin Δx, FarTwin Δx, NearTwin Δz, FarTwin Δz
+SUPPLEMENT_NRMSE: dict[str, float] = {"NearTwin_dx": 0.0417, "FarTwin_dx": 0.0276,
+                                      "NearTwin_dz": 0.0226, "FarTwin_dz": 0.117}
+#: NearTwin rotates about twice as much as Single(x0 = 0): only in a commented-out passage of
+#: the source, not in the published text; shown for orientation, never judged
+NEAR_TWIN_OVER_SINGLE_ROTATION = 2.0
+
+
+def number(name: str) -> Stated:
+    """The stated number called ``name`` (KeyError names what exists)."""
+    try:
+        return BY_NAME[name]
+    except KeyError:
+        raise KeyError(f"the paper states no {name!r}; it states {sorted(BY_NAME)}") from None
+
