@@ -5,46 +5,133 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from intruders.claims import claim_6, claim_8, evaluate
+from intruders.claims import claim_1, claim_6, claim_8, claim_10, claim_11, evaluate
 
 
-def quartets(dx_h: list[float], dz_h: list[float], cm_v: tuple[float, float]) -> xr.Dataset:
-    """Final displacements of a horizontal quartet (per intruder) and a vertical one (CM)."""
-    scenes = ["quartet_horizontal", "quartet_vertical"]
-    time = np.array([0.0, 0.5])
-    dx = np.zeros((2, 2, 4, 2))
-    dz = np.zeros((2, 2, 4, 2))
-    dx[0, :, :, 1], dz[0, :, :, 1] = dx_h, dz_h
-    dx[1, :, :, 1], dz[1, :, :, 1] = cm_v
+def scenes_dataset(finals: dict[str, dict[str, list]], width_m: dict[str, float]) -> xr.Dataset:
+    """Runs that move linearly to final (dx, dz, dtheta) per seed and intruder; ``finals`` maps
+    a scene to {"dx": [[per intruder] per seed], ...}; each scene ran in its cell width."""
+    scenes = list(finals)
+    n_seed = len(next(iter(finals.values()))["dx"])
+    n_int = max(len(v["dx"][0]) for v in finals.values())
+    time = np.array([0.0, 0.25, 0.5])
+    data = {q: np.full((len(scenes), n_seed, n_int, time.size), np.nan)
+            for q in ("dx_m", "dz_m", "dtheta_rad")}
+    labels = np.full((len(scenes), n_int), "", dtype=object)
+    for i, scene in enumerate(scenes):
+        for q, var in (("dx", "dx_m"), ("dz", "dz_m"), ("dtheta", "dtheta_rad")):
+            values = np.asarray(finals[scene].get(q, np.zeros_like(finals[scene]["dx"])), float)
+            data[var][i, :, :values.shape[1]] = values[..., None] * time / time[-1]
+        labels[i, :len(finals[scene]["dx"][0])] = "I"
     dims = ("scene", "seed", "intruder", "time")
     ds = xr.Dataset(
-        {"dx_m": (dims, dx), "dz_m": (dims, dz),
-         "run_status": (("scene", "seed"), np.full((2, 2), "ok")),
-         "intruder_label": (("scene", "intruder"), np.array([["H1", "H2", "H3", "H4"],
-                                                               ["V1", "V2", "V3", "V4"]]))},
-        coords={"scene": scenes, "seed": [1, 2], "intruder": np.arange(4), "time": time})
+        {var: (dims, values) for var, values in data.items()}
+        | {"run_status": (("scene", "seed"), np.full((len(scenes), n_seed), "ok")),
+           "run_cell_width_m": (("scene", "seed"),
+                                np.repeat([[width_m[s]] for s in scenes], n_seed, axis=1)),
+           "intruder_label": (("scene", "intruder"), labels.astype(str))},
+        coords={"scene": scenes, "seed": np.arange(1, n_seed + 1), "intruder": np.arange(n_int),
+                "time": time})
     ds["cm_dx_m"] = ds.dx_m.mean("intruder")
     ds["cm_dz_m"] = ds.dz_m.mean("intruder")
     return ds
 
 
+#: three seeds' bed offsets, shared by every scene of a seed
+BED = np.array([-0.004, 0.001, 0.003])
+
+
+def quartets(dx_h: list[float], dz_h: list[float], cm_v: tuple[float, float],
+             widths: tuple[float, float] = (0.475, 0.475)) -> xr.Dataset:
+    """Final displacements of a horizontal quartet (per intruder) and a vertical one (CM), with
+    a bed offset per seed common to both."""
+    return scenes_dataset(
+        {"quartet_horizontal": {"dx": [[v + b for v in dx_h] for b in BED],
+                                "dz": [[v + b for v in dz_h] for b in BED]},
+         "quartet_vertical": {"dx": [[cm_v[0] + b] * 4 for b in BED],
+                              "dz": [[cm_v[1] + b] * 4 for b in BED]}},
+        {"quartet_horizontal": widths[0], "quartet_vertical": widths[1]})
+
+
 def test_claim_6_agrees_only_when_both_grow_along_the_row():
     growing = quartets([0.01, 0.02, 0.03, 0.04], [-0.05, -0.06, -0.07, -0.08], (0.1, -0.2))
-    assert claim_6(growing).verdict == "agrees"
+    assert claim_6(growing).verdict == "agrees"  # the bed offsets cancel in the paired steps
     shrinking = quartets([0.04, 0.03, 0.02, 0.01], [-0.05, -0.06, -0.07, -0.08], (0.1, -0.2))
     assert claim_6(shrinking).verdict == "disagrees"
+    flat = quartets([0.01, 0.02, 0.03, 0.04], [-0.05, -0.06, -0.07, -0.08], (0.1, -0.2))
+    flat["dx_m"].loc[{"scene": "quartet_horizontal", "intruder": 1}] += \
+        xr.DataArray([0.0, -0.012, 0.012], dims="seed") * flat.time / 0.5  # a step 0 ± 1 cm
+    assert claim_6(flat).verdict == "inconclusive"
 
 
 def test_claim_8_compares_the_columns_centre_with_the_rows():
     bends = quartets([0.01, 0.02, 0.03, 0.04], [-0.05, -0.06, -0.07, -0.08], (0.1, -0.2))
     assert claim_8(bends).verdict == "agrees"
     weak = quartets([0.01, 0.02, 0.03, 0.04], [-0.05, -0.06, -0.07, -0.08], (0.02, -0.07))
-    assert claim_8(weak).verdict == "disagrees"
+    assert claim_8(weak).verdict == "disagrees"  # CM Δx 2.0 cm against the row's 2.5 cm
+    apart = quartets([0.01, 0.02, 0.03, 0.04], [-0.05, -0.06, -0.07, -0.08], (0.1, -0.2),
+                     widths=(0.475, 0.25))
+    assert claim_8(apart).verdict == "not comparable"
+    del bends["run_cell_width_m"]  # a dataset that does not say its cells
+    assert claim_8(bends).verdict == "not comparable"
 
 
 def test_missing_scenes_are_not_measured():
     verdicts = [c.verdict for c in evaluate(quartets([0.0] * 4, [0.0] * 4, (0.0, 0.0)))]
-    assert verdicts[0] == verdicts[1] == verdicts[8] == "not measured"
+    assert len(verdicts) == 11
+    assert all(verdicts[k - 1] == "not measured" for k in (1, 2, 3, 4, 5, 7, 9, 10, 11))
+
+
+def sweep(dx_by_x0: dict[str, float], wall_spread: float = 0.0) -> xr.Dataset:
+    finals = {f"single_x0_{x0}cm": {"dx": [[dx + b + (wall_spread * k if x0 == "0" else 0)]
+                                           for k, b in enumerate(BED)],
+                                    "dz": [[-0.14]] * 3}
+              for x0, dx in dx_by_x0.items()}
+    return scenes_dataset(finals, dict.fromkeys(finals, 0.475))
+
+
+def test_claim_1_judges_the_wall_and_the_decay_by_intervals():
+    assert claim_1(sweep({"0": 0.05, "2": 0.04, "4": 0.02, "11.25": 0.0})).verdict == "agrees"
+    # a rise from x0 = 0 to 2 cm beyond the seeds' scatter fails the decay
+    rises = claim_1(sweep({"0": 0.05, "2": 0.055, "4": 0.02}))
+    assert rises.verdict == "disagrees" and "decays: disagrees" in rises.measured
+    # 2 cm at the wall: wholly outside 5 cm ± 30 %
+    assert claim_1(sweep({"0": 0.02, "4": 0.01})).verdict == "disagrees"
+    # seeds spread over ±2 cm at the wall: the interval reaches beyond the band, undecided
+    assert claim_1(sweep({"0": 0.05, "4": 0.01}, wall_spread=0.02)).verdict == "inconclusive"
+
+
+def twins(near_dz: float, far_dz: float) -> dict[str, list]:
+    return {"dx": [[0.03 + b, 0.07 + b] for b in BED],
+            "dz": [[near_dz + b, far_dz + b] for b in BED]}
+
+
+def test_claim_10_neartwin_ends_deeper():
+    deeper = scenes_dataset({"twins": twins(-0.12, -0.10)}, {"twins": 0.325})
+    assert claim_10(deeper).verdict == "agrees"
+    shallower = scenes_dataset({"twins": twins(-0.06, -0.08)}, {"twins": 0.325})
+    assert claim_10(shallower).verdict == "disagrees"
+
+
+def test_claim_11_the_drop_moves_less_than_the_column():
+    column = {"dx": [[0.08 + b] * 4 for b in BED], "dz": [[-0.25 + b] * 4 for b in BED]}
+    less = {"dx": [[0.03 + b] for b in BED], "dz": [[-0.15 + b] for b in BED]}
+    more = {"dx": [[0.10 + b] for b in BED], "dz": [[-0.15 + b] for b in BED]}
+    widths = {"quartet_vertical": 0.25, "drop_1x": 0.25}
+    assert claim_11(scenes_dataset({"quartet_vertical": column, "drop_1x": less},
+                                   widths)).verdict == "agrees"
+    assert claim_11(scenes_dataset({"quartet_vertical": column, "drop_1x": more},
+                                   widths)).verdict == "disagrees"
+    widths["drop_1x"] = 0.4
+    assert claim_11(scenes_dataset({"quartet_vertical": column, "drop_1x": less},
+                                   widths)).verdict == "not comparable"
+
+
+def test_one_seed_decides_nothing():
+    one = scenes_dataset({"twins": {"dx": [[0.03, 0.07]], "dz": [[-0.12, -0.10]]}},
+                         {"twins": 0.325})
+    assert claim_10(one).verdict == "inconclusive" and "1 seed: no interval" in \
+        claim_10(one).measured
 
 
 def test_fidelity_note_cites_the_calibration_and_the_ladder():
@@ -52,18 +139,20 @@ def test_fidelity_note_cites_the_calibration_and_the_ladder():
     from intruders.claims import fidelity_note
 
     names = [t.name for t in TARGETS]
-    values = np.array([[[t.paper, t.paper] for t in TARGETS],
-                       [[t.paper * 3 + 1, t.paper * 3 + 1] for t in TARGETS]])
-    calibration = xr.Dataset({"mean": (("candidate", "target"), values.mean(axis=2))},
+    values = np.array([[[t.value, t.value] for t in TARGETS],
+                       [[t.value * 3 + 1, t.value * 3 + 1] for t in TARGETS]])
+    calibration = xr.Dataset({"value": (("candidate", "target", "seed"), values),
+                              "mean": (("candidate", "target"), values.mean(axis=2))},
                              coords={"candidate": ["good", "bad"], "target": names},
                              attrs={"chosen": "good"})
     ladder = xr.Dataset({"error": ("model", [0.0, 0.12]), "speedup": ("model", [1.0, 3.0]),
                          "cpu_s_per_run": ("model", [600.0, 200.0])},
                         coords={"model": ["good", "cheap"]}, attrs={"reference": "good"})
     note = fidelity_note("cheap", calibration, ladder)
-    assert f"{len(TARGETS)} of {len(TARGETS)}" in note and "missed: none" in note
+    assert f"{len(TARGETS)} of {len(TARGETS)}" in note and "disagree: none" in note
     assert "worst nRMSE of Δx, Δz 0.120 at 3.0x" in note
     calibration.attrs["chosen"] = "bad"
-    assert f"0 of {len(TARGETS)}" in fidelity_note("other", calibration, ladder)
+    bad = fidelity_note("other", calibration, ladder)
+    assert f"0 of {len(TARGETS)}" in bad and "disagree: Single x0 = 0: final Δx;" in bad
     assert "not on the ladder" in fidelity_note("other", calibration, ladder)
     assert fidelity_note("other", None, None) == ""

@@ -100,15 +100,16 @@ def test_snapshots_are_lammps_dumps_at_the_requested_times(tiny_results):
     assert text[8].split()[:6] == ["ITEM:", "ATOMS", "id", "type", "x", "y"]
 
 
-def test_report_lists_all_nine_claims(tiny_results):
+def test_report_lists_all_claims(tiny_results):
     out, _ = tiny_results
     cells = [re.split(r"(?<!\\)\|", line) for line in (out / "report.md").read_text().splitlines()]
     rows = [c for c in cells if len(c) == 8 and c[1].strip().isdigit()]
-    assert [int(r[1]) for r in rows] == list(range(1, 10))
+    assert [int(r[1]) for r in rows] == list(range(1, 12))
     verdicts = [r[5].strip() for r in rows]
-    assert set(verdicts) <= {"**agrees**", "**disagrees**", "**not measured**"}
-    # the tiny study has twins and singles at 0 and 4 cm: claims 2, 3, 4 and 9 are measured
-    assert all(verdicts[k - 1] != "**not measured**" for k in (2, 3, 4, 9))
+    # the tiny study has twins and singles at 0 and 4 cm: claims 2, 3, 4, 9 and 10 are measured
+    assert all(verdicts[k - 1] != "**not measured**" for k in (2, 3, 4, 9, 10))
+    # on one seed there is no interval: nothing measured is decided either way
+    assert set(verdicts) <= {"**inconclusive**", "**not comparable**", "**not measured**"}
 
 
 def test_bed_data_file_keeps_the_2d_mass_convention(tiny_results, root):

@@ -230,7 +230,7 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path, prefix: str = "single_x0_") -
     fig, (ax_x, ax_z) = plt.subplots(1, 2, figsize=(9, 3.8))
     for ax, var, label in ((ax_x, "dx_m", "final Δx (cm)"), (ax_z, "dz_m", "final Δz (cm)")):
         final = np.array([ds.sel(scene=s)[var].isel(intruder=0, time=-1).values for s in scenes])
-        mean, std = np.nanmean(final, axis=1) * 100, np.nanstd(final, axis=1) * 100
+        mean, std = np.nanmean(final, axis=1) * 100, np.nanstd(final, axis=1, ddof=1) * 100
         ax.errorbar(x0[order], mean[order], yerr=std[order], fmt="o-", color="black", capsize=3)
         ax.set_xlabel("x0 (cm)")
         ax.set_ylabel(label)

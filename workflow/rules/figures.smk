@@ -104,7 +104,7 @@ rule figure_bed:
 
 
 rule report:
-    """The nine claims of the paper, measured: results/{model}/report.md, with the committed
+    """The claims of the paper, measured: results/{model}/report.md, with the committed
     calibration's and ladder's tables (where present) saying how far to trust the model."""
     input:
         dataset=res("{model}/dataset.nc"),
