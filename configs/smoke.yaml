@@ -13,9 +13,10 @@ models:
           batch_settle_s: 0.12}
     contact: {youngs_modulus_Pa: 5.0e+7, restitution: 0.1, friction: 0.5}
     relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 10}
-    release: {t_max_s: 0.3, sample_interval_s: 2.0e-3, stop_at_rest: false, bottom_gap_m: 0.01}
-# Intruders scaled down to the tiny bed: radius 2 cm, 0.03 kg (0.4x the paper's density, so
-# that they stop well above the floor of this shallow bed).
+    release: {t_max_s: 0.6, sample_interval_s: 2.0e-3, stop_at_rest: true, bottom_gap_m: 0.01}
+# Intruders scaled down to the tiny bed: radius 2 cm, 0.03 kg (0.4x the paper's density).  Most
+# sink to the floor of this shallow bed (stop_reason bottom) or rest within 0.6 s, so that their
+# end is final ("final" means at rest) and the claims are measured.
   tiny_ref:                       # the smoke ladder's reference: stiffer, finer step
     extends: tiny
     bed_from: tiny

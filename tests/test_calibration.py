@@ -35,7 +35,7 @@ def _run(path, scene, seed, dx, dz, dtheta, status="ok"):
          "theta_rad": (("intruder", "time"), dtheta[:, None] * ramp)},
         coords={"intruder": [f"I{k}" for k in range(n)], "time": TIME, "x0_m": ("intruder", x0),
                 "z0_m": ("intruder", np.full(n, 0.25)), "mass_kg": ("intruder", np.ones(n))},
-        attrs={"scene": scene, "seed": seed, "status": status, "cpu_s": 10.0,
+        attrs={"scene": scene, "seed": seed, "status": status, "cpu_s": 10.0, "stop_reason": "rest",
                "bed_packing_fraction": 0.84})
     ds.to_netcdf(path)
     return str(path)

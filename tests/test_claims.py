@@ -27,6 +27,8 @@ def scenes_dataset(finals: dict[str, dict[str, list]], width_m: dict[str, float]
     ds = xr.Dataset(
         {var: (dims, values) for var, values in data.items()}
         | {"run_status": (("scene", "seed"), np.full((len(scenes), n_seed), "ok")),
+           # they reach their finals at rest ("final" means at rest: see the capped test below)
+           "run_stop_reason": (("scene", "seed"), np.full((len(scenes), n_seed), "rest")),
            "run_cell_width_m": (("scene", "seed"),
                                 np.repeat([[width_m[s]] for s in scenes], n_seed, axis=1)),
            "intruder_label": (("scene", "intruder"), labels.astype(str))},
@@ -156,3 +158,11 @@ def test_fidelity_note_cites_the_calibration_and_the_ladder():
     assert f"0 of {len(TARGETS)}" in bad and "disagree: Single x0 = 0: final Δx;" in bad
     assert "not on the ladder" in fidelity_note("other", calibration, ladder)
     assert fidelity_note("other", None, None) == ""
+
+
+def test_a_run_capped_while_moving_has_no_final_value():
+    growing = quartets([0.01, 0.02, 0.03, 0.04], [-0.05, -0.06, -0.07, -0.08], (0.1, -0.2))
+    assert claim_6(growing).verdict == "agrees"
+    growing["run_stop_reason"][:] = "t_max"
+    growing["run_at_rest"] = xr.zeros_like(growing.run_cell_width_m)  # still moving at t_max
+    assert claim_6(growing).verdict == "not measured"

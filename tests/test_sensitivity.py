@@ -93,7 +93,7 @@ def _run(path, scene, seed, dx, dz, status="ok"):
          "theta_rad": (("intruder", "time"), [0.1 * time])},
         coords={"intruder": ["Single"], "time": time, "x0_m": ("intruder", [0.0375]),
                 "z0_m": ("intruder", [0.25])},
-        attrs={"scene": scene, "seed": seed, "status": status, "cpu_s": 10.0,
+        attrs={"scene": scene, "seed": seed, "status": status, "cpu_s": 10.0, "stop_reason": "rest",
                "bed_packing_fraction": 0.8})
     ds.to_netcdf(path)
     return str(path)

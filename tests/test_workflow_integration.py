@@ -91,10 +91,11 @@ def test_aggregate_and_figure(tiny_results):
 
 def test_snapshots_are_lammps_dumps_at_the_requested_times(tiny_results):
     out, config = tiny_results
-    t_max = config["models"]["tiny"]["release"]["t_max_s"]
+    t_end = float(xr.load_dataset(out / "runs/twins/seed1.nc").time[-1])  # at rest or bottom
     dumps = sorted((out / "snapshots/twins/seed1").glob("t*.dump"))
     assert [d.name for d in dumps] == [f"t{t:.3f}s.dump" for t in (0.0, 0.208, 0.416, 0.620)
-                                       if t <= t_max]
+                                       if t <= t_end + 1e-3]
+    assert len(dumps) >= 2
     text = dumps[-1].read_text().splitlines()
     assert text[0] == "ITEM: TIMESTEP"
     assert text[8].split()[:6] == ["ITEM:", "ATOMS", "id", "type", "x", "y"]

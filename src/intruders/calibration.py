@@ -35,7 +35,7 @@ from intruders.statistics import (
     seed_estimate,
     verdict,
 )
-from intruders.trajectory import final_values, settle_time_of
+from intruders.trajectory import final_values, is_final, settle_time_of
 
 #: the paper's numbers the calibration judges, and the scenes each needs
 TARGET_SCENES: dict[str, tuple[str, ...]] = {
@@ -74,7 +74,8 @@ def packing_3d_equivalent(run: xr.Dataset, model: Any) -> float:
 
 
 def _ok(run: xr.Dataset | None) -> bool:
-    return run is not None and run.attrs.get("status") == "ok" and run.sizes.get("time", 0) > 0
+    """A run with final values: ended ok and at rest (:func:`intruders.trajectory.is_final`)."""
+    return run is not None and is_final(run)
 
 
 def seed_values(runs: Mapping[str, xr.Dataset], model: Any) -> dict[str, float]:

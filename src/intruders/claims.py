@@ -37,7 +37,7 @@ from intruders.statistics import (
     seed_estimate,
     verdict,
 )
-from intruders.trajectory import settle_time_of
+from intruders.trajectory import final_mask, settle_time_of
 
 CM = 100.0
 #: two cells are the same when their widths differ by less than this, m
@@ -56,8 +56,9 @@ class Claim:
 
 
 def _final(ds: xr.Dataset, scene: str, var: str, intruder: int | None = 0) -> np.ndarray:
-    """Final value per seed (NaN unless the run ended ok) of a per-intruder or a CM variable."""
-    sub = ds[var].sel(scene=scene).where(ds.run_status.sel(scene=scene) == "ok")
+    """Final value per seed of a per-intruder or a CM variable: NaN unless the run's end is
+    final, i.e. at rest (:func:`intruders.trajectory.final_mask`)."""
+    sub = ds[var].sel(scene=scene).where(final_mask(ds).sel(scene=scene))
     if intruder is not None and "intruder" in sub.dims:
         sub = sub.isel(intruder=intruder)
     return sub.isel(time=-1).values
@@ -179,7 +180,7 @@ def claim_4(ds: xr.Dataset) -> Claim:
               "|Δz_CM| < |Δz_Single|", "", "not measured", "fig5_dz.png")
     if not _need(ds, "twins", "single_x0_4cm"):
         return c
-    series = ds.cm_dz_m.sel(scene="twins").where(ds.run_status.sel(scene="twins") == "ok")
+    series = ds.cm_dz_m.sel(scene="twins").where(final_mask(ds).sel(scene="twins"))
     settle = seed_estimate([settle_time_of(ds.time.values, series.sel(seed=k).values)
                             for k in ds.seed.values])
     total = _final(ds, "twins", "cm_dz_m", None)

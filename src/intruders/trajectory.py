@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from intruders import rest
 from intruders.files import write_netcdf
 
 VARIABLES: dict[str, tuple[str, str]] = {
@@ -61,10 +62,66 @@ def write_atomic(ds: xr.Dataset, path: str | Path) -> None:
     write_netcdf(ds, path)
 
 
+#: a run's end is "final" when it stopped for one of these (otherwise: its at_rest record)
+FINAL_STOPS = ("rest", "bottom")
+#: the radius assumed for a run file older than its ``radius_m`` coordinate (the paper's)
+PAPER_RADIUS_M = 0.0375
+
+
+def ended_at_rest(time_s: np.ndarray, x_m: np.ndarray, z_m: np.ndarray, theta_rad: np.ndarray,
+                  radius_m: np.ndarray) -> bool:
+    """The release's rest rule (:mod:`intruders.rest`, the default window and distance) applied
+    to a record's end: for runs written before they recorded ``at_rest`` themselves."""
+    from intruders.models import Release  # noqa: PLC0415  (models imports this module's users)
+
+    rule = Release()
+    motion = rest.trailing_motion_m(time_s, x_m, z_m, theta_rad, radius_m, rule.rest_hold_s)
+    return rest.at_rest(motion, rule.rest_displacement_m)
+
+
+def is_final(run: xr.Dataset) -> bool:
+    """Whether a run's last sample is a final value: "final" means at rest.  It ended ok, and
+    either at rest or at the bottom, or (capped at t_max) it was at rest then by its own
+    ``at_rest`` record (or, for an older file, by the rest rule applied to its record).  A run
+    capped while moving is kept for its time series and has no final values."""
+    if run.attrs.get("status") != "ok" or run.sizes.get("time", 0) == 0:
+        return False
+    if run.attrs.get("stop_reason") in FINAL_STOPS:
+        return True
+    if "at_rest" in run.attrs:
+        return bool(int(run.attrs["at_rest"]))
+    radius = (run["radius_m"].values if "radius_m" in run.coords
+              else np.full(run.sizes["intruder"], PAPER_RADIUS_M))
+    return ended_at_rest(run["time"].values, run.x_m.values.T, run.z_m.values.T,
+                         run.theta_rad.values.T, radius)
+
+
+def final_mask(ds: xr.Dataset) -> xr.DataArray:
+    """(scene, seed) of an aggregated dataset: True where the run's end is final (:func:`is_final`,
+    the same rule on the dataset's per-run records)."""
+    ok = ds.run_status == "ok"
+    stopped = (ds.run_stop_reason.isin(list(FINAL_STOPS)) if "run_stop_reason" in ds
+               else xr.zeros_like(ok))
+    if "run_at_rest" in ds:
+        recorded = ds.run_at_rest == 1
+        return ok & (stopped | recorded)
+    rested = np.zeros(ok.shape, dtype=bool)
+    for i in range(ds.sizes["scene"]):
+        for j in range(ds.sizes["seed"]):
+            if bool(stopped[i, j]) or "x_m" not in ds:
+                continue
+            run = ds.isel(scene=i, seed=j)
+            keep = np.isfinite(run.x_m.values).any(axis=-1)  # the scene's own intruders
+            rested[i, j] = ended_at_rest(
+                ds["time"].values, run.x_m.values[keep].T, run.z_m.values[keep].T,
+                run.theta_rad.values[keep].T, np.full(int(keep.sum()), PAPER_RADIUS_M))
+    return ok & (stopped | xr.DataArray(rested, dims=("scene", "seed"), coords=ok.coords))
+
+
 def final_values(run: xr.Dataset, intruder: int = 0) -> dict[str, float]:
     """Final Δx, Δz (m) and Δθ (rad) of one intruder of a run: its last sample against its
-    release (NaN unless the run ended ``ok``)."""
-    if run.attrs.get("status") != "ok" or run.sizes.get("time", 0) == 0:
+    release (NaN unless the run's end is final: :func:`is_final`)."""
+    if not is_final(run):
         return {"dx": math.nan, "dz": math.nan, "dtheta": math.nan}
     last, first = run.isel(intruder=intruder, time=-1), run.isel(intruder=intruder, time=0)
     return {"dx": float(last.x_m - run.x0_m.isel(intruder=intruder)),
