@@ -68,12 +68,19 @@ def test_a_killed_release_resumes_from_its_restart(tiny_results, tmp_path, root,
 
     reference = load_dataset(reference_dir / "runs/twins/seed1.nc")
     resumed = load_dataset(target)
-    assert np.array_equal(reference.time, resumed.time)
+    # the twins stop at the floor (the guard): where exactly is set by the trajectory, which
+    # after the resume drifts by chaos (below CHAOS_M, checked below), so the time axes agree
+    # up to the earlier end (its last, guard-stopped sample aside)
+    n = min(reference.sizes["time"], resumed.sizes["time"]) - 1
+    assert np.array_equal(reference.time[:n], resumed.time[:n])
+    assert abs(float(reference.time[-1]) - float(resumed.time[-1])) < 0.05
     for key, value in reference.attrs.items():
-        # the deepest overlap and the last 0.1 s of motion are measured on the trajectory,
-        # which after the resume drifts by chaos (below CHAOS_M, checked below)
-        if key not in ("cpu_s", "engine_cpu_s", "max_overlap_fraction", "trailing_motion_m"):
+        # the deepest overlap, the last 0.1 s of motion and the step count of the end are
+        # measured on that trajectory too
+        if key not in ("cpu_s", "engine_cpu_s", "max_overlap_fraction", "trailing_motion_m",
+                       "steps"):
             assert np.all(resumed.attrs[key] == value), key
+    reference, resumed = reference.isel(time=slice(0, n)), resumed.isel(time=slice(0, n))
     t = reference.time.values
     before = t <= resumed_at + 1e-9
     just_after = (t > resumed_at + 1e-9) & (t <= resumed_at + 0.004)
