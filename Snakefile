@@ -34,6 +34,7 @@ include: "workflow/rules/stability.smk"
 include: "workflow/rules/ladder.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/calibration.smk"
+include: "workflow/rules/slab.smk"
 include: "workflow/rules/publish.smk"
 
 

@@ -251,6 +251,14 @@ calibration:
     - {model: 2d_ref_roll2_mu0p8}
   chosen: 2d_ref_roll2_mu0p8
 
+# The slab study (`snakemake --cores 2 slab`): 3D slab rungs on the singles and the twins, beside
+# the committed 2D reference (its runs are not repeated) and the paper's numbers.
+slab_study:
+  scenes: [single_x0_0cm, single_x0_4cm, single_x0_11.25cm, twins]
+  models: {slab_coarse: 6}
+  reference_2d: {model: 2d_ref_roll2_mu0p8,
+                 dataset: studies/ladder/2d_ref_roll2_mu0p8_dataset.nc}
+
 ladder:
   # The reference: the calibrated one (`calibration.chosen`: the reference numerics of 2d_ref
   # with grain friction 0.8 and rolling resistance 2.0).  The rungs on the calibrated physics are 2d_full (the default)

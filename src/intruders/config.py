@@ -54,6 +54,8 @@ class Study:
     sensitivity: dict[str, Any] = field(default_factory=dict)
     #: the calibration: candidates {model: [scenes]}, seeds and the chosen reference
     calibration: dict[str, Any] = field(default_factory=dict)
+    #: the slab study: models {model: [seeds]}, scenes (expanded), reference_2d {model, dataset}
+    slab_study: dict[str, Any] = field(default_factory=dict)
 
     @property
     def models_in_use(self) -> tuple[str, ...]:
@@ -77,6 +79,9 @@ class Study:
         for scene in self.calibration.get("candidates", {}).get(model, []):
             runs += [(scene, seed) for seed in self.calibration["seeds"]
                      if (scene, seed) not in runs]
+        for seed in self.slab_study.get("models", {}).get(model, []):
+            runs += [(scene, seed) for scene in self.slab_study["scenes"]
+                     if (scene, seed) not in runs]
         return runs
 
     @property
@@ -89,7 +94,7 @@ class Study:
         """Every model that releases something: study, scenes' own, ladder, sensitivity."""
         return tuple(dict.fromkeys(
             (*self.models_in_use, *self.ladder_models, *self.sensitivity_models,
-             *self.calibration.get("candidates", {}))))
+             *self.calibration.get("candidates", {}), *self.slab_study.get("models", {}))))
 
     @property
     def ladder_models(self) -> tuple[str, ...]:
@@ -445,8 +450,37 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
             for model_name in sensitivity["points"]:
                 check_scene(scenes[scene_name], models[model_name])
     calibration = _calibration(config.get("calibration") or {}, groups, scenes, models, seeds)
+    slab_study = _slab_study(config.get("slab_study") or {}, groups, scenes, models)
     return Study(models, scenes, seeds, study_models, tuple(study_scenes), ladder, scene_models,
-                 sensitivity, calibration)
+                 sensitivity, calibration, slab_study)
+
+
+def _slab_study(section: dict[str, Any], groups: dict[str, list[str]],
+                scenes: dict[str, Scene], models: dict[str, Model]) -> dict[str, Any]:
+    """The slab study resolved: each model's seeds, the scenes, the committed 2D reference."""
+    if not section:
+        return {}
+    wanted = expand_entries(section.get("scenes", []), groups)
+    chosen: dict[str, list[int]] = {}
+    for name, seeds in section.get("models", {}).items():
+        if name not in models:
+            raise ConfigError("slab_study.models", name, "names no model in models")
+        try:
+            chosen[name] = list(parse_seeds(seeds))
+        except ConfigError as error:
+            raise ConfigError(f"slab_study.models.{name}", seeds, error.reason) from None
+        for scene in wanted:
+            if scene not in scenes:
+                raise ConfigError("slab_study.scenes", scene, "names no scene in scenes")
+            check_scene(scenes[scene], models[name])
+    reference = dict(section.get("reference_2d") or {})
+    if reference.get("model") not in models:
+        raise ConfigError("slab_study.reference_2d.model", reference.get("model"),
+                          "names no model in models")
+    why = path_problem(reference.get("dataset"))
+    if why:
+        raise ConfigError("slab_study.reference_2d.dataset", reference.get("dataset"), why)
+    return {"models": chosen, "scenes": wanted, "reference_2d": reference}
 
 
 def expand_entries(entries: list[str], groups: dict[str, list[str]]) -> list[str]:

@@ -10,8 +10,9 @@ from typing import Any
 
 import xarray as xr
 
-from intruders import calibration, sensitivity
-from intruders.files import write_text
+from intruders import calibration, sensitivity, slab_study
+from intruders.files import load_dataset, write_text
+from intruders.models import describe
 from intruders.study_figures import calibration_figure, sensitivity_figure
 from intruders.trajectory import write_atomic
 
@@ -57,4 +58,30 @@ def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
     write_atomic(ds, out.data)
     sensitivity_figure(ds, base_values, out.png)
     write_text(out.summary, sensitivity.summary_markdown(ds, base.name))
+    return ds
+
+
+def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_path: str | Path,
+                        out: Any) -> xr.Dataset:
+    """The slab study's dataset (netCDF), figure (PNG/PDF) and side-by-side table.
+
+    ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc`` of the slab rungs: each
+    model's runs are aggregated (:func:`intruders.aggregate.aggregate_runs`); the 2D reference
+    is its committed aggregated dataset.
+    """
+    from intruders.aggregate import aggregate_runs  # noqa: PLC0415  (only this study needs it)
+
+    section = study.slab_study
+    runs: dict[str, list[str]] = {m: [] for m in section["models"]}
+    for path in run_paths:
+        runs[Path(path).parts[-4]].append(str(path))
+    datasets = {m: aggregate_runs(paths, m) for m, paths in runs.items() if paths}
+    reference = (section["reference_2d"]["model"], load_dataset(reference_path))
+    ds = slab_study.study_dataset(datasets, reference)
+    for model in datasets:
+        ds.attrs[f"{model}_describe"] = describe(study.models[model])
+    ds.attrs[f"{reference[0]}_describe"] = describe(study.models[reference[0]])
+    write_atomic(ds, out.data)
+    slab_study.figure(ds, out.png)
+    write_text(out.summary, slab_study.summary_markdown(ds))
     return ds

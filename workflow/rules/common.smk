@@ -34,7 +34,15 @@ SENSITIVITY_BASE = [STUDY.sensitivity["base_model"]] if STUDY.sensitivity else [
 PUBLISH_HASH = config_hash(
     {
         k: config.get(k)
-        for k in ("models", "scenes", "ladder", "stability", "sensitivity", "calibration")
+        for k in (
+            "models",
+            "scenes",
+            "ladder",
+            "stability",
+            "sensitivity",
+            "calibration",
+            "slab_study",
+        )
     }
 )
 
@@ -178,6 +186,20 @@ def calibration_runs():
         for scene in scenes
         for seed in section.get("seeds", [])
     ]
+
+
+def slab_runs():
+    """Trajectory files of the slab study: every model's scenes and its own seeds."""
+    section = STUDY.slab_study
+    return [
+        res(f"{model}/runs/{scene}/seed{seed}.nc")
+        for model, seeds in section.get("models", {}).items()
+        for scene in section.get("scenes", [])
+        for seed in seeds
+    ]
+
+
+SLAB_REFERENCE = (STUDY.slab_study.get("reference_2d") or {}).get("dataset", [])
 
 
 def sensitivity_runs():

@@ -99,6 +99,24 @@ rule publish_calibration:
         "../scripts/publish.py"
 
 
+rule publish_slab:
+    input:
+        netcdf=[res("slab/slab.nc")],
+        files=expand(res("slab/{name}"), name=["slab.png", "slab.pdf", "slab.md"]),
+    output:
+        res("published/slab.txt"),
+    log:
+        res("logs/publish/slab.log"),
+    conda:
+        "../../envs/analysis.yaml"
+    params:
+        config_hash=PUBLISH_HASH,
+        target=Path("studies", "slab"),
+        rename={},
+    script:
+        "../scripts/publish.py"
+
+
 rule publish_study:
     """The default study's dataset, report and figures (PNG; the PDFs are regenerated from the
     dataset by `snakemake`), per model in use."""
@@ -128,5 +146,6 @@ rule publish:
             res("published/{part}.txt"),
             part=["ladder", "stability", "study"]
             + (["sensitivity"] if SENSITIVITY_BASE else [])
-            + (["calibration"] if STUDY.calibration else []),
+            + (["calibration"] if STUDY.calibration else [])
+            + (["slab"] if STUDY.slab_study else []),
         ),

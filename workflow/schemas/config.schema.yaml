@@ -86,6 +86,30 @@ properties:
           properties:
             model: {type: string}
             scenes: {type: array, items: {type: string}, minItems: 1}
+  slab_study:
+    description: >-
+      3D slab rungs released on the singles and the twins, side by side with the committed 2D
+      reference and the paper's numbers (intruders.slab_study; `snakemake slab`).
+    type: object
+    additionalProperties: false
+    required: [models, scenes, reference_2d]
+    properties:
+      scenes: {type: array, items: {type: string}, minItems: 1}
+      models:
+        description: slab model -> its seeds (a count N means 1..N, or a list)
+        type: object
+        minProperties: 1
+        additionalProperties:
+          oneOf:
+            - {type: integer, minimum: 1}
+            - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      reference_2d:
+        type: object
+        additionalProperties: false
+        required: [model, dataset]
+        properties:
+          model: {type: string}
+          dataset: {type: string, description: "committed aggregated dataset of that model"}
   ladder:
     type: object
     additionalProperties: false

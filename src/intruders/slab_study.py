@@ -1,0 +1,235 @@
+"""The paper's own geometry: 3D slab rungs against the 2D reference and the paper's numbers.
+
+The question it answers: does a quasi-2D slab of spheres between plates 5.3 cm apart reproduce
+what every 2D model misses, a single at x0 = 4 cm that hardly feels the wall, so that CMTwin's Δx
+is ~6x that single's?  Config section ``slab_study``: ``models`` (each with its seeds), the
+``scenes`` (singles at 0, 4 and 11.25 cm and the twins) and ``reference_2d``, the committed
+dataset of the 2D reference whose runs are not repeated here.
+
+Per model and seed: every intruder's final Δx, Δz, Δθ (final means at rest,
+:func:`intruders.trajectory.final_mask`), CMTwin's, the ratio CMTwin / Single(4 cm) paired per seed
+(the scenes of one seed share its bed), and when the twins stop sinking.  Each seed mean carries
+its 90 % t interval and the paper's numbers their verdict (:mod:`intruders.statistics`).  A run
+capped while moving has no final value; the 2D reference's runs were capped at 0.5 s while
+moving, so its column shows its values at the cap, marked, and is never judged.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from intruders.paper import BY_NAME, Stated
+from intruders.statistics import (
+    NEGATIVE,
+    POSITIVE,
+    Estimate,
+    paired_ratio,
+    seed_estimate,
+    verdict,
+)
+from intruders.trajectory import final_mask, settle_time_of
+
+CM = 100.0
+#: the quantities of the table: (name, scene, variable, intruder index or None for the CM)
+QUANTITIES: tuple[tuple[str, str, str, int | None], ...] = tuple(
+    (f"{label}_{q}", scene, var if index is not None else f"cm_{var}", index)
+    for label, scene, index in (
+        ("single_x0_0cm", "single_x0_0cm", 0), ("single_x0_4cm", "single_x0_4cm", 0),
+        ("single_x0_11.25cm", "single_x0_11.25cm", 0), ("NearTwin", "twins", 0),
+        ("FarTwin", "twins", 1), ("CMTwin", "twins", None))
+    for q, var in (("dx", "dx_m"), ("dz", "dz_m"), ("dtheta", "dtheta_rad")))
+#: the paper's number for a quantity of the table, where it states one
+PAPER_OF = {"single_x0_0cm_dx": "single_x0_0cm_dx", "single_x0_0cm_dz": "single_x0_0cm_dz",
+            "single_x0_4cm_dx": "single_x0_4cm_dx",
+            "single_x0_11.25cm_dx": "single_x0_11.25cm_dx",
+            "single_x0_11.25cm_dz": "single_x0_11.25cm_dz", "CMTwin_dx": "cmtwin_dx",
+            "twin_single_dx_ratio": "twin_single_dx_ratio",
+            "twins_settle_time": "twins_settle_time"}
+#: rotations the paper states a sense of: both twins clockwise (positive)
+CLOCKWISE = ("NearTwin_dtheta", "FarTwin_dtheta")
+#: the x0 of the single scenes (m), for the decay figure
+SINGLE_X0_M = {"single_x0_0cm": 0.0, "single_x0_4cm": 0.04, "single_x0_11.25cm": 0.1125}
+
+
+def _values(ds: xr.Dataset, scene: str, var: str, index: int | None,
+            final_only: bool) -> np.ndarray:
+    """Per-seed last values of a scene's variable: finals only (NaN where a run's end is not
+    at rest), or whatever the run ended with (the capped 2D reference)."""
+    if scene not in ds.scene.values or var not in ds:
+        return np.full(ds.sizes["seed"], np.nan)
+    keep = final_mask(ds) if final_only else ds.run_status == "ok"
+    sub = ds[var].sel(scene=scene).where(keep.sel(scene=scene))
+    if index is not None:
+        sub = sub.isel(intruder=index)
+    return sub.isel(time=-1).values.astype(float)
+
+
+def seed_table(ds: xr.Dataset, final_only: bool = True) -> dict[str, np.ndarray]:
+    """Every quantity per seed (SI) of one model's aggregated dataset."""
+    table = {name: _values(ds, scene, var, index, final_only)
+             for name, scene, var, index in QUANTITIES}
+    single4 = table["single_x0_4cm_dx"]
+    table["twin_single_dx_ratio"] = np.where(single4 > 0, table["CMTwin_dx"] / np.where(
+        single4 > 0, single4, 1.0), np.nan)
+    settle = np.full(ds.sizes["seed"], np.nan)
+    if "twins" in ds.scene.values and "cm_dz_m" in ds:
+        keep = final_mask(ds) if final_only else ds.run_status == "ok"
+        series = ds.cm_dz_m.sel(scene="twins").where(keep.sel(scene="twins"))
+        for k in range(ds.sizes["seed"]):
+            settle[k] = settle_time_of(ds.time.values, series.isel(seed=k).values)
+    table["twins_settle_time"] = settle
+    return table
+
+
+def estimates(table: Mapping[str, np.ndarray]) -> dict[str, Estimate]:
+    """Seed means with intervals; the ratio as the mean of per-seed ratios (paired)."""
+    out = {name: seed_estimate(values) for name, values in table.items()}
+    out["twin_single_dx_ratio"] = paired_ratio(table["CMTwin_dx"], table["single_x0_4cm_dx"])
+    return out
+
+
+def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, xr.Dataset]
+                  ) -> xr.Dataset:
+    """(model, quantity, seed) of every slab model's finals and the 2D reference's values at its
+    cap, with the paper's numbers; per-seed values kept so anyone can recompute."""
+    names = [q[0] for q in QUANTITIES] + ["twin_single_dx_ratio", "twins_settle_time"]
+    ref_name, ref_ds = reference_2d
+    tables = {m: seed_table(ds) for m, ds in datasets.items()}
+    tables[ref_name] = seed_table(ref_ds, final_only=False)
+    seeds = sorted({int(s) for ds in [*datasets.values(), ref_ds] for s in ds.seed.values})
+    models = list(tables)
+    value = np.full((len(models), len(names), len(seeds)), np.nan)
+    for i, model in enumerate(models):
+        source = datasets.get(model, ref_ds)
+        for k, seed in enumerate(source.seed.values):
+            for j, name in enumerate(names):
+                value[i, j, seeds.index(int(seed))] = tables[model][name][k]
+    ds = xr.Dataset(
+        {"value": (("model", "quantity", "seed"), value,
+                   {"long_name": "final value per seed (SI: m, rad, s or 1)"})},
+        coords={"model": models, "quantity": names, "seed": seeds,
+                "paper": ("quantity", [BY_NAME[PAPER_OF[n]].value if n in PAPER_OF else np.nan
+                                       for n in names])},
+        attrs={"reference_2d": ref_name,
+               "comment": f"{ref_name}: values at its runs' cap (0.5 s, still moving), not "
+                          "finals; the slab models' values are finals at rest"})
+    ds["cell_width_m"] = ("model", [float(np.nanmax(d.run_cell_width_m.values))
+                                    if "run_cell_width_m" in d else np.nan
+                                    for d in [*datasets.values(), ref_ds]])
+    ds["cpu_s"] = ("model", [float(np.nansum(d.run_cpu_s.values)) if "run_cpu_s" in d
+                             else np.nan for d in [*datasets.values(), ref_ds]])
+    return ds
+
+
+def _judge(name: str, estimate: Estimate) -> str:
+    if name in PAPER_OF:
+        return verdict(estimate, BY_NAME[PAPER_OF[name]].band)
+    if name in CLOCKWISE:
+        return verdict(estimate, POSITIVE)
+    if name.endswith("_dz"):
+        return verdict(estimate, NEGATIVE)
+    return ""
+
+
+def _shown(name: str, estimate: Estimate) -> str:
+    if name.endswith(("_dx", "_dz")):
+        return estimate.text(CM, "cm")
+    if name.endswith("_dtheta"):
+        return estimate.text(1.0, "rad")
+    if name.endswith("_time"):
+        return estimate.text(1.0, "s")
+    return estimate.text(1.0, "", digits=2)
+
+
+def summary_markdown(ds: xr.Dataset) -> str:
+    """The side-by-side table: paper, the 2D reference (at its cap, unjudged), each slab rung
+    (finals at rest, mean ± seed std [90 % interval], verdict against the paper's band)."""
+    ref = ds.attrs["reference_2d"]
+    models = [str(m) for m in ds.model.values]
+    slab = [m for m in models if m != ref]
+    header = ["quantity", "paper", f"{ref} (2D, at its 0.5 s cap)", *slab]
+    lines = ["# The paper's geometry in 3D: slab rungs against the 2D reference", "",
+             "Finals at rest, mean ± seed std [90 % t interval], per seed in `slab.nc`; the "
+             "verdict is the interval against the paper's band (± 30 % unless it gives one; "
+             "rotations and depths by their sign).  The 2D reference's runs stopped at 0.5 s "
+             "while still moving: its column is its value then, not judged.", "",
+             "| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    for name in [str(q) for q in ds.quantity.values]:
+        paper: Stated | None = BY_NAME.get(PAPER_OF.get(name, ""))
+        row = [name.replace("_", " "), paper.text() if paper else
+               ("clockwise (> 0)" if name in CLOCKWISE else "")]
+        for model in [ref, *slab]:  # the header's order
+            values = ds.value.sel(model=model, quantity=name).values
+            est = (paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
+                                ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
+                   if name == "twin_single_dx_ratio" else seed_estimate(values))
+            cell = _shown(name, est)
+            if model != ref and est.n:
+                judged = _judge(name, est)
+                cell += f" **{judged}**" if judged else ""
+            row.append(cell)
+        lines.append("| " + " | ".join(row) + " |")
+    lines += ["", "Cell width (m): " + ", ".join(
+        f"{m} {float(ds.cell_width_m.sel(model=m)):g}" for m in models),
+        "CPU s of the runs: " + ", ".join(
+        f"{m} {float(ds.cpu_s.sel(model=m)):.0f}" for m in models), ""]
+    return "\n".join(lines)
+
+
+def figure(ds: xr.Dataset, path_png: str | Path) -> None:
+    """Left: final Δx against x0 (the decay), paper points, the 2D reference at its cap (hollow)
+    and each slab rung with its 90 % interval.  Right: CMTwin / Single(4 cm) with intervals and
+    the paper's 6 ± 30 %."""
+    import matplotlib  # noqa: PLC0415  (figures only)
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: PLC0415
+
+    ref = ds.attrs["reference_2d"]
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), width_ratios=(3, 2))
+    paper = [(0.0, BY_NAME["single_x0_0cm_dx"]), (0.04, BY_NAME["single_x0_4cm_dx"]),
+             (0.1125, BY_NAME["single_x0_11.25cm_dx"])]
+    for x0, stated in paper:
+        left.errorbar(x0 * CM, stated.value * CM, yerr=stated.allowed * CM, fmt="k*", ms=11,
+                      capsize=4, label="paper (band)" if x0 == 0 else None)
+    markers = iter("osD^v")
+    n_models = ds.sizes["model"]
+    for i, model in enumerate(str(m) for m in ds.model.values):
+        offset = (i - (n_models - 1) / 2) * 0.35
+        xs, means, errs = [], [], []
+        for scene, x0 in SINGLE_X0_M.items():
+            est = seed_estimate(ds.value.sel(model=model, quantity=f"{scene}_dx").values)
+            if est.n:
+                xs.append(x0 * CM + offset)
+                means.append(est.mean * CM)
+                errs.append((est.mean - est.low) * CM if est.has_interval else 0.0)
+        seeds = int(np.isfinite(ds.value.sel(model=model, quantity="single_x0_0cm_dx")).sum())
+        style = dict(fmt=next(markers) + "-", capsize=3, label=f"{model} ({seeds} seeds)")
+        if model == ref:
+            style.update(mfc="none", label=f"{model} at its 0.5 s cap (2D)")
+        left.errorbar(xs, means, yerr=errs, **style)
+        ratio = paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
+                             ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
+        if ratio.n:
+            err = (ratio.mean - ratio.low) if ratio.has_interval else 0.0
+            right.errorbar([i], [ratio.mean], yerr=[err], fmt="o", capsize=4,
+                           mfc="none" if model == ref else None)
+    stated = BY_NAME["twin_single_dx_ratio"]
+    right.axhspan(*stated.band, color="0.85", label="paper 6 ± 30 %")
+    right.set_xticks(range(n_models), [str(m) for m in ds.model.values], rotation=20)
+    right.set_ylabel("CMTwin Δx / Single(x0 = 4 cm) Δx")
+    right.legend(fontsize=8)
+    left.axhline(0.0, color="0.6", lw=0.8)
+    left.set_xlabel("x0: gap between the wall and the intruder (cm)")
+    left.set_ylabel("final Δx (cm)")
+    left.set_title("Single intruders: the wall's reach", fontsize=10)
+    right.set_title("Cooperation: the twins' ratio (90 % intervals)", fontsize=10)
+    left.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path_png, dpi=150)
+    fig.savefig(Path(path_png).with_suffix(".pdf"))
+    plt.close(fig)

@@ -1,0 +1,53 @@
+"""The slab study on synthetic datasets: values per seed, the paired ratio, verdicts, figure."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from test_claims import scenes_dataset
+
+from intruders import slab_study
+
+SEEDS = 4
+OFFSET = np.array([-0.002, 0.0, 0.001, 0.003])  # each seed's bed, shared by its scenes
+
+
+def rung(single4_dx: float, cm_dx: float) -> object:
+    finals = {
+        "single_x0_0cm": {"dx": [[0.05 + b] for b in OFFSET], "dz": [[-0.14 + b] for b in OFFSET],
+                          "dtheta": [[-0.1]] * SEEDS},
+        "single_x0_4cm": {"dx": [[single4_dx * (1 + b * 10)] for b in OFFSET],
+                          "dz": [[-0.15]] * SEEDS},
+        "single_x0_11.25cm": {"dx": [[0.002 + b] for b in OFFSET], "dz": [[-0.15]] * SEEDS},
+        "twins": {"dx": [[cm_dx - 0.01 + b, cm_dx + 0.01 + b] for b in OFFSET],
+                  "dz": [[-0.12, -0.10]] * SEEDS, "dtheta": [[0.3, 0.6]] * SEEDS},
+    }
+    return scenes_dataset(finals, dict.fromkeys(finals, 0.25))
+
+
+def test_the_table_pairs_the_ratio_and_judges_only_the_slab(tmp_path):
+    slab = rung(0.01, 0.06)
+    reference = rung(0.05, 0.055)
+    reference["run_stop_reason"][:] = "t_max"  # the 2D reference: capped, values at the cap
+    ds = slab_study.study_dataset({"slab_coarse": slab}, ("2d_ref", reference))
+    ratio = ds.value.sel(model="slab_coarse", quantity="twin_single_dx_ratio").values
+    assert ratio == pytest.approx((0.06 + OFFSET) / (0.01 * (1 + OFFSET * 10)))
+    assert ds.value.sel(model="2d_ref", quantity="single_x0_4cm_dx").values == \
+        pytest.approx(0.05 * (1 + OFFSET * 10))
+    text = slab_study.summary_markdown(ds)
+    row = next(line for line in text.splitlines() if line.startswith("| twin single dx ratio"))
+    cells = [c.strip() for c in row.split("|")[1:-1]]
+    assert "agrees" not in cells[2] and "disagrees" not in cells[2]  # the reference: unjudged
+    assert cells[3].endswith("**agrees**")  # 6.0 [..] inside 6 ± 30 %
+    rotation = next(line for line in text.splitlines() if line.startswith("| FarTwin dtheta"))
+    assert rotation.rstrip(" |").endswith("**agrees**")  # clockwise in every seed
+    slab_study.figure(ds, tmp_path / "slab.png")
+    assert (tmp_path / "slab.png").stat().st_size > 10_000 and (tmp_path / "slab.pdf").exists()
+
+
+def test_a_slab_run_capped_while_moving_has_no_final():
+    slab = rung(0.01, 0.06)
+    slab["run_stop_reason"][:] = "t_max"
+    slab["run_at_rest"] = slab.run_cell_width_m * 0  # moving at the cap
+    table = slab_study.seed_table(slab)
+    assert np.all(np.isnan(table["CMTwin_dx"])) and np.all(np.isnan(table["single_x0_0cm_dz"]))

@@ -1,0 +1,25 @@
+# The slab study: 3D slab rungs release the singles and the twins on their own beds (the
+# ordinary release rule); the table sets them beside the committed 2D reference and the paper's
+# numbers.  Target: `snakemake --cores 2 slab`.
+
+
+rule slab_table:
+    input:
+        runs=slab_runs(),
+        reference=SLAB_REFERENCE,
+    output:
+        data=res("slab/slab.nc"),
+        png=report(res("slab/slab.png"), category="slab"),
+        pdf=res("slab/slab.pdf"),
+        summary=res("slab/slab.md"),
+    log:
+        res("logs/slab/table.log"),
+    conda:
+        "../../envs/analysis.yaml"
+    script:
+        "../scripts/slab_study.py"
+
+
+rule slab:
+    input:
+        res("slab/slab.png"),
