@@ -168,21 +168,27 @@ models:
     steps_per_contact: 20
   # Slab: quasi-2D, 3D spheres between the front and back plates 5.3 cm apart, in the ladder's
   # cell, no rolling resistance (the plates and the third dimension stop free rolling, as in the
-  # paper); intruders are rigid clumps of 1.5 mm spheres (below the 2 mm smallest grain).  About
-  # 38 000 grains: affordable per run, not for a ladder's worth of runs here.
+  # paper); intruders are rigid clumps of 1.5 mm spheres (below the 2 mm smallest grain).
+  # fill_height_m sets the grain count: the paper's per width (its 1e5 grains fill 31 cm of the
+  # 47.5 cm cell at 0.65), about 52 000 here; the bed's height is what its packing makes of them
+  # (measured: docs/benchmarks.md).  The bed is a lattice fall (intruders.bed.lattice_bed): all
+  # grains on a loose lattice (packing ~0.26, up to ~0.8 m: hence the 0.9 m container), one fall
+  # at E = 5 MPa, then the relaxation at the model's 50 MPa in 20 ms chunks.
   slab:
     dimension: 3
     steps_per_contact: 12
-    container: {width_m: 0.25, height_m: 0.60, thickness_m: 0.053}
-    bed: {fill_height_m: 0.25, radius_min_m: 0.001, radius_max_m: 0.00325,
-          density_kg_m3: 14.0, batch_band_height_m: 0.05, batch_settle_s: 0.2}
+    container: {width_m: 0.25, height_m: 0.90, thickness_m: 0.053}
+    bed: {fill_height_m: 0.31, radius_min_m: 0.001, radius_max_m: 0.00325,
+          density_kg_m3: 14.0, method: lattice, lattice_gap_m: 1.0e-4,
+          fall_youngs_modulus_Pa: 5.0e+6, fall_max_s: 1.5}
     contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
               friction: 0.5, wall_friction: 0.5}
-    relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
+    relax: {chunk_s: 0.02, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
     release: {t_max_s: 0.5, sample_interval_s: 1.0e-3, stop_at_rest: true, t_min_s: 0.2}
     shell: {lattice_spacing_m: 0.0015}
-  # The slab with grains twice as large (radius 2-6.5 mm, ~8x fewer) and 3 mm clump spheres:
-  # the cheapest 3D rung (estimated 430 CPU s per release; a bed took over 15 CPU min).
+  # The slab with grains twice as large (radius 2-6.5 mm, ~8x fewer: 6 486) and 3 mm clump
+  # spheres: the cheapest 3D rung (estimated 430 CPU s per release; a poured bed took over 15 CPU
+  # min and blew up, a lattice bed: docs/benchmarks.md).
   slab_coarse:
     extends: slab
     bed: {radius_min_m: 0.002, radius_max_m: 0.0065}

@@ -155,3 +155,40 @@ def test_restart_interval_is_checked_and_kept_out_of_every_hash(root, default_co
     default_config["models"][name]["restart"] = {"interval_s": "often"}
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(default_config, schema)
+
+
+@pytest.mark.parametrize(("key", "value"), [
+    ("method", "rain"), ("fall_youngs_modulus_Pa", -5.0e6), ("fall_youngs_modulus_Pa", 0.0),
+    ("fall_friction", -0.1), ("fall_damping_time_s", -0.1), ("fall_damping_time_s", 0.0),
+    ("fall_max_s", 0.0), ("lattice_gap_m", -1.0e-4)])
+def test_bad_lattice_bed_key_is_named(default_config, key, value):
+    default_config["models"]["slab"]["bed"][key] = value
+    err = error_of(default_config)
+    # slab_coarse extends slab: the first model checked that carries the value is named
+    assert err.key == f"models.slab.bed.{key}" and err.value == value
+
+
+def test_lattice_bed_is_3d_only(default_config):
+    default_config["models"]["2d"]["bed"]["method"] = "lattice"
+    err = error_of(default_config)
+    assert err.key == "models.2d.bed.method" and err.value == "lattice"
+
+
+def test_container_too_low_for_the_loose_lattice(default_config):
+    default_config["models"]["slab"]["container"]["height_m"] = 0.6
+    err = error_of(default_config)
+    assert err.key == "models.slab.container.height_m" and "loose lattice" in err.reason
+
+
+def test_bad_lattice_key_stops_snakemake_before_any_job(root, tmp_path, default_config,
+                                                        snakemake_cmd, clean_env):
+    default_config["models"]["slab"]["bed"]["fall_youngs_modulus_Pa"] = -1.0
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(default_config))
+    result = subprocess.run(
+        snakemake_cmd + ["-n", "--configfile", str(bad), "--config", f"results_dir={tmp_path}"],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode != 0
+    output = result.stdout + result.stderr
+    assert "fall_youngs_modulus_Pa" in output and "-1" in output
+    assert "Job stats" not in output

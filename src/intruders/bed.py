@@ -1,9 +1,14 @@
-"""Bed preparation (batch pouring from a rising insertion region) and relaxation to rest.
+"""Bed preparation (batch pouring, or a lattice fall) and relaxation to rest.
 
 Pouring: each batch places grains at random, non-overlapping, at rest, in a band that starts
 ``batch_gap_m`` above the current top of the bed; the batch falls and settles for
 ``batch_settle_s``; the band rises with the bed.  Radii are uniform in [radius_min, radius_max]
 (or triangular, peaked at ``radius_mode_m``).
+
+Lattice fall (``bed.method: lattice``, 3D): all grains at once on a jittered lattice of columns
+(:func:`plan_lattice`), one fall with soft contacts and a long step (:func:`lattice_bed`), then
+the same relaxation at the model's own contacts.  A pour settles the whole bed once per batch;
+the lattice bed falls once.
 
 Rest criterion (relaxation): the root-mean-square grain speed ``sqrt(2 KE / M)`` falls below
 ``relax.rest_rms_speed_m_s``; checked after every chunk of ``relax.chunk_s``.
@@ -17,6 +22,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -27,7 +33,9 @@ from intruders.files import check_data_file, read_json, replacing, write_text
 from intruders.lammps_input import (
     GRAIN_TYPE,
     box_commands,
+    fall_damping_commands,
     grain_commands,
+    grain_data_text,
     interaction_commands,
     read_bed_commands,
     read_restart_commands,
@@ -37,7 +45,7 @@ from intruders.models import Model, model_identity
 from intruders.progress import Progress
 from intruders.restart import RestartStore, file_digest
 from intruders.simulation import Particles, Simulation
-from intruders.stability import check_time_step
+from intruders.stability import check_time_step, fall_impact_speed_m_s, fall_model
 
 SURFACE_BIN_M = 0.01
 
@@ -80,6 +88,58 @@ def plan_batch(
     return np.array(placed).reshape(-1, dims + 1), np.asarray(radii[len(radii):])
 
 
+def plan_lattice(rng: np.random.Generator, radii: np.ndarray, width_m: float,
+                 thickness_m: float, columns: tuple[int, int], gap_m: float) -> np.ndarray:
+    """All grains at once on a jittered lattice of columns, in their drawn order: rows (x, y, z, r).
+
+    The container's floor is split into ``columns`` = (nx, ny) equal cells, each at least the
+    largest diameter plus ``gap_m`` wide.  Grain k goes to column k mod (nx ny), so consecutive
+    drawn grains fill a layer of columns side by side and sizes are mixed at every height (the
+    bed's size distribution is the drawn one, with no sorting by height).  Inside its cell a grain
+    is jittered uniformly, ``gap_m / 2`` plus its radius away from the cell's sides: grains of
+    different columns are then at least ``r_i + r_j + gap_m`` apart horizontally, and every grain
+    is ``gap_m / 2`` clear of the walls.  In its column a grain is stacked on those below it: as
+    low as the floor (gap included) and every grain already in the column allow, at a distance of
+    at least ``r_i + r_j + gap_m`` from each; one beside another in a wide cell thus sits lower
+    than one on top.  No two grains overlap (a test checks it pair by pair).
+    """
+    nx, ny = columns
+    count = nx * ny
+    if count < 1:
+        raise ValueError(f"no lattice column fits in {width_m} x {thickness_m} m")
+    n = len(radii)
+    px, py = width_m / nx, thickness_m / ny
+    if 2 * float(np.max(radii, initial=0.0)) + gap_m > min(px, py) * (1 + 1e-12):
+        raise ValueError("a grain is wider than its lattice cell")
+    column = np.arange(n) % count
+    ix, iy = column % nx, column // nx
+    margin = radii + gap_m / 2
+    x = ix * px + margin + rng.uniform(0.0, 1.0, n) * (px - 2 * margin)
+    y = iy * py + margin + rng.uniform(0.0, 1.0, n) * (py - 2 * margin)
+    z = np.empty(n)
+    layers = math.ceil(n / count)
+    reach = np.full(count, -np.inf)  # per column: highest grain top (z + r) so far
+    tops: list[np.ndarray] = []  # per layer: the running ``reach`` after it
+    for layer in range(layers):
+        now = slice(layer * count, min(n, (layer + 1) * count))
+        cols = column[now]
+        r = radii[now]
+        lowest = r + gap_m / 2
+        # scan the layers below, nearest first, until none can reach this one's candidates
+        for below in range(layer - 1, -1, -1):
+            if not np.any(tops[below][cols] + r + gap_m > lowest):
+                break
+            lower = slice(below * count, below * count + len(cols))
+            dh2 = (x[now] - x[lower]) ** 2 + (y[now] - y[lower]) ** 2
+            touch = (r + radii[lower] + gap_m) ** 2
+            lift = z[lower] + np.sqrt(np.clip(touch - dh2, 0.0, None))
+            lowest = np.where(touch > dh2, np.maximum(lowest, lift), lowest)
+        z[now] = lowest
+        reach[cols] = np.maximum(reach[cols], lowest + r)
+        tops.append(reach.copy())
+    return np.column_stack([x, y, z, radii])
+
+
 def grain_mask(particles: Particles) -> np.ndarray:
     return particles.types == GRAIN_TYPE
 
@@ -112,7 +172,12 @@ def surface_height_m(particles: Particles, model: Model,
 
 @dataclass
 class BedState:
-    """What a relaxed (or poured) bed looks like; written beside its LAMMPS data file."""
+    """What a relaxed (or poured) bed looks like; written beside its LAMMPS data file.
+
+    The statistics (:func:`bed_statistics`): the free-surface profile's mean (``surface_height_m``)
+    and spread across the width (standard deviation, min and max of the 1 cm bins' heights, m),
+    the packing fraction (:func:`packing_fraction`), the grains' radius distribution (m).
+    """
 
     model: str
     seed: int
@@ -127,6 +192,20 @@ class BedState:
     batches: int = 0
     at_rest: bool = False
     status: str = "ok"
+    method: str = "pour"
+    surface_height_std_m: float | None = None
+    surface_height_min_m: float | None = None
+    surface_height_max_m: float | None = None
+    radius_mean_m: float | None = None
+    radius_std_m: float | None = None
+    radius_min_m: float | None = None
+    radius_p10_m: float | None = None
+    radius_p50_m: float | None = None
+    radius_p90_m: float | None = None
+    radius_max_m: float | None = None
+    #: lattice beds: top of the lattice before the fall (m), and the fall's own step (s)
+    lattice_top_m: float | None = None
+    fall_time_step_s: float | None = None
 
     def write(self, path: str | Path) -> None:
         write_text(path, json.dumps(asdict(self), indent=2) + "\n")
@@ -150,6 +229,31 @@ def packing_fraction(particles: Particles, model: Model, surface_m: float) -> fl
         return float(np.sum(math.pi * r[inside] ** 2) / (c.width_m * (high - low)))
     volume = c.width_m * c.thickness_m * (high - low)
     return float(np.sum(4 / 3 * math.pi * r[inside] ** 3) / volume)
+
+
+def bed_statistics(particles: Particles, model: Model) -> dict[str, float]:
+    """The bed's surface profile, packing fraction and radius distribution (SI), for BedState.
+
+    The surface is the profile of :func:`surface_profile` (1 cm bins across the width); its mean
+    is :func:`surface_height_m`, its spread the standard deviation of the bins' heights.
+    """
+    grains = grain_mask(particles)
+    x = particles.positions[grains, 0]
+    r = particles.radii[grains]
+    tops = particles.positions[grains, model.vertical_axis] + r
+    _, heights = surface_profile(x, tops, model.container.width_m)
+    surface = surface_height_m(particles, model)
+    stats = {"surface_height_m": surface,
+             "packing_fraction": packing_fraction(particles, model, surface),
+             "surface_height_std_m": float(np.nanstd(heights)),
+             "surface_height_min_m": float(np.nanmin(heights)),
+             "surface_height_max_m": float(np.nanmax(heights))}
+    if r.size:
+        quantiles = np.quantile(r, [0.0, 0.1, 0.5, 0.9, 1.0])
+        stats.update(radius_mean_m=float(r.mean()), radius_std_m=float(r.std()))
+        for name, value in zip(("min", "p10", "p50", "p90", "max"), quantiles, strict=True):
+            stats[f"radius_{name}_m"] = float(value)
+    return stats
 
 
 def rms_speed_m_s(particles: Particles) -> float:
@@ -217,10 +321,9 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
         with replacing(bed_path) as tmp:
             sim.commands(write_bed_commands(str(tmp)))
         particles = sim.particles()
-        surface = surface_height_m(particles, model)
         state = BedState(
-            model=model.name, seed=seed, grain_count=sim.natoms, surface_height_m=surface,
-            packing_fraction=packing_fraction(particles, model, surface),
+            model=model.name, seed=seed, grain_count=sim.natoms,
+            **bed_statistics(particles, model),
             rms_speed_m_s=rms_speed_m_s(particles), time_s=sim.time_s,
             cpu_s=parallel.total(sim.engine_cpu_s),
             steps=sim.steps_run, batches=batches,
@@ -228,6 +331,87 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
         )
     state.write(state_path)
     return state
+
+
+def lattice_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Path,
+                log_path: str | Path | None = None) -> BedState:
+    """Place all grains on a jittered lattice (:func:`plan_lattice`) and let them fall at once.
+
+    The fall runs with :func:`intruders.stability.fall_model`'s soft contacts and step, plus the
+    optional damping of ``bed.fall_damping_time_s``, in chunks of ``relax.chunk_s`` until the rms
+    grain speed is below ``relax.rest_rms_speed_m_s`` or ``bed.fall_max_s`` has passed; the bed
+    is written as it is then (status ``timeout`` if still moving) for :func:`relax_bed`.
+    """
+    if model.dimension != 3:
+        raise ValueError(f"model {model.name}: bed.method lattice is 3D only")
+    check_time_step(model)
+    soft = fall_model(model)
+    check_time_step(soft, impact_speed=fall_impact_speed_m_s(model))
+    rng = np.random.default_rng(seed)
+    b, c = model.bed, model.container
+    radii = b.draw_radii(rng, model.target_grain_count())
+    rows = plan_lattice(rng, radii, c.width_m, c.thickness_m, model.lattice_columns(),
+                        b.lattice_gap_m)
+    top = float(np.max(rows[:, 2] + rows[:, 3]))
+    if top > c.height_m:
+        raise RuntimeError(
+            f"bed of model {model.name}, seed {seed}: the lattice reaches {top:.3f} m, above "
+            f"container.height_m = {c.height_m} (raise it, or lower bed.fill_height_m)")
+    bed_path = Path(bed_path)
+    # one file per process: every MPI rank of a relaunched job writes and reads its own
+    lattice_path = bed_path.with_name(f"{bed_path.name}.lattice.{os.getpid()}")
+    write_text(lattice_path, grain_data_text(model, rows))
+    chunk_steps = soft.steps(model.relax.chunk_s)
+    max_chunks = max(1, math.ceil(b.fall_max_s / model.relax.chunk_s))
+    with Simulation(log_path) as sim:
+        sim.commands(read_bed_commands(model, str(lattice_path)) + interaction_commands(soft)
+                     + fall_damping_commands(model, seed))
+        lattice_path.unlink()
+        progress = Progress(sim.note, "fall", max_chunks * model.relax.chunk_s,
+                            "s simulated at most")
+        speed = float("nan")
+        chunks = 0
+        at_rest = False
+        while chunks < max_chunks:
+            sim.run(chunk_steps)
+            chunks += 1
+            particles = sim.particles()
+            speed = rms_speed_m_s(particles)
+            progress.update(chunks * model.relax.chunk_s, sim.steps_run)
+            if not np.isfinite(speed) or sim.natoms < len(rows):
+                break
+            if speed < model.relax.rest_rms_speed_m_s:
+                at_rest = True
+                break
+        with replacing(bed_path) as tmp:
+            sim.commands(write_bed_commands(str(tmp)))
+        particles = sim.particles()
+        if sim.natoms < len(rows):
+            status = "lost_atoms"
+        elif not np.isfinite(speed):
+            status = "unstable"
+        else:
+            status = "ok" if at_rest else "timeout"
+        state = BedState(
+            model=model.name, seed=seed, grain_count=sim.natoms, method="lattice",
+            **bed_statistics(particles, model),
+            rms_speed_m_s=speed, time_s=sim.time_s, cpu_s=parallel.total(sim.engine_cpu_s),
+            steps=sim.steps_run, chunks=chunks, at_rest=at_rest, status=status,
+            lattice_top_m=top, fall_time_step_s=soft.time_step_s,
+        )
+    state.write(state_path)
+    if status in ("lost_atoms", "unstable"):
+        raise RuntimeError(f"bed of model {model.name}, seed {seed}: the lattice fall ended "
+                           f"{status} (see {log_path})")
+    return state
+
+
+def prepare_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Path,
+                log_path: str | Path | None = None) -> BedState:
+    """The bed before relaxation, by the model's ``bed.method``: ``pour`` or ``lattice``."""
+    if model.bed.method == "lattice":
+        return lattice_bed(model, seed, bed_path, state_path, log_path)
+    return pour_bed(model, seed, bed_path, state_path, log_path)
 
 
 def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | Path,
@@ -300,7 +484,6 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
         with replacing(bed_path) as tmp:
             sim.commands(write_bed_commands(str(tmp)))
         particles = sim.particles()
-        surface = surface_height_m(particles, model)
         if sim.natoms < start_atoms:
             status = "lost_atoms"
         elif not np.isfinite(speed):
@@ -308,8 +491,8 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
         else:
             status = "ok" if at_rest else "timeout"
         state = BedState(
-            model=model.name, seed=seed, grain_count=sim.natoms, surface_height_m=surface,
-            packing_fraction=packing_fraction(particles, model, surface),
+            model=model.name, seed=seed, grain_count=sim.natoms, method=model.bed.method,
+            **bed_statistics(particles, model),
             rms_speed_m_s=speed, time_s=sim.time_s,
             cpu_s=saved["engine_cpu_s"] + parallel.total(sim.engine_cpu_s), steps=sim.steps_run,
             chunks=chunks, at_rest=at_rest, status=status,
@@ -347,6 +530,13 @@ def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa
     )
     for key in ("grain_count", "surface_height_m", "packing_fraction", "cpu_s"):
         ds[key] = ("seed", np.array([s[key] for s in states], dtype=float))
+    # bed statistics (states written before they were recorded lack them: NaN)
+    for key in ("surface_height_std_m", "surface_height_min_m", "surface_height_max_m",
+                "radius_mean_m", "radius_std_m", "radius_p10_m", "radius_p50_m",
+                "radius_p90_m"):
+        values = [s.get(key) for s in states]
+        ds[key] = ("seed", np.array([np.nan if v is None else v for v in values], dtype=float),
+                   {"units": "m"})
     ds["chunk_count"] = ("seed", np.array([s["chunks"] for s in states], dtype=int))
     ds["status"] = ("seed", np.array([s["status"] for s in states], dtype=str))
     return ds

@@ -14,7 +14,13 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from intruders.models import NORMAL_MODELS, Model, model_from_dict, resolve_model_dict
+from intruders.models import (
+    BED_METHODS,
+    NORMAL_MODELS,
+    Model,
+    model_from_dict,
+    resolve_model_dict,
+)
 from intruders.safety import ENGINE_SUFFIXES, MODEL_NAME, SCENE_NAME, name_problem, path_problem
 from intruders.scenes import Scene, expand_scenes, overlapping_pairs
 from intruders.stability import StepRefused, check_time_step, step_bounds
@@ -195,6 +201,30 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
     if b.fill_height_m >= c.height_m:
         raise ConfigError(f"{key}.bed.fill_height_m", b.fill_height_m,
                           f"must be below container.height_m = {c.height_m}")
+    if b.method not in BED_METHODS:
+        raise ConfigError(f"{key}.bed.method", b.method, f"unknown method (known: {BED_METHODS})")
+    if not isinstance(b.lattice_gap_m, (int, float)) or isinstance(b.lattice_gap_m, bool) or \
+            not 0.0 <= b.lattice_gap_m < math.inf:
+        raise ConfigError(f"{key}.bed.lattice_gap_m", b.lattice_gap_m,
+                          "must be a non-negative number")
+    if b.fall_friction is not None and (
+            not isinstance(b.fall_friction, (int, float)) or isinstance(b.fall_friction, bool)
+            or not 0.0 <= b.fall_friction < math.inf):
+        raise ConfigError(f"{key}.bed.fall_friction", b.fall_friction,
+                          "must be a non-negative number, or null for contact.friction")
+    if b.method == "lattice":
+        if model.dimension != 3:
+            raise ConfigError(f"{key}.bed.method", b.method, "is for 3D models only")
+        nx, ny = model.lattice_columns()
+        if nx < 1 or ny < 1:
+            raise ConfigError(f"{key}.bed.lattice_gap_m", b.lattice_gap_m,
+                              "no lattice cell of the largest grain diameter plus this gap fits "
+                              "between the container's walls")
+        top = model.lattice_height_bound_m()
+        if top > c.height_m:
+            raise ConfigError(f"{key}.container.height_m", c.height_m,
+                              f"too low for the loose lattice of bed.method lattice: its "
+                              f"{model.target_grain_count()} grains stack up to about {top:.3f} m")
     if not 0.0 < model.contact.restitution <= 1.0:
         raise ConfigError(f"{key}.contact.restitution", model.contact.restitution,
                           "must lie in (0, 1]")

@@ -101,20 +101,44 @@ def preamble_commands(model: Model) -> list[str]:
     ]
 
 
+def box_bounds(model: Model) -> tuple[tuple[float, float], ...]:
+    """The simulation box (m) along LAMMPS's x, y, z: the container and a margin.
+
+    The box extends a margin beyond the walls, so a grain pressed into a wall stays in the box;
+    one that crosses a wall by more than the margin is lost, which runs report as a failure."""
+    c = model.container
+    margin = 2.0 * model.bed.radius_max_m
+    x = (-margin, c.width_m + margin)
+    if model.dimension == 2:
+        return x, (-margin, c.height_m), (-margin, margin)
+    return x, (-margin, c.thickness_m + margin), (-margin, c.height_m)
+
+
 def box_commands(model: Model) -> list[str]:
     """The preamble and the empty simulation box (the container)."""
-    c = model.container
-    # The box extends a margin beyond the walls, so a grain pressed into a wall stays in the box;
-    # one that crosses a wall by more than the margin is lost, which runs report as a failure.
-    margin = 2.0 * model.bed.radius_max_m
-    x_lo, x_hi, floor = -margin, c.width_m + margin, -margin
-    if model.dimension == 2:
-        region = (f"region box block {x_lo:.8g} {x_hi:.8g} {floor:.8g} {c.height_m:.8g} "
-                  f"{-margin:.8g} {margin:.8g}")
-    else:
-        region = (f"region box block {x_lo:.8g} {x_hi:.8g} {-margin:.8g} "
-                  f"{c.thickness_m + margin:.8g} {floor:.8g} {c.height_m:.8g}")
-    return preamble_commands(model) + [region + " units box", "create_box 2 box"]
+    bounds = " ".join(f"{lo:.8g} {hi:.8g}" for lo, hi in box_bounds(model))
+    return preamble_commands(model) + [f"region box block {bounds} units box",
+                                       "create_box 2 box"]
+
+
+def grain_data_text(model: Model, rows: np.ndarray) -> str:
+    """A LAMMPS data file (``atom_style sphere``) of 3D grains at rest in the model's box.
+
+    ``rows`` are (x, y, z, r) in m; each grain gets the bed's density (kg/m^3), hence its real
+    mass.  Read with :func:`read_bed_commands`: one ``read_data`` instead of two commands per
+    grain (``set atom`` scans every atom, quadratic in the grain count).
+    """
+    if model.dimension != 3:
+        raise ValueError("grain_data_text writes 3D grains only")
+    lines = ["LAMMPS data file: grains placed by intruders.bed (SI units)", "",
+             f"{len(rows)} atoms", "2 atom types", ""]
+    for (lo, hi), axis in zip(box_bounds(model), "xyz", strict=True):
+        lines.append(f"{lo:.8g} {hi:.8g} {axis}lo {axis}hi")
+    lines += ["", "Atoms # sphere", ""]
+    rho = model.bed.density_kg_m3
+    lines += [f"{k} {GRAIN_TYPE} {2 * r:.9g} {rho:.8g} {x:.9g} {y:.9g} {z:.9g}"
+              for k, (x, y, z, r) in enumerate(rows, start=1)]
+    return "\n".join(lines) + "\n"
 
 
 def read_bed_commands(model: Model, data_path: str) -> list[str]:
@@ -178,6 +202,19 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
         "thermo_modify lost warn norm no flush yes",
     ]
     return commands
+
+
+def fall_damping_commands(model: Model, seed: int) -> list[str]:
+    """Viscous damping of every grain during a lattice fall (``bed.fall_damping_time_s``).
+
+    ``fix langevin`` at zero temperature: a drag -m v / tau on each grain (its random force
+    vanishes at T = 0), so every grain, light or heavy, loses speed at the same rate, and a grain
+    falls no faster than g tau.  ``fix viscous`` would apply -gamma v, blind to the grain's mass.
+    None: no damping, no command."""
+    tau = model.bed.fall_damping_time_s
+    if tau is None:
+        return []
+    return [f"fix fall_damping all langevin 0.0 0.0 {tau:.8g} {seed}"]
 
 
 def _position(model: Model, x: float, vertical: float, depth_offset: float = 0.0) -> str:

@@ -30,6 +30,8 @@ GRAVITY_M_S2 = 9.81
 
 NORMAL_MODELS = ("hertz/material", "dmt", "jkr")
 
+BED_METHODS = ("pour", "lattice")
+
 
 @dataclass(frozen=True)
 class Contact:
@@ -63,7 +65,22 @@ class Container:
 
 @dataclass(frozen=True)
 class Bed:
-    """Grain bed preparation by batch pouring from a rising insertion region."""
+    """Grain bed preparation: batch pouring (``pour``) or a lattice fall (``lattice``).
+
+    ``fill_height_m`` sets the grain count: the grains that fill the container to that height at
+    ``packing_fraction_2d/3d`` (the paper's 1e5 grains fill 31 cm of its cell at 0.65).  The bed's
+    real height follows from the packing the preparation reaches, and is measured.
+
+    ``lattice`` (:func:`intruders.bed.lattice_bed`): all grains at once, in their drawn order, on
+    a horizontal lattice of columns (pitch just above the largest grain diameter), each grain
+    jittered inside its column's cell and stacked on the grains below it in the column with a
+    clearance of ``lattice_gap_m``; then one fall under gravity with soft contacts (Young's
+    modulus ``fall_youngs_modulus_Pa``, friction ``fall_friction``, optional viscous damping of
+    time ``fall_damping_time_s``) at a step as many times the soft Hertz contact time as the
+    model's own step is of its contact time, in chunks of ``relax.chunk_s`` until the rms grain
+    speed is below ``relax.rest_rms_speed_m_s`` (or ``fall_max_s``).  The relaxation then runs at
+    the model's own contacts.
+    """
 
     fill_height_m: float = 0.30
     radius_min_m: float = 0.001
@@ -79,6 +96,20 @@ class Bed:
     batch_gap_m: float = 0.005
     batch_settle_s: float = 0.1
     max_batches: int = 200
+    #: ``pour`` (batch pouring, the 2D models') or ``lattice`` (lattice placement and one fall)
+    method: str = "pour"
+    #: lattice: clearance (m) between neighbouring grains of the lattice and from the walls
+    lattice_gap_m: float = 1.0e-4
+    #: lattice: Young's modulus (Pa) of grain and wall contacts during the fall; softer contacts
+    #: allow a longer step (the Hertz contact time goes as E^-2/5)
+    fall_youngs_modulus_Pa: float = 5.0e5
+    #: lattice: friction of grain-grain and grain-wall contacts during the fall; None: the model's
+    fall_friction: float | None = None
+    #: lattice: time (s) of a viscous damping of every grain's velocity during the fall (force
+    #: -m v / tau, ``fix viscous`` would be mass-blind); None: none
+    fall_damping_time_s: float | None = None
+    #: lattice: simulated time (s) after which the fall ends even if the grains still move
+    fall_max_s: float = 1.5
 
     def radius_moment(self, k: int) -> float:
         """Mean of r**k (m**k) over the grain radius distribution (uniform or triangular).
@@ -245,6 +276,29 @@ class Model:
                        if b.radius_mode_m is None else 4.0 / 3.0 * math.pi * b.radius_moment(3))
         volume = c.width_m * c.thickness_m * b.fill_height_m
         return math.ceil(b.packing_fraction_3d * volume / mean_volume)
+
+    def lattice_columns(self) -> tuple[int, int]:
+        """Columns of a lattice bed along the width (x) and the thickness (y).
+
+        The pitch is at least the largest grain diameter plus ``bed.lattice_gap_m``, so grains in
+        different columns cannot touch whatever their jitter (:func:`intruders.bed.plan_lattice`).
+        """
+        b, c = self.bed, self.container
+        cell = 2 * b.radius_max_m + b.lattice_gap_m
+        return (max(0, math.floor(c.width_m / cell)), max(0, math.floor(c.thickness_m / cell)))
+
+    def lattice_height_bound_m(self) -> float:
+        """Top (m) of a lattice bed's highest column, bounded from above: a column of n grains
+        stacked without gain from the jitter (each adds its diameter and the gap: a grain beside
+        the one below it sits lower) has mean height n (2 <r> + gap) and standard deviation
+        2 sigma_r sqrt(n); the bound adds four of them (the highest of a few hundred columns
+        lies about three above the mean).  A container this high holds the lattice."""
+        b = self.bed
+        nx, ny = self.lattice_columns()
+        per_column = math.ceil(self.target_grain_count() / max(1, nx * ny))
+        sigma_r = math.sqrt(max(0.0, b.radius_moment(2) - b.radius_moment(1) ** 2))
+        return (per_column * (2 * b.radius_moment(1) + b.lattice_gap_m) + b.lattice_gap_m
+                + 4 * 2 * sigma_r * math.sqrt(per_column))
 
     @property
     def bed_model(self) -> str:

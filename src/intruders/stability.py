@@ -24,7 +24,7 @@ intruder's free-fall speed over one diameter, whichever is larger.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from intruders.models import GRAVITY_M_S2, Model
 
@@ -84,17 +84,30 @@ class StepBounds:
 
 
 def impact_speed_m_s(model: Model, intruder_diameter_m: float = 0.075) -> float:
-    """Highest expected collision speed: pouring fall or intruder plunge, whichever is larger."""
-    pour_fall = model.bed.batch_band_height_m + model.bed.batch_gap_m
-    return math.sqrt(2.0 * GRAVITY_M_S2 * max(pour_fall, intruder_diameter_m))
+    """Highest expected collision speed at the model's own step: pouring fall or intruder plunge,
+    whichever is larger.  A lattice bed falls at a step of its own (:func:`fall_impact_speed_m_s`),
+    so only the plunge counts for it."""
+    fall = intruder_diameter_m
+    if model.bed.method == "pour":
+        fall = max(fall, model.bed.batch_band_height_m + model.bed.batch_gap_m)
+    return math.sqrt(2.0 * GRAVITY_M_S2 * fall)
 
 
-def step_bounds(model: Model, time_step_s: float | None = None) -> StepBounds:
-    """Bounds for the model's smallest grains (or for another step, for sweeps)."""
+def fall_impact_speed_m_s(model: Model) -> float:
+    """Highest collision speed of a lattice fall: free fall from the container's top (m/s).
+
+    The lattice must fit in the container (checked by the config), so no grain falls farther."""
+    return math.sqrt(2.0 * GRAVITY_M_S2 * model.container.height_m)
+
+
+def step_bounds(model: Model, time_step_s: float | None = None,
+                impact_speed: float | None = None) -> StepBounds:
+    """Bounds for the model's smallest grains (or for another step, for sweeps; or another
+    impact speed in m/s, for a lattice fall)."""
     c, b = model.contact, model.bed
     r = b.radius_min_m
     mass = model.grain_mass_kg(r)
-    speed = impact_speed_m_s(model)
+    speed = impact_speed_m_s(model) if impact_speed is None else impact_speed
     t_c = hertz_contact_time_s(mass, r, c.youngs_modulus_Pa, c.poisson_ratio, speed)
     sphere_density = mass / (4.0 / 3.0 * math.pi * r**3)
     t_r = rayleigh_time_s(r, sphere_density, c.youngs_modulus_Pa, c.poisson_ratio)
@@ -114,10 +127,30 @@ class StepRefused(ValueError):
     """The time step is beyond the hard bound: the run would not be trustworthy."""
 
 
-def check_time_step(model: Model) -> StepBounds:
+def fall_model(model: Model) -> Model:
+    """The model a lattice bed falls with: soft contacts and a step to match.
+
+    Contacts: Young's modulus ``bed.fall_youngs_modulus_Pa``, grain and wall friction
+    ``bed.fall_friction`` (None: the model's).  Step: the same number of steps per contact as the
+    model's own step takes of its shortest resolved time (``steps_per_contact``), taken of the
+    soft Hertz contact time of the smallest grains at :func:`fall_impact_speed_m_s`.  A
+    ``steps_per_contact`` of 12 at E = 50 MPa thus stays 12 at the soft modulus, where the
+    contact lasts (E / E_soft)^(2/5) times longer (less the faster impact's (v_fall / v)^(1/5)).
+    """
+    b, c = model.bed, model.contact
+    mu = c.friction if b.fall_friction is None else b.fall_friction
+    wall_mu = c.wall_friction if b.fall_friction is None else b.fall_friction
+    soft = replace(model, contact=replace(c, youngs_modulus_Pa=b.fall_youngs_modulus_Pa,
+                                          friction=mu, wall_friction=wall_mu))
+    per_contact = step_bounds(model).steps_per_contact
+    soft_time = step_bounds(soft, impact_speed=fall_impact_speed_m_s(model)).limiting_time_s
+    return replace(soft, time_step_s=soft_time / per_contact)
+
+
+def check_time_step(model: Model, impact_speed: float | None = None) -> StepBounds:
     """Refuse a step beyond the hard bound (before any simulation) unless the model opts out
     (``enforce_step_bound: false``, recorded as the run's ``step_verdict``); return the bounds."""
-    bounds = step_bounds(model)
+    bounds = step_bounds(model, impact_speed=impact_speed)
     if bounds.verdict == "refused" and model.enforce_step_bound:
         raise StepRefused(
             f"models.{model.name}.time_step_s = {model.time_step_s:g}: beyond the hard bound "

@@ -171,6 +171,12 @@ properties:
             batch_gap_m: {type: number, minimum: 0}
             batch_settle_s: {$ref: "#/definitions/positive"}
             max_batches: {type: integer, minimum: 1}
+            method: {type: string, enum: [pour, lattice]}
+            lattice_gap_m: {type: number, minimum: 0}
+            fall_youngs_modulus_Pa: {$ref: "#/definitions/positive"}
+            fall_friction: {type: [number, "null"], minimum: 0}
+            fall_damping_time_s: {type: [number, "null"], exclusiveMinimum: 0}
+            fall_max_s: {$ref: "#/definitions/positive"}
         contact:
           type: object
           additionalProperties: false
