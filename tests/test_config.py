@@ -160,7 +160,7 @@ def test_restart_interval_is_checked_and_kept_out_of_every_hash(root, default_co
 @pytest.mark.parametrize(("key", "value"), [
     ("method", "rain"), ("fall_youngs_modulus_Pa", -5.0e6), ("fall_youngs_modulus_Pa", 0.0),
     ("fall_friction", -0.1), ("fall_damping_time_s", -0.1), ("fall_damping_time_s", 0.0),
-    ("fall_max_s", 0.0), ("lattice_gap_m", -1.0e-4)])
+    ("fall_max_s", 0.0), ("fall_rest_rms_speed_m_s", -0.02), ("lattice_gap_m", -1.0e-4)])
 def test_bad_lattice_bed_key_is_named(default_config, key, value):
     default_config["models"]["slab"]["bed"][key] = value
     err = error_of(default_config)

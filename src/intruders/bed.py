@@ -339,7 +339,7 @@ def lattice_bed(model: Model, seed: int, bed_path: str | Path, state_path: str |
 
     The fall runs with :func:`intruders.stability.fall_model`'s soft contacts and step, plus the
     optional damping of ``bed.fall_damping_time_s``, in chunks of ``relax.chunk_s`` until the rms
-    grain speed is below ``relax.rest_rms_speed_m_s`` or ``bed.fall_max_s`` has passed; the bed
+    grain speed is below ``bed.fall_rest_rms_speed_m_s`` or ``bed.fall_max_s`` has passed; the bed
     is written as it is then (status ``timeout`` if still moving) for :func:`relax_bed`.
     """
     if model.dimension != 3:
@@ -380,7 +380,7 @@ def lattice_bed(model: Model, seed: int, bed_path: str | Path, state_path: str |
             progress.update(chunks * model.relax.chunk_s, sim.steps_run)
             if not np.isfinite(speed) or sim.natoms < len(rows):
                 break
-            if speed < model.relax.rest_rms_speed_m_s:
+            if speed < b.fall_rest_rms_speed_m_s:
                 at_rest = True
                 break
         with replacing(bed_path) as tmp:

@@ -78,7 +78,7 @@ class Bed:
     modulus ``fall_youngs_modulus_Pa``, friction ``fall_friction``, optional viscous damping of
     time ``fall_damping_time_s``) at a step as many times the soft Hertz contact time as the
     model's own step is of its contact time, in chunks of ``relax.chunk_s`` until the rms grain
-    speed is below ``relax.rest_rms_speed_m_s`` (or ``fall_max_s``).  The relaxation then runs at
+    speed is below ``fall_rest_rms_speed_m_s`` (or ``fall_max_s``).  The relaxation then runs at
     the model's own contacts.
     """
 
@@ -108,6 +108,11 @@ class Bed:
     #: lattice: time (s) of a viscous damping of every grain's velocity during the fall (force
     #: -m v / tau, ``fix viscous`` would be mass-blind); None: none
     fall_damping_time_s: float | None = None
+    #: lattice: the fall ends once the rms grain speed is below this (m/s).  Switching to the
+    #: model's stiffer contacts releases the soft overlaps' energy (measured: the rms speed of a
+    #: slab_coarse bed rose to 7 cm/s), and the relaxation brings the bed to rest anyway, so
+    #: resting finer at soft contacts buys nothing
+    fall_rest_rms_speed_m_s: float = 0.02
     #: lattice: simulated time (s) after which the fall ends even if the grains still move
     fall_max_s: float = 1.5
 

@@ -176,6 +176,7 @@ properties:
             fall_youngs_modulus_Pa: {$ref: "#/definitions/positive"}
             fall_friction: {type: [number, "null"], minimum: 0}
             fall_damping_time_s: {type: [number, "null"], exclusiveMinimum: 0}
+            fall_rest_rms_speed_m_s: {$ref: "#/definitions/positive"}
             fall_max_s: {$ref: "#/definitions/positive"}
         contact:
           type: object
