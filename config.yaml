@@ -172,15 +172,17 @@ models:
   # fill_height_m sets the grain count: the paper's per width (its 1e5 grains fill 31 cm of the
   # 47.5 cm cell at 0.65), about 52 000 here; the bed's height is what its packing makes of them
   # (measured: docs/benchmarks.md).  The bed is a lattice fall (intruders.bed.lattice_bed): all
-  # grains on a loose lattice (packing ~0.26, up to ~0.8 m: hence the 0.9 m container), one fall
-  # at E = 5 MPa, then the relaxation at the model's 50 MPa in 20 ms chunks.
+  # grains on a loose lattice (packing ~0.27, up to ~0.8 m: hence the 0.9 m container), one fall
+  # at E = 5 MPa without friction, then the relaxation at the model's 50 MPa and friction in 20 ms
+  # chunks.  The frictionless fall packs slab_coarse to 0.62 (0.56 with friction 0.5 in the fall:
+  # the paper has 0.65) and jolts the bed less at the switch (rms 1.1 cm/s against 7).
   slab:
     dimension: 3
     steps_per_contact: 12
     container: {width_m: 0.25, height_m: 0.90, thickness_m: 0.053}
     bed: {fill_height_m: 0.31, radius_min_m: 0.001, radius_max_m: 0.00325,
           density_kg_m3: 14.0, method: lattice, lattice_gap_m: 1.0e-4,
-          fall_youngs_modulus_Pa: 5.0e+6, fall_max_s: 1.5}
+          fall_youngs_modulus_Pa: 5.0e+6, fall_friction: 0.0, fall_max_s: 1.5}
     contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
               friction: 0.5, wall_friction: 0.5}
     relax: {chunk_s: 0.02, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}

@@ -341,10 +341,26 @@ def describe(model: Model) -> str:
             f"{b.radius_min_m * 1e3:g}-{b.radius_max_m * 1e3:g} mm, {cell}")
 
 
-def model_identity(model: Model) -> dict[str, Any]:
-    """The model as a dict without its run-control sections: what config hashes are taken of,
-    so that e.g. a new restart interval neither re-runs nor re-labels anything."""
+#: bed keys that only a lattice bed reads: a pour's identity leaves them out, so that models
+#: poured before they existed keep their hashes (and their beds and runs)
+LATTICE_KEYS = ("method", "lattice_gap_m", "fall_youngs_modulus_Pa", "fall_friction",
+                "fall_damping_time_s", "fall_rest_rms_speed_m_s", "fall_max_s")
+
+
+def model_dict(model: Model) -> dict[str, Any]:
+    """The model as a dict, less the bed keys its preparation method does not read."""
     data = asdict(model)
+    if model.bed.method == "pour":
+        for key in LATTICE_KEYS:
+            data["bed"].pop(key, None)
+    return data
+
+
+def model_identity(model: Model) -> dict[str, Any]:
+    """The model as a dict without its run-control sections (nor the bed keys its preparation
+    does not read): what config hashes are taken of, so that e.g. a new restart interval
+    neither re-runs nor re-labels anything."""
+    data = model_dict(model)
     for key in RUN_CONTROL:
         data.pop(key, None)
     return data

@@ -1,4 +1,5 @@
-# Bed preparation: pouring, then relaxation as a checkpoint (data-dependent number of chunks).
+# Bed preparation: pouring or a lattice fall (bed.method), then relaxation as a checkpoint
+# (data-dependent number of chunks).
 
 
 rule prepare_bed:

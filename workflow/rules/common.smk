@@ -17,7 +17,7 @@ from intruders.cluster import Sizing  # noqa: E402
 
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
-from intruders.models import describe, model_identity  # noqa: E402
+from intruders.models import describe, model_dict, model_identity  # noqa: E402
 
 try:
     # the engine's styles are checked where it is importable: under --sdm conda it may live in
@@ -88,7 +88,7 @@ BED_PARTS = ("dimension", "time_step_s", "container", "bed", "contact", "relax",
 def model_hash(wildcards):
     """Hash of what makes a model's bed: changing it re-runs the bed (params rerun trigger);
     release settings are left out, so changing them re-runs the releases only."""
-    model = asdict(STUDY.models[wildcards.model])
+    model = model_dict(STUDY.models[wildcards.model])
     return config_hash({part: model[part] for part in BED_PARTS})
 
 
