@@ -212,6 +212,16 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
             or not 0.0 <= b.fall_friction < math.inf):
         raise ConfigError(f"{key}.bed.fall_friction", b.fall_friction,
                           "must be a non-negative number, or null for contact.friction")
+    if not 0.0 < model.contact.restitution <= 1.0:
+        raise ConfigError(f"{key}.contact.restitution", model.contact.restitution,
+                          "must lie in (0, 1]")
+    if model.contact.normal_model not in NORMAL_MODELS:
+        raise ConfigError(f"{key}.contact.normal_model", model.contact.normal_model,
+                          f"unknown normal contact model (known: {NORMAL_MODELS})")
+    if model.engine.suffix is not None and model.engine.suffix not in ENGINE_SUFFIXES:
+        raise ConfigError(f"{key}.engine.suffix", model.engine.suffix,
+                          f"must be one of {ENGINE_SUFFIXES} or null")
+    _check_cross_keys(model)
     if b.method == "lattice":
         if model.dimension != 3:
             raise ConfigError(f"{key}.bed.method", b.method, "is for 3D models only")
@@ -225,16 +235,6 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
             raise ConfigError(f"{key}.container.height_m", c.height_m,
                               f"too low for the loose lattice of bed.method lattice: its "
                               f"{model.target_grain_count()} grains stack up to about {top:.3f} m")
-    if not 0.0 < model.contact.restitution <= 1.0:
-        raise ConfigError(f"{key}.contact.restitution", model.contact.restitution,
-                          "must lie in (0, 1]")
-    if model.contact.normal_model not in NORMAL_MODELS:
-        raise ConfigError(f"{key}.contact.normal_model", model.contact.normal_model,
-                          f"unknown normal contact model (known: {NORMAL_MODELS})")
-    if model.engine.suffix is not None and model.engine.suffix not in ENGINE_SUFFIXES:
-        raise ConfigError(f"{key}.engine.suffix", model.engine.suffix,
-                          f"must be one of {ENGINE_SUFFIXES} or null")
-    _check_cross_keys(model)
     try:
         check_time_step(model)  # the very check every job runs first: here it stops `-n` too
     except StepRefused as refused:
