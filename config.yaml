@@ -186,7 +186,9 @@ models:
     contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
               friction: 0.5, wall_friction: 0.5}
     relax: {chunk_s: 0.02, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
-    release: {t_max_s: 0.5, sample_interval_s: 1.0e-3, stop_at_rest: true, t_min_s: 0.2}
+    # until rest (intruders.rest), capped at 1 s; the bottom: one largest grain diameter
+    release: {t_max_s: 1.0, sample_interval_s: 1.0e-3, stop_at_rest: true, t_min_s: 0.2,
+              bottom_gap_m: 0.0065}
     shell: {lattice_spacing_m: 0.0015}
   # The slab with grains twice as large (radius 2-6.5 mm, ~8x fewer: 6 486) and 3 mm clump
   # spheres: the cheapest 3D rung (estimated 430 CPU s per release; a poured bed took over 15 CPU
@@ -194,6 +196,7 @@ models:
   slab_coarse:
     extends: slab
     bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
+    release: {bottom_gap_m: 0.013}
     shell: {lattice_spacing_m: 0.003}
   # The paper's model as written: 3D spheres in the 47.5 x 5.3 cm cell, ~1e5 grains (they fill
   # 31 cm), E = 5 GPa, dt = 5.6e-7 s.  That step is beyond our hard bound (3.5 steps per Hertz
