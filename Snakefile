@@ -8,15 +8,24 @@ from snakemake.utils import min_version, validate
 
 min_version("9.0")
 sys.path.insert(0, f"{workflow.basedir}/src")
-from intruders.config import ConfigError, read_config_file  # noqa: E402
+from intruders.config import ConfigError, merge_model_files, read_config_file  # noqa: E402
 
-try:  # a YAML error or an empty file, named with its file and line (Snakemake's says neither)
-    read_config_file(f"{workflow.basedir}/config.yaml")
+# A config given with --configfile stands alone (test configs are not overlays of config.yaml).
+if not workflow.overwrite_configfiles:
+    try:  # a YAML error or an empty file, named with its file and line (Snakemake's says neither)
+        read_config_file(f"{workflow.basedir}/config.yaml")
+    except ConfigError as error:
+        raise SystemExit(f"\n{error}\n")
+
+    configfile: "config.yaml"
+
+
+try:  # the model catalogue that config.yaml names (model_files) joins the config's models
+    _merged = merge_model_files(config, workflow.basedir)
 except ConfigError as error:
     raise SystemExit(f"\n{error}\n")
-
-
-configfile: "config.yaml"
+config.clear()
+config.update(_merged)
 
 
 validate(config, "workflow/schemas/config.schema.yaml")

@@ -21,7 +21,7 @@ from pathlib import Path
 import yaml
 
 from intruders.bed import prepare_bed, relax_bed
-from intruders.config import load_study
+from intruders.config import load_study, read_study_config
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -41,7 +41,7 @@ def _override(config: dict, model: str, setting: str) -> None:
 
 def bed_benchmark(model_name: str, seed: int, out: Path | None,
                   settings: list[str]) -> dict:
-    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config = read_study_config(ROOT / "config.yaml", ROOT)
     for setting in settings:
         _override(config, model_name, setting)
     study = load_study(config, check_engine=False)

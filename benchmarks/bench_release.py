@@ -19,9 +19,7 @@ import tempfile
 import time
 from pathlib import Path
 
-import yaml
-
-from intruders.config import load_study
+from intruders.config import load_study, read_study_config
 from intruders.release import release_run
 from intruders.simulation import Simulation
 
@@ -60,7 +58,7 @@ def chute_reference(steps: int = 1000) -> dict[str, float]:
 def release_benchmark(model_name: str, scene_name: str, duration_s: float,
                       bed: Path | None) -> dict[str, float]:
     """Time a short release (real workflow code) on a relaxed bed."""
-    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config = read_study_config(ROOT / "config.yaml", ROOT)
     config["models"][model_name].setdefault("release", {}).update(
         t_max_s=duration_s, stop_at_rest=False)
     study = load_study(config, check_engine=False)

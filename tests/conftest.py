@@ -12,6 +12,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from intruders.config import read_study_config
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -22,7 +24,8 @@ def root() -> Path:
 
 @pytest.fixture()
 def default_config() -> dict:
-    return copy.deepcopy(yaml.safe_load((ROOT / "config.yaml").read_text()))
+    """config.yaml as the workflow reads it: its model catalogue (model_files) merged in."""
+    return copy.deepcopy(read_study_config(ROOT / "config.yaml", ROOT))
 
 
 def snakemake_command() -> list[str]:

@@ -192,3 +192,35 @@ def test_bad_lattice_key_stops_snakemake_before_any_job(root, tmp_path, default_
     output = result.stdout + result.stderr
     assert "fall_youngs_modulus_Pa" in output and "-1" in output
     assert "Job stats" not in output
+
+
+def test_the_model_catalogue_is_merged_and_each_model_says_what_it_is(root, tmp_path):
+    from intruders.config import merge_model_files, read_config_file, read_study_config
+
+    config = read_config_file(root / "config.yaml")
+    assert "models" not in config and config["model_files"]  # config.yaml says what to run
+    merged = read_study_config(root / "config.yaml", root)
+    assert "model_files" not in merged and {"2d", "2dn", "slab", "paper"} <= set(merged["models"])
+    for name, spec in merged["models"].items():
+        assert isinstance(spec.get("description"), str) and spec["description"], name
+    (tmp_path / "a.yaml").write_text("m1: {dimension: 2}\n")
+    (tmp_path / "b.yaml").write_text("m1: {dimension: 3}\n")
+    with pytest.raises(ConfigError) as info:
+        merge_model_files({"model_files": ["a.yaml", "b.yaml"]}, tmp_path)
+    assert info.value.key == "models.m1" and "already defined in a.yaml" in str(info.value)
+    # a model of the config itself is merged over the catalogue's, key by key
+    over = merge_model_files({"model_files": ["a.yaml"], "models": {"m1": {"time_step_s": 1e-6}}},
+                             tmp_path)
+    assert over["models"]["m1"] == {"dimension": 2, "time_step_s": 1e-6}
+
+
+def test_a_test_config_stands_alone(root, snakemake_cmd, clean_env, tmp_path):
+    """The smoke study is not an overlay of config.yaml: its ladder measures its rungs against
+    its own reference, never the committed 2D reference dataset."""
+    result = subprocess.run(
+        snakemake_cmd + ["-n", "--configfile", "configs/smoke.yaml", "--config",
+                         f"results_dir={tmp_path}", "--", "ladder"],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "2d_ref_roll2_mu0p8" not in result.stdout + result.stderr
+    assert "tiny_ref" in result.stdout

@@ -6,9 +6,8 @@ import re
 import subprocess
 
 import pytest
-import yaml
 
-from intruders.config import load_study
+from intruders.config import load_study, read_study_config
 
 
 def job_stats(output: str) -> dict[str, int]:
@@ -61,7 +60,7 @@ def test_paper_model_dry_runs_through_the_slurm_profile(root, snakemake_cmd, cle
         cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
     assert result.returncode == 0, result.stderr[-3000:]
     counts = job_stats(result.stdout)
-    seeds = load_study(yaml.safe_load((root / "config.yaml").read_text()), check_engine=False).seeds
+    seeds = load_study(read_study_config(root / "config.yaml", root), check_engine=False).seeds
     assert counts["prepare_bed"] == counts["relax"] == len(seeds)
     assert "paper/beds/seed1/poured.data" in result.stdout
 

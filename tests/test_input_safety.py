@@ -19,7 +19,13 @@ import yaml
 from conftest import TINY
 
 from intruders import lammps_input as li
-from intruders.config import ConfigError, ConfigFileError, load_study, read_config_file
+from intruders.config import (
+    ConfigError,
+    ConfigFileError,
+    load_study,
+    read_config_file,
+    read_study_config,
+)
 from intruders.release import release_run, scene_cell_width_m
 from intruders.safety import UnsafeTextError, check_command, lammps_path
 from intruders.scenes import expand_scenes
@@ -199,9 +205,7 @@ COMMAND_WORDS = {
 
 @pytest.mark.parametrize("config_path", ["config.yaml", TINY])
 def test_every_lammps_command_of_the_configs_is_one_safe_line(root, config_path):
-    config = read_config_file(root / "config.yaml")
-    if config_path != "config.yaml":
-        config = read_config_file(root / config_path)
+    config = read_study_config(root / config_path, root)
     study = load_study(config, check_engine=False)
     results = root / "results"
     for name, model in study.models.items():

@@ -23,7 +23,8 @@ from intruders import local_slurm
 
 TINY = "configs/smoke.yaml"
 EXTRA = {
-    "models": {"tiny_mpi": {"extends": "tiny", "bed_from": "tiny", "release": {"t_max_s": 0.02}}},
+    "models": {"tiny_mpi": {"extends": "tiny", "bed_from": "tiny",
+                            "release": {"t_max_s": 0.02, "stop_at_rest": False}}},
     "study": {"models": ["tiny", "tiny_mpi"], "scenes": ["twins"]},
     "cluster": {"tasks": {"tiny_mpi": 2}},
     # tiny is the smoke sensitivity study's base and a calibration candidate too: its dataset

@@ -210,13 +210,13 @@ def table(config: dict[str, Any], models: list[str] | None = None) -> str:
 def main(argv: list[str] | None = None) -> int:
     import argparse  # noqa: PLC0415
 
-    import yaml  # noqa: PLC0415
+    from intruders.config import read_study_config  # noqa: PLC0415  (the command line only)
 
     parser = argparse.ArgumentParser(description="What the LAMMPS jobs ask a cluster for.")
     parser.add_argument("--configfile", default="config.yaml")
     parser.add_argument("models", nargs="*", help="models (default: the study's)")
     args = parser.parse_args(argv)
-    config = yaml.safe_load(Path(args.configfile).read_text())
+    config = read_study_config(args.configfile)
     print(table(config, args.models or None), end="")
     return 0
 

@@ -147,6 +147,47 @@ def read_config_file(path: str | Path) -> dict[str, Any]:
     return data
 
 
+#: the repository: where ``model_files`` paths are read from (the workflow's base directory)
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+
+def merge_model_files(config: dict[str, Any], root: str | Path = REPO_ROOT) -> dict[str, Any]:
+    """The config with the model catalogue of ``model_files`` merged into ``models``.
+
+    ``config.yaml`` names the catalogue (``model_files``: YAML files of ``name: model``, paths
+    under ``root``) so that it says what to run in a page; models given in the config itself
+    (``models``, e.g. from ``--config``) are merged over the catalogue's, key by key.  A model
+    named in two files, or a file that is not a mapping, stops with the file's name.
+    """
+    from intruders.models import deep_merge  # noqa: PLC0415  (models imports nothing of this)
+
+    files = config.get("model_files") or []
+    if not isinstance(files, list):
+        raise ConfigError("model_files", files, "must be a list of paths")
+    catalogue: dict[str, Any] = {}
+    where: dict[str, str] = {}
+    for path in files:
+        why = path_problem(path)
+        if why:
+            raise ConfigError("model_files", path, why)
+        for name, spec in read_config_file(Path(root) / path).items():
+            if name in catalogue:
+                raise ConfigError(f"models.{name}", path, f"already defined in {where[name]}")
+            catalogue[name], where[name] = spec, path
+    for name, spec in (config.get("models") or {}).items():
+        base = catalogue.get(name)
+        catalogue[name] = (deep_merge(base, spec) if isinstance(base, dict)
+                           and isinstance(spec, dict) else spec)
+    merged = {k: v for k, v in config.items() if k != "model_files"}
+    merged["models"] = catalogue
+    return merged
+
+
+def read_study_config(path: str | Path, root: str | Path = REPO_ROOT) -> dict[str, Any]:
+    """A config file read as the workflow reads it: checked YAML, catalogue merged."""
+    return merge_model_files(read_config_file(path), root)
+
+
 def parse_seeds(value: Any) -> tuple[int, ...]:
     """``seeds: N`` means 1..N; a list gives the seeds themselves.  All must be positive ints."""
     if isinstance(value, bool):

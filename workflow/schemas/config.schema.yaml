@@ -13,6 +13,12 @@ properties:
   results_dir:
     description: Where products go (default results/).
     type: string
+  model_files:
+    description: >-
+      YAML files of the model catalogue (name -> model), merged into models before this schema
+      is checked (intruders.config.merge_model_files).
+    type: array
+    items: {type: string}
   seeds:
     description: N (seeds 1..N) or an explicit list of positive integers.
     oneOf:
@@ -142,6 +148,7 @@ properties:
       type: object
       additionalProperties: false
       properties:
+        description: {type: string, description: "one line: what the model is"}
         extends: {type: string}
         bed_from: {type: string}
         enforce_step_bound: {type: boolean}

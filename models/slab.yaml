@@ -1,0 +1,45 @@
+# 3D: the paper's own geometry, spheres between front and back plates (docs/models.md).
+# A model is data: keys and units in docs/configuration.md; a model may `extends:` another.
+
+slab:
+  description: >-
+    quasi-2D slab: 3D spheres (radius 1-3.25 mm, real mass) between plates 5.3 cm apart, 25
+    cm wide, filled to 31 cm, E = 50 MPa, friction 0.5, intruders as rigid clumps of 1.5 mm
+    spheres
+  dimension: 3
+  steps_per_contact: 12
+  container: {width_m: 0.25, height_m: 0.90, thickness_m: 0.053}
+  bed: {fill_height_m: 0.31, radius_min_m: 0.001, radius_max_m: 0.00325,
+        density_kg_m3: 14.0, method: lattice, lattice_gap_m: 1.0e-4,
+        fall_youngs_modulus_Pa: 5.0e+6, fall_friction: 0.0, fall_max_s: 1.5}
+  contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
+            friction: 0.5, wall_friction: 0.5}
+  relax: {chunk_s: 0.02, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
+  # until rest (intruders.rest), capped at 1 s; the bottom: one largest grain diameter
+  release: {t_max_s: 1.0, sample_interval_s: 1.0e-3, stop_at_rest: true, t_min_s: 0.2,
+            bottom_gap_m: 0.0065}
+  shell: {lattice_spacing_m: 0.0015}
+
+slab_coarse:
+  description: >-
+    the slab with grains twice as large (radius 2-6.5 mm, 8x fewer) and 3 mm clump spheres:
+    the cheapest 3D rung
+  extends: slab
+  bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
+  release: {bottom_gap_m: 0.013}
+  shell: {lattice_spacing_m: 0.003}
+
+paper:
+  description: >-
+    the paper's DEM as written: 3D spheres in the 47.5 x 5.3 cm cell filled to 31 cm, E = 5
+    GPa, 5.6e-7 s steps, 1 mm clump spheres (for a cluster)
+  dimension: 3
+  time_step_s: 5.6e-7
+  enforce_step_bound: false
+  container: {width_m: 0.475, height_m: 0.60, thickness_m: 0.053}
+  bed: {fill_height_m: 0.31, radius_min_m: 0.001, radius_max_m: 0.00325,
+        density_kg_m3: 14.0, batch_band_height_m: 0.05}
+  contact: {youngs_modulus_Pa: 5.0e+9, poisson_ratio: 0.2857142857, restitution: 0.1,
+            friction: 0.5, wall_friction: 0.5}
+  release: {t_max_s: 0.625, sample_interval_s: 1.0e-3, stop_at_rest: false}
+  shell: {lattice_spacing_m: 0.001}
