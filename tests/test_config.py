@@ -224,3 +224,15 @@ def test_a_test_config_stands_alone(root, snakemake_cmd, clean_env, tmp_path):
     assert result.returncode == 0, result.stderr[-3000:]
     assert "2d_ref_roll2_mu0p8" not in result.stdout + result.stderr
     assert "tiny_ref" in result.stdout
+
+
+def test_the_configuration_reference_is_current_and_says_what_every_key_means():
+    from intruders import config_reference
+
+    text = config_reference.render()
+    assert config_reference.PAGE.read_text() == text, \
+        "docs/configuration.md is stale: run python -m intruders.config_reference"
+    assert config_reference.main(["--check"]) == 0
+    rows = [line for line in text.splitlines() if line.startswith("| `") and line.count("|") == 5]
+    assert rows and all(line.rstrip(" |").split("|")[-1].strip() for line in rows), \
+        "a model key without a meaning: give its field a #: comment in intruders.models"

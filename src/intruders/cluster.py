@@ -14,7 +14,7 @@ The LAMMPS rules (``prepare_bed``, ``relax``, ``release``, ``stability_run``) ta
   that margin on the largest resident size and the estimate below.  Otherwise estimated:
   particle-steps of the job over the engine rate measured here (``docs/benchmarks.md``: 4.3 M
   particle-steps per CPU s for a 2D release with rolling resistance; 3D at 2 M, the dense slab of
-  DESIGN.md, below the paper model's 9.9 M on a small bed), on ``tasks`` ranks at
+  docs/benchmarks.md, below the paper model's 9.9 M on a small bed), on ``tasks`` ranks at
   ``MPI_EFFICIENCY``, times ``ESTIMATE_MARGIN``.  Each retry (``attempt``) asks for that much
   more again, so a job killed for time or memory comes back bigger.
 """
@@ -32,7 +32,7 @@ from intruders.clumps import cylinder_clump
 from intruders.models import Model
 
 RATE_2D = 4.3e6  # particle-steps per CPU s, 2D release, rolling resistance (docs/benchmarks.md)
-RATE_3D = 2.0e6  # particle-steps per CPU s, dense 3D slab (DESIGN.md; the paper bench: 9.9 M)
+RATE_3D = 2.0e6  # particle-steps per CPU s, a dense 3D slab (docs/benchmarks.md; paper: 9.9 M)
 MPI_EFFICIENCY = 0.7  # parallel efficiency assumed per rank beyond the first
 ESTIMATE_MARGIN = 3.0  # asked / estimated wall time
 MEASURED_MARGIN = 2.0  # asked / slowest measured wall time and largest measured memory

@@ -37,11 +37,17 @@ BED_METHODS = ("pour", "lattice")
 class Contact:
     """Grain contact law parameters (SI)."""
 
+    #: Young's modulus of grains, intruders and walls (Hertz, ``hertz/material``)
     youngs_modulus_Pa: float = 5.0e7
+    #: Poisson ratio (the paper's 2/7)
     poisson_ratio: float = 2.0 / 7.0
+    #: normal restitution coefficient (tsuji damping; the paper's 0.1)
     restitution: float = 0.1
+    #: Coulomb friction of grain-grain (and, unless intruder_friction, grain-intruder) contacts
     friction: float = 0.5
+    #: friction of grain-wall and intruder-wall contacts
     wall_friction: float = 0.5
+    #: LAMMPS granular normal model: hertz/material, dmt or jkr
     normal_model: str = "hertz/material"
     #: rolling resistance (``rolling sds``): stiffness (N/m), damping (N s/m), coefficient; a
     #: coefficient of 0 disables it.  In 2D it stands for what keeps real grains from rolling
@@ -58,8 +64,11 @@ class Contact:
 class Container:
     """The cell: width (x), height (vertical) and thickness (y in 3D; the mass slice in 2D)."""
 
+    #: cell width: from the near wall (x = 0) to the far wall
     width_m: float = 0.475
+    #: cell height (the box is open above, shrink-wrapped)
     height_m: float = 0.60
+    #: gap between the front and back plates (3D); in 2D the slice a disk's mass stands for
     thickness_m: float = 0.053
 
 
@@ -82,19 +91,32 @@ class Bed:
     the model's own contacts.
     """
 
+    #: sets the grain count: the grains that fill the container to this height at the packing
+    #: fraction below
     fill_height_m: float = 0.30
+    #: smallest grain radius
     radius_min_m: float = 0.001
+    #: largest grain radius
     radius_max_m: float = 0.00325
+    #: grain density (the paper's expanded polystyrene: 14)
     density_kg_m3: float = 14.0
+    #: the paper's packing: sets the grain count in 3D, and the 2D mass convention
     packing_fraction_3d: float = 0.65
+    #: the disk packing the 2D mass convention assumes (a disk weighs its slice of a 3D bed at
+    #: packing_fraction_3d)
     packing_fraction_2d: float = 0.84
     #: None: radii uniform in [radius_min, radius_max] (the paper's DEM).  A value: triangular
     #: distribution peaked there, for the experiment's beads (diameters 2-6.5 mm peaking at 5.8 mm).
     radius_mode_m: float | None = None
+    #: pour: height of the band each batch is inserted in
     batch_band_height_m: float = 0.12
+    #: pour: the fraction of the band a batch fills
     batch_area_fraction: float = 0.6
+    #: pour: the band starts this far above the current top of the bed
     batch_gap_m: float = 0.005
+    #: pour: how long each batch falls and settles
     batch_settle_s: float = 0.1
+    #: pour: stop with an error after this many batches
     max_batches: int = 200
     #: ``pour`` (batch pouring, the 2D models') or ``lattice`` (lattice placement and one fall)
     method: str = "pour"
@@ -151,8 +173,11 @@ class Bed:
 class Relax:
     """Relaxation in chunks until the bed is at rest (rms grain speed below a threshold)."""
 
+    #: simulated time between two rest checks (the checkpoint's chunks)
     chunk_s: float = 0.05
+    #: the bed is at rest when its mass-weighted rms grain speed is below this
     rest_rms_speed_m_s: float = 2.0e-3
+    #: give up (status timeout) after this many chunks
     max_chunks: int = 40
 
 
@@ -160,7 +185,9 @@ class Relax:
 class Release:
     """Release of the intruders: sampling and stop rule."""
 
+    #: the cap: a run ends here if it has not come to rest
     t_max_s: float = 0.8
+    #: time between two samples of the intruders (the trajectory's resolution)
     sample_interval_s: float = 1.0e-3
     #: stop once the intruders are at rest (after ``t_min_s``): every intruder's centre and rim
     #: stayed within ``rest_displacement_m`` of where they are now over the trailing
@@ -171,9 +198,14 @@ class Release:
     rest_displacement_m: float = 5.0e-4
     rest_hold_s: float = 0.1
     t_min_s: float = 0.2
+    #: a grain overlapping an intruder or a wall by more than this fraction of its radius fails the
+    #: run (status overlap)
     max_overlap_fraction: float = 0.25
+    #: particle dumps at these times (Figs. 2, 6, 7); those beyond the run's end are not taken
     snapshot_times_s: tuple[float, ...] = (0.0, 0.208, 0.416, 0.620)
+    #: a dump of all particles this often (a movie; restarts are then off); null: none
     movie_interval_s: float | None = None
+    #: a run that spends more CPU stops with status timeout; null: no limit
     max_cpu_s: float | None = None
     #: cut the cell at release this far (m) beyond the far edge of the scene's farthest intruder:
     #: grains beyond are removed and the right wall moves there.  The bed is poured in the full
@@ -201,7 +233,9 @@ class Shell:
     (``fix rigid infile``), never from the spheres.  2D models ignore this section.
     """
 
+    #: 3D intruders: sphere diameter and spacing of the clump's lattice
     lattice_spacing_m: float = 0.003
+    #: 3D intruders: fill the clump's interior too (the shell alone suffices)
     filled: bool = False
 
 
@@ -209,7 +243,9 @@ class Shell:
 class Engine:
     """Engine settings that change cost but not (ideally) physics."""
 
+    #: LAMMPS neighbour skin
     neighbor_skin_m: float = 0.001
+    #: accelerator style suffix (omp, opt, intel, gpu, kk) or null
     suffix: str | None = None
 
 
@@ -222,6 +258,8 @@ class Restart:
     is why this section stays out of every config hash (:func:`model_identity`).
     """
 
+    #: write a restart this often (simulated time); a killed job resumes from the newest; null:
+    #: never
     interval_s: float | None = 0.05
 
 

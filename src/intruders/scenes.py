@@ -1,6 +1,6 @@
 """Scene geometry: where the intruders start, relative to the wall and the free surface.
 
-Conventions (DESIGN.md): x is the horizontal distance from the near (left) wall at x = 0; the
+Conventions (README): x is the horizontal distance from the near (left) wall at x = 0; the
 vertical coordinate points up.  ``x0_m`` of an intruder is the gap between the wall and its
 nearest surface (x0 = 0 touches the wall).  ``height_m`` is the gap between its lowest point and
 the free surface.  Scene kinds:
