@@ -1,4 +1,5 @@
-# Smoke study (what CI runs end to end, about a minute): a tiny model, a 20 cm container, ~500
+# Smoke study (what CI runs end to end, about two minutes; standalone: not merged over
+# config.yaml): a tiny model, a 20 cm container, ~500
 # coarse grains, short times.  `snakemake --cores 2 --configfile configs/smoke.yaml`.
 seeds: 1
 study:
@@ -28,8 +29,9 @@ models:
     contact: {youngs_modulus_Pa: 5.0e+6}
     steps_per_contact: 20
   # A tiny slab: 3D spheres between plates 5.3 cm apart, intruders as rigid sphere clumps
-  # (released on request only: `snakemake --configfile configs/smoke.yaml
-  # results/tiny_slab/runs/twins/seed1.nc`; the 3D test does that).
+  # (released on request only: `snakemake --cores 2 --configfile configs/smoke.yaml --
+  # results/tiny_slab/runs/twins/seed1.nc`, the `--` ending the config file list; the 3D test
+  # does that).
   tiny_slab:
     dimension: 3
     time_step_s: 4.0e-6
