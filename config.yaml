@@ -38,9 +38,9 @@ ladder:
   seeds: [1, 2]
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
   # committed datasets that stand in for costly runs (provenance in their attributes)
-  reference_dataset: studies/ladder/2d_ref_roll2_mu0p8_dataset.nc
-  committed_datasets: {2dn_ref: studies/ladder/2dn_ref_dataset.nc,
-                       2d_ref: studies/ladder/2d_ref_dataset.nc}
+  reference_dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc
+  committed_datasets: {2dn_ref: inputs/ladder/2dn_ref_dataset.nc,
+                       2d_ref: inputs/ladder/2d_ref_dataset.nc}
 
 # `snakemake --cores 2 stability`: the scene at every (E, steps per Hertz contact) point
 stability:
@@ -81,4 +81,4 @@ slab_study:
   scenes: [single_x0_0cm, single_x0_4cm, single_x0_11.25cm, twins]
   models: {slab_coarse: 6}
   reference_2d: {model: 2d_ref_roll2_mu0p8,
-                 dataset: studies/ladder/2d_ref_roll2_mu0p8_dataset.nc}
+                 dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc}

@@ -142,3 +142,28 @@ def test_products_name_each_rung_physics(tmp_path):
                                   {"ref": "the reference", "good": line})
     assert str(table.description.sel(model="good").values) == line
     assert f"| good | {line} |" in out.summary.read_text()
+
+
+def test_a_committed_dataset_stands_in_only_for_the_model_that_made_it(tmp_path, default_config):
+    import dataclasses
+    from dataclasses import asdict
+
+    import numpy as np
+    import xarray as xr
+
+    from intruders.committed import mismatch
+    from intruders.config import config_hash, load_study
+    from intruders.models import model_identity
+
+    study = load_study(default_config, check_engine=False)
+    model, scenes = study.models["2dn"], ["twins", "single_x0_0cm"]
+    hashes = [[config_hash(model_identity(model), asdict(study.scenes[s]), seed)
+               for seed in (1, 2)] for s in scenes]
+    ds = xr.Dataset({"run_config_hash": (("scene", "seed"), np.array(hashes))},
+                    coords={"scene": scenes, "seed": [1, 2]})
+    ds.to_netcdf(tmp_path / "made_by_2dn.nc")
+    assert mismatch(tmp_path / "made_by_2dn.nc", model, study.scenes) is None
+    changed = dataclasses.replace(model, release=dataclasses.replace(model.release,
+                                                                     rest_hold_s=0.2))
+    why = mismatch(tmp_path / "made_by_2dn.nc", changed, study.scenes)
+    assert why is not None and "made by another 2dn" in why

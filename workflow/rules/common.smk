@@ -15,6 +15,7 @@ from importlib.util import find_spec  # noqa: E402
 
 from intruders.cluster import Sizing  # noqa: E402
 
+from intruders.committed import mismatch  # noqa: E402
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
@@ -150,8 +151,16 @@ def ladder_dataset(model):
         committed[LADDER["reference"]] = section["reference_dataset"]
     path = committed.get(model)
     if path and Path(path).exists():
-        return path
+        why = mismatch(path, STUDY.models[model], STUDY.scenes)
+        if why is None:
+            return path
+        if model not in STALE_INPUTS:  # said once: its runs are planned instead
+            STALE_INPUTS.add(model)
+            print(f"committed dataset not used for {model}: {why}", file=sys.stderr)
     return f"{RESULTS}/ladder/{model}/dataset.nc"
+
+
+STALE_INPUTS = set()
 
 
 def sweep_points():
