@@ -111,3 +111,25 @@ def test_progress_reports_every_tenth_and_on_a_wall_clock():
     slow = Progress(lines.append, "relax", 1.0, every_wall_s=5.0, clock=lambda: now[0])
     now[0] += 6.0
     assert slow.update(0.01, steps=10) is not None  # a slow run still speaks up
+
+
+def test_publishing_refuses_a_dirty_checkout(tmp_path):
+    import subprocess
+
+    from intruders.provenance import DirtyTreeError, clean_revision, git_revision
+
+    def git(*args):
+        subprocess.run(["git", "-C", str(tmp_path), *args], check=True, capture_output=True)
+
+    git("init", "-q")
+    git("config", "user.email", "t@example.org")
+    git("config", "user.name", "t")
+    (tmp_path / "a.txt").write_text("one\n")
+    git("add", "a.txt")
+    git("commit", "-qm", "one")
+    assert clean_revision(tmp_path) == git_revision(str(tmp_path))
+    git_revision.cache_clear()
+    (tmp_path / "a.txt").write_text("two\n")
+    with pytest.raises(DirtyTreeError, match="refusing to publish"):
+        clean_revision(tmp_path)
+    git_revision.cache_clear()

@@ -27,6 +27,22 @@ def git_revision(where: str = ".") -> str:
         return "unknown"
 
 
+class DirtyTreeError(RuntimeError):
+    """Publishing from a checkout with uncommitted changes: the record could not be reproduced."""
+
+
+def clean_revision(where: str | Path = ".") -> str:
+    """The checkout's commit, or :class:`DirtyTreeError`: a published study must come from a
+    clean revision (tracked files as committed), so that its ``publish_git_revision`` says
+    exactly what produced it."""
+    revision = git_revision(str(where))
+    if revision.endswith("-dirty") or revision == "unknown":
+        raise DirtyTreeError(
+            f"refusing to publish from {where}: revision {revision}; commit (or stash) the "
+            "changes to tracked files first, then publish again")
+    return revision
+
+
 def run_provenance(model: Model, scene: Scene, seed: int,
                    workflow_dir: str | Path) -> dict[str, Any]:
     """Attributes identifying exactly what produced a run."""

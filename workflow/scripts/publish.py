@@ -3,13 +3,14 @@
 from pathlib import Path
 
 from intruders.files import copy_file, load_dataset, write_text
-from intruders.provenance import git_revision
+from intruders.provenance import clean_revision
 from intruders.trajectory import write_atomic
 
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 provenance = {"produced_by": "intruders workflow (snakemake publish)",
               "publish_config_hash": params.config_hash,
-              "publish_git_revision": git_revision(snakemake.scriptdir + "/../..")}  # noqa: F821
+              # a dirty checkout is refused: the record must say exactly what produced it
+              "publish_git_revision": clean_revision(snakemake.scriptdir + "/../..")}  # noqa: F821
 target = Path(params.target)
 # mirror: keep the layout under results_dir (the study); else flat
 mirror = getattr(params, "mirror", False)
