@@ -140,10 +140,11 @@ def test_results_equal_the_local_run(slurm_run, tiny_results):
         assert np.array_equal(ours[name].values, theirs[name].values), name
     differ = {k for k in ours.attrs if k not in TIMING and ours.attrs[k] != theirs.attrs.get(k)}
     assert not differ, {k: (ours.attrs[k], theirs.attrs.get(k)) for k in differ}
-    # the local study's dataset also pads for its triplet: compare the twins' two intruders
+    # the local study's dataset also pads for its triplet and for its longer runs (runs end at
+    # rest or at the floor): compare the twins' two intruders over the twins' own time axis
     dataset = xr.open_dataset(out / "tiny/dataset.nc")
     reference = xr.open_dataset(local / "dataset.nc").sel(scene=["twins"]).isel(
-        intruder=slice(0, dataset.sizes["intruder"]))
+        intruder=slice(0, dataset.sizes["intruder"]), time=slice(0, dataset.sizes["time"]))
     for name, ours in dataset.data_vars.items():
         if name in ("run_cpu_s", "run_engine_cpu_s"):
             continue
