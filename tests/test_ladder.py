@@ -105,7 +105,7 @@ def test_model_auto_without_a_ladder_table_is_a_clear_error(default_config, tmp_
 
 
 def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
-    from intruders.figures import reference_comparison
+    from intruders.chart_figures import reference_comparison
 
     reference_comparison(fake_dataset(0.5, 10.0), fake_dataset(1.0, 1000.0, noise=0.001),
                          table, "cheap_bad", tmp_path / "compare.png")

@@ -1,12 +1,24 @@
-"""The paper's figures, drawn from aggregated datasets and particle snapshots (PNG and PDF).
+"""The paper's figures, drawn from aggregated datasets (PNG and PDF).
 
 Naming follows the paper: NearTwin and FarTwin (the twins), CMTwin (their common centre of mass),
-RTwin (the rigid twin), Single (one intruder at a given x0).  Curves are ensemble means over seeds
-with a band of one seed-to-seed standard deviation.
+RTwin (the rigid twin), Single (one intruder at a given x0).  Curves are ensemble means over the
+seeds whose runs ended ok, with a band of one seed-to-seed standard deviation; every legend says
+how many runs a curve averages.
+
+Held values: a run's positions are held at their last value after its end (``run_end_time_s``).
+A curve is solid while every run it averages was still running, dashed from the first run's end
+to the last one's (some of its runs held), and not drawn after the last run's end (all held).
+
+The paper's stated numbers (:mod:`intruders.paper`, nowhere else) are open diamonds with the
+paper's band as a bar; the figure's foot says where the paper states each.  Derived numbers
+(the paper's words combined by us) are not drawn.  Particle figures: :mod:`particle_figures`;
+the ladder's and the stability sweep's charts: :mod:`chart_figures`.
 """
 
 from __future__ import annotations
 
+import textwrap
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -16,14 +28,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
-from matplotlib.collections import PatchCollection  # noqa: E402
-from matplotlib.patches import Circle  # noqa: E402
 
-from intruders.files import load_dataset, save_figure  # noqa: E402
+from intruders import paper  # noqa: E402
+from intruders.files import save_figure  # noqa: E402
+from intruders.trajectory import final_mask  # noqa: E402
 
 COLORS = ["black", "tab:red", "tab:blue", "tab:green", "tab:purple", "tab:orange"]
 QUANTITY = {"dx": ("dx_m", 100.0, "Δx (cm)"), "dz": ("dz_m", 100.0, "Δz (cm)"),
             "dtheta": ("dtheta_rad", 1.0, "Δθ (rad, clockwise +)")}
+#: CMTwin and the Singles of Figs. 4, 5, 8 (b): hues and line styles apart
+CM_STYLE = ("tab:purple", "-")
+SINGLE_STYLES = {"single_x0_0cm": ("tab:orange", "-."), "single_x0_4cm": ("tab:green", ":")}
+HELD_NOTE = ("solid: every run still running; dashed: some runs had ended (their positions held "
+             "at the last value); the curve stops at the last run's end.")
 
 
 def save(fig: plt.Figure, path_png: str | Path) -> None:
@@ -32,12 +49,34 @@ def save(fig: plt.Figure, path_png: str | Path) -> None:
     plt.close(fig)
 
 
+def ok_runs(ds: xr.Dataset, scene: str) -> int:
+    """How many of a scene's runs ended ok (those the means average)."""
+    return int((ds.run_status.sel(scene=scene) == "ok").sum())
+
+
+def run_ends(ds: xr.Dataset, scene: str) -> tuple[float, float]:
+    """(earliest, latest) end of a scene's ok runs, s; the time axis' end where unrecorded."""
+    last = float(ds.time.values[-1])
+    if "run_end_time_s" not in ds:
+        return last, last
+    ends = ds.run_end_time_s.sel(scene=scene).where(ds.run_status.sel(scene=scene) == "ok").values
+    ends = ends[np.isfinite(ends)]
+    return (float(ends.min()), float(ends.max())) if ends.size else (last, last)
+
+
 def _band(ax: plt.Axes, t: np.ndarray, mean: np.ndarray, std: np.ndarray, label: str,
-          color: str, scale: float) -> None:
-    ax.plot(t, mean * scale, "-", color=color, label=label)
-    if np.isfinite(std).any():
-        ax.fill_between(t, (mean - std) * scale, (mean + std) * scale, color=color, alpha=0.2,
-                        lw=0)
+          color: str, scale: float, ends: tuple[float, float] | None = None,
+          style: str = "-") -> None:
+    """Mean and ±std band: solid up to ``ends[0]``, dashed (thin) to ``ends[1]``, then nothing."""
+    first, last = ends if ends is not None else (t[-1], t[-1])
+    measured, held = t <= first, (t >= first) & (t <= last)
+    ax.plot(t[measured], mean[measured] * scale, style, color=color, label=label)
+    if held.sum() > 1 and last > first:
+        ax.plot(t[held], mean[held] * scale, "--", color=color, lw=0.8)
+    shown = t <= last
+    if np.isfinite(std[shown]).any():
+        ax.fill_between(t[shown], (mean - std)[shown] * scale, (mean + std)[shown] * scale,
+                        color=color, alpha=0.18, lw=0)
 
 
 def _labels(ds: xr.Dataset, scene: str) -> list[str]:
@@ -48,317 +87,186 @@ def _has(ds: xr.Dataset, scene: str) -> bool:
     return scene in ds.scene.values
 
 
+def stated(name: str) -> paper.Stated | None:
+    """The paper's number ``name`` if the paper states it (not derived by us), else None."""
+    number = paper.BY_NAME.get(name)
+    return None if number is None or number.where.startswith("derived") else number
+
+
+def paper_marker(ax: plt.Axes, x: float, value: float, half_width: float, scale: float,
+                 color: str, label: str) -> None:
+    """The paper's number as an open diamond with its band as a bar."""
+    ax.errorbar([x], [value * scale], yerr=[half_width * scale], fmt="D", ms=7, mfc="white",
+                mec=color, mew=1.5, color=color, capsize=4, lw=1.2, label=label, zorder=5)
+
+
+def foot(fig: plt.Figure, lines: Sequence[str]) -> None:
+    """The figure's caption at its foot (markers' sources, what the line styles mean)."""
+    text = "\n".join(textwrap.fill(line, 170) for line in lines if line)
+    rows = text.count("\n") + 1
+    line_height = 8.5 / 72 / fig.get_figheight()  # 6.5 pt type, as a share of the height
+    fig.text(0.01, 0.01, text, fontsize=6.5, va="bottom", ha="left", color="0.25")
+    fig.tight_layout(rect=(0, min(0.015 + line_height * rows, 0.45), 1, 1))
+
+
 def _finish(fig: plt.Figure, axes: Sequence[plt.Axes], ds: xr.Dataset, ylabel: str) -> None:
     for ax, tag in zip(axes, "abcdef", strict=False):
         ax.set_xlabel("t (s)")
         ax.axhline(0, color="0.85", lw=0.8)
-        ax.legend(frameon=False, fontsize=8)
+        ax.legend(frameon=False, fontsize=7)
         ax.set_title(f"({tag})", loc="left", fontsize=9)
     axes[0].set_ylabel(ylabel)
-    fig.suptitle(f"model {ds.attrs.get('model', '')}: mean ± std over {ds.sizes['seed']} seeds",
-                 fontsize=9)
-    fig.tight_layout()
+    fig.suptitle(f"model {ds.attrs.get('model', '')}: mean ± std over the seeds' ok runs "
+                 f"({ds.sizes['seed']} seeds; n in the legends)", fontsize=9)
 
 
-def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path,
-                      twins: str = "twins", singles: Sequence[str] = ("single_x0_0cm",
-                                                                      "single_x0_4cm")) -> None:
-    """Paper Figs. 4, 5, 8: (a) each twin; (b) CMTwin (or the twins' mean angle) and Singles."""
+def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path, twins: str = "twins",
+                      singles: Sequence[str] = ("single_x0_0cm", "single_x0_4cm")) -> plt.Figure:
+    """Paper Figs. 4, 5, 8: (a) each twin; (b) CMTwin (or the twins' mean angle) and Singles,
+    with the paper's final numbers where it states one (Single x0 = 0; CMTwin ≈ 6 × Single)."""
     name, scale, ylabel = QUANTITY[quantity]
     t = ds.time.values
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.6), sharey=True)
     tw = ds.sel(scene=twins)
+    n_twins, ends = ok_runs(ds, twins), run_ends(ds, twins)
     for k, label in enumerate(_labels(ds, twins)):
         _band(ax_a, t, tw[f"{name}_mean"].isel(intruder=k).values,
-              tw[f"{name}_std"].isel(intruder=k).values, label, COLORS[k], scale)
+              tw[f"{name}_std"].isel(intruder=k).values, f"{label} (n = {n_twins})", COLORS[k],
+              scale, ends)
     cm_label = "CMTwin" if quantity != "dtheta" else "twins' mean"
-    _band(ax_b, t, tw[f"cm_{name}_mean"].values, tw[f"cm_{name}_std"].values, cm_label,
-          "tab:gray", scale)
-    for single, color in zip(singles, ("black", "tab:brown"), strict=False):
-        if _has(ds, single):
-            sub = ds.sel(scene=single)
-            gap_cm = single.split("_x0_")[-1]
-            _band(ax_b, t, sub[f"{name}_mean"].isel(intruder=0).values,
-                  sub[f"{name}_std"].isel(intruder=0).values, f"Single x0={gap_cm}", color, scale)
+    _band(ax_b, t, tw[f"cm_{name}_mean"].values, tw[f"cm_{name}_std"].values,
+          f"{cm_label} (n = {n_twins})", CM_STYLE[0], scale, ends, CM_STYLE[1])
+    last = max(ends[1], *(run_ends(ds, s)[1] for s in singles if _has(ds, s)))
+    sources: list[str] = []
+    for single in singles:
+        if not _has(ds, single):
+            continue
+        color, style = SINGLE_STYLES.get(single, ("tab:brown", "-"))
+        sub = ds.sel(scene=single)
+        gap_cm = single.split("_x0_")[-1]
+        _band(ax_b, t, sub[f"{name}_mean"].isel(intruder=0).values,
+              sub[f"{name}_std"].isel(intruder=0).values,
+              f"Single x0={gap_cm} (n = {ok_runs(ds, single)})", color, scale,
+              run_ends(ds, single), style)
+        number = stated(f"{single}_{quantity}")
+        if number is not None:
+            paper_marker(ax_b, last * 1.03, number.value, number.allowed, scale, color,
+                         f"paper: {number.description}, {number.text()}")
+            sources.append(f"{number.description}: {number.source}, {number.where}")
+    ratio = stated("twin_single_dx_ratio")
+    if quantity == "dx" and ratio is not None and _has(ds, "single_x0_4cm"):
+        single_final = float(ds.sel(scene="single_x0_4cm")[f"{name}_mean"].isel(intruder=0)
+                             .sel(time=run_ends(ds, "single_x0_4cm")[1], method="nearest"))
+        if np.isfinite(single_final):
+            paper_marker(ax_b, last * 1.06, ratio.value * single_final,
+                         ratio.allowed * abs(single_final), scale, CM_STYLE[0],
+                         f"paper: CMTwin ≈ {ratio.value:g} × our Single x0=4cm "
+                         f"({ratio.band_text}, {ratio.source})")
+            sources.append(f"{ratio.description}: {ratio.source}, {ratio.where}; drawn at "
+                           "that ratio times our Single(4 cm)'s final mean")
     _finish(fig, (ax_a, ax_b), ds, ylabel)
+    notes = ["Paper's numbers (open diamonds; bar: the band that counts as agreeing), from "
+             "intruders.paper: " + "; ".join(sources) + "." if sources else
+             "The paper states no number for this figure."]
+    foot(fig, [*notes, HELD_NOTE])
     save(fig, path_png)
+    return fig
+
+
+def _path(ds: xr.Dataset, scene: str, x: xr.DataArray, dz: xr.DataArray) -> tuple[np.ndarray,
+                                                                                  np.ndarray]:
+    """The mean path up to the last run's end (held samples after it dropped)."""
+    keep = ds.time.values <= run_ends(ds, scene)[1]
+    return x.values[keep] * 100, dz.values[keep] * 100
 
 
 def trajectories(ds: xr.Dataset, path_png: str | Path, twins: str = "twins",
-                 single: str = "single_x0_4cm", rigid: str = "rigid_twin") -> None:
-    """Paper Fig. 3: (a) the twins' mean paths; (b) CMTwin (and RTwin) against Single x0=4 cm."""
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.5), sharey=True)
+                 single: str = "single_x0_4cm", rigid: str = "rigid_twin") -> plt.Figure:
+    """Paper Fig. 3: (a) the twins' mean paths; (b) CMTwin (and RTwin) against Single x0=4 cm;
+    x and Δz in cm at equal aspect."""
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.8))
     tw = ds.sel(scene=twins)
+    n = ok_runs(ds, twins)
     for k, label in enumerate(_labels(ds, twins)):
-        x = tw.x_m.isel(intruder=k).mean("seed") * 100
-        z = tw.dz_m_mean.isel(intruder=k) * 100
-        ax_a.plot(x, z, ".", ms=2, color=COLORS[k], label=label)
-    ax_b.plot(tw.cm_x_m.mean("seed") * 100, tw.cm_dz_m_mean * 100, ".", ms=2, color="tab:gray",
-              label="CMTwin")
+        x = tw.x_m.isel(intruder=k).where(tw.run_status == "ok").mean("seed")
+        ax_a.plot(*_path(ds, twins, x, tw.dz_m_mean.isel(intruder=k)), ".", ms=2,
+                  color=COLORS[k], label=f"{label} (n = {n})")
+    cm_x = tw.cm_x_m.where(tw.run_status == "ok").mean("seed")
+    ax_b.plot(*_path(ds, twins, cm_x, tw.cm_dz_m_mean), ".", ms=2, color=CM_STYLE[0],
+              label=f"CMTwin (n = {n})")
     if _has(ds, rigid):
         rt = ds.sel(scene=rigid)
-        ax_b.plot(rt.cm_x_m.mean("seed") * 100, rt.cm_dz_m_mean * 100, ".", ms=2,
-                  color="tab:blue", label="RTwin")
+        rt_x = rt.cm_x_m.where(rt.run_status == "ok").mean("seed")
+        ax_b.plot(*_path(ds, rigid, rt_x, rt.cm_dz_m_mean), ".", ms=2, color="tab:blue",
+                  label=f"RTwin (n = {ok_runs(ds, rigid)})")
     if _has(ds, single):
         sg = ds.sel(scene=single)
-        ax_b.plot(sg.x_m.isel(intruder=0).mean("seed") * 100, sg.dz_m_mean.isel(intruder=0) * 100,
-                  ".", ms=2, color="black", label="Single x0=4cm")
+        sg_x = sg.x_m.isel(intruder=0).where(sg.run_status == "ok").mean("seed")
+        ax_b.plot(*_path(ds, single, sg_x, sg.dz_m_mean.isel(intruder=0)), ".", ms=2,
+                  color=SINGLE_STYLES[single][0] if single in SINGLE_STYLES else "black",
+                  label=f"Single x0=4cm (n = {ok_runs(ds, single)})")
     for ax, tag in ((ax_a, "(a)"), (ax_b, "(b)")):
         ax.set_xlabel("x (cm, from the wall)")
+        ax.set_ylabel("Δz (cm)")
         ax.set_xlim(left=0)
+        ax.set_aspect("equal", adjustable="datalim")
         ax.legend(frameon=False, fontsize=8)
         ax.set_title(tag, loc="left", fontsize=9)
-    ax_a.set_ylabel("Δz (cm)")
+    fig.suptitle(f"model {ds.attrs.get('model', '')}: mean centre paths over the seeds' ok runs "
+                 f"({ds.sizes['seed']} seeds), to the last run's end; equal aspect", fontsize=9)
     fig.tight_layout()
     save(fig, path_png)
+    return fig
 
 
-def read_dump(path: str | Path) -> dict[str, np.ndarray]:
-    """Columns of a one-frame LAMMPS text dump (as written by ``write_dump ... custom``)."""
-    lines = Path(path).read_text().splitlines()
-    start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    names = lines[start].split()[2:]
-    rows = np.array([line.split() for line in lines[start + 1:]], dtype=float)
-    return {name: rows[:, k] for k, name in enumerate(names)}
+def x0_sweep(ds: xr.Dataset, path_png: str | Path,
+             prefix: str = "single_x0_") -> plt.Figure:
+    """Claim 1: the final repulsion of a single intruder against its release distance x0.
 
-
-def draw_particles(ax: plt.Axes, frame: dict[str, np.ndarray], thetas: Sequence[float],
-                   width_m: float,
-                   intruders: Sequence[tuple[float, float, float]] | None = None) -> None:
-    """Grains and intruders to scale; a radius line marks each intruder's rotation.
-
-    ``intruders`` are (x, vertical, radius) of each intruder; without them every non-grain
-    particle is taken for an intruder (a 2D disk).  A 3D intruder is a clump: its spheres are
-    drawn in projection, its outline and rotation marker from ``intruders``.
-    """
-    vertical = frame["z"] if np.ptp(frame["z"]) > 1e-9 else frame["y"]
-    grains = frame["type"] == 1
-    ax.add_collection(PatchCollection(
-        [Circle((x, z), r) for x, z, r in zip(frame["x"][grains], vertical[grains],
-                                               frame["radius"][grains], strict=True)],
-        facecolor="0.75", edgecolor="0.55", lw=0.1))
-    big = np.nonzero(~grains)[0]
-    if intruders is None:
-        intruders = [(frame["x"][i], vertical[i], frame["radius"][i]) for i in big]
-    elif len(big) > len(intruders):  # clumps of spheres
-        ax.add_collection(PatchCollection(
-            [Circle((frame["x"][i], vertical[i]), frame["radius"][i]) for i in big],
-            facecolor="tab:orange", edgecolor="none"))
-    for k, (x, z, r) in enumerate(intruders):
-        face = "tab:orange" if len(big) == len(intruders) else "none"
-        ax.add_patch(Circle((x, z), r, facecolor=face, edgecolor="black", lw=0.6))
-        theta = thetas[k] if k < len(thetas) else 0.0
-        # the marker starts pointing up; theta is clockwise positive
-        ax.plot([x, x + r * np.sin(theta)], [z, z + r * np.cos(theta)], color="black", lw=1.2)
-    ax.set_xlim(0, width_m)
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-
-
-def snapshots(run_path: str | Path, snapshot_dir: str | Path, path_png: str | Path,
-              width_m: float, trajectory_panel: bool = True) -> None:
-    """Paper Figs. 2, 6, 7: particles at the snapshot times, and the intruders' paths.
-
-    ``width_m`` is the container's; a run in a cut cell draws its own width (``cell_width_m``)."""
-    run = load_dataset(run_path)
-    width_m = float(run.attrs.get("cell_width_m", width_m))
-    dumps = sorted(Path(snapshot_dir).glob("t*.dump"))
-    panels = len(dumps) + int(trajectory_panel)
-    fig, axes = plt.subplots(1, panels, figsize=(3.2 * panels, 3.6))
-    axes = np.atleast_1d(axes)
-    top = 0.0
-    for ax, dump in zip(axes, dumps, strict=False):
-        t = float(dump.stem[1:-1])
-        frame = read_dump(dump)
-        k = int(np.argmin(np.abs(run.time.values - t)))
-        now = run.isel(time=k)
-        radii = run["radius_m"].values if "radius_m" in run else [None] * run.sizes["intruder"]
-        centres = None if radii[0] is None else list(zip(
-            now.x_m.values, now.z_m.values, radii, strict=True))
-        draw_particles(ax, frame, now.theta_rad.values, width_m, centres)
-        vertical = frame["z"] if np.ptp(frame["z"]) > 1e-9 else frame["y"]
-        top = max(top, float(np.max(vertical + frame["radius"])))
-        ax.set_title(f"t = {t:.3f} s", fontsize=9)
-    for ax in axes[: len(dumps)]:
-        ax.set_ylim(0.0, top + 0.02)  # from the floor: deep intruders stay in view
-    if trajectory_panel:
-        ax = axes[-1]
-        for k, label in enumerate(run.intruder.values):
-            ax.plot(run.x_m.isel(intruder=k) * 100, run.z_m.isel(intruder=k) * 100, "-",
-                    color=COLORS[k % len(COLORS)], label=str(label))
-        ax.set_xlabel("x (cm)")
-        ax.set_ylabel("z (cm)")
-        ax.set_xlim(left=0)
-        ax.legend(frameon=False, fontsize=7)
-        ax.set_title(f"centre paths (seed {run.attrs.get('seed', '')})", fontsize=9)
-    fig.suptitle(f"{run.attrs.get('scene', '')}, model {run.attrs.get('model', '')}", fontsize=9)
-    fig.tight_layout()
-    save(fig, path_png)
-
-
-def read_data_file(path: str | Path) -> dict[str, np.ndarray]:
-    """Particles of a LAMMPS data file written by ``write_data`` (atom style sphere)."""
-    lines = Path(path).read_text().splitlines()
-    start = next(i for i, line in enumerate(lines) if line.startswith("Atoms"))
-    rows = []
-    for line in lines[start + 2:]:
-        if not line.strip():
-            break
-        rows.append(line.split()[:7])
-    data = np.array(rows, dtype=float)  # id type diameter density x y z
-    return {"id": data[:, 0], "type": data[:, 1], "radius": data[:, 2] / 2, "x": data[:, 4],
-            "y": data[:, 5], "z": data[:, 6]}
-
-
-def bed_render(bed_data: str | Path, path_png: str | Path, width_m: float) -> None:
-    """Supplement Fig. S1: the prepared bed (from its LAMMPS data file)."""
-    fig, ax = plt.subplots(figsize=(5, 5))
-    draw_particles(ax, read_data_file(bed_data), [], width_m)
-    ax.set_ylim(bottom=0)
-    ax.autoscale_view()
-    ax.set_title("relaxed bed", fontsize=9)
-    fig.tight_layout()
-    save(fig, path_png)
-
-
-def x0_sweep(ds: xr.Dataset, path_png: str | Path, prefix: str = "single_x0_") -> None:
-    """Claim 1: the final repulsion of a single intruder against its release distance x0."""
+    Finals are the last samples of runs whose end is final (at rest or at the bottom,
+    :func:`intruders.trajectory.final_mask`); each point says its run count and cell width."""
     scenes = [str(s) for s in ds.scene.values if str(s).startswith(prefix)]
     x0 = np.array([float(s.removeprefix(prefix).removesuffix("cm")) for s in scenes])
     order = np.argsort(x0)
-    fig, (ax_x, ax_z) = plt.subplots(1, 2, figsize=(9, 3.8))
-    for ax, var, label in ((ax_x, "dx_m", "final Δx (cm)"), (ax_z, "dz_m", "final Δz (cm)")):
-        final = np.array([ds.sel(scene=s)[var].isel(intruder=0, time=-1).values for s in scenes])
-        mean, std = np.nanmean(final, axis=1) * 100, np.nanstd(final, axis=1, ddof=1) * 100
-        ax.errorbar(x0[order], mean[order], yerr=std[order], fmt="o-", color="black", capsize=3)
-        ax.set_xlabel("x0 (cm)")
+    final = final_mask(ds)
+    fig, (ax_x, ax_z) = plt.subplots(1, 2, figsize=(10, 4.4))
+    sources: list[str] = []
+    for ax, quantity, label in ((ax_x, "dx", "final Δx (cm)"), (ax_z, "dz", "final Δz (cm)")):
+        var, scale, _ = QUANTITY[quantity]
+        values = np.array([ds.sel(scene=s)[var].isel(intruder=0, time=-1)
+                           .where(final.sel(scene=s)).values for s in scenes])
+        counts = np.isfinite(values).sum(axis=1)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # a point with no final run: NaN
+            mean = np.nanmean(values, axis=1) * scale
+            std = np.nanstd(values, axis=1, ddof=1) * scale
+        ax.errorbar(x0[order], mean[order], yerr=np.nan_to_num(std[order]), fmt="o-",
+                    color="black", capsize=3, label="this model: mean ± seed std")
+        ticks = []
+        for i in order:
+            width = (ds.run_cell_width_m.sel(scene=scenes[i]).values if "run_cell_width_m" in ds
+                     else np.array([np.nan]))
+            width = np.unique(np.round(width[np.isfinite(width)] * 100, 2))
+            cell = "/".join(f"{w:g}" for w in width) if width.size else "?"
+            ticks.append(f"{x0[i]:g}\nn={counts[i]}\n{cell} cm")
+        ax.set_xticks(x0[order], ticks, fontsize=7)
+        labelled = False
+        for i, scene in enumerate(scenes):
+            number = stated(f"{scene}_{quantity}")
+            if number is None:
+                continue
+            paper_marker(ax, x0[i] + 0.3, number.value, number.allowed, scale, "tab:red",
+                         None if labelled else "paper's number (bar: its band)")
+            labelled = True
+            sources.append(f"{number.description}: {number.source}, {number.where}")
+        ax.set_xlabel("x0 (cm); below it: final runs n, cell width")
         ax.set_ylabel(label)
         ax.axhline(0, color="0.85", lw=0.8)
-    fig.suptitle(f"single intruder x0 sweep, model {ds.attrs.get('model', '')}", fontsize=9)
-    fig.tight_layout()
-    save(fig, path_png)
-
-
-STATUS_STYLE = {"ok": ("o", "tab:green"), "unstable": ("X", "tab:red"),
-                "lost_atoms": ("v", "tab:red"), "overlap": ("s", "tab:orange"),
-                "timeout": ("d", "tab:gray")}
-
-
-def stability_map(ds: xr.Dataset, bounds: dict[str, np.ndarray], paper_k: float,
-                  path_png: str | Path) -> None:
-    """Stable and failed runs over (stiffness, step), analytic bounds, the paper's point.
-
-    ``bounds`` holds arrays ``E``, ``soft_dt``, ``hard_dt`` and ``rayleigh`` for the base model.
-    (a) absolute steps; (b) steps per Hertz contact, where the paper's 3D point can be placed;
-    (c) the bias of stable runs against the finest step.
-    """
-    fig, (ax_a, ax_b, ax_c) = plt.subplots(1, 3, figsize=(15, 4.5))
-    seen: set[str] = set()
-    for e in ds.youngs_modulus.values:
-        for k in ds.steps_per_contact.values:
-            point = ds.sel(youngs_modulus=e, steps_per_contact=k)
-            statuses = [str(s) for s in point.status.values if str(s)]
-            worst = next((s for s in statuses if s != "ok"), "ok") if statuses else "timeout"
-            marker, color = STATUS_STYLE.get(worst, ("*", "black"))
-            label = worst if worst not in seen else None
-            seen.add(worst)
-            ax_a.scatter(e, float(point.time_step_s), marker=marker, color=color, s=60,
-                         label=label, zorder=3)
-            ax_b.scatter(e, k, marker=marker, color=color, s=60, zorder=3)
-    ax_a.plot(bounds["E"], bounds["soft_dt"], "--", color="tab:green", label="soft bound t_c/20")
-    ax_a.plot(bounds["E"], bounds["hard_dt"], "-", color="tab:red", label="hard bound t_c/5")
-    ax_a.plot(bounds["E"], bounds["rayleigh"], ":", color="tab:purple", label="Rayleigh time")
-    ax_b.axhline(20, ls="--", color="tab:green")
-    ax_b.axhline(5, ls="-", color="tab:red")
-    ax_b.scatter(ds.attrs["paper_youngs_modulus_Pa"], paper_k, marker="*", s=250,
-                 color="gold", edgecolor="black", zorder=4, label="paper (3D, E=5 GPa, 5.6e-7 s)")
-    for q, style in (("bias_dx", "o-"), ("bias_dz", "s--")):
-        for i, e in enumerate(ds.youngs_modulus.values):
-            ax_c.plot(ds.steps_per_contact, ds[q].isel(youngs_modulus=i), style,
-                      color=COLORS[i % len(COLORS)], label=f"{q[5:]} E={e:.0e} Pa")
-    ax_a.set(xscale="log", yscale="log", xlabel="Young's modulus E (Pa)", ylabel="time step (s)")
-    ax_b.set(xscale="log", yscale="log", xlabel="Young's modulus E (Pa)",
-             ylabel="steps per contact t_c / dt")
-    ax_c.set(xscale="log", yscale="log", xlabel="steps per contact t_c / dt",
-             ylabel="nRMSE against the finest step")
-    ax_b.set_xlim(ax_a.get_xlim())
-    ax_c.invert_xaxis()
-    for ax, tag in ((ax_a, "(a)"), (ax_b, "(b)"), (ax_c, "(c)")):
         ax.legend(frameon=False, fontsize=7)
-        ax.set_title(tag, loc="left", fontsize=9)
-    fig.suptitle(f"stability of scene {ds.attrs.get('scene', '')} on model "
-                 f"{ds.attrs.get('base_model', '')} ({ds.sizes['seed']} seeds)", fontsize=9)
-    fig.tight_layout()
+    fig.suptitle(f"single intruder x0 sweep, model {ds.attrs.get('model', '')} "
+                 f"({ds.sizes['seed']} seeds; n: runs ending at rest or at the bottom; cell: "
+                 "the cell width of the point's runs)", fontsize=9)
+    foot(fig, ["Paper's numbers (red open diamonds beside their x0; bar: the band that counts "
+               "as agreeing), from intruders.paper: " + "; ".join(sources) + "."])
     save(fig, path_png)
-
-
-def speed_accuracy_chart(table: xr.Dataset, front: Sequence[int], path_png: str | Path) -> None:
-    """Error against cost (log axes), one marker per model, Pareto front, noise floor shaded."""
-    fig, ax = plt.subplots(figsize=(7, 5))
-    cost = table.cpu_s_per_run.values
-    error = table.error.values
-    floors = table.noise_floor.sel(quantity=["dx", "dz"]).values
-    floor = float(np.nanmax(floors)) if np.isfinite(floors).any() else float("nan")
-    positive = error[np.isfinite(error) & (error > 0)]
-    low = np.nanmin([floor, positive.min() if positive.size else 1e-3]) / 3
-    if np.isfinite(floor):
-        ax.axhspan(low, floor, color="0.85", label="noise floor (reference seed scatter)")
-    failed_y = 2 * np.nanmax(positive) if positive.size else 1.0
-    for i, name in enumerate(table.model.values):
-        is_ref = str(name) == table.attrs.get("reference")
-        if not np.isfinite(cost[i]):
-            continue
-        if not np.isfinite(error[i]):  # every run of the model failed: no error to measure
-            ax.scatter(cost[i], failed_y, s=70, marker="X", color="tab:red", zorder=3)
-            ax.annotate(f"{name} (runs failed)", (cost[i], failed_y), textcoords="offset points",
-                        xytext=(6, 4), fontsize=8, color="tab:red")
-            continue
-        y = error[i] if error[i] > 0 else low * 1.5
-        ok = float(table.ok_fraction.values[i]) if "ok_fraction" in table else 1.0
-        note = " (reference)" if is_ref else ("" if ok >= 1 else f" ({ok:.0%} of runs ok)")
-        ax.scatter(cost[i], y, s=90 if is_ref else 60, marker="*" if is_ref else "o",
-                   color="gold" if is_ref else ("tab:blue" if ok >= 1 else "white"),
-                   edgecolor="black" if ok >= 1 else "tab:red", zorder=3)
-        ax.annotate(f"{name}{note}", (cost[i], y), textcoords="offset points", xytext=(6, 4),
-                    fontsize=8, color="black" if ok >= 1 else "tab:red")
-    ax.plot(cost[list(front)], [error[i] if error[i] > 0 else low * 1.5 for i in front], "-",
-            color="tab:red", lw=1, label="Pareto front", zorder=2)
-    ax.set(xscale="log", yscale="log", xlabel="CPU seconds per release run",
-           ylabel="worst nRMSE of mean Δx, Δz against the reference")
-    ax.legend(frameon=False, fontsize=8, loc="lower left")
-    ax.set_title(f"speed against accuracy (reference {table.attrs.get('reference', '')})",
-                 fontsize=10)
-    fig.tight_layout()
-    save(fig, path_png)
-
-
-def reference_comparison(model_ds: xr.Dataset, reference_ds: xr.Dataset, table: xr.Dataset,
-                         model: str, path_png: str | Path) -> None:
-    """Supplement: a model's ensemble-mean Δx(t), Δz(t) against the reference's (band: the
-    reference's seed spread), per ladder scene and intruder, titled with the nRMSE."""
-    scenes = [str(s) for s in table.scene.values]
-    fig, axes = plt.subplots(len(scenes), 2, figsize=(8, 2.6 * len(scenes)), squeeze=False)
-    for row, scene in enumerate(scenes):
-        for col, quantity in enumerate(("dx", "dz")):
-            ax = axes[row, col]
-            var, scale, label = QUANTITY[quantity]
-            for source, style, ds in (("reference", "-", reference_ds), (model, "--", model_ds)):
-                sub = ds[var].sel(scene=scene).where(ds.run_status.sel(scene=scene) == "ok")
-                for k, name in enumerate(_labels(ds, scene)):
-                    curve = sub.isel(intruder=k)
-                    mean = curve.mean("seed").values
-                    if source == "reference":
-                        _band(ax, ds.time.values, mean, curve.std("seed").values,
-                              f"{name} ({table.attrs.get('reference', 'reference')})",
-                              COLORS[k], scale)
-                    else:
-                        ax.plot(ds.time.values, mean * scale, style, color=COLORS[k],
-                                label=f"{name} ({model})")
-            error = float(table.nrmse.sel(model=model, scene=scene, quantity=quantity))
-            ax.set_title(f"{scene}: nRMSE {error:.3f}", fontsize=9)
-            ax.set_ylabel(label)
-            ax.set_xlabel("t (s)")
-            ax.legend(frameon=False, fontsize=6)
-    fig.tight_layout()
-    save(fig, path_png)
+    return fig

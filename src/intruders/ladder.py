@@ -177,7 +177,7 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
                           descriptions: Mapping[str, str] | None = None) -> xr.Dataset:
     """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice;
     ``descriptions`` (model -> physics and numerics in one line) label the rungs."""
-    from intruders.figures import speed_accuracy_chart  # noqa: PLC0415
+    from intruders.chart_figures import speed_accuracy_chart  # noqa: PLC0415
     from intruders.trajectory import write_atomic  # noqa: PLC0415
 
     table = speed_accuracy_table(datasets, reference, scenes)

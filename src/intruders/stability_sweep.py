@@ -133,7 +133,7 @@ def last_stable(ds: xr.Dataset) -> dict[float, float | None]:
 
 def map_products(run_paths: list[str], sweep: dict[str, Any], study: Any, out: Any) -> None:
     """Write the sweep dataset (netCDF), the map (PNG/PDF) and a short markdown summary."""
-    from intruders.figures import stability_map  # noqa: PLC0415
+    from intruders.chart_figures import stability_map  # noqa: PLC0415
     from intruders.models import model_from_dict  # noqa: PLC0415
     from intruders.trajectory import write_atomic  # noqa: PLC0415
 

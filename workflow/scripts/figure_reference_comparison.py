@@ -1,6 +1,6 @@
 """Snakemake script: supplement figure, a ladder model's curves against the reference's."""
 
-from intruders.figures import reference_comparison
+from intruders.chart_figures import reference_comparison
 from intruders.files import load_dataset
 
 inp = snakemake.input  # noqa: F821
