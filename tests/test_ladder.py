@@ -167,3 +167,17 @@ def test_a_committed_dataset_stands_in_only_for_the_model_that_made_it(tmp_path,
                                                                      rest_hold_s=0.2))
     why = mismatch(tmp_path / "made_by_2dn.nc", changed, study.scenes)
     assert why is not None and "made by another 2dn" in why
+
+
+def test_each_rung_carries_an_interval_on_its_worst_error_and_the_chart_draws_it(table,
+                                                                                  tmp_path):
+    from intruders.chart_figures import speed_accuracy_chart
+
+    rungs = table.drop_sel(model="ref")
+    assert np.isfinite(rungs.error_low).all() and np.isfinite(rungs.error_high).all()
+    assert (rungs.error_low <= rungs.error_high).all()
+    assert np.isnan(float(table.error_low.sel(model="ref")))  # zero error, by definition
+    fig = speed_accuracy_chart(table, [0, 1], tmp_path / "chart.png")
+    bars = [c for c in fig.axes[0].collections if type(c).__name__ == "LineCollection"]
+    assert len(bars) == table.sizes["model"] - 1
+    assert "90 % bootstrap interval" in " ".join(t.get_text() for t in fig.texts)

@@ -123,6 +123,17 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     )
     worst = table.nrmse.sel(quantity=["dx", "dz"]).max(["scene", "quantity"])
     table["error"] = worst.assign_attrs(long_name="worst nRMSE over the ladder scenes, dx and dz")
+    low, high = np.full(len(models), np.nan), np.full(len(models), np.nan)
+    for i, name in enumerate(models):
+        errors = table.nrmse.sel(model=name, quantity=["dx", "dz"])
+        if name == reference or not np.isfinite(errors.values).any():
+            continue
+        j, q = np.unravel_index(int(np.nanargmax(errors.values)), errors.shape)
+        _, low[i], high[i] = scene_error_interval(datasets[name], datasets[reference],
+                                                  scenes[j], ("dx", "dz")[q])
+    table["error_low"] = ("model", low, {"long_name": "90 % bootstrap low of the worst nRMSE "
+                                         "(seeds resampled; the scene and quantity that set it)"})
+    table["error_high"] = ("model", high, {"long_name": "90 % bootstrap high of the worst nRMSE"})
     speedup = table.cpu_s_per_run.sel(model=reference) / table.cpu_s_per_run
     table["speedup"] = speedup.assign_attrs(long_name="reference CPU per run / model CPU per run")
     return table
@@ -172,6 +183,13 @@ def select_model(table: xr.Dataset, tolerance: float,
                   f"({float(errors.sel(model=best)):.3f})")
 
 
+def _interval(row: xr.Dataset) -> str:
+    """" [low, high]" of a model's worst nRMSE where the table has it, else nothing."""
+    if "error_low" not in row or not np.isfinite(float(row.error_low)):
+        return ""
+    return f" [{float(row.error_low):.3f}, {float(row.error_high):.3f}]"
+
+
 def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
                           scenes: Iterable[str], tolerance: float, out,  # noqa: ANN001
                           descriptions: Mapping[str, str] | None = None) -> xr.Dataset:
@@ -196,7 +214,7 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     speed_accuracy_chart(table, front, out.png)
     lines = [f"# Speed against accuracy (reference `{reference}`)", "",
              "| model | CPU s per run | speed-up | particles | runs ok | nRMSE dx | nRMSE dz "
-             "| nRMSE dθ | worst dx/dz | Pareto |",
+             "| nRMSE dθ | worst dx/dz [90 % interval] | Pareto |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for m in table.model.values:
         row = table.sel(model=m)
@@ -206,7 +224,8 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
             f"{float(row.particles):.0f} | {float(row.ok_fraction):.0%} | "
             f"{float(mean.sel(quantity='dx')):.3f} | "
             f"{float(mean.sel(quantity='dz')):.3f} | {float(mean.sel(quantity='dtheta')):.3f} | "
-            f"{float(row.error):.3f} | {'yes' if bool(row.on_pareto_front) else ''} |")
+            f"{float(row.error):.3f}{_interval(row)} | "
+            f"{'yes' if bool(row.on_pareto_front) else ''} |")
     lines += ["", "Per scene (nRMSE dx / dz; the noise floor in the last row):", "",
               "| model | " + " | ".join(str(s) for s in table.scene.values) + " |",
               "| --- |" + " --- |" * table.sizes["scene"]]
