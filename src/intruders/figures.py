@@ -54,6 +54,11 @@ def ok_runs(ds: xr.Dataset, scene: str) -> int:
     return int((ds.run_status.sel(scene=scene) == "ok").sum())
 
 
+def _seeds(ds: xr.Dataset) -> str:
+    n = ds.sizes["seed"]
+    return f"{n} seed" if n == 1 else f"{n} seeds"
+
+
 def run_ends(ds: xr.Dataset, scene: str) -> tuple[float, float]:
     """(earliest, latest) end of a scene's ok runs, s; the time axis' end where unrecorded."""
     last = float(ds.time.values[-1])
@@ -117,7 +122,7 @@ def _finish(fig: plt.Figure, axes: Sequence[plt.Axes], ds: xr.Dataset, ylabel: s
         ax.set_title(f"({tag})", loc="left", fontsize=9)
     axes[0].set_ylabel(ylabel)
     fig.suptitle(f"model {ds.attrs.get('model', '')}: mean ± std over the seeds' ok runs "
-                 f"({ds.sizes['seed']} seeds; n in the legends)", fontsize=9)
+                 f"({_seeds(ds)}; n in the legends)", fontsize=9)
 
 
 def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path, twins: str = "twins",
@@ -213,7 +218,7 @@ def trajectories(ds: xr.Dataset, path_png: str | Path, twins: str = "twins",
         ax.legend(frameon=False, fontsize=8)
         ax.set_title(tag, loc="left", fontsize=9)
     fig.suptitle(f"model {ds.attrs.get('model', '')}: mean centre paths over the seeds' ok runs "
-                 f"({ds.sizes['seed']} seeds), to the last run's end; equal aspect", fontsize=9)
+                 f"({_seeds(ds)}), to the last run's end; equal aspect", fontsize=9)
     fig.tight_layout()
     save(fig, path_png)
     return fig
@@ -264,7 +269,7 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
         ax.axhline(0, color="0.85", lw=0.8)
         ax.legend(frameon=False, fontsize=7)
     fig.suptitle(f"single intruder x0 sweep, model {ds.attrs.get('model', '')} "
-                 f"({ds.sizes['seed']} seeds; n: runs ending at rest or at the bottom; cell: "
+                 f"({_seeds(ds)}; n: runs ending at rest or at the bottom; cell: "
                  "the cell width of the point's runs)", fontsize=9)
     foot(fig, ["Paper's numbers (red open diamonds beside their x0; bar: the band that counts "
                "as agreeing), from intruders.paper: " + "; ".join(sources) + "."])
