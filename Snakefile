@@ -47,11 +47,10 @@ include: "workflow/rules/slab.smk"
 include: "workflow/rules/publish.smk"
 
 
-# On a cluster these run where Snakemake runs (trivial, or writing into the repository's studies/)
+# On a cluster these run where Snakemake runs (trivial, or writing into the repository's studies/;
+# each study's publish_<name> says so itself: `localrule: True`)
 localrules:
     model_choice,
-    publish_ladder,
-    publish_stability,
     publish_study,
 
 

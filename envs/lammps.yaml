@@ -1,4 +1,4 @@
-# The LAMMPS jobs (prepare_bed, relax, release, stability_run) under `--sdm conda`: conda-forge
+# The LAMMPS jobs (prepare_bed, relax, release) under `--sdm conda`: conda-forge
 # only, no pip.  conda-forge's lammps carries the GRANULAR and RIGID packages this workflow uses
 # (pair granular, fix wall/gran, fix pour, fix rigid) and its Python module; the mpich build, so
 # that `srun -n N` starts N ranks that talk through the cluster's PMI.  Where the main Snakemake

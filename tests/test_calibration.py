@@ -129,11 +129,11 @@ def test_bad_calibration_config_names_the_key(default_config):
 
 def test_candidates_release_their_own_scenes(default_config):
     study = load_study(default_config, check_engine=False)
-    section = study.calibration
-    for model, scenes in section["candidates"].items():
+    section = study.section("calibration")
+    for model, scenes in section.candidates.items():
         runs = study.runs_for(model)
-        assert all((scene, seed) in runs for scene in scenes for seed in section["seeds"])
-    assert set(section["candidates"]) <= set(study.models_released)
+        assert all((scene, seed) in runs for scene in scenes for seed in section.seeds)
+    assert set(section.candidates) <= set(study.models_released)
 def test_the_chosen_reference_is_the_one_the_committed_table_picks(default_config, root):
     """The committed calibration table picks the configured reference, and the ladder measures
     against it (re-publish both after changing either)."""

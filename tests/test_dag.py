@@ -46,7 +46,8 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     assert counts["report"] == len(in_use)
     assert counts["figure_snapshots"] == n_models * sum(
         s in study.study_scenes for s in ("twins", "quartet_horizontal", "quartet_vertical"))
-    assert "stability_run" not in counts  # the sweep is its own target
+    # the sweep's points are ordinary models, released by `stability` only
+    assert not any("__E" in m for m in in_use)
     assert counts["bed_history"] == n_bed_owners
     # relax is a checkpoint: its jobs are announced as such, and snakemake says the DAG may grow
     assert result.stdout.count("checkpoint relax:") == n_bed_owners * n_seeds
@@ -66,10 +67,10 @@ def test_paper_model_dry_runs_through_the_slurm_profile(root, snakemake_cmd, cle
 
 
 def test_publish_parts_run_alone_and_publish_needs_all(root, snakemake_cmd, clean_env):
-    """Each part of `publish` is its own job, so the ladder can be published without re-running
-    the stability sweep; `publish` itself lists all three."""
+    """Each part of `publish` is its own job (one rule, a part per study), so the ladder can be
+    published without re-running the stability sweep; `publish` itself lists them all."""
     result = subprocess.run(snakemake_cmd + ["-n", "publish"], cwd=root, capture_output=True,
                             text=True, env=clean_env, timeout=300)
     assert result.returncode == 0, result.stderr[-3000:]
-    for part in ("publish_ladder", "publish_stability", "publish_study"):
-        assert f"rule {part}:" in result.stdout
+    for part in ("ladder", "stability", "sensitivity", "calibration", "slab", "study"):
+        assert f"rule publish_{part}:" in result.stdout

@@ -7,6 +7,7 @@ import dataclasses
 import pytest
 
 from intruders.models import Model, model_from_dict
+from intruders.safety import MODEL_NAME
 from intruders.stability import (
     StepRefused,
     check_time_step,
@@ -84,3 +85,60 @@ def test_sweep_model_sets_the_step_from_the_contact_time(default_config):
     assert step_bounds(model).steps_per_contact == pytest.approx(10)
     assert model.release.t_max_s == 0.2 and not model.release.stop_at_rest
     assert parse_point(point_name(5e8, 2.5)) == (5e8, 2.5)
+    assert parse_point(model.name) == (5e8, 10)
+    # past the bound on purpose, on the base's own beds: an ordinary model of the release rule
+    assert not model.enforce_step_bound and model.bed_model == "2dn"
+    assert MODEL_NAME.fullmatch(model.name), model.name
+
+
+def test_sweep_points_are_models_made_at_config_load(default_config):
+    """Every (E, k) of the sweep is a model of the study, released like any other; the points
+    beyond the hard bound are not refused at load (they opt out of the bound)."""
+    from intruders.config import load_study
+
+    default_config["stability"]["steps_per_contact"] = [20, 1]
+    study = load_study(default_config, check_engine=False)
+    section = study.section("stability")
+    assert set(section.points) == {"2dn__E5e06_k20", "2dn__E5e06_k1", "2dn__E5e07_k20",
+                                   "2dn__E5e07_k1", "2dn__E5e08_k20", "2dn__E5e08_k1"}
+    for name, (e, k) in section.points.items():
+        model = study.models[name]
+        assert model.contact.youngs_modulus_Pa == e
+        assert step_bounds(model).steps_per_contact == pytest.approx(k)
+        assert study.runs_for(name) == [("twins", seed) for seed in section.seeds]
+    assert step_bounds(study.models["2dn__E5e07_k1"]).verdict == "refused"
+    assert set(section.points) <= set(study.models_released)
+
+
+def _fake_run(path, status: str, dt: float, seed: int, shift: float = 0.0) -> None:
+    """A run file as the release rule writes it, as far as the sweep reads it."""
+    import numpy as np
+    import xarray as xr
+
+    t = np.linspace(0.0, 0.1, 11)
+    x = np.stack([t * 0.1 + shift, t * 0.2 + shift], axis=1)
+    ds = xr.Dataset({"x_m": (("time", "intruder"), x), "z_m": (("time", "intruder"), -x),
+                     "x0_m": ("intruder", [0.0, 0.0]), "z0_m": ("intruder", [0.0, 0.0])},
+                    coords={"time": t},
+                    attrs={"status": status, "time_step_s": dt, "cpu_s": 1.0, "seed": seed,
+                           "scene": "twins"})
+    path.parent.mkdir(parents=True, exist_ok=True)
+    ds.to_netcdf(path)
+
+
+def test_the_sweep_reads_each_runs_point_from_its_model(tmp_path):
+    """Ordinary runs carry no sweep attributes: a run's point is its model's (its path)."""
+    from intruders.stability_sweep import last_stable, sweep_dataset
+
+    points = {"b__E5e07_k20": (5e7, 20.0), "b__E5e07_k1": (5e7, 1.0)}
+    fine = tmp_path / "b__E5e07_k20/runs/twins/seed1.nc"
+    coarse = tmp_path / "b__E5e07_k1/runs/twins/seed1.nc"
+    _fake_run(fine, "ok", 1e-6, 1)
+    _fake_run(coarse, "lost_atoms", 2e-5, 1)
+    ds = sweep_dataset([coarse, fine], points, "b")
+    assert list(ds.steps_per_contact.values) == [20.0, 1.0]
+    assert ds.status.sel(steps_per_contact=1.0).item() == "lost_atoms"
+    assert bool(ds.stable.sel(steps_per_contact=20.0)) and not bool(
+        ds.stable.sel(steps_per_contact=1.0))
+    assert ds.bias_dx.sel(steps_per_contact=20.0).item() == 0.0
+    assert last_stable(ds) == {5e7: 1e-6} and ds.attrs["base_model"] == "b"

@@ -1,6 +1,6 @@
 """What each LAMMPS job asks a cluster for: MPI ranks, wall time, memory.
 
-The LAMMPS rules (``prepare_bed``, ``relax``, ``release``, ``stability_run``) take their
+The LAMMPS rules (``prepare_bed``, ``relax``, ``release``) take their
 ``resources`` from here; the light rules take the profile's ``default-resources``.
 
 - **tasks** (MPI ranks): one for 2D models; a 3D model gets one rank per ``particles_per_task``
@@ -42,7 +42,7 @@ BASE_MEM_MB = 400  # one rank: Python, numpy, xarray, the engine
 MEM_PER_PARTICLE_MB = 0.005  # atoms, contact history, neighbour lists (generous)
 PARTICLES_PER_TASK = 20_000
 MAX_TASKS = 64
-LAMMPS_RULES = ("prepare_bed", "relax", "release", "stability_run")
+LAMMPS_RULES = ("prepare_bed", "relax", "release")
 
 
 @dataclass(frozen=True)
@@ -83,7 +83,7 @@ def job_size(rule: str, model: Model, scene: Any = None) -> Job:
         return Job(math.ceil(0.6 * grains), steps)
     if rule == "relax":
         return Job(grains, model.relax.max_chunks * model.steps(model.relax.chunk_s))
-    if rule in ("release", "stability_run"):
+    if rule == "release":
         extra = intruder_particles(model, scene) if scene is not None else 0
         return Job(grains + extra, model.steps(model.release.t_max_s))
     raise ValueError(f"no size for rule {rule!r}")
@@ -154,11 +154,9 @@ class Sizing:
         return BASE_MEM_MB * tasks + MEM_PER_PARTICLE_MB * job_size(rule, model, scene).particles
 
     def measured(self, rule: str, model_name: str, scene: str | None) -> tuple[float, float] | None:
-        """From ``<results>/benchmarks/<model>/<rule>/`` (a sweep's: ``stability/<base>/``,
-        by point): the same scene's (point's) files, else all of them."""
+        """From ``<results>/benchmarks/<model>/<rule>/``: the same scene's files, else all of
+        them."""
         root = self.results / "benchmarks" / model_name / rule
-        if rule == "stability_run":
-            root = self.results / "benchmarks" / "stability" / model_name
         if scene is not None and (root / scene).is_dir():
             found = read_benchmarks(sorted((root / scene).glob("*.tsv")))
             if found:
@@ -166,16 +164,15 @@ class Sizing:
         return read_benchmarks(sorted(root.rglob("*.tsv"))) if root.is_dir() else None
 
     def resources(self, rule: str, model_name: str, scene_name: str | None = None,
-                  attempt: int = 1, model: Model | None = None,
-                  point: str | None = None) -> dict[str, Any]:
-        """``tasks``, ``mpi``, ``runtime`` (min) and ``mem_mb`` of one job.  A stability sweep
-        job passes its derived ``model`` and its ``point`` (where its benchmarks are filed)."""
-        model = model or self.study.models[model_name]
+                  attempt: int = 1) -> dict[str, Any]:
+        """``tasks``, ``mpi``, ``runtime`` (min) and ``mem_mb`` of one job (a stability or
+        sensitivity point is a model like any other)."""
+        model = self.study.models[model_name]
         scene = self.study.scenes.get(scene_name) if scene_name else None
         tasks = self.tasks(model_name)
         minutes = self.estimate_minutes(rule, model, scene, tasks)
         mem = self.estimate_mem_mb(rule, model, scene, tasks)
-        measured = self.measured(rule, model_name, point or scene_name)
+        measured = self.measured(rule, model_name, scene_name)
         if measured is not None:
             seconds, rss = measured
             minutes = MEASURED_MARGIN * seconds / 60

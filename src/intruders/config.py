@@ -24,6 +24,8 @@ from intruders.models import (
 from intruders.safety import ENGINE_SUFFIXES, MODEL_NAME, SCENE_NAME, name_problem, path_problem
 from intruders.scenes import Scene, expand_scenes, overlapping_pairs
 from intruders.stability import StepRefused, check_time_step, step_bounds
+from intruders.studies import SECTIONS, Runs, StudySection
+from intruders.studies.ladder import DEFAULT_TABLE
 
 
 class ConfigError(ValueError):
@@ -44,24 +46,19 @@ class ConfigFileError(ConfigError):
 
 @dataclass(frozen=True)
 class Study:
-    """What the workflow runs: models, scenes (expanded), seeds."""
+    """What the workflow runs: models, scenes (expanded), seeds, and the studies' sections."""
 
     models: dict[str, Model]
     scenes: dict[str, Scene]
     seeds: tuple[int, ...]
     study_models: tuple[str, ...]
     study_scenes: tuple[str, ...]
-    ladder: dict[str, Any] = field(default_factory=dict)
     #: scenes that run with one model of their own (``model:`` in the scene, or ``auto``):
     #: scene -> (model, why)
     scene_models: dict[str, tuple[str, str]] = field(default_factory=dict)
-    #: the sensitivity study: base_model, scenes (expanded), seeds, and points
-    #: {model name: (dotted key, value)} with the base as (``base``, None)
-    sensitivity: dict[str, Any] = field(default_factory=dict)
-    #: the calibration: candidates {model: [scenes]}, seeds and the chosen reference
-    calibration: dict[str, Any] = field(default_factory=dict)
-    #: the slab study: models {model: [seeds]}, scenes (expanded), reference_2d {model, dataset}
-    slab_study: dict[str, Any] = field(default_factory=dict)
+    #: the configured studies by config key (:data:`intruders.studies.SECTIONS`), each a typed
+    #: section that owns its runs, its derived models and what it publishes
+    sections: dict[str, StudySection] = field(default_factory=dict)
 
     @property
     def models_in_use(self) -> tuple[str, ...]:
@@ -69,44 +66,35 @@ class Study:
         chosen = [m for m, _ in self.scene_models.values() if m not in self.study_models]
         return (*self.study_models, *dict.fromkeys(chosen))
 
+    def section(self, key: str) -> Any:
+        """The section of a study (``ladder``, ``slab_study``, ...), or None where not configured.
+
+        Typed ``Any``: each caller knows which section class its key gives."""
+        return self.sections.get(key)
+
+    def study_runs(self, key: str) -> Runs:
+        """The (scene, seed) runs of each model of a study ({} where not configured)."""
+        section = self.sections.get(key)
+        return section.runs() if section is not None else {}
+
     def runs_for(self, model: str) -> list[tuple[str, int]]:
-        """Every (scene, seed) the workflow releases with ``model``: study and ladder."""
+        """Every (scene, seed) the workflow releases with ``model``: the study's, then each
+        section's (in :data:`intruders.studies.SECTIONS` order), each run once."""
         runs: list[tuple[str, int]] = []
         for scene in self.study_scenes:
             owner = self.scene_models.get(scene, (None, ""))[0]
             if (owner is None and model in self.study_models) or owner == model:
                 runs += [(scene, seed) for seed in self.seeds]
-        if model in self.ladder_models:
-            runs += [(scene, seed) for scene in self.ladder["scenes"]
-                     for seed in self.ladder["seeds"] if (scene, seed) not in runs]
-        if model in self.sensitivity_models:
-            runs += [(scene, seed) for scene in self.sensitivity["scenes"]
-                     for seed in self.sensitivity["seeds"] if (scene, seed) not in runs]
-        for scene in self.calibration.get("candidates", {}).get(model, []):
-            runs += [(scene, seed) for seed in self.calibration["seeds"]
-                     if (scene, seed) not in runs]
-        for seed in self.slab_study.get("models", {}).get(model, []):
-            runs += [(scene, seed) for scene in self.slab_study["scenes"]
-                     if (scene, seed) not in runs]
+        for section in self.sections.values():
+            runs += [run for run in section.runs().get(model, []) if run not in runs]
         return runs
 
     @property
-    def sensitivity_models(self) -> tuple[str, ...]:
-        """The sensitivity study's base model and its points."""
-        return tuple(self.sensitivity.get("points", {}))
-
-    @property
     def models_released(self) -> tuple[str, ...]:
-        """Every model that releases something: study, scenes' own, ladder, sensitivity."""
+        """Every model that releases something: the study's, scenes' own, every section's."""
         return tuple(dict.fromkeys(
-            (*self.models_in_use, *self.ladder_models, *self.sensitivity_models,
-             *self.calibration.get("candidates", {}), *self.slab_study.get("models", {}))))
-
-    @property
-    def ladder_models(self) -> tuple[str, ...]:
-        if not self.ladder:
-            return ()
-        return (self.ladder["reference"], *self.ladder["models"])
+            (*self.models_in_use,
+             *(model for section in self.sections.values() for model in section.runs()))))
 
     @property
     def bed_owners(self) -> tuple[str, ...]:
@@ -450,18 +438,7 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         check_model(models[name], installed, ("steps_per_contact", data["steps_per_contact"])
                     if "steps_per_contact" in data else None)
         check_snapshot_times(name, data, models[name])
-    sensitivity = _sensitivity_points(config.get("sensitivity") or {}, raw_models, models,
-                                      installed)
-    for name, model in models.items():
-        if model.bed_from is None:
-            continue
-        owner = models.get(model.bed_from)
-        if owner is None:
-            raise ConfigError(f"models.{name}.bed_from", model.bed_from, "names no model")
-        for part in ("dimension", "container", "bed"):
-            if getattr(owner, part) != getattr(model, part):
-                raise ConfigError(f"models.{name}.bed_from", model.bed_from,
-                                  f"its {part} differs from this model's: it cannot share beds")
+    _check_bed_sharing(models)
     scenes: dict[str, Scene] = {}
     groups: dict[str, list[str]] = {}  # a config entry -> the scenes it expands to
     for name, spec in config.get("scenes", {}).items():
@@ -491,136 +468,86 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         owner = scene_models.get(scene_name, (None, ""))[0]
         for model_name in [owner] if owner else study_models:
             check_scene(scenes[scene_name], models[model_name])
-    sweep = config.get("stability")
-    if sweep:
-        if sweep.get("base_model") not in models:
-            raise ConfigError("stability.base_model", sweep.get("base_model"),
-                              "names no model in models")
-        if sweep.get("scene") not in scenes:
-            raise ConfigError("stability.scene", sweep.get("scene"), "names no scene in scenes")
-        check_scene(scenes[sweep["scene"]], models[sweep["base_model"]])
-    ladder = dict(config.get("ladder") or {})
-    if ladder:
-        for key, names, pool in (("reference", [ladder.get("reference")], models),
-                                 ("models", ladder.get("models", []), models),
-                                 ("scenes", ladder.get("scenes", []), scenes)):
-            for item in names:
-                if item not in pool:
-                    raise ConfigError(f"ladder.{key}", item, f"names nothing in {key}")
-        ladder["seeds"] = list(parse_seeds(ladder.get("seeds", list(seeds))))
-        for scene_name in ladder["scenes"]:
-            for model_name in (ladder["reference"], *ladder["models"]):
-                check_scene(scenes[scene_name], models[model_name])
-    if sensitivity:
-        sensitivity["seeds"] = list(parse_seeds(sensitivity.get("seeds", list(seeds))))
-        wanted = sensitivity.get("scenes", [])
-        sensitivity["scenes"] = expand_entries(wanted, groups)
-        for scene_name in sensitivity["scenes"]:
-            if scene_name not in scenes:
-                raise ConfigError("sensitivity.scenes", scene_name, "names no scene in scenes")
-            for model_name in sensitivity["points"]:
-                check_scene(scenes[scene_name], models[model_name])
-    calibration = _calibration(config.get("calibration") or {}, groups, scenes, models, seeds)
-    slab_study = _slab_study(config.get("slab_study") or {}, groups, scenes, models)
-    return Study(models, scenes, seeds, study_models, tuple(study_scenes), ladder, scene_models,
-                 sensitivity, calibration, slab_study)
+    resolver = _Resolver(models, raw_models, scenes, groups, seeds, installed)
+    sections: dict[str, StudySection] = {}
+    for kind in SECTIONS:
+        raw = config.get(kind.key)
+        if raw:
+            sections[kind.key] = kind.parse(raw, resolver)
+    derived: dict[str, Model] = {}
+    for section in sections.values():
+        for name, model in section.derived_models().items():
+            if name in models or name in derived:
+                raise ConfigError(f"{section.key}", name, "derives a model whose name is taken")
+            derived[name] = model
+    models.update(derived)
+    _check_bed_sharing(models)  # the derived models' borrowing too
+    return Study(models, scenes, seeds, study_models, tuple(study_scenes), scene_models,
+                 sections)
 
 
-def _slab_study(section: dict[str, Any], groups: dict[str, list[str]],
-                scenes: dict[str, Scene], models: dict[str, Model]) -> dict[str, Any]:
-    """The slab study resolved: each model's seeds, the scenes, the committed 2D reference."""
-    if not section:
-        return {}
-    wanted = expand_entries(section.get("scenes", []), groups)
-    chosen: dict[str, list[int]] = {}
-    for name, seeds in section.get("models", {}).items():
-        if name not in models:
-            raise ConfigError("slab_study.models", name, "names no model in models")
+def _check_bed_sharing(models: dict[str, Model]) -> None:
+    """A model borrows beds (``bed_from``) only of a model that pours the same beds."""
+    for name, model in models.items():
+        if model.bed_from is None:
+            continue
+        owner = models.get(model.bed_from)
+        if owner is None:
+            raise ConfigError(f"models.{name}.bed_from", model.bed_from, "names no model")
+        for part in ("dimension", "container", "bed"):
+            if getattr(owner, part) != getattr(model, part):
+                raise ConfigError(f"models.{name}.bed_from", model.bed_from,
+                                  f"its {part} differs from this model's: it cannot share beds")
+
+
+@dataclass(frozen=True)
+class _Resolver:
+    """The :class:`intruders.studies.base.Context` sections are parsed against: the resolved
+    models and scenes, and this module's checks (so that the studies import nothing of it)."""
+
+    models: dict[str, Model]
+    raw_models: dict[str, dict[str, Any]]
+    scenes: dict[str, Scene]
+    groups: dict[str, list[str]]
+    seeds: tuple[int, ...]
+    installed: dict[str, frozenset[str]] | None
+
+    def error(self, key: str, value: Any, reason: str) -> ConfigError:
+        return ConfigError(key, value, reason)
+
+    def model(self, key: str, name: Any) -> Model:
+        if name not in self.models:
+            raise ConfigError(key, name, "names no model in models")
+        return self.models[name]
+
+    def scene_names(self, key: str, entries: list[str]) -> tuple[str, ...]:
+        names = expand_entries(entries, self.groups)
+        for name in names:
+            if name not in self.scenes:
+                raise ConfigError(key, name, "names no scene in scenes")
+        return tuple(names)
+
+    def seeds_of(self, key: str, value: Any) -> tuple[int, ...]:
+        if value is None:
+            return self.seeds
         try:
-            chosen[name] = list(parse_seeds(seeds))
+            return parse_seeds(value)
         except ConfigError as error:
-            raise ConfigError(f"slab_study.models.{name}", seeds, error.reason) from None
-        for scene in wanted:
-            if scene not in scenes:
-                raise ConfigError("slab_study.scenes", scene, "names no scene in scenes")
-            check_scene(scenes[scene], models[name])
-    reference = dict(section.get("reference_2d") or {})
-    if reference.get("model") not in models:
-        raise ConfigError("slab_study.reference_2d.model", reference.get("model"),
-                          "names no model in models")
-    why = path_problem(reference.get("dataset"))
-    if why:
-        raise ConfigError("slab_study.reference_2d.dataset", reference.get("dataset"), why)
-    return {"models": chosen, "scenes": wanted, "reference_2d": reference}
+            raise ConfigError(key, value, error.reason) from None
+
+    def check_scene(self, scene: str, model: Model) -> None:
+        check_scene(self.scenes[scene], model)
+
+    def check_model(self, model: Model) -> None:
+        check_model(model, self.installed)
+
+    def resolved_dict(self, name: str) -> dict[str, Any]:
+        return resolve_model_dict(name, self.raw_models)
 
 
 def expand_entries(entries: list[str], groups: dict[str, list[str]]) -> list[str]:
     """Scene names of config entries: a scene group (``single``) stands for its scenes."""
     return [scene for entry in entries for scene in groups.get(entry, [entry])]
-
-
-def _calibration(section: dict[str, Any], groups: dict[str, list[str]],
-                 scenes: dict[str, Scene], models: dict[str, Model],
-                 seeds: tuple[int, ...]) -> dict[str, Any]:
-    """The calibration section resolved: each candidate's scenes (its own or the section's)."""
-    if not section:
-        return {}
-    wanted = expand_entries(section.get("scenes", []), groups)
-    candidates: dict[str, list[str]] = {}
-    for entry in section.get("candidates", []):
-        name = entry.get("model")
-        if name not in models:
-            raise ConfigError("calibration.candidates.model", name, "names no model in models")
-        candidates[name] = expand_entries(entry.get("scenes", wanted), groups)
-        for scene in candidates[name]:
-            if scene not in scenes:
-                raise ConfigError("calibration.scenes", scene, "names no scene in scenes")
-            check_scene(scenes[scene], models[name])
-    if section.get("chosen") not in candidates:
-        raise ConfigError("calibration.chosen", section.get("chosen"), "names no candidate")
-    return {"candidates": candidates, "chosen": section["chosen"],
-            "seeds": list(parse_seeds(section.get("seeds", list(seeds))))}
-
-
-def _sensitivity_points(section: dict[str, Any], raw_models: dict[str, dict[str, Any]],
-                        models: dict[str, Model],
-                        installed: dict[str, frozenset[str]] | None) -> dict[str, Any]:
-    """Add the sensitivity study's points to ``models``; return the resolved section."""
-    if not section:
-        return {}
-    from intruders.models import _SECTIONS, deep_merge  # noqa: PLC0415
-    from intruders.sensitivity import check_knob, knob_points  # noqa: PLC0415
-
-    base_name = section.get("base_model")
-    if base_name not in models:
-        raise ConfigError("sensitivity.base_model", base_name, "names no model in models")
-    base = models[base_name]
-    base_data = resolve_model_dict(base_name, raw_models)
-    base_limit = step_bounds(base).limiting_time_s
-    points: dict[str, tuple[str, Any]] = {base_name: ("base", None)}
-    for name, key, value in knob_points(section):
-        why = check_knob(key, _SECTIONS)
-        if why:
-            raise ConfigError(f"sensitivity.knobs.{key}", value, why)
-        group, _, parameter = key.partition(".")
-        data = deep_merge(base_data, {group: {parameter: value}})
-        data.pop("steps_per_contact", None)
-        if group == "bed":
-            data.pop("bed_from", None)  # another bed: the point pours its own
-        else:
-            data["bed_from"] = base.bed_model
-        model = model_from_dict(name, data)
-        # the base's steps per contact: the step follows the contact time, exactly the base's
-        # step when the knob leaves the contact time alone
-        ratio = step_bounds(model).limiting_time_s / base_limit
-        model = replace(model, time_step_s=base.time_step_s * ratio)
-        check_model(model, installed)
-        if name in models:
-            raise ConfigError(f"sensitivity.knobs.{key}", value,
-                              f"its point's name {name} is already a model")
-        models[name] = model
-        points[name] = (key, value)
-    return {**section, "points": points}
 
 
 def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_scenes: list[str],
@@ -642,8 +569,7 @@ def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_sc
             tolerance = spec.get("tolerance")
             if tolerance is None:
                 raise ConfigError(f"scenes.{entry}.tolerance", None, "model: auto needs one")
-            table_path = Path((config.get("ladder") or {}).get(
-                "table", "studies/ladder/speed_accuracy.nc"))
+            table_path = Path((config.get("ladder") or {}).get("table", DEFAULT_TABLE))
             if not table_path.exists():
                 raise ConfigError(f"scenes.{entry}.model", "auto",
                                   f"needs the ladder's table {table_path}: run `snakemake ladder`")

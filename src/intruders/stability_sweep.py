@@ -2,9 +2,12 @@
 
 Each sweep point is the base model with another Young's modulus E and a time step set as a number
 of steps per Hertz contact time, k = t_c / dt (:mod:`intruders.stability`), so that every stiffness
-is pushed to the same relative edge.  Each point releases the sweep's scene on the base model's
-relaxed beds (a bed relaxed at one E re-settles within a few contact times at another: overlaps
-under the bed's own weight are far below a percent of a radius), and is classified like any run.
+is pushed to the same relative edge.  Each point is an ordinary model, derived at config load
+(:mod:`intruders.studies.stability`) and released by the ordinary ``release`` rule; it opts out of
+the step bound (``enforce_step_bound: false``), so that it runs and records how it fails.  It
+releases the sweep's scene on the base model's relaxed beds (a bed relaxed at one E re-settles
+within a few contact times at another: overlaps under the bed's own weight are far below a
+percent of a radius), and is classified like any run.
 The bias before outright failure is the normalised RMSE of the ensemble-mean trajectory against the
 finest step of the same stiffness.
 """
@@ -12,7 +15,7 @@ finest step of the same stiffness.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -20,30 +23,38 @@ import numpy as np
 import xarray as xr
 
 from intruders.files import load_dataset, write_text
-from intruders.models import Model
+from intruders.models import Model, model_from_dict
 from intruders.stability import step_bounds
+from intruders.trajectory import write_atomic
 
 
 def point_name(youngs_modulus_Pa: float, steps_per_contact: float) -> str:
-    """Wildcard-safe name of a sweep point, e.g. ``E5e+07_k20``."""
-    return f"E{youngs_modulus_Pa:.0e}_k{steps_per_contact:g}"
+    """Wildcard-safe name of a sweep point, e.g. ``E5e07_k20`` or ``E2p5e08_k2p5``."""
+    def text(value: float) -> str:
+        return f"{value:g}".replace("+", "").replace(".", "p")
+
+    return f"E{text(youngs_modulus_Pa)}_k{text(steps_per_contact)}"
 
 
 def parse_point(name: str) -> tuple[float, float]:
-    e_part, k_part = name.split("_k")
-    return float(e_part.removeprefix("E")), float(k_part)
+    """(E, k) of a point's name (:func:`point_name`, with or without its model's prefix)."""
+    e_part, k_part = name.rpartition("__")[2].split("_k")
+    return float(e_part.removeprefix("E").replace("p", ".")), float(k_part.replace("p", "."))
 
 
 def sweep_model(base: Model, youngs_modulus_Pa: float, steps_per_contact: float,
                 t_max_s: float) -> Model:
-    """The base model at another stiffness and step (dt = t_c / k), run for ``t_max_s``."""
+    """The base model at another stiffness and step (dt = t_c / k), run for ``t_max_s`` on the
+    base's beds, past the step bound on purpose (``enforce_step_bound`` off: its runs record
+    ``step_verdict`` and how they fail instead of being refused)."""
     contact = dataclasses.replace(base.contact, youngs_modulus_Pa=youngs_modulus_Pa)
     stiff = dataclasses.replace(base, contact=contact)
     dt = step_bounds(stiff).limiting_time_s / steps_per_contact
     release = dataclasses.replace(base.release, t_max_s=t_max_s, stop_at_rest=False,
                                   snapshot_times_s=())
     name = f"{base.name}__{point_name(youngs_modulus_Pa, steps_per_contact)}"
-    return dataclasses.replace(stiff, name=name, time_step_s=dt, release=release)
+    return dataclasses.replace(stiff, name=name, time_step_s=dt, release=release,
+                               bed_from=base.name, enforce_step_bound=False)
 
 
 def normalised_rmse(curve: np.ndarray, reference: np.ndarray) -> float:
@@ -54,11 +65,18 @@ def normalised_rmse(curve: np.ndarray, reference: np.ndarray) -> float:
     return float(np.sqrt(np.nanmean((curve - reference) ** 2)) / scale)
 
 
-def sweep_dataset(paths: Iterable[str | Path], config: dict[str, Any]) -> xr.Dataset:
-    """Sweep runs in dims (youngs_modulus, steps_per_contact, seed), with status and bias."""
+def sweep_dataset(paths: Iterable[str | Path], points: Mapping[str, tuple[float, float]],
+                  base_model: str) -> xr.Dataset:
+    """Sweep runs in dims (youngs_modulus, steps_per_contact, seed), with status and bias.
+
+    ``paths`` are ordinary runs ``{results}/{point}/runs/{scene}/seed{seed}.nc``; ``points`` maps
+    each point model to its (E, k).
+    """
+    paths = [Path(p) for p in paths]
     runs = [load_dataset(p) for p in paths]
-    e_values = sorted({float(r.attrs["sweep_E_Pa"]) for r in runs})
-    k_values = sorted({float(r.attrs["sweep_k"]) for r in runs}, reverse=True)
+    sweep = [points[p.parts[-4]] for p in paths]
+    e_values = sorted({e for e, _ in sweep})
+    k_values = sorted({k for _, k in sweep}, reverse=True)
     seeds = sorted({int(r.attrs["seed"]) for r in runs})
     shape = (len(e_values), len(k_values), len(seeds))
     status = np.full(shape, "", dtype=object)
@@ -66,9 +84,8 @@ def sweep_dataset(paths: Iterable[str | Path], config: dict[str, Any]) -> xr.Dat
     cpu = np.full(shape, np.nan)
     reached = np.full(shape, np.nan)
     curves: dict[tuple[int, int], list[xr.Dataset]] = {}
-    for r in runs:
-        i = e_values.index(float(r.attrs["sweep_E_Pa"]))
-        j = k_values.index(float(r.attrs["sweep_k"]))
+    for r, (e, k) in zip(runs, sweep, strict=True):
+        i, j = e_values.index(e), k_values.index(k)
         s = seeds.index(int(r.attrs["seed"]))
         status[i, j, s] = r.attrs["status"]
         dt[i, j] = float(r.attrs["time_step_s"])
@@ -106,7 +123,7 @@ def sweep_dataset(paths: Iterable[str | Path], config: dict[str, Any]) -> xr.Dat
                                       {"long_name": "Hertz contact time / time step"}),
                 "seed": seeds},
         attrs={"scene": runs[0].attrs["scene"] if runs else "",
-               "base_model": config.get("base_model", ""),
+               "base_model": base_model,
                "paper_youngs_modulus_Pa": 5e9, "paper_time_step_s": 5.6e-7},
     )
     ds["stable"] = (ds.status == "ok").all("seed")
@@ -131,14 +148,14 @@ def last_stable(ds: xr.Dataset) -> dict[float, float | None]:
     return out
 
 
-def map_products(run_paths: list[str], sweep: dict[str, Any], study: Any, out: Any) -> None:
-    """Write the sweep dataset (netCDF), the map (PNG/PDF) and a short markdown summary."""
-    from intruders.chart_figures import stability_map  # noqa: PLC0415
-    from intruders.models import model_from_dict  # noqa: PLC0415
-    from intruders.trajectory import write_atomic  # noqa: PLC0415
+def map_products(run_paths: list[str], sweep: Any, study: Any, out: Any) -> None:
+    """Write the sweep dataset (netCDF), the map (PNG/PDF) and a short markdown summary.
 
-    base = study.models[sweep["base_model"]]
-    ds = sweep_dataset(run_paths, sweep)
+    ``sweep`` is the study's :class:`intruders.studies.stability.StabilitySection`."""
+    from intruders.chart_figures import stability_map  # noqa: PLC0415  (matplotlib: the map only)
+
+    base = study.models[sweep.base_model]
+    ds = sweep_dataset(run_paths, sweep.points, sweep.base_model)
     e_grid = np.logspace(6, 10, 60)
     rows = [step_bounds(dataclasses.replace(
         base, contact=dataclasses.replace(base.contact, youngs_modulus_Pa=e))) for e in e_grid]
@@ -152,7 +169,7 @@ def map_products(run_paths: list[str], sweep: dict[str, Any], study: Any, out: A
                     paper_contact_time_s=paper_bounds.contact_time_s)
     write_atomic(ds, out.data)
     stability_map(ds, bounds, paper_bounds.steps_per_contact, out.png)
-    lines = [f"# Stability sweep of `{sweep['scene']}` on `{base.name}`", "",
+    lines = [f"# Stability sweep of `{sweep.scene}` on `{base.name}`", "",
              f"Paper: E = 5 GPa, dt = 5.6e-7 s, 3D spheres: t_c = "
              f"{paper_bounds.contact_time_s:.3g} s, {paper_bounds.steps_per_contact:.2f} steps "
              "per contact (our soft bound 20, hard bound 5).", "",

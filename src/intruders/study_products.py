@@ -13,6 +13,9 @@ import xarray as xr
 from intruders import calibration, sensitivity, slab_study
 from intruders.files import load_dataset, write_text
 from intruders.models import describe
+from intruders.studies.calibration import CalibrationSection
+from intruders.studies.sensitivity import SensitivitySection
+from intruders.studies.slab import SlabSection
 from intruders.study_figures import calibration_figure, sensitivity_figure
 from intruders.trajectory import write_atomic
 
@@ -22,15 +25,15 @@ def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out:
 
     ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc``: grouped by model.
     """
-    section = study.calibration
-    runs: dict[str, list[str]] = {c: [] for c in section["candidates"]}
+    section: CalibrationSection = study.section("calibration")
+    runs: dict[str, list[str]] = {c: [] for c in section.candidates}
     for path in run_paths:
         runs[Path(path).parts[-4]].append(str(path))
-    ds = calibration.calibration_dataset(runs, study.models, list(section["seeds"]))
-    ds.attrs["chosen"] = section["chosen"]
+    ds = calibration.calibration_dataset(runs, study.models, list(section.seeds))
+    ds.attrs["chosen"] = section.chosen
     write_atomic(ds, out.data)
     calibration_figure(ds, out.png)
-    write_text(out.summary, calibration.summary_markdown(ds, section["chosen"]))
+    write_text(out.summary, calibration.summary_markdown(ds, section.chosen))
     return ds
 
 
@@ -40,16 +43,17 @@ def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
 
     ``run_paths`` are ``{results}/{point}/runs/{scene}/seed{seed}.nc``: grouped by point.
     """
-    section = study.sensitivity
-    scenes, seeds = list(section["scenes"]), list(section["seeds"])
-    runs: dict[str, list[str]] = {point: [] for point in section["points"]}
+    section: SensitivitySection = study.section("sensitivity")
+    scenes, seeds = list(section.scenes), list(section.seeds)
+    points = dict(section.points)
+    runs: dict[str, list[str]] = {point: [] for point in points}
     for path in run_paths:
         runs[Path(path).parts[-4]].append(str(path))
-    ds = sensitivity.sensitivity_dataset(runs, section["points"], scenes, seeds)
-    base = study.models[section["base_model"]]
+    ds = sensitivity.sensitivity_dataset(runs, points, scenes, seeds)
+    base = study.models[section.base_model]
     ds.attrs.update(base_model=base.name, base_time_step_s=base.time_step_s)
     base_values = {}
-    for key, _ in section["points"].values():
+    for key, _ in points.values():
         if key != "base":
             value = sensitivity.base_value(base, key)
             base_values[key] = float(value) if value is not None else None
@@ -71,12 +75,12 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     """
     from intruders.aggregate import aggregate_runs  # noqa: PLC0415  (only this study needs it)
 
-    section = study.slab_study
-    runs: dict[str, list[str]] = {m: [] for m in section["models"]}
+    section: SlabSection = study.section("slab_study")
+    runs: dict[str, list[str]] = {m: [] for m in section.models}
     for path in run_paths:
         runs[Path(path).parts[-4]].append(str(path))
     datasets = {m: aggregate_runs(paths, m) for m, paths in runs.items() if paths}
-    reference = (section["reference_2d"]["model"], load_dataset(reference_path))
+    reference = (section.reference_model, load_dataset(reference_path))
     ds = slab_study.study_dataset(datasets, reference)
     for model in datasets:
         ds.attrs[f"{model}_describe"] = describe(study.models[model])

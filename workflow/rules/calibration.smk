@@ -4,7 +4,7 @@
 
 rule calibration_table:
     input:
-        runs=calibration_runs(),
+        runs=study_runs("calibration"),
     output:
         data=res("calibration/calibration.nc"),
         png=report(res("calibration/calibration.png"), category="calibration"),

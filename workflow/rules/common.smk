@@ -19,6 +19,8 @@ from intruders.committed import mismatch  # noqa: E402
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
+from intruders.studies import SECTIONS  # noqa: E402
+from intruders.studies.ladder import DEFAULT_TABLE  # noqa: E402
 
 try:
     # the engine's styles are checked where it is importable: under --sdm conda it may live in
@@ -29,22 +31,9 @@ except (ConfigError, CorruptInputError) as error:
 
 RESULTS = config.get("results_dir", "results")
 SIZING = Sizing.from_config(STUDY, config)
-LADDER = STUDY.ladder
-SWEEP = config.get("stability", {})
-SENSITIVITY_BASE = [STUDY.sensitivity["base_model"]] if STUDY.sensitivity else []
+LADDER = STUDY.section("ladder")
 PUBLISH_HASH = config_hash(
-    {
-        k: config.get(k)
-        for k in (
-            "models",
-            "scenes",
-            "ladder",
-            "stability",
-            "sensitivity",
-            "calibration",
-            "slab_study",
-        )
-    }
+    {k: config.get(k) for k in ("models", "scenes", *(kind.key for kind in SECTIONS))}
 )
 
 
@@ -126,30 +115,28 @@ def relax_chunk_records(wildcards):
     return records
 
 
-def ladder_runs(model):
+def study_runs(name, model=None):
+    """Trajectory files of a study (its config key), or of one of its models: the ordinary
+    release's, in the order the study's section lists them."""
     return [
-        f"{RESULTS}/{model}/runs/{scene}/seed{seed}.nc"
-        for scene in LADDER["scenes"]
-        for seed in LADDER["seeds"]
+        res(f"{owner}/runs/{scene}/seed{seed}.nc")
+        for owner, runs in STUDY.study_runs(name).items()
+        if model in (None, owner)
+        for scene, seed in runs
     ]
 
 
 def ladder_benchmarks(model):
     return [
         f"{RESULTS}/benchmarks/{model}/release/{scene}/seed{seed}.tsv"
-        for scene in LADDER["scenes"]
-        for seed in LADDER["seeds"]
+        for scene, seed in STUDY.study_runs("ladder").get(model, [])
     ]
 
 
 def ladder_dataset(model):
     """A model's ladder dataset; a committed copy stands in when present (the reference's,
     and those of rungs whose runs are costly: ``ladder.committed_datasets``)."""
-    section = config.get("ladder", {})
-    committed = dict(section.get("committed_datasets") or {})
-    if section.get("reference_dataset"):
-        committed[LADDER["reference"]] = section["reference_dataset"]
-    path = committed.get(model)
+    path = LADDER.committed.get(model) if LADDER else None
     if path and Path(path).exists():
         why = mismatch(path, STUDY.models[model], STUDY.scenes)
         if why is None:
@@ -163,19 +150,9 @@ def ladder_dataset(model):
 STALE_INPUTS = set()
 
 
-def sweep_points():
-    from intruders.stability_sweep import point_name
-
-    return [
-        point_name(e, k)
-        for e in SWEEP.get("youngs_modulus_Pa", [])
-        for k in SWEEP.get("steps_per_contact", [])
-    ]
-
-
 COMMITTED_TABLES = {
     "calibration": "studies/calibration/calibration.nc",
-    "ladder": (config.get("ladder") or {}).get("table", "studies/ladder/speed_accuracy.nc"),
+    "ladder": LADDER.table if LADDER else DEFAULT_TABLE,
 }
 
 
@@ -186,40 +163,16 @@ def committed_table(name):
     return [path] if Path(path).exists() else []
 
 
-def calibration_runs():
-    """Trajectory files of the calibration: every candidate's scenes and seeds."""
-    section = STUDY.calibration
-    return [
-        res(f"{model}/runs/{scene}/seed{seed}.nc")
-        for model, scenes in section.get("candidates", {}).items()
-        for scene in scenes
-        for seed in section.get("seeds", [])
-    ]
+def publications():
+    """What `publish` copies of each configured study, by its name (its section says)."""
+    out = {}
+    for section in STUDY.sections.values():
+        publication = section.publication(RESULTS, ladder_dataset)
+        out[publication.name] = publication
+    return out
 
 
-def slab_runs():
-    """Trajectory files of the slab study: every model's scenes and its own seeds."""
-    section = STUDY.slab_study
-    return [
-        res(f"{model}/runs/{scene}/seed{seed}.nc")
-        for model, seeds in section.get("models", {}).items()
-        for scene in section.get("scenes", [])
-        for seed in seeds
-    ]
-
-
-SLAB_REFERENCE = (STUDY.slab_study.get("reference_2d") or {}).get("dataset", [])
-
-
-def sensitivity_runs():
-    """Trajectory files of the sensitivity study: every point, scene and seed."""
-    section = STUDY.sensitivity
-    return [
-        res(f"{point}/runs/{scene}/seed{seed}.nc")
-        for point in section.get("points", {})
-        for scene in section.get("scenes", [])
-        for seed in section.get("seeds", [])
-    ]
+PUBLICATIONS = publications()
 
 
 def lammps_resources(rule_name):
@@ -228,19 +181,6 @@ def lammps_resources(rule_name):
     estimated per model (and scene), growing with each retry's ``attempt``."""
 
     def size(wildcards, attempt):
-        if rule_name == "stability_run":
-            from intruders.stability_sweep import parse_point, sweep_model
-
-            e, k = parse_point(wildcards.point)
-            model = sweep_model(STUDY.models[wildcards.base], e, k, float(SWEEP["t_max_s"]))
-            return SIZING.resources(
-                rule_name,
-                wildcards.base,
-                SWEEP["scene"],
-                attempt,
-                model=model,
-                point=wildcards.point,
-            )
         return SIZING.resources(rule_name, wildcards.model, wildcards.get("scene"), attempt)
 
     def resource(key):

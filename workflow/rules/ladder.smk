@@ -4,7 +4,7 @@
 
 rule aggregate_ladder:
     input:
-        runs=lambda wc: ladder_runs(wc.model),
+        runs=lambda wc: study_runs("ladder", wc.model),
         benchmarks=lambda wc: ladder_benchmarks(wc.model),
     output:
         res("ladder/{model}/dataset.nc"),
@@ -18,7 +18,7 @@ rule aggregate_ladder:
 
 rule speed_accuracy:
     input:
-        datasets=lambda wc: [ladder_dataset(m) for m in STUDY.ladder_models],
+        datasets=lambda wc: [ladder_dataset(m) for m in LADDER.rungs],
     output:
         table=res("ladder/speed_accuracy.nc"),
         png=report(res("ladder/speed_accuracy.png"), category="ladder"),
@@ -29,11 +29,11 @@ rule speed_accuracy:
     conda:
         "../../envs/analysis.yaml"
     params:
-        models=list(STUDY.ladder_models),
-        reference=LADDER.get("reference"),
-        scenes=LADDER.get("scenes"),
-        tolerance=config.get("ladder", {}).get("default_tolerance", 0.1),
-        descriptions={m: describe(STUDY.models[m]) for m in STUDY.ladder_models},
+        models=list(LADDER.rungs) if LADDER else [],
+        reference=LADDER.reference if LADDER else None,
+        scenes=list(LADDER.scenes) if LADDER else None,
+        tolerance=LADDER.default_tolerance if LADDER else None,
+        descriptions={m: describe(STUDY.models[m]) for m in LADDER.rungs} if LADDER else {},
     script:
         "../scripts/speed_accuracy.py"
 
@@ -42,7 +42,7 @@ rule figure_reference_comparison:
     """Supplement: a rung's Δx(t), Δz(t) against the reference's, with the nRMSE."""
     input:
         model=lambda wc: ladder_dataset(wc.model),
-        reference=lambda wc: ladder_dataset(LADDER["reference"]),
+        reference=lambda wc: ladder_dataset(LADDER.reference),
         table=res("ladder/speed_accuracy.nc"),
     output:
         png=report(res("ladder/compare_{model}.png"), category="ladder"),
@@ -58,4 +58,4 @@ rule figure_reference_comparison:
 rule ladder:
     input:
         res("ladder/speed_accuracy.png") if LADDER else [],
-        [f"{RESULTS}/ladder/compare_{m}.png" for m in LADDER.get("models", [])],
+        [f"{RESULTS}/ladder/compare_{m}.png" for m in LADDER.models] if LADDER else [],

@@ -1,120 +1,34 @@
 # Publishing: copy small products the charts need into studies/ (committed).  Each netCDF gains
 # the revision and the config hash that produced it; figures and tables are copied beside it.
-# `snakemake publish` runs all three; each part also runs alone, from its own results.
+# `snakemake publish` runs every study's part and the default study's; each part also runs alone,
+# from its own results (`snakemake publish_ladder`, ...).
 # The destinations are in the source tree and deliberately not outputs (Snakemake would delete
 # committed files before a run); they are Paths, not path strings, for that reason.
 
 
-rule publish_ladder:
-    input:
-        # the reference's dataset: its committed copy where there is one (never re-run it here)
-        netcdf=[
-            ladder_dataset(LADDER.get("reference", "none")),
-            res("ladder/speed_accuracy.nc"),
-        ],
-        files=expand(res("ladder/speed_accuracy.{ext}"), ext=["png", "pdf", "md"])
-        + [f"{RESULTS}/ladder/compare_{m}.png" for m in LADDER.get("models", [])],
-    output:
-        res("published/ladder.txt"),
-    log:
-        res("logs/publish/ladder.log"),
-    conda:
-        "../../envs/analysis.yaml"
-    params:
-        config_hash=PUBLISH_HASH,
-        target=Path("studies", "ladder"),
-        rename={
-            ladder_dataset(
-                LADDER.get("reference", "none")
-            ): f"{LADDER.get('reference', 'none')}_dataset.nc"
-        },
-    script:
-        "../scripts/publish.py"
+# One rule per configured study, `publish_<name>` (e.g. `snakemake publish_ladder`), all of the
+# same pattern: what each copies is what its section in intruders.studies publishes.
+for part, publication in PUBLICATIONS.items():
 
-
-rule publish_stability:
-    input:
-        netcdf=expand(
-            res("stability/{base}/stability.nc"), base=[SWEEP["base_model"]] if SWEEP else []
-        ),
-        files=expand(
-            res("stability/{base}/{name}"),
-            base=[SWEEP["base_model"]] if SWEEP else [],
-            name=["stability_map.png", "stability_map.pdf", "stability.md"],
-        ),
-    output:
-        res("published/stability.txt"),
-    log:
-        res("logs/publish/stability.log"),
-    conda:
-        "../../envs/analysis.yaml"
-    params:
-        config_hash=PUBLISH_HASH,
-        target=Path("studies", "stability"),
-        rename={},
-    script:
-        "../scripts/publish.py"
-
-
-rule publish_sensitivity:
-    input:
-        netcdf=expand(res("sensitivity/{base}/sensitivity.nc"), base=SENSITIVITY_BASE),
-        files=expand(
-            res("sensitivity/{base}/{name}"),
-            base=SENSITIVITY_BASE,
-            name=["sensitivity.png", "sensitivity.pdf", "sensitivity.md"],
-        ),
-    output:
-        res("published/sensitivity.txt"),
-    log:
-        res("logs/publish/sensitivity.log"),
-    conda:
-        "../../envs/analysis.yaml"
-    params:
-        config_hash=PUBLISH_HASH,
-        target=Path("studies", "sensitivity"),
-        rename={},
-    script:
-        "../scripts/publish.py"
-
-
-rule publish_calibration:
-    input:
-        netcdf=[res("calibration/calibration.nc")],
-        files=expand(
-            res("calibration/{name}"),
-            name=["calibration.png", "calibration.pdf", "calibration.md"],
-        ),
-    output:
-        res("published/calibration.txt"),
-    log:
-        res("logs/publish/calibration.log"),
-    conda:
-        "../../envs/analysis.yaml"
-    params:
-        config_hash=PUBLISH_HASH,
-        target=Path("studies", "calibration"),
-        rename={},
-    script:
-        "../scripts/publish.py"
-
-
-rule publish_slab:
-    input:
-        netcdf=[res("slab/slab.nc")],
-        files=expand(res("slab/{name}"), name=["slab.png", "slab.pdf", "slab.md"]),
-    output:
-        res("published/slab.txt"),
-    log:
-        res("logs/publish/slab.log"),
-    conda:
-        "../../envs/analysis.yaml"
-    params:
-        config_hash=PUBLISH_HASH,
-        target=Path("studies", "slab"),
-        rename={},
-    script:
-        "../scripts/publish.py"
+    rule:
+        name:
+            f"publish_{part}"
+        input:
+            netcdf=list(publication.netcdf),
+            files=list(publication.files),
+        output:
+            res(f"published/{part}.txt"),
+        log:
+            res(f"logs/publish/{part}.log"),
+        localrule: True
+        conda:
+            "../../envs/analysis.yaml"
+        params:
+            config_hash=PUBLISH_HASH,
+            target=Path("studies", part),
+            rename=dict(publication.rename),
+        script:
+            "../scripts/publish.py"
 
 
 rule publish_study:
@@ -142,10 +56,4 @@ rule publish_study:
 
 rule publish:
     input:
-        expand(
-            res("published/{part}.txt"),
-            part=["ladder", "stability", "study"]
-            + (["sensitivity"] if SENSITIVITY_BASE else [])
-            + (["calibration"] if STUDY.calibration else [])
-            + (["slab"] if STUDY.slab_study else []),
-        ),
+        expand(res("published/{part}.txt"), part=[*PUBLICATIONS, "study"]),

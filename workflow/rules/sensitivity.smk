@@ -5,7 +5,7 @@
 
 rule sensitivity_table:
     input:
-        runs=sensitivity_runs(),
+        runs=study_runs("sensitivity"),
     output:
         data=res("sensitivity/{base}/sensitivity.nc"),
         png=report(res("sensitivity/{base}/sensitivity.png"), category="sensitivity"),
@@ -21,8 +21,9 @@ rule sensitivity_table:
 
 rule sensitivity:
     input:
-        beds_for(STUDY.sensitivity_models),
-        expand(
-            res("sensitivity/{base}/sensitivity.png"),
-            base=SENSITIVITY_BASE,
-        ),
+        beds_for(list(STUDY.study_runs("sensitivity"))),
+        [
+            res(f"sensitivity/{section.base_model}/sensitivity.png")
+            for section in [STUDY.section("sensitivity")]
+            if section
+        ],

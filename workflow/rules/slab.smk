@@ -5,8 +5,10 @@
 
 rule slab_table:
     input:
-        runs=slab_runs(),
-        reference=SLAB_REFERENCE,
+        runs=study_runs("slab_study"),
+        reference=(
+            STUDY.section("slab_study").reference_dataset if STUDY.section("slab_study") else []
+        ),
     output:
         data=res("slab/slab.nc"),
         png=report(res("slab/slab.png"), category="slab"),

@@ -4,5 +4,4 @@ from intruders.config import load_study
 from intruders.stability_sweep import map_products
 
 study = load_study(snakemake.config, check_engine=False)  # noqa: F821
-map_products(snakemake.input, snakemake.config["stability"], study,  # noqa: F821
-             snakemake.output)  # noqa: F821
+map_products(snakemake.input, study.section("stability"), study, snakemake.output)  # noqa: F821

@@ -1,0 +1,76 @@
+"""The model ladder's section: rungs released on the ladder scenes, measured against a reference
+(the computation: :mod:`intruders.ladder`; the rules: ``workflow/rules/ladder.smk``)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+from intruders.models import Model
+from intruders.studies.base import Context, Publication, Runs
+
+#: where ``model: auto`` scenes read the ladder's table when the section names none
+DEFAULT_TABLE = "studies/ladder/speed_accuracy.nc"
+
+
+@dataclass(frozen=True)
+class LadderSection:
+    """``ladder``: the reference and the rungs, each releasing every scene at every seed."""
+
+    key: ClassVar[str] = "ladder"
+    reference: str
+    models: tuple[str, ...]
+    scenes: tuple[str, ...]
+    seeds: tuple[int, ...]
+    #: nRMSE a cheaper rung may err by, where a scene asks for none
+    default_tolerance: float = 0.1
+    table: str = DEFAULT_TABLE
+    #: committed aggregated datasets that stand in for a model's runs (the reference's included),
+    #: used by the rules only while they belong to the current model (:mod:`intruders.committed`)
+    committed: Mapping[str, str] = field(default_factory=dict)
+
+    @classmethod
+    def parse(cls, section: Mapping[str, Any], context: Context) -> LadderSection:
+        reference = section.get("reference")
+        models = list(section.get("models", []))
+        scenes = list(section.get("scenes", []))
+        for key, names, pool in (("reference", [reference], context.models),
+                                 ("models", models, context.models),
+                                 ("scenes", scenes, context.scenes)):
+            for item in names:
+                if item not in pool:
+                    raise context.error(f"ladder.{key}", item, f"names nothing in {key}")
+        for scene in scenes:
+            for name in (reference, *models):
+                context.check_scene(scene, context.models[name])
+        committed = dict(section.get("committed_datasets") or {})
+        if section.get("reference_dataset"):
+            committed[reference] = section["reference_dataset"]
+        return cls(reference, tuple(models), tuple(scenes),
+                   context.seeds_of("ladder.seeds", section.get("seeds")),
+                   float(section.get("default_tolerance", 0.1)),
+                   str(section.get("table", DEFAULT_TABLE)), committed)
+
+    @property
+    def rungs(self) -> tuple[str, ...]:
+        """The reference first, then the rungs: every model the ladder measures."""
+        return (self.reference, *self.models)
+
+    def derived_models(self) -> Mapping[str, Model]:
+        return {}
+
+    def runs(self) -> Runs:
+        return {model: [(scene, seed) for scene in self.scenes for seed in self.seeds]
+                for model in self.rungs}
+
+    def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
+        """The reference's dataset (its committed copy where it stands in), the table, the chart
+        and each rung's comparison figure."""
+        reference = dataset_of(self.reference)
+        return Publication(
+            "ladder",
+            (reference, f"{results}/ladder/speed_accuracy.nc"),
+            (*(f"{results}/ladder/speed_accuracy.{ext}" for ext in ("png", "pdf", "md")),
+             *(f"{results}/ladder/compare_{m}.png" for m in self.models)),
+            {reference: f"{self.reference}_dataset.nc"})

@@ -1,0 +1,50 @@
+"""The slab study's section: 3D slab rungs beside the committed 2D reference and the paper (the
+computation: :mod:`intruders.slab_study`; the rules: ``workflow/rules/slab.smk``)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+from intruders.models import Model
+from intruders.safety import path_problem
+from intruders.studies.base import Context, Publication, Runs
+
+
+@dataclass(frozen=True)
+class SlabSection:
+    """``slab_study``: each rung's own seeds, the scenes, the committed 2D reference dataset."""
+
+    key: ClassVar[str] = "slab_study"
+    models: Mapping[str, tuple[int, ...]]
+    scenes: tuple[str, ...]
+    reference_model: str
+    reference_dataset: str
+
+    @classmethod
+    def parse(cls, section: Mapping[str, Any], context: Context) -> SlabSection:
+        scenes = context.scene_names("slab_study.scenes", list(section.get("scenes", [])))
+        chosen: dict[str, tuple[int, ...]] = {}
+        for name, seeds in section.get("models", {}).items():
+            model = context.model("slab_study.models", name)
+            chosen[name] = context.seeds_of(f"slab_study.models.{name}", seeds)
+            for scene in scenes:
+                context.check_scene(scene, model)
+        reference = dict(section.get("reference_2d") or {})
+        context.model("slab_study.reference_2d.model", reference.get("model"))
+        why = path_problem(reference.get("dataset"))
+        if why:
+            raise context.error("slab_study.reference_2d.dataset", reference.get("dataset"), why)
+        return cls(chosen, scenes, reference["model"], reference["dataset"])
+
+    def derived_models(self) -> Mapping[str, Model]:
+        return {}
+
+    def runs(self) -> Runs:
+        return {model: [(scene, seed) for scene in self.scenes for seed in seeds]
+                for model, seeds in self.models.items()}
+
+    def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
+        return Publication("slab", (f"{results}/slab/slab.nc",),
+                           tuple(f"{results}/slab/slab.{ext}" for ext in ("png", "pdf", "md")))
