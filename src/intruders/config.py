@@ -14,10 +14,15 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from intruders.engine import installed_styles
+from intruders.files import load_dataset
+from intruders.ladder import select_model
+from intruders.lammps_input import required_styles
 from intruders.models import (
     BED_METHODS,
     NORMAL_MODELS,
     Model,
+    deep_merge,
     model_from_dict,
     resolve_model_dict,
 )
@@ -147,8 +152,6 @@ def merge_model_files(config: dict[str, Any], root: str | Path = REPO_ROOT) -> d
     (``models``, e.g. from ``--config``) are merged over the catalogue's, key by key.  A model
     named in two files, or a file that is not a mapping, stops with the file's name.
     """
-    from intruders.models import deep_merge  # noqa: PLC0415  (models imports nothing of this)
-
     files = config.get("model_files") or []
     if not isinstance(files, list):
         raise ConfigError("model_files", files, "must be a list of paths")
@@ -270,8 +273,6 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
         where, value = step_set_by or ("time_step_s", model.time_step_s)
         raise ConfigError(f"{key}.{where}", value, str(refused).partition(": ")[2]) from None
     if installed is not None:
-        from intruders.lammps_input import required_styles  # noqa: PLC0415
-
         for category, style in required_styles(model):
             if style not in installed.get(category, frozenset()):
                 culprit = "engine.suffix" if model.engine.suffix else "dimension"
@@ -418,8 +419,6 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
     models: dict[str, Model] = {}
     installed = None
     if check_engine:
-        from intruders.engine import installed_styles  # noqa: PLC0415
-
         installed = installed_styles()
     for name in raw_models:
         try:
@@ -573,9 +572,6 @@ def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_sc
             if not table_path.exists():
                 raise ConfigError(f"scenes.{entry}.model", "auto",
                                   f"needs the ladder's table {table_path}: run `snakemake ladder`")
-            from intruders.files import load_dataset  # noqa: PLC0415
-            from intruders.ladder import select_model  # noqa: PLC0415
-
             pick, why = select_model(load_dataset(table_path), float(tolerance), scene)
             if pick is None:
                 raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
