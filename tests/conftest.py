@@ -52,14 +52,14 @@ TINY = "configs/smoke.yaml"
 
 @pytest.fixture(scope="session")
 def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
-    """The smoke study run once by real Snakemake (and the sinker, the smoke sensitivity study
-    and calibration): (results/tiny, config).
+    """The smoke study run once by real Snakemake (and the sinker, the smoke sensitivity study,
+    calibration and stability sweep): (results/tiny, config).
     Session-wide, because the determinism and resume tests compare against it."""
     out = tmp_path_factory.mktemp("tiny")
     result = subprocess.run(
         snakemake_cmd + ["--cores", "2", "--configfile", TINY, "--config", f"results_dir={out}",
                          "--", "all", f"{out}/tiny/runs/sinker/seed1.nc", "sensitivity",
-                         "calibration"],
+                         "calibration", "stability"],
         cwd=root, capture_output=True, text=True, env=clean_env, timeout=900)
     assert result.returncode == 0, result.stderr[-4000:]
     config = yaml.safe_load((root / TINY).read_text())

@@ -190,6 +190,23 @@ def test_sensitivity_point_changes_one_knob_and_is_tabled(tiny_results):
         out.parent / "sensitivity/tiny/sensitivity.md").read_text()
 
 
+def test_stability_points_run_through_the_release_rule_and_are_mapped(tiny_results):
+    """The sweep's points are ordinary models: their runs lie where every release's does, the
+    one past the bound records its verdict and fails, and the map classifies both."""
+    out, _ = tiny_results
+    fine = xr.open_dataset(out.parent / "tiny__E5e07_k20/runs/twins/seed1.nc")
+    coarse = xr.open_dataset(out.parent / "tiny__E5e07_k1/runs/twins/seed1.nc")
+    assert fine.attrs["status"] == "ok" and fine.attrs["step_verdict"] != "refused"
+    assert coarse.attrs["step_verdict"] == "refused"
+    assert coarse.attrs["status"] in ("unstable", "lost_atoms", "overlap")
+    ds = xr.open_dataset(out.parent / "stability/tiny/stability.nc")
+    assert list(ds.steps_per_contact.values) == [20.0, 1.0]
+    assert [str(s) for s in ds.status.sel(youngs_modulus=5e7, seed=1).values] == [
+        "ok", coarse.attrs["status"]]
+    assert ds.attrs["base_model"] == "tiny"
+    assert "k=20: ok; k=1: " in (out.parent / "stability/tiny/stability.md").read_text()
+
+
 def test_calibration_tables_the_candidates_runs(tiny_results):
     out, _ = tiny_results
     ds = xr.open_dataset(out.parent / "calibration/calibration.nc")
