@@ -113,9 +113,10 @@ def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
     assert (tmp_path / "compare.pdf").exists()
 
 
-def test_the_default_model_is_the_one_the_data_picks(default_config, root):
-    """The committed ladder table, read at the default tolerance, picks the default study's model
-    against the configured reference (re-publish the ladder after changing either)."""
+def test_the_committed_ladder_cannot_decide_the_default_yet(default_config, root):
+    """The committed ladder table (two seeds, no error intervals) decides nothing by the interval
+    rule, and says so; the default study's model is its point-estimate pick, kept provisionally
+    until the ladder is re-run with intervals (re-publish the ladder after changing either)."""
     ladder = default_config["ladder"]
     path = root / ladder.get("table", "studies/ladder/speed_accuracy.nc")
     with xr.open_dataset(path) as table:
@@ -123,7 +124,21 @@ def test_the_default_model_is_the_one_the_data_picks(default_config, root):
     assert table.attrs["reference"] == ladder["reference"]
     assert set(table.model.values) == {ladder["reference"], *ladder["models"]}
     pick, why = select_model(table, ladder["default_tolerance"])
-    assert default_config["study"]["models"] == [pick], why
+    if "error_high" in table:  # a re-run ladder decides by its intervals
+        assert default_config["study"]["models"] == [pick], why
+        return
+    assert pick is None and why.startswith("inconclusive"), why
+    by_cost = sorted(table.model.values, key=lambda m: float(table.cpu_s_per_run.sel(model=m)))
+    point = [str(m) for m in by_cost if float(table.error.sel(model=m)) <= ladder[
+        "default_tolerance"]]
+    assert default_config["study"]["models"] == point[:1]
+
+
+def test_a_point_within_the_tolerance_but_not_its_interval_is_inconclusive(table):
+    assert select_model(table, 0.1)[0] == "good"
+    table["error_high"] = table.error_high.where(table.model != "good", 0.5)
+    pick, why = select_model(table, 0.1)
+    assert pick is None and why.startswith("inconclusive") and "good" in why
 
 
 def test_products_name_each_rung_physics(tmp_path):

@@ -152,11 +152,15 @@ def pareto_front(cost: np.ndarray, error: np.ndarray) -> list[int]:
 
 def select_model(table: xr.Dataset, tolerance: float,
                  scene: str | None = None) -> tuple[str | None, str]:
-    """The cheapest model whose measured error is within ``tolerance``, and why.
+    """The cheapest model whose error is within ``tolerance`` by its interval, and why.
 
-    With a scene of the ladder, its own worst nRMSE on dx and dz counts; otherwise the worst over
-    all ladder scenes.  Models with failed runs never qualify.  Returns (None, reason) when no
-    model qualifies.
+    Decided by the interval, not the point (set before any data): a model qualifies when the
+    upper bound of its 90 % bootstrap interval of the worst nRMSE (``error_high``) is within
+    the tolerance; where the point is within it but the interval reaches past it, the data
+    cannot decide, and if no model qualifies the answer is (None, "inconclusive: ...").  A table
+    without intervals (older ones) can decide nothing: (None, "inconclusive").  With a scene of
+    the ladder, that scene's own worst nRMSE on dx and dz is the point; the interval is the
+    model's overall one (no narrower per scene).  Models with failed runs never qualify.
     """
     if scene is not None and scene in table.scene.values:
         errors = table.nrmse.sel(scene=scene, quantity=["dx", "dz"]).max("quantity")
@@ -164,20 +168,33 @@ def select_model(table: xr.Dataset, tolerance: float,
     else:
         errors = table.error
         basis = "its worst nRMSE on dx and dz over the ladder scenes"
+    if "error_high" not in table:
+        return None, (f"inconclusive: the table holds no interval of {basis}, and a point "
+                      "estimate against the tolerance decides nothing (re-run the ladder)")
     ranked = sorted(table.model.values, key=lambda m: float(table.cpu_s_per_run.sel(model=m)))
     reference = table.attrs.get("reference")
+    undecided = []
     for name in ranked:
         err = float(errors.sel(model=name))
+        high = max(err, float(table.error_high.sel(model=name)))
         if "ok_fraction" in table and float(table.ok_fraction.sel(model=name)) < 1.0:
             continue  # a model some of whose runs failed does not qualify, whatever its error
-        if err <= tolerance:
-            cost = float(table.cpu_s_per_run.sel(model=name))
-            if str(name) == reference:
-                return str(name), (f"no model cheaper than the reference qualifies ({basis} "
-                                   f"above {tolerance:g} for all); the reference itself "
-                                   f"({cost:.0f} CPU s per run)")
+        cost = float(table.cpu_s_per_run.sel(model=name))
+        if str(name) == reference:
+            if undecided:
+                break  # a cheaper rung might do: the data cannot say
+            return str(name), (f"no model cheaper than the reference qualifies ({basis}: its "
+                               f"interval's upper bound above {tolerance:g} for all); the "
+                               f"reference itself ({cost:.0f} CPU s per run)")
+        if high <= tolerance:
             return str(name), (f"cheapest model ({cost:.0f} CPU s per run) with {basis} = "
-                               f"{err:.3f} <= tolerance {tolerance:g}")
+                               f"{err:.3f}, 90 % upper bound {high:.3f} <= tolerance "
+                               f"{tolerance:g}")
+        if err <= tolerance:
+            undecided.append(f"{name} ({err:.3f}, upper bound {high:.3f})")
+    if undecided:
+        return None, (f"inconclusive: within {tolerance:g} by the point but not by the interval: "
+                      + ", ".join(undecided) + "; more seeds decide")
     best = str(table.model.values[int(np.nanargmin(errors.values))])
     return None, (f"no model has {basis} within {tolerance:g}; the most accurate is {best} "
                   f"({float(errors.sel(model=best)):.3f})")
