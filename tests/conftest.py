@@ -64,3 +64,15 @@ def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
     assert result.returncode == 0, result.stderr[-4000:]
     config = yaml.safe_load((root / TINY).read_text())
     return out / "tiny", config
+
+
+#: fixtures that run real Snakemake and LAMMPS end to end: a test using one is ``slow``
+SLOW_FIXTURES = {"tiny_results", "slurm_run", "snakemake_cmd"}
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Mark the end-to-end tests ``slow``, so ``pytest -m "not slow"`` is a quick loop; the
+    README's plain ``pytest`` still runs everything."""
+    for item in items:
+        if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.slow)

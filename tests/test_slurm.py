@@ -14,12 +14,11 @@ import re
 import subprocess
 import time
 
+import local_slurm
 import numpy as np
 import pytest
 import xarray as xr
 import yaml
-
-from intruders import local_slurm
 
 TINY = "configs/smoke.yaml"
 EXTRA = {

@@ -9,8 +9,8 @@ a job step did not find it.  Only what was started here is stopped, by the PID i
 
 Usable from a test (``with LocalSlurm(workdir) as cluster: ...``) or by hand::
 
-    python -m intruders.local_slurm up /tmp/slurm     # install if needed, start; prints sinfo
-    python -m intruders.local_slurm down /tmp/slurm   # stop what `up` started
+    python tests/local_slurm.py up /tmp/slurm     # install if needed, start; prints sinfo
+    python tests/local_slurm.py down /tmp/slurm   # stop what `up` started
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ from pathlib import Path
 
 PACKAGES = ("slurmctld", "slurmd", "slurm-client", "munge")
 SLURM_CONF = Path("/etc/slurm/slurm.conf")
-MARK = "# written by intruders.local_slurm"
+MARK = "# written by tests/local_slurm.py"
 MUNGE_DIRS = (Path("/run/munge"), Path("/var/log/munge"), Path("/var/lib/munge"))
 MUNGE_PID = Path("/run/munge/munged.pid")
 PARTITION = "debug"
@@ -49,7 +49,7 @@ def unavailable_reason() -> str | None:
     if not installed and not shutil.which("apt-get"):
         return "SLURM is not installed and there is no apt-get to install it"
     if SLURM_CONF.exists() and MARK not in SLURM_CONF.read_text(errors="replace"):
-        return f"{SLURM_CONF} exists and was not written by intruders.local_slurm: not touching it"
+        return f"{SLURM_CONF} exists and was not written by tests/local_slurm.py: not touching it"
     with socket.socket() as probe:
         if probe.connect_ex(("127.0.0.1", CTLD_PORT)) == 0:
             return f"something (a slurmctld?) already listens on port {CTLD_PORT} here"
@@ -79,7 +79,7 @@ def memory_mb() -> int:
 
 def slurm_conf(workdir: Path, node: str, cpus: int, memory: int) -> str:
     """A minimal slurm.conf: one node on 127.0.0.1, one default partition, no accounting."""
-    return f"""{MARK} ({workdir}); removed by `python -m intruders.local_slurm down`
+    return f"""{MARK} ({workdir}); removed by `python tests/local_slurm.py down`
 ClusterName=intruders
 SlurmctldHost={node}(127.0.0.1)
 SlurmUser=root
