@@ -207,7 +207,8 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
                 xs.append(x0 * CM + offset)
                 means.append(est.mean * CM)
                 errs.append((est.mean - est.low) * CM if est.has_interval else 0.0)
-        seeds = int(np.isfinite(ds.value.sel(model=model, quantity="single_x0_0cm_dx")).sum())
+        seeds = int(np.isfinite(ds.value.sel(model=model, quantity=[
+            f"{scene}_dx" for scene in SINGLE_X0_M])).any("quantity").sum())
         style = dict(fmt=next(markers) + "-", capsize=3, label=f"{model} ({seeds} seeds)")
         if model == ref:
             style.update(mfc="none", label=f"{model} at its 0.5 s cap (2D)")
@@ -229,7 +230,9 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
     left.set_title("Single intruders: the wall's reach", fontsize=10)
     right.set_title("Cooperation: the twins' ratio (90 % intervals)", fontsize=10)
     left.legend(fontsize=8)
-    fig.tight_layout()
+    sources = "; ".join(f"x0 = {x0 * CM:g} cm: {stated.where}" for x0, stated in paper)
+    fig.text(0.01, 0.005, "Paper: " + sources, fontsize=5.5, wrap=True, va="bottom")
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(path_png, dpi=150)
     fig.savefig(Path(path_png).with_suffix(".pdf"))
     plt.close(fig)
