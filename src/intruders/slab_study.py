@@ -82,6 +82,8 @@ def seed_table(ds: xr.Dataset, final_only: bool = True) -> dict[str, np.ndarray]
         for k in range(ds.sizes["seed"]):
             settle[k] = settle_time_of(ds.time.values, series.isel(seed=k).values)
     table["twins_settle_time"] = settle
+    # the paper: NearTwin ends deeper than FarTwin (paired per seed: below zero)
+    table["NearTwin_minus_FarTwin_dz"] = table["NearTwin_dz"] - table["FarTwin_dz"]
     return table
 
 
@@ -96,7 +98,8 @@ def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, x
                   ) -> xr.Dataset:
     """(model, quantity, seed) of every slab model's finals and the 2D reference's values at its
     cap, with the paper's numbers; per-seed values kept so anyone can recompute."""
-    names = [q[0] for q in QUANTITIES] + ["twin_single_dx_ratio", "twins_settle_time"]
+    names = [q[0] for q in QUANTITIES] + ["twin_single_dx_ratio", "twins_settle_time",
+                                          "NearTwin_minus_FarTwin_dz"]
     ref_name, ref_ds = reference_2d
     tables = {m: seed_table(ds) for m, ds in datasets.items()}
     tables[ref_name] = seed_table(ref_ds, final_only=False)
@@ -160,8 +163,9 @@ def summary_markdown(ds: xr.Dataset) -> str:
              "| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
     for name in [str(q) for q in ds.quantity.values]:
         paper: Stated | None = BY_NAME.get(PAPER_OF.get(name, ""))
+        stated = {"NearTwin_minus_FarTwin_dz": "NearTwin ends deeper (< 0; main text)"}
         row = [name.replace("_", " "), paper.text() if paper else
-               ("clockwise (> 0)" if name in CLOCKWISE else "")]
+               ("clockwise (> 0)" if name in CLOCKWISE else stated.get(name, ""))]
         for model in [ref, *slab]:  # the header's order
             values = ds.value.sel(model=model, quantity=name).values
             est = (paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
