@@ -28,7 +28,10 @@ def trailing_motion_m(time_s: np.ndarray, x_m: np.ndarray, z_m: np.ndarray,
     x, z, theta = (np.asarray(a, dtype=float)[window] for a in (x_m, z_m, theta_rad))
     centre = np.hypot(x - x[-1], z - z[-1])
     rim = np.abs(theta - theta[-1]) * np.asarray(radius_m, dtype=float)
-    return float(np.nanmax(np.maximum(centre, rim)))
+    motion = np.maximum(centre, rim)
+    if not np.isfinite(motion).any():  # a failed run's padding: nothing to judge
+        return float("nan")
+    return float(np.nanmax(motion))
 
 
 def at_rest(motion_m: float, displacement_m: float) -> bool:
