@@ -77,8 +77,10 @@ calibration:
   chosen: 2d_ref_roll2_mu0p8
 
 # `snakemake --cores 2 slab`: 3D slab rungs beside the committed 2D reference and the paper
+# (published: the twins and Single(4 cm), the headline ratio; single_x0_0cm and
+# single_x0_11.25cm, for the x0 decay, join once their 6 seeds have run)
 slab_study:
-  scenes: [single_x0_0cm, single_x0_4cm, single_x0_11.25cm, twins]
+  scenes: [twins, single_x0_4cm]
   models: {slab_coarse: 6}
   reference_2d: {model: 2d_ref_roll2_mu0p8,
                  dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc}
