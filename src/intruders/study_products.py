@@ -11,6 +11,7 @@ from typing import Any
 import xarray as xr
 
 from intruders import calibration, sensitivity, slab_study
+from intruders.aggregate import aggregate_runs
 from intruders.files import load_dataset, write_text
 from intruders.models import describe
 from intruders.studies.calibration import CalibrationSection
@@ -73,8 +74,6 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     model's runs are aggregated (:func:`intruders.aggregate.aggregate_runs`); the 2D reference
     is its committed aggregated dataset.
     """
-    from intruders.aggregate import aggregate_runs  # noqa: PLC0415  (only this study needs it)
-
     section: SlabSection = study.section("slab_study")
     runs: dict[str, list[str]] = {m: [] for m in section.models}
     for path in run_paths:

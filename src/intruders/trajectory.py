@@ -15,6 +15,7 @@ import xarray as xr
 
 from intruders import rest
 from intruders.files import write_netcdf
+from intruders.models import Release
 
 VARIABLES: dict[str, tuple[str, str]] = {
     "x_m": ("m", "horizontal position of the intruder centre, from the near wall"),
@@ -72,8 +73,6 @@ def ended_at_rest(time_s: np.ndarray, x_m: np.ndarray, z_m: np.ndarray, theta_ra
                   radius_m: np.ndarray) -> bool:
     """The release's rest rule (:mod:`intruders.rest`, the default window and distance) applied
     to a record's end: for runs written before they recorded ``at_rest`` themselves."""
-    from intruders.models import Release  # noqa: PLC0415  (models imports this module's users)
-
     rule = Release()
     motion = rest.trailing_motion_m(time_s, x_m, z_m, theta_rad, radius_m, rule.rest_hold_s)
     return rest.at_rest(motion, rule.rest_displacement_m)
