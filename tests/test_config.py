@@ -110,16 +110,21 @@ def test_extends_merges_parent_values(default_config):
     assert narrow.container.height_m == study.models["2d"].container.height_m
 
 
+def failed_dry_run(root, tmp_path, config: dict, snakemake_cmd, env) -> str:
+    """`snakemake -n` on ``config`` written to a file: it must fail; its output."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(config))
+    result = subprocess.run(
+        snakemake_cmd + ["-n", "--configfile", str(bad), "--config", f"results_dir={tmp_path}"],
+        cwd=root, capture_output=True, text=True, env=env, timeout=300)
+    assert result.returncode != 0
+    return result.stdout + result.stderr
+
+
 def test_bad_config_stops_snakemake_before_any_job(root, tmp_path, default_config, snakemake_cmd,
                                                     clean_env):
     default_config["scenes"]["twins"]["x0_m"] = -0.02
-    bad = tmp_path / "bad.yaml"
-    bad.write_text(yaml.safe_dump(default_config))
-    result = subprocess.run(
-        snakemake_cmd + ["-n", "--configfile", str(bad), "--config", f"results_dir={tmp_path}"],
-        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
-    assert result.returncode != 0
-    output = result.stdout + result.stderr
+    output = failed_dry_run(root, tmp_path, default_config, snakemake_cmd, clean_env)
     assert "scenes.twins.x0_m = -0.02" in output
     assert "Job stats" not in output
 
@@ -183,13 +188,7 @@ def test_container_too_low_for_the_loose_lattice(default_config):
 def test_bad_lattice_key_stops_snakemake_before_any_job(root, tmp_path, default_config,
                                                         snakemake_cmd, clean_env):
     default_config["models"]["slab"]["bed"]["fall_youngs_modulus_Pa"] = -1.0
-    bad = tmp_path / "bad.yaml"
-    bad.write_text(yaml.safe_dump(default_config))
-    result = subprocess.run(
-        snakemake_cmd + ["-n", "--configfile", str(bad), "--config", f"results_dir={tmp_path}"],
-        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
-    assert result.returncode != 0
-    output = result.stdout + result.stderr
+    output = failed_dry_run(root, tmp_path, default_config, snakemake_cmd, clean_env)
     assert "fall_youngs_modulus_Pa" in output and "-1" in output
     assert "Job stats" not in output
 
