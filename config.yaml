@@ -76,11 +76,12 @@ calibration:
     - {model: 2d_ref_roll2_mu0p8}
   chosen: 2d_ref_roll2_mu0p8
 
-# `snakemake --cores 2 slab`: 3D slab rungs beside the committed 2D reference and the paper
-# (published: the twins and Single(4 cm), the headline ratio; single_x0_0cm and
-# single_x0_11.25cm, for the x0 decay, join once their 6 seeds have run)
+# `snakemake --cores 2 slab`: 3D slab rungs beside the committed 2D reference and the paper;
+# rungs on slab_coarse's beds are also compared with it seed by seed
 slab_study:
-  scenes: [twins, single_x0_4cm]
-  models: {slab_coarse: 6}
+  scenes: [twins, single_x0_4cm, single_x0_0cm, single_x0_11.25cm]
+  models: {slab_coarse: 6,
+           slab_coarse_e01: {seeds: 6, scenes: [twins, single_x0_4cm]},
+           slab_coarse_e01_hh: {seeds: 3, scenes: [twins, single_x0_4cm]}}
   reference_2d: {model: 2d_ref_roll2_mu0p8,
                  dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc}

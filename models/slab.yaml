@@ -43,3 +43,19 @@ paper:
             friction: 0.5, wall_friction: 0.5}
   release: {t_max_s: 0.625, sample_interval_s: 1.0e-3, stop_at_rest: false}
   shell: {lattice_spacing_m: 0.001}
+
+slab_coarse_e01:
+  description: >-
+    slab_coarse with the paper's restitution 0.1 as the true head-on one (damping
+    coeff_restitution; tsuji's makes 0.235 of it), on slab_coarse's beds
+  extends: slab_coarse
+  bed_from: slab_coarse
+  contact: {damping: coeff_restitution}
+
+slab_coarse_e01_hh:
+  description: >-
+    slab_coarse_e01 through gran/hertz/history: the same springs, damping proportional to the
+    contact radius (restitution 0.1 at 0.41 m/s), about twice as fast; on slab_coarse's beds
+  extends: slab_coarse_e01
+  bed_from: slab_coarse
+  contact: {pair_style: hertz/history}

@@ -51,3 +51,24 @@ def test_a_slab_run_capped_while_moving_has_no_final():
     slab["run_at_rest"] = slab.run_cell_width_m * 0  # moving at the cap
     table = slab_study.seed_table(slab)
     assert np.all(np.isnan(table["CMTwin_dx"])) and np.all(np.isnan(table["single_x0_0cm_dz"]))
+
+
+def test_rungs_on_the_same_beds_are_compared_per_seed_against_the_first():
+    base = rung(0.01, 0.06)
+    same = rung(0.01, 0.06)
+    same["dx_m"] = same.dx_m + 0.0001  # 0.1 mm in every seed: far inside the seed scatter
+    moved = rung(0.03, 0.06)  # Single(4 cm) three times farther in every seed
+    other_beds = rung(0.01, 0.06)
+    reference = rung(0.05, 0.055)
+    ds = slab_study.study_dataset({"slab_coarse": base, "same": same, "moved": moved,
+                                   "alone": other_beds}, ("2d_ref", reference))
+    ds.attrs.update(same_beds="slab_coarse", moved_beds="slab_coarse", alone_beds="alone")
+    rows = {(rung_, name): (estimate, judged)
+            for rung_, name, estimate, _, judged in slab_study.paired_rows(ds)}
+    assert {r for r, _ in rows} == {"same", "moved"}  # not the rung on its own beds
+    estimate, judged = rows[("same", "single_x0_4cm_dx")]
+    assert estimate.mean == pytest.approx(1e-4) and estimate.n == SEEDS and judged == "agrees"
+    assert rows[("moved", "single_x0_4cm_dx")][1] == "disagrees"
+    assert rows[("moved", "twin_single_dx_ratio")][1] == "disagrees"
+    text = slab_study.summary_markdown(ds)
+    assert "paired per seed" in text and "| moved | single x0 4cm dx |" in text

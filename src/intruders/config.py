@@ -20,7 +20,9 @@ from intruders.ladder import select_model
 from intruders.lammps_input import required_styles
 from intruders.models import (
     BED_METHODS,
+    DAMPING_MODELS,
     NORMAL_MODELS,
+    PAIR_STYLES,
     Model,
     deep_merge,
     model_from_dict,
@@ -250,6 +252,7 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
     if model.contact.normal_model not in NORMAL_MODELS:
         raise ConfigError(f"{key}.contact.normal_model", model.contact.normal_model,
                           f"unknown normal contact model (known: {NORMAL_MODELS})")
+    _check_contact_form(key, model)
     if model.engine.suffix is not None and model.engine.suffix not in ENGINE_SUFFIXES:
         raise ConfigError(f"{key}.engine.suffix", model.engine.suffix,
                           f"must be one of {ENGINE_SUFFIXES} or null")
@@ -580,6 +583,39 @@ def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_sc
                                   f"the ladder picked {pick}, which config.yaml no longer has")
             chosen[scene] = (pick, f"auto at tolerance {tolerance:g}: {why}")
     return chosen
+
+
+def _check_contact_form(key: str, model: Model) -> None:
+    """The damping and pair style exist, and ``hertz/history`` gets only what it can express."""
+    c = model.contact
+    if c.damping not in DAMPING_MODELS:
+        raise ConfigError(f"{key}.contact.damping", c.damping, f"must be one of {DAMPING_MODELS}")
+    if c.pair_style not in PAIR_STYLES:
+        raise ConfigError(f"{key}.contact.pair_style", c.pair_style,
+                          f"must be one of {PAIR_STYLES}")
+    speed = c.damping_match_speed_m_s
+    if speed is not None and (isinstance(speed, bool) or not isinstance(speed, (int, float))
+                              or not 0.0 < speed < math.inf):
+        raise ConfigError(f"{key}.contact.damping_match_speed_m_s", speed,
+                          "must be a positive speed (m/s), or null")
+    if c.pair_style != "hertz/history":
+        return
+    why = "gran/hertz/history cannot express it"
+    if c.damping != "coeff_restitution":
+        raise ConfigError(f"{key}.contact.damping", c.damping,
+                          "must be coeff_restitution with pair_style hertz/history (its damping "
+                          "is matched to the true restitution)")
+    if c.normal_model != "hertz/material":
+        raise ConfigError(f"{key}.contact.normal_model", c.normal_model, f"is not Hertz: {why}")
+    if c.rolling_friction > 0:
+        raise ConfigError(f"{key}.contact.rolling_friction", c.rolling_friction,
+                          f"must be 0 with pair_style hertz/history: {why}")
+    if c.intruder_friction is not None:
+        raise ConfigError(f"{key}.contact.intruder_friction", c.intruder_friction,
+                          f"must be null with pair_style hertz/history: {why}")
+    if not c.restitution < 1.0:
+        raise ConfigError(f"{key}.contact.restitution", c.restitution,
+                          "must be below 1 with pair_style hertz/history")
 
 
 def config_hash(*parts: Any) -> str:

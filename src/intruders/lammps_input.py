@@ -16,6 +16,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from intruders.clumps import cylinder_clump
+from intruders.contact_law import hertz_history
 from intruders.models import GRAVITY_M_S2, Model
 from intruders.safety import ENGINE_SUFFIXES, UnsafeTextError, lammps_path
 
@@ -35,7 +36,7 @@ def required_styles(model: Model) -> list[tuple[str, str]]:
     """Engine styles this model's input uses, as (category, style) pairs."""
     styles = [
         ("atom", "sphere"),
-        ("pair", _styled(model, "granular")),
+        ("pair", _styled(model, _pair_style_name(model))),
         ("fix", "wall/gran"),
         ("fix", "gravity"),
         ("fix", _styled(model, "nve/sphere")),
@@ -46,6 +47,10 @@ def required_styles(model: Model) -> list[tuple[str, str]]:
     else:
         styles.append(("fix", "rigid"))  # every 3D intruder is a rigid clump
     return styles
+
+
+def _pair_style_name(model: Model) -> str:
+    return "granular" if model.contact.pair_style == "granular" else "gran/hertz/history"
 
 
 def _rolling_args(model: Model) -> str:
@@ -59,16 +64,34 @@ def _rolling_args(model: Model) -> str:
 def contact_args(model: Model, friction: float | None = None) -> str:
     """Arguments of the granular contact law shared by pair_coeff and fix wall/gran.
 
-    ``hertz/material E e nu`` with ``damping tsuji`` (e is then the restitution coefficient),
-    ``tangential mindlin NULL 1.0 mu``: Mindlin stiffness from E and nu, tangential damping equal
-    to the normal one, Coulomb friction mu; optionally ``rolling sds`` resistance.
+    ``hertz/material E e nu`` with ``damping tsuji`` or ``coeff_restitution`` (what each makes
+    of e: :mod:`intruders.contact_law`), ``tangential mindlin NULL 1.0 mu``: Mindlin stiffness
+    from E and nu, tangential damping equal to the normal one, Coulomb friction mu; optionally
+    ``rolling sds`` resistance.  For ``hertz/history`` the same springs as Kn Kt gamma_n gamma_t.
     """
     c = model.contact
     mu = c.friction if friction is None else friction
+    if c.pair_style == "hertz/history":
+        return hertz_history(model).args(mu)
     return (
         f"{c.normal_model} {c.youngs_modulus_Pa:.8g} {c.restitution:.8g} {c.poisson_ratio:.8g} "
-        f"tangential mindlin NULL 1.0 {mu:.8g} damping tsuji{_rolling_args(model)}"
+        f"tangential mindlin NULL 1.0 {mu:.8g} damping {c.damping}{_rolling_args(model)}"
     )
+
+
+def pair_commands(model: Model) -> list[str]:
+    """The pair style and its coefficients (grain-intruder friction where the model sets one)."""
+    if model.contact.pair_style == "hertz/history":  # its coefficients are the style's arguments
+        return [f"pair_style {_styled(model, 'gran/hertz/history')} {contact_args(model)}",
+                "pair_coeff * *"]
+    return [f"pair_style {_styled(model, 'granular')}",
+            f"pair_coeff * * {contact_args(model)}", *_intruder_pair_commands(model)]
+
+
+def wall_style(model: Model) -> str:
+    """``fix wall/gran``'s force style and arguments for the model's walls."""
+    style = "granular" if model.contact.pair_style == "granular" else "hertz/history"
+    return f"{style} {_wall_args(model)}"
 
 
 def _intruder_pair_commands(model: Model) -> list[str]:
@@ -168,23 +191,21 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
     """
     c = model.container
     width_m = c.width_m if width_m is None else width_m
-    wall = _wall_args(model)
+    wall = wall_style(model)
     down = "0 -1 0" if model.dimension == 2 else "0 0 -1"
     commands = [
         f"neighbor {model.engine.neighbor_skin_m:.8g} multi",
         "comm_modify mode multi vel yes",
         "neigh_modify delay 0 every 1 check yes",
-        f"pair_style {_styled(model, 'granular')}",
-        f"pair_coeff * * {contact_args(model)}",
-        *_intruder_pair_commands(model),
-        f"fix side_walls all wall/gran granular {wall} xplane 0 {width_m:.8g}",
+        *pair_commands(model),
+        f"fix side_walls all wall/gran {wall} xplane 0 {width_m:.8g}",
     ]
     if model.dimension == 2:
-        commands.append(f"fix floor all wall/gran granular {wall} yplane 0 NULL")
+        commands.append(f"fix floor all wall/gran {wall} yplane 0 NULL")
     else:
         commands.append(
-            f"fix plates all wall/gran granular {wall} yplane 0 {c.thickness_m:.8g}")
-        commands.append(f"fix floor all wall/gran granular {wall} zplane 0 NULL")
+            f"fix plates all wall/gran {wall} yplane 0 {c.thickness_m:.8g}")
+        commands.append(f"fix floor all wall/gran {wall} zplane 0 NULL")
     disc = " disc" if model.dimension == 2 else ""
     commands += [
         f"fix gravity all gravity {GRAVITY_M_S2} vector {down}",

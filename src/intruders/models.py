@@ -16,6 +16,9 @@ Physics choices made here (see also ``docs/physics.md``):
   ratio nu), Mindlin tangential stiffness derived from E and nu with Coulomb friction mu, and
   ``tsuji`` damping parameterised by the coefficient of restitution e.  The paper's Kn and Kt have
   no stated units; we take its material values (E, e, nu, mu) instead, and treat E as a model knob.
+  Measured in LAMMPS 22 Jul 2025: ``damping tsuji`` with e = 0.1 gives a head-on restitution of
+  0.235 (velocity-independent), ``damping coeff_restitution`` gives 0.100; the models built before
+  this was known keep ``tsuji`` (their identities and results), see :mod:`intruders.contact_law`.
 """
 
 from __future__ import annotations
@@ -29,6 +32,14 @@ import numpy as np
 GRAVITY_M_S2 = 9.81
 
 NORMAL_MODELS = ("hertz/material", "dmt", "jkr")
+
+#: ``pair granular`` damping forms offered: Tsuji's with the engine's coefficient (``tsuji``) or
+#: with the coefficient that gives the restitution exactly for Hertz contacts
+DAMPING_MODELS = ("tsuji", "coeff_restitution")
+
+#: LAMMPS pair styles offered: ``granular`` (any law above) or ``hertz/history``
+#: (``gran/hertz/history``, the same springs at about twice the speed; :mod:`intruders.contact_law`)
+PAIR_STYLES = ("granular", "hertz/history")
 
 BED_METHODS = ("pour", "lattice")
 
@@ -58,6 +69,18 @@ class Contact:
     #: friction coefficient of grain-intruder (and intruder-intruder) contacts; None: ``friction``.
     #: The paper's supplement names it as unknown and likely to govern rotation.
     intruder_friction: float | None = None
+    #: normal damping of ``pair granular``: ``tsuji`` (head-on restitution 0.235 for
+    #: ``restitution`` 0.1 in LAMMPS 22 Jul 2025, measured) or ``coeff_restitution`` (exactly
+    #: ``restitution``)
+    damping: str = "tsuji"
+    #: LAMMPS pair style: ``granular`` or ``hertz/history`` (``gran/hertz/history``: the same
+    #: Hertz and Mindlin springs, damping proportional to the contact radius, so restitution
+    #: grows slowly with impact speed; no rolling resistance nor intruder friction; needs
+    #: ``damping: coeff_restitution``, i.e. ``restitution`` is the true one)
+    pair_style: str = "granular"
+    #: impact speed (m/s) at which ``hertz/history`` has restitution ``restitution``; null: the
+    #: speed of a mean grain after falling one mean diameter
+    damping_match_speed_m_s: float | None = None
 
 
 @dataclass(frozen=True)
@@ -388,6 +411,13 @@ LATTICE_KEYS = ("method", "lattice_gap_m", "fall_youngs_modulus_Pa", "fall_frict
 def model_dict(model: Model) -> dict[str, Any]:
     """The model as a dict, less the bed keys its preparation method does not read."""
     data = asdict(model)
+    contact = data["contact"]
+    # contact keys added after models were run: left out at their defaults (identities kept)
+    if contact["damping"] == "tsuji":
+        contact.pop("damping")
+    if contact["pair_style"] == "granular":
+        contact.pop("pair_style")
+        contact.pop("damping_match_speed_m_s")
     if model.bed.method == "pour":
         for key in LATTICE_KEYS:
             data["bed"].pop(key, None)

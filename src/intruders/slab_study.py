@@ -27,6 +27,7 @@ from intruders.statistics import (
     NEGATIVE,
     POSITIVE,
     Estimate,
+    paired_difference,
     paired_ratio,
     seed_estimate,
     verdict,
@@ -181,7 +182,61 @@ def summary_markdown(ds: xr.Dataset) -> str:
         f"{m} {float(ds.cell_width_m.sel(model=m)):g}" for m in models),
         "CPU s of the runs: " + ", ".join(
         f"{m} {float(ds.cpu_s.sel(model=m)):.0f}" for m in models), ""]
-    return "\n".join(lines)
+    lines += paired_markdown(ds)
+    return "\n".join(lines) + ("\n" if lines[-1] else "")
+
+
+#: what a paired comparison of two rungs on shared beds looks at
+PAIRED_QUANTITIES = ("single_x0_4cm_dx", "single_x0_4cm_dz", "CMTwin_dx", "CMTwin_dz",
+                     "NearTwin_dtheta", "FarTwin_dtheta", "twin_single_dx_ratio")
+
+
+def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, Estimate, float, str]]:
+    """Each rung that shares the first rung's beds against it, per quantity: (rung, quantity,
+    the mean per-seed difference rung − first with its interval, the band, the verdict).
+
+    The band is set before any data: ± the first rung's seed std (ddof 1) of that quantity, so a
+    change within it is one the seeds' own scatter hides.  **agrees** (the rung gives the same
+    result) when the whole interval lies inside, **disagrees** (it changes the result) when the
+    whole interval lies outside, else inconclusive (:func:`intruders.statistics.verdict`)."""
+    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
+    slab = [m for m in beds if m != ds.attrs["reference_2d"]]
+    if not slab:
+        return []
+    base = slab[0]
+    rows = []
+    for rung in slab[1:]:
+        if beds[rung] != beds[base]:
+            continue
+        for name in PAIRED_QUANTITIES:
+            mine = ds.value.sel(model=rung, quantity=name).values
+            theirs = ds.value.sel(model=base, quantity=name).values
+            both = np.isfinite(mine) & np.isfinite(theirs)
+            estimate = paired_difference(np.where(both, mine, np.nan),
+                                         np.where(both, theirs, np.nan))
+            band = seed_estimate(theirs[both]).std
+            judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
+                      else verdict(estimate, (0.0, 0.0)))
+            rows.append((rung, name, estimate, band, judged))
+    return rows
+
+
+def paired_markdown(ds: xr.Dataset) -> list[str]:
+    """The paired comparisons as a table (empty when no rung shares the first rung's beds)."""
+    rows = paired_rows(ds)
+    if not rows:
+        return []
+    base = [m for m in (str(x) for x in ds.model.values) if m != ds.attrs["reference_2d"]][0]
+    lines = ["", f"## Rungs on {base}'s beds, paired per seed", "",
+             f"Mean per-seed difference (rung − {base}) ± its std [90 % t interval]; the band, "
+             f"set before the data, is ± {base}'s seed std: inside it the rung gives the same "
+             "result (agrees), wholly outside it the rung changes it (disagrees).", "",
+             "| rung | quantity | difference | band | verdict |", "| --- | --- | --- | --- | --- |"]
+    for rung, name, estimate, band, judged in rows:
+        lines.append(f"| {rung} | {name.replace('_', ' ')} | {_shown(name, estimate)} | "
+                     f"± {_shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
+                     f" | {judged} |")
+    return lines
 
 
 def figure(ds: xr.Dataset, path_png: str | Path) -> None:

@@ -102,13 +102,24 @@ properties:
     properties:
       scenes: {type: array, items: {type: string}, minItems: 1}
       models:
-        description: slab model -> its seeds (a count N means 1..N, or a list)
+        description: >-
+          slab model -> its seeds (a count N means 1..N, or a list), or {seeds, scenes}: a rung
+          run on some of the section's scenes only
         type: object
         minProperties: 1
         additionalProperties:
           oneOf:
             - {type: integer, minimum: 1}
             - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+            - type: object
+              additionalProperties: false
+              required: [seeds]
+              properties:
+                seeds:
+                  oneOf:
+                    - {type: integer, minimum: 1}
+                    - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+                scenes: {type: array, items: {type: string}, minItems: 1}
       reference_2d:
         type: object
         additionalProperties: false
@@ -199,6 +210,9 @@ properties:
             rolling_damping_N_s_m: {type: number, minimum: 0}
             rolling_friction: {type: number, minimum: 0}
             intruder_friction: {type: [number, "null"], minimum: 0}
+            damping: {type: string}
+            pair_style: {type: string}
+            damping_match_speed_m_s: {type: [number, "null"], exclusiveMinimum: 0}
         relax:
           type: object
           additionalProperties: false
