@@ -7,21 +7,30 @@ Reports, in one invocation and on one core each:
   about 32k monodisperse spheres on an inclined rough floor, LJ units): the anchor of what a
   well-tuned granular run reaches on this machine.
 
+With ``--timer``, every sampling chunk ends with LAMMPS's timer breakdown (each ``run`` keeps
+its ``post`` output, otherwise identical) and the report sums it per section: where the
+release's time goes (Pair, Neigh, Comm, Output, Modify, Other).
+
 Usage: python benchmarks/bench_release.py [--model 2d] [--scene twins] [--duration 0.05]
-       [--bed results/2d/beds/seed1/relaxed.data]
+       [--bed results/2d/beds/seed1/relaxed.data] [--timer]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import tempfile
 import time
 from pathlib import Path
 
+from intruders import simulation
 from intruders.config import load_study, read_study_config
 from intruders.release import release_run
 from intruders.simulation import Simulation
+
+#: a row of LAMMPS's timer breakdown: section, min, avg, max, %varavg, %total
+TIMER_ROW = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|\s*(\S*)\s*\|\s*(\S+)")
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -55,8 +64,19 @@ def chute_reference(steps: int = 1000) -> dict[str, float]:
             "particle_steps_per_s": atoms * steps / cpu}
 
 
+def timer_shares(log_text: str) -> dict[str, float]:
+    """Each timer section's share of the summed breakdowns in a LAMMPS log."""
+    totals: dict[str, float] = {}
+    for line in log_text.splitlines():
+        match = TIMER_ROW.match(line)
+        if match:
+            totals[match[1]] = totals.get(match[1], 0.0) + float(match[3])
+    whole = sum(totals.values()) or 1.0
+    return {section: seconds / whole for section, seconds in totals.items()}
+
+
 def release_benchmark(model_name: str, scene_name: str, duration_s: float,
-                      bed: Path | None) -> dict[str, float]:
+                      bed: Path | None, timer: bool = False) -> dict[str, float]:
     """Time a short release (real workflow code) on a relaxed bed."""
     config = read_study_config(ROOT / "config.yaml", ROOT)
     config["models"][model_name].setdefault("release", {}).update(
@@ -65,12 +85,15 @@ def release_benchmark(model_name: str, scene_name: str, duration_s: float,
     model, scene = study.models[model_name], study.scenes[scene_name]
     if bed is None or not bed.exists():
         raise SystemExit(f"no relaxed bed at {bed}: run `snakemake --cores 2` first, or pass --bed")
+    if timer:  # every chunk a full ``run``: its timer breakdown goes to the log
+        simulation.run_command = lambda steps, first: f"run {steps}"
     with tempfile.TemporaryDirectory() as tmp:
         start = time.process_time()
         attrs = release_run(model, scene, 1, bed, Path(tmp) / "run.nc", Path(tmp) / "run.log")
         total = time.process_time() - start
+        shares = timer_shares((Path(tmp) / "run.log").read_text()) if timer else {}
     engine = attrs["engine_cpu_s"]
-    return {
+    return {**{f"share_{k.lower()}": round(v, 4) for k, v in shares.items()},
         "model": model_name, "scene": scene_name, "particles": attrs["particles"],
         "steps": attrs["steps"], "engine_cpu_s": engine, "process_cpu_s": total,
         "particle_steps_per_s": attrs["particles"] * attrs["steps"] / engine,
@@ -85,10 +108,13 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=0.05)
     parser.add_argument("--bed", type=Path, default=None)
     parser.add_argument("--chute-steps", type=int, default=1000)
+    parser.add_argument("--timer", action="store_true",
+                        help="sum LAMMPS's timer breakdown over the release's chunks")
     args = parser.parse_args()
     bed = args.bed or ROOT / f"results/{args.model}/beds/seed1/relaxed.data"
     report = {
-        "release": release_benchmark(args.model, args.scene, args.duration, bed),
+        "release": release_benchmark(args.model, args.scene, args.duration, bed,
+                                     args.timer),
         "chute_reference": chute_reference(args.chute_steps),
     }
     report["release_over_reference"] = (report["release"]["particle_steps_per_s"]
