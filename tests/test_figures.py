@@ -37,7 +37,7 @@ def _overlaps(boxes: list) -> list[tuple[int, int]]:
 
 @pytest.fixture(scope="module")
 def study(root) -> xr.Dataset:
-    return load_dataset(root / "studies/default/2d/dataset.nc")
+    return load_dataset(root / "studies/archive/default_2d_2026-12-13/2d/dataset.nc")
 
 
 def test_labels_of_crowded_points_do_not_overlap():
