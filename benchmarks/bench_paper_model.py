@@ -19,12 +19,12 @@ import time
 from pathlib import Path
 
 from intruders.bed import pour_bed
-from intruders.clumps import cylinder_clump
-from intruders.lammps_input import interaction_commands, read_bed_commands
+from intruders.kernel.clumps import cylinder_clump
+from intruders.kernel.lammps_input import interaction_commands, read_bed_commands
+from intruders.kernel.simulation import Simulation
 from intruders.models import model_from_dict
 from intruders.release import release_run
 from intruders.scenes import expand_scenes
-from intruders.simulation import Simulation
 from intruders.stability import step_bounds
 
 PAPER = {"dimension": 3, "time_step_s": 5.6e-7,
@@ -39,7 +39,7 @@ def paper_grain_count(fill_height_m: float = 0.31) -> int:
 
 def shell_atoms_per_intruder(radius_m: float = 0.0375, length_m: float = 0.052,
                              spacing_m: float = 0.001) -> int:
-    """Spheres of the shell clump (:mod:`intruders.clumps`) of the paper's cylinder."""
+    """Spheres of the shell clump (:mod:`intruders.kernel.clumps`) of the paper's cylinder."""
     return len(cylinder_clump(radius_m, length_m, spacing_m))
 
 

@@ -24,10 +24,10 @@ import tempfile
 import time
 from pathlib import Path
 
-from intruders import simulation
 from intruders.config import load_study, read_study_config
+from intruders.kernel import simulation
+from intruders.kernel.simulation import Simulation
 from intruders.release import release_run
-from intruders.simulation import Simulation
 
 #: a row of LAMMPS's timer breakdown: section, min, avg, max, %varavg, %total
 TIMER_ROW = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|\s*(\S*)\s*\|\s*(\S+)")

@@ -8,7 +8,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from intruders.calibration import (
+from intruders.config import ConfigError, load_study
+from intruders.models import Model
+from intruders.paper import number
+from intruders.studies.calibration.analysis import (
     BY_NAME,
     best_candidate,
     calibration_dataset,
@@ -16,9 +19,6 @@ from intruders.calibration import (
     summary_markdown,
     verdicts,
 )
-from intruders.config import ConfigError, load_study
-from intruders.models import Model
-from intruders.paper import number
 
 TIME = np.linspace(0.0, 0.5, 11)
 
@@ -108,7 +108,7 @@ def test_settle_time_of_a_rising_centre_is_not_defined(tmp_path):
 
 
 def test_the_calibration_figure_is_drawn(tmp_path):
-    from intruders.study_figures import calibration_figure
+    from intruders.studies.figures import calibration_figure
 
     runs = {"a": _candidate(tmp_path, "a", 0.05, -0.14)}
     ds = calibration_dataset(runs, {"a": Model(name="m", dimension=2)}, [1, 2])

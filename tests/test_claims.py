@@ -137,8 +137,8 @@ def test_one_seed_decides_nothing():
 
 
 def test_fidelity_note_cites_the_calibration_and_the_ladder():
-    from intruders.calibration import TARGETS
     from intruders.claims import fidelity_note
+    from intruders.studies.calibration.analysis import TARGETS
 
     names = [t.name for t in TARGETS]
     values = np.array([[[t.value, t.value] for t in TARGETS],

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from intruders.clumps import cylinder_clump
+from intruders.kernel.clumps import cylinder_clump
 from intruders.status import deepest_overlap_fraction
 
 R, L = 0.0375, 0.052

@@ -11,14 +11,14 @@ import numpy as np
 import pytest
 
 from intruders.config import ConfigError, check_model
-from intruders.contact_law import (
+from intruders.kernel.contact_law import (
     hertz_history,
     match_speed_m_s,
     viscoelastic_damping_for,
     viscoelastic_restitution,
 )
-from intruders.engine import open_lammps
-from intruders.lammps_input import pair_commands, wall_style
+from intruders.kernel.engine import open_lammps
+from intruders.kernel.lammps_input import pair_commands, wall_style
 from intruders.models import Bed, Contact, Container, Model
 
 RADIUS_M = 0.004  # two mean grains of the coarse slab: radii 2-6.5 mm drawn uniformly

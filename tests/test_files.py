@@ -18,8 +18,8 @@ from intruders.files import (
     write_json,
     write_netcdf,
 )
+from intruders.kernel.restart import RestartStore, restart_root
 from intruders.progress import Progress
-from intruders.restart import RestartStore, restart_root
 
 DATA = """LAMMPS data file via write_data
 

@@ -18,7 +18,6 @@ import pytest
 import yaml
 from conftest import TINY
 
-from intruders import lammps_input as li
 from intruders.config import (
     ConfigError,
     ConfigFileError,
@@ -26,10 +25,11 @@ from intruders.config import (
     read_config_file,
     read_study_config,
 )
+from intruders.kernel import lammps_input as li
+from intruders.kernel.simulation import Simulation
 from intruders.release import release_run, scene_cell_width_m
 from intruders.safety import UnsafeTextError, check_command, lammps_path
 from intruders.scenes import expand_scenes
-from intruders.simulation import Simulation
 
 
 def error_of(config: dict) -> ConfigError:

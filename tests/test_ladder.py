@@ -7,8 +7,8 @@ import pytest
 import xarray as xr
 
 from intruders.config import ConfigError, load_study
-from intruders.ladder import pareto_front, select_model, speed_accuracy_table
-from intruders.stability_sweep import normalised_rmse
+from intruders.studies.ladder.analysis import pareto_front, select_model, speed_accuracy_table
+from intruders.studies.stability.analysis import normalised_rmse
 
 TIME = np.linspace(0.0, 0.5, 51)
 
@@ -144,8 +144,8 @@ def test_a_point_within_the_tolerance_but_not_its_interval_is_inconclusive(table
 def test_products_name_each_rung_physics(tmp_path):
     from types import SimpleNamespace
 
-    from intruders.ladder import write_ladder_products
     from intruders.models import Contact, Model, describe
+    from intruders.studies.ladder.analysis import write_ladder_products
 
     datasets = {"ref": fake_dataset(1.0, 1000.0, noise=0.001), "good": fake_dataset(0.95, 100.0)}
     model = Model(name="m", dimension=2, time_step_s=4e-6, contact=Contact(rolling_friction=2.0))

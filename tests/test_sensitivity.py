@@ -9,17 +9,17 @@ import pytest
 import xarray as xr
 
 from intruders.config import ConfigError, load_study
-from intruders.lammps_input import interaction_commands
+from intruders.kernel.lammps_input import interaction_commands
 from intruders.models import Bed
 from intruders.paper import number
-from intruders.sensitivity import (
+from intruders.stability import step_bounds
+from intruders.studies.sensitivity.analysis import (
     base_value,
     point_name,
     sensitivity_dataset,
     summary_markdown,
     target_verdict,
 )
-from intruders.stability import step_bounds
 
 
 def test_point_names_are_wildcard_safe():
@@ -135,7 +135,7 @@ def test_targets_are_judged_by_the_seeds_interval():
 
 
 def test_figure_is_drawn(tmp_path):
-    from intruders.study_figures import sensitivity_figure
+    from intruders.studies.figures import sensitivity_figure
 
     scenes, seeds = ["single_x0_0cm"], [1]
     runs = {"b": [_run(tmp_path / "b.nc", scenes[0], 1, 0.03, -0.1)],

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from test_claims import scenes_dataset
 
-from intruders import slab_study
+from intruders.studies.slab import analysis as slab_study
 
 SEEDS = 4
 OFFSET = np.array([-0.002, 0.0, 0.001, 0.003])  # each seed's bed, shared by its scenes

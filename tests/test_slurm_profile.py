@@ -14,9 +14,9 @@ import pytest
 import xarray as xr
 import yaml
 
-from intruders import parallel
 from intruders.cluster import MEASURED_MARGIN, Sizing, job_size
 from intruders.config import load_study
+from intruders.kernel import parallel
 
 
 @pytest.fixture()

@@ -77,7 +77,7 @@ def test_release_refuses_a_too_large_step_before_touching_the_bed(tmp_path, defa
 
 def test_sweep_model_sets_the_step_from_the_contact_time(default_config):
     from intruders.config import load_study
-    from intruders.stability_sweep import parse_point, point_name, sweep_model
+    from intruders.studies.stability.analysis import parse_point, point_name, sweep_model
 
     base = load_study(default_config, check_engine=False).models["2dn"]
     model = sweep_model(base, 5e8, 10, 0.2)
@@ -128,7 +128,7 @@ def _fake_run(path, status: str, dt: float, seed: int, shift: float = 0.0) -> No
 
 def test_the_sweep_reads_each_runs_point_from_its_model(tmp_path):
     """Ordinary runs carry no sweep attributes: a run's point is its model's (its path)."""
-    from intruders.stability_sweep import last_stable, sweep_dataset
+    from intruders.studies.stability.analysis import last_stable, sweep_dataset
 
     points = {"b__E5e07_k20": (5e7, 20.0), "b__E5e07_k1": (5e7, 1.0)}
     fine = tmp_path / "b__E5e07_k20/runs/twins/seed1.nc"

@@ -7,7 +7,6 @@ import math
 import numpy as np
 import pytest
 
-from intruders.ladder import scene_error
 from intruders.statistics import (
     NEGATIVE,
     POSITIVE,
@@ -22,6 +21,7 @@ from intruders.statistics import (
     t_quantile,
     verdict,
 )
+from intruders.studies.ladder.analysis import scene_error
 
 
 def test_t_interval_matches_a_hand_computed_one():

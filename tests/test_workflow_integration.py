@@ -115,8 +115,8 @@ def test_report_lists_all_claims(tiny_results):
 
 def test_bed_data_file_keeps_the_2d_mass_convention(tiny_results, root):
     from intruders.config import load_study
-    from intruders.lammps_input import read_bed_commands
-    from intruders.simulation import Simulation
+    from intruders.kernel.lammps_input import read_bed_commands
+    from intruders.kernel.simulation import Simulation
 
     out, config = tiny_results
     model = load_study(config, check_engine=False).models["tiny"]
@@ -130,7 +130,7 @@ def test_bed_data_file_keeps_the_2d_mass_convention(tiny_results, root):
 def test_a_run_that_blows_up_on_purpose_is_classified(tiny_results, tmp_path):
     from intruders.config import load_study
     from intruders.release import release_run
-    from intruders.stability_sweep import sweep_model
+    from intruders.studies.stability.analysis import sweep_model
 
     out, config = tiny_results
     study = load_study(config, check_engine=False)

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from intruders.files import load_dataset
+from intruders.files import benchmark_cpu_s, load_dataset
 from intruders.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
@@ -139,8 +139,6 @@ def add_derived(ds: xr.Dataset) -> xr.Dataset:
 def attach_benchmarks(ds: xr.Dataset, run_paths: Iterable[str | Path],
                       benchmark_paths: Iterable[str | Path]) -> xr.Dataset:
     """Add ``run_benchmark_cpu_s`` (scene, seed): CPU seconds of each release job."""
-    from intruders.ladder import benchmark_cpu_s  # noqa: PLC0415
-
     cpu = np.full((ds.sizes["scene"], ds.sizes["seed"]), np.nan)
     for run_path, bench in zip(run_paths, benchmark_paths, strict=True):
         attrs = load_dataset(run_path).attrs

@@ -13,7 +13,8 @@ the lattice bed falls once.
 Rest criterion (relaxation): the root-mean-square grain speed ``sqrt(2 KE / M)`` falls below
 ``relax.rest_rms_speed_m_s``; checked after every chunk of ``relax.chunk_s``.
 
-Relaxation writes restarts (:mod:`intruders.restart`) every ``restart.interval_s`` of simulated
+Relaxation writes restarts (:mod:`intruders.kernel.restart`) every ``restart.interval_s`` of
+simulated
 time, at a chunk's end, and a rerun of a killed job resumes from the newest.  Pouring does not:
 its random insertion state lives in Python and a poured bed costs little next to its relaxation.
 """
@@ -28,9 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
-from intruders import parallel
 from intruders.files import check_data_file, read_json, replacing, write_text
-from intruders.lammps_input import (
+from intruders.kernel import parallel
+from intruders.kernel.lammps_input import (
     GRAIN_TYPE,
     box_commands,
     fall_damping_commands,
@@ -41,10 +42,10 @@ from intruders.lammps_input import (
     read_restart_commands,
     write_bed_commands,
 )
+from intruders.kernel.restart import RestartStore, file_digest
+from intruders.kernel.simulation import Particles, Simulation
 from intruders.models import Model, model_identity
 from intruders.progress import Progress
-from intruders.restart import RestartStore, file_digest
-from intruders.simulation import Particles, Simulation
 from intruders.stability import check_time_step, fall_impact_speed_m_s, fall_model
 
 SURFACE_BIN_M = 0.01
@@ -509,7 +510,7 @@ def _write_record(chunk_dir: Path, record: dict) -> None:
 
 def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa: ANN201
     """Relaxation records of all beds: rms speed per chunk (dims seed, chunk) and bed states."""
-    import xarray as xr  # noqa: PLC0415
+    import xarray as xr  # noqa: PLC0415  (the relaxing jobs need no xarray; only this record)
 
     states = [read_json(p) for p in state_paths]
     seeds = [s["seed"] for s in states]

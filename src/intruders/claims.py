@@ -21,7 +21,6 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from intruders.calibration import TARGETS, rotation_parts, verdicts
 from intruders.paper import BARELY_M, NEAR_FROZEN_S, number
 from intruders.statistics import (
     AGREES,
@@ -37,6 +36,7 @@ from intruders.statistics import (
     seed_estimate,
     verdict,
 )
+from intruders.studies.calibration.analysis import TARGETS, rotation_parts, verdicts
 from intruders.trajectory import final_mask, settle_time_of
 
 CM = 100.0
@@ -284,7 +284,8 @@ def claim_8(ds: xr.Dataset) -> Claim:
 
 
 def claim_9(ds: xr.Dataset) -> Claim:
-    """:func:`intruders.calibration.rotation_parts`: NearTwin's Δθ above 0, paired Far − Near
+    """:func:`intruders.studies.calibration.analysis.rotation_parts`: NearTwin's Δθ above 0, paired
+    Far − Near
     and Near − Single(0) above 0 (the last across scenes: same cell only)."""
     c = Claim(9, "Both twins rotate clockwise, FarTwin more than NearTwin, both more than Single "
               "at x0 = 0.", "Δθ_Far > Δθ_Near > Δθ_Single(0), Δθ_Near > 0 (main text, Fig. 8; "

@@ -7,7 +7,7 @@ The LAMMPS rules (``prepare_bed``, ``relax``, ``release``) take their
   particles of its largest job (grains plus the intruders' clump spheres), at most ``max_tasks``.
   ``cluster.tasks`` in the config names a model's count outright.  More than one rank also sets
   ``mpi`` (the launcher, ``srun``), so the job runs as ``srun -n <tasks> python <script>``
-  (:mod:`intruders.parallel`); off a cluster the same job runs on one rank.
+  (:mod:`intruders.kernel.parallel`); off a cluster the same job runs on one rank.
 - **runtime** (minutes) and **mem_mb**: measured where the workflow has measured them (the
   ``benchmark:`` files under ``<results>/benchmarks/<model>/<rule>/``, largest of the same scene
   or of the rule): ``MEASURED_MARGIN`` times the slowest wall time, and for memory the larger of
@@ -28,7 +28,9 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from intruders.clumps import cylinder_clump
+from intruders.bed import _band_capacity
+from intruders.config import load_study, read_study_config
+from intruders.kernel.clumps import cylinder_clump
 from intruders.models import Model
 
 RATE_2D = 4.3e6  # particle-steps per CPU s, 2D release, rolling resistance (docs/benchmarks.md)
@@ -67,8 +69,6 @@ def intruder_particles(model: Model, scene: Any) -> int:
 
 def pour_batches(model: Model) -> int:
     """Batches pouring takes, about: grains over what one insertion band holds (as ``pour_bed``)."""
-    from intruders.bed import _band_capacity  # noqa: PLC0415
-
     b = model.bed
     per_batch = max(1.0, b.batch_area_fraction * _band_capacity(model, b.batch_band_height_m))
     return min(b.max_batches, math.ceil(1.3 * model.target_grain_count() / per_batch))
@@ -184,8 +184,6 @@ class Sizing:
 
 def table(config: dict[str, Any], models: list[str] | None = None) -> str:
     """Markdown: what each LAMMPS job of each model asks for (first attempt), and why."""
-    from intruders.config import load_study  # noqa: PLC0415
-
     study = load_study(config, check_engine=False)
     sizing = Sizing.from_config(study, config)
     lines = ["| model | rule | particles | steps | tasks | runtime (min) | mem_mb | from |",
@@ -205,9 +203,8 @@ def table(config: dict[str, Any], models: list[str] | None = None) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    import argparse  # noqa: PLC0415
+    import argparse  # noqa: PLC0415  (the command line only)
 
-    from intruders.config import read_study_config  # noqa: PLC0415  (the command line only)
 
     parser = argparse.ArgumentParser(description="What the LAMMPS jobs ask a cluster for.")
     parser.add_argument("--configfile", default="config.yaml")

@@ -14,10 +14,9 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from intruders.engine import installed_styles
 from intruders.files import load_dataset
-from intruders.ladder import select_model
-from intruders.lammps_input import required_styles
+from intruders.kernel.engine import installed_styles
+from intruders.kernel.lammps_input import required_styles
 from intruders.models import (
     BED_METHODS,
     DAMPING_MODELS,
@@ -32,7 +31,8 @@ from intruders.safety import ENGINE_SUFFIXES, MODEL_NAME, SCENE_NAME, name_probl
 from intruders.scenes import Scene, expand_scenes, overlapping_pairs
 from intruders.stability import StepRefused, check_time_step, step_bounds
 from intruders.studies import SECTIONS, Runs, StudySection
-from intruders.studies.ladder import DEFAULT_TABLE
+from intruders.studies.ladder.analysis import select_model
+from intruders.studies.ladder.section import DEFAULT_TABLE
 
 
 class ConfigError(ValueError):

@@ -9,6 +9,7 @@ Writers: :func:`replacing` (the one helper; the others use it), :func:`write_tex
 
 from __future__ import annotations
 
+import csv
 import json
 import os
 import shutil
@@ -18,7 +19,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from intruders import parallel
+from intruders.kernel import parallel
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -158,3 +159,10 @@ def check_data_file(path: str | Path) -> int:
                 raise CorruptInputError(path, f"header says {natoms} atoms, the {name} section "
                                               f"has {found} lines")
     return natoms
+
+
+def benchmark_cpu_s(path: str | Path) -> float:
+    """CPU seconds of one job from its Snakemake benchmark file."""
+    with open(path) as handle:
+        row = next(csv.DictReader(handle, delimiter="\t"))
+    return float(row["cpu_time"])

@@ -18,7 +18,8 @@ Physics choices made here (see also ``docs/physics.md``):
   no stated units; we take its material values (E, e, nu, mu) instead, and treat E as a model knob.
   Measured in LAMMPS 22 Jul 2025: ``damping tsuji`` with e = 0.1 gives a head-on restitution of
   0.235 (velocity-independent), ``damping coeff_restitution`` gives 0.100; the models built before
-  this was known keep ``tsuji`` (their identities and results), see :mod:`intruders.contact_law`.
+  this was known keep ``tsuji`` (their identities and results), see
+  :mod:`intruders.kernel.contact_law`.
 """
 
 from __future__ import annotations
@@ -38,7 +39,8 @@ NORMAL_MODELS = ("hertz/material", "dmt", "jkr")
 DAMPING_MODELS = ("tsuji", "coeff_restitution")
 
 #: LAMMPS pair styles offered: ``granular`` (any law above) or ``hertz/history``
-#: (``gran/hertz/history``, the same springs at about twice the speed; :mod:`intruders.contact_law`)
+#: (``gran/hertz/history``, the same springs at about twice the speed;
+#: :mod:`intruders.kernel.contact_law`)
 PAIR_STYLES = ("granular", "hertz/history")
 
 BED_METHODS = ("pour", "lattice")

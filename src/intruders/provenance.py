@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from intruders.config import config_hash
-from intruders.engine import lammps_version
+from intruders.kernel.engine import lammps_version
 from intruders.models import Model, model_identity
 from intruders.scenes import Scene
 

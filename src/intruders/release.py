@@ -5,7 +5,8 @@ intruders would overlap; create the intruders at rest; run in sampling chunks un
 rest or ``release.t_max_s``; write one netCDF.  Every run ends with a classified status
 (:mod:`intruders.status`) instead of a crash or silent NaNs.
 
-Restarts (:mod:`intruders.restart`): every ``restart.interval_s`` of simulated time, at a sample,
+Restarts (:mod:`intruders.kernel.restart`): every ``restart.interval_s`` of simulated time, at a
+sample,
 the run saves a LAMMPS restart and its Python state (samples so far, rest detection, overlap
 record, pending snapshots, the spin integral behind theta); a rerun of a killed job resumes from
 the newest.  What a resumed run reproduces, and why not bit for bit: ``docs/restarts.md``.
@@ -22,11 +23,12 @@ from typing import Any
 
 import numpy as np
 
-from intruders import parallel, rest
+from intruders import rest
 from intruders import status as run_status
 from intruders.bed import surface_height_m
 from intruders.files import check_data_file
-from intruders.lammps_input import (
+from intruders.kernel import parallel
+from intruders.kernel.lammps_input import (
     GRAIN_TYPE,
     clockwise_sign,
     delete_commands,
@@ -42,11 +44,11 @@ from intruders.lammps_input import (
     rigid_body_infile,
     snapshot_commands,
 )
+from intruders.kernel.restart import Checkpoint, RestartStore, file_digest
+from intruders.kernel.simulation import Simulation
 from intruders.models import GRAVITY_M_S2, Model, model_identity
 from intruders.progress import Progress
-from intruders.restart import Checkpoint, RestartStore, file_digest
 from intruders.scenes import Scene
-from intruders.simulation import Simulation
 from intruders.stability import check_time_step, step_bounds
 from intruders.trajectory import VARIABLES, run_dataset, write_atomic
 

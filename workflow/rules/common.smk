@@ -20,7 +20,7 @@ from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
 from intruders.studies import SECTIONS  # noqa: E402
-from intruders.studies.ladder import DEFAULT_TABLE  # noqa: E402
+from intruders.studies.ladder.section import DEFAULT_TABLE  # noqa: E402
 
 try:
     # the engine's styles are checked where it is importable: under --sdm conda it may live in

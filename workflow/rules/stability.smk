@@ -1,5 +1,5 @@
 # The stability study: the sweep's scene released by every (stiffness, steps per contact) point,
-# each an ordinary model of its own (intruders.studies.stability) released by the ordinary
+# each an ordinary model of its own (intruders.studies.stability.section) released by the ordinary
 # `release` rule on the base model's relaxed beds, then the map.
 # Target: `snakemake --cores 2 stability`.
 

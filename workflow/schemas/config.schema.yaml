@@ -71,7 +71,7 @@ properties:
   calibration:
     description: >-
       Candidate reference models released on the calibration scenes and measured against the
-      paper's numbers (intruders.calibration); chosen names the calibrated reference.
+      paper's numbers (intruders.studies.calibration.analysis); chosen names the calibrated reference.
     type: object
     additionalProperties: false
     required: [candidates, scenes, chosen]
@@ -95,7 +95,7 @@ properties:
   slab_study:
     description: >-
       3D slab rungs released on the singles and the twins, side by side with the committed 2D
-      reference and the paper's numbers (intruders.slab_study; `snakemake slab`).
+      reference and the paper's numbers (intruders.studies.slab.analysis; `snakemake slab`).
     type: object
     additionalProperties: false
     required: [models, scenes, reference_2d]

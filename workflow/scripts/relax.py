@@ -2,7 +2,7 @@
 
 from intruders.bed import relax_bed
 from intruders.config import load_study
-from intruders.parallel import relaunch_under_mpi
+from intruders.kernel.parallel import relaunch_under_mpi
 
 relaunch_under_mpi(snakemake)  # noqa: F821  (tasks > 1: on every MPI rank, then exit)
 

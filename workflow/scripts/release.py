@@ -3,7 +3,7 @@
 import json
 
 from intruders.config import load_study
-from intruders.parallel import relaunch_under_mpi
+from intruders.kernel.parallel import relaunch_under_mpi
 from intruders.provenance import run_provenance
 from intruders.release import release_run
 

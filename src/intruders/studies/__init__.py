@@ -1,4 +1,6 @@
-"""The studies: one section class per study (:class:`intruders.studies.base.StudySection`).
+"""The studies: one subpackage per study, its config section (``<study>.section``, a
+:class:`intruders.studies.base.StudySection`) beside its computation (``<study>.analysis``);
+``products`` and ``figures`` are what the studies share.
 
 :data:`SECTIONS` is the one list that names them: the config loader resolves every section in
 this order, and a model's runs are listed in it too (so the order is part of the DAG).
@@ -7,11 +9,11 @@ this order, and a model's runs are listed in it too (so the order is part of the
 from __future__ import annotations
 
 from intruders.studies.base import Publication, Runs, StudySection
-from intruders.studies.calibration import CalibrationSection
-from intruders.studies.ladder import LadderSection
-from intruders.studies.sensitivity import SensitivitySection
-from intruders.studies.slab import SlabSection
-from intruders.studies.stability import StabilitySection
+from intruders.studies.calibration.section import CalibrationSection
+from intruders.studies.ladder.section import LadderSection
+from intruders.studies.sensitivity.section import SensitivitySection
+from intruders.studies.slab.section import SlabSection
+from intruders.studies.stability.section import StabilitySection
 
 SECTIONS: tuple[type[StudySection], ...] = (LadderSection, SensitivitySection,
                                             CalibrationSection, SlabSection, StabilitySection)

@@ -9,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from intruders.calibration import TARGETS
 from intruders.figures import COLORS, plt, save
 from intruders.paper import RELATIVE_BAND
-from intruders.sensitivity import PAPER_TARGETS, VARIABLE, base_point
+from intruders.studies.calibration.analysis import TARGETS
+from intruders.studies.sensitivity.analysis import PAPER_TARGETS, VARIABLE, base_point
 
 _ROWS = (("dx", 100.0, "final Δx (cm)"), ("dz", 100.0, "final Δz (cm)"),
          ("dtheta", 1.0, "final Δθ (rad, clockwise +)"))

@@ -1,5 +1,6 @@
 """The sensitivity study's section: the base model and its one-knob points, derived at config
-load (the computation: :mod:`intruders.sensitivity`; the rules: ``sensitivity.smk``)."""
+load (the computation: :mod:`intruders.studies.sensitivity.analysis`; the rules:
+``sensitivity.smk``)."""
 
 from __future__ import annotations
 
@@ -8,9 +9,9 @@ from dataclasses import dataclass, replace
 from typing import Any, ClassVar
 
 from intruders.models import _SECTIONS, Model, deep_merge, model_from_dict
-from intruders.sensitivity import check_knob, knob_points
 from intruders.stability import step_bounds
 from intruders.studies.base import Context, Publication, Runs
+from intruders.studies.sensitivity.analysis import check_knob, knob_points
 
 
 @dataclass(frozen=True)

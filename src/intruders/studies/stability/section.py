@@ -1,6 +1,6 @@
 """The stability study's section: the base model at every (stiffness, steps per contact) point,
 each point an ordinary model derived at config load that runs past the step bound on purpose
-(the computation: :mod:`intruders.stability_sweep`; the rules: ``stability.smk``)."""
+(the computation: :mod:`intruders.studies.stability.analysis`; the rules: ``stability.smk``)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from intruders.models import Model
-from intruders.stability_sweep import sweep_model
 from intruders.studies.base import Context, Publication, Runs
+from intruders.studies.stability.analysis import sweep_model
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,8 @@
 Each sweep point is the base model with another Young's modulus E and a time step set as a number
 of steps per Hertz contact time, k = t_c / dt (:mod:`intruders.stability`), so that every stiffness
 is pushed to the same relative edge.  Each point is an ordinary model, derived at config load
-(:mod:`intruders.studies.stability`) and released by the ordinary ``release`` rule; it opts out of
+(:mod:`intruders.studies.stability.section`) and released by the ordinary ``release`` rule; it opts
+out of
 the step bound (``enforce_step_bound: false``), so that it runs and records how it fails.  It
 releases the sweep's scene on the base model's relaxed beds (a bed relaxed at one E re-settles
 within a few contact times at another: overlaps under the bed's own weight are far below a
@@ -151,7 +152,7 @@ def last_stable(ds: xr.Dataset) -> dict[float, float | None]:
 def map_products(run_paths: list[str], sweep: Any, study: Any, out: Any) -> None:
     """Write the sweep dataset (netCDF), the map (PNG/PDF) and a short markdown summary.
 
-    ``sweep`` is the study's :class:`intruders.studies.stability.StabilitySection`."""
+    ``sweep`` is the study's :class:`intruders.studies.stability.section.StabilitySection`."""
     from intruders.chart_figures import stability_map  # noqa: PLC0415  (matplotlib: the map only)
 
     base = study.models[sweep.base_model]

@@ -1,5 +1,6 @@
 """The calibration's section: candidate references released on their scenes, measured against the
-paper's numbers (the computation: :mod:`intruders.calibration`; the rules: ``calibration.smk``)."""
+paper's numbers (the computation: :mod:`intruders.studies.calibration.analysis`; the rules:
+``calibration.smk``)."""
 
 from __future__ import annotations
 

@@ -14,9 +14,9 @@ from typing import Any
 
 import numpy as np
 
-from intruders import parallel
-from intruders.engine import open_lammps
-from intruders.lammps_input import run_command
+from intruders.kernel import parallel
+from intruders.kernel.engine import open_lammps
+from intruders.kernel.lammps_input import run_command
 from intruders.safety import check_command, lammps_path
 
 
@@ -48,7 +48,7 @@ class Simulation:
         self.steps_run = 0
         self._has_run = False
         if not parallel.is_root():
-            self._script = None  # rank 0 alone writes (intruders.parallel)
+            self._script = None  # rank 0 alone writes (intruders.kernel.parallel)
         if self._script and not (append and self._script.exists()):
             self._script.write_text("")
 

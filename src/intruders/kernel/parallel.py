@@ -3,11 +3,12 @@
 One rank is the default everywhere.  A job whose resources ask for ``tasks`` > 1 and an ``mpi``
 launcher (``srun`` in the SLURM profile, for the 3D models) re-runs its own Snakemake script as
 ``<mpi> -n <tasks> python <script>`` (:func:`relaunch_under_mpi`): every rank executes the same
-Python, LAMMPS splits the particles among them, :meth:`intruders.simulation.Simulation.particles`
+Python, LAMMPS splits the particles among them,
+:meth:`intruders.kernel.simulation.Simulation.particles`
 gathers them back so every rank takes the same decisions, and rank 0 alone writes files.
 
 The rank and size are those of the engine's communicator, recorded when LAMMPS opens
-(:func:`intruders.engine.open_lammps`); before that a process counts as rank 0 of 1.
+(:func:`intruders.kernel.engine.open_lammps`); before that a process counts as rank 0 of 1.
 """
 
 from __future__ import annotations
@@ -54,7 +55,7 @@ def _allreduce(value: float, op: str) -> float:
         return float(MPI.COMM_WORLD.allreduce(value, op=getattr(MPI, op)))
     except ImportError:
         pass
-    from intruders.engine import preload_mpi  # noqa: PLC0415
+    from intruders.kernel.engine import preload_mpi  # noqa: PLC0415  (engine imports parallel)
 
     path = preload_mpi()
     if path is None:

@@ -13,25 +13,17 @@ here), so it is kept as a cross-check, not as the cost.
 
 from __future__ import annotations
 
-import csv
 from collections.abc import Iterable, Mapping
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from intruders.files import write_text
 from intruders.statistics import hold_interp, nrmse, nrmse_interval
+from intruders.trajectory import write_atomic
 
 QUANTITIES = ("dx", "dz", "dtheta")
 VARIABLE = {"dx": "dx_m", "dz": "dz_m", "dtheta": "dtheta_rad"}
-
-
-def benchmark_cpu_s(path: str | Path) -> float:
-    """CPU seconds of one job from its Snakemake benchmark file."""
-    with open(path) as handle:
-        row = next(csv.DictReader(handle, delimiter="\t"))
-    return float(row["cpu_time"])
 
 
 def _ensemble(ds: xr.Dataset, scene: str, quantity: str) -> tuple[xr.DataArray, xr.DataArray]:
@@ -212,8 +204,7 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
                           descriptions: Mapping[str, str] | None = None) -> xr.Dataset:
     """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice;
     ``descriptions`` (model -> physics and numerics in one line) label the rungs."""
-    from intruders.chart_figures import speed_accuracy_chart  # noqa: PLC0415
-    from intruders.trajectory import write_atomic  # noqa: PLC0415
+    from intruders.chart_figures import speed_accuracy_chart  # noqa: PLC0415  (matplotlib)
 
     table = speed_accuracy_table(datasets, reference, scenes)
     # models with failed runs are not candidates: their error is that of the survivors only

@@ -1,6 +1,7 @@
 """The one place that writes LAMMPS input, for every model dimension and every stage.
 
-Every function returns a list of LAMMPS commands; :mod:`intruders.simulation` feeds them to the
+Every function returns a list of LAMMPS commands; :mod:`intruders.kernel.simulation` feeds them to
+the
 engine and keeps them in the run's log.  2D and 3D share all of it: only the box, the walls and the
 vertical axis differ, decided here from ``model.dimension``.
 
@@ -15,8 +16,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from intruders.clumps import cylinder_clump
-from intruders.contact_law import hertz_history
+from intruders.kernel.clumps import cylinder_clump
+from intruders.kernel.contact_law import hertz_history
 from intruders.models import GRAVITY_M_S2, Model
 from intruders.safety import ENGINE_SUFFIXES, UnsafeTextError, lammps_path
 
@@ -65,7 +66,8 @@ def contact_args(model: Model, friction: float | None = None) -> str:
     """Arguments of the granular contact law shared by pair_coeff and fix wall/gran.
 
     ``hertz/material E e nu`` with ``damping tsuji`` or ``coeff_restitution`` (what each makes
-    of e: :mod:`intruders.contact_law`), ``tangential mindlin NULL 1.0 mu``: Mindlin stiffness
+    of e: :mod:`intruders.kernel.contact_law`), ``tangential mindlin NULL 1.0 mu``: Mindlin
+    stiffness
     from E and nu, tangential damping equal to the normal one, Coulomb friction mu; optionally
     ``rolling sds`` resistance.  For ``hertz/history`` the same springs as Kn Kt gamma_n gamma_t.
     """
@@ -284,7 +286,7 @@ def intruder_atom_offsets(model: Model, radius_m: float,
                           length_m: float) -> tuple[np.ndarray, float]:
     """Atom centres of one intruder relative to its centre (LAMMPS axes), and the atom radius.
 
-    2D: one disk.  3D: the sphere clump of :mod:`intruders.clumps` (``model.shell``)."""
+    2D: one disk.  3D: the sphere clump of :mod:`intruders.kernel.clumps` (``model.shell``)."""
     if model.dimension == 2:
         return np.zeros((1, 3)), radius_m
     spacing = model.shell.lattice_spacing_m

@@ -1,5 +1,6 @@
 """The model ladder's section: rungs released on the ladder scenes, measured against a reference
-(the computation: :mod:`intruders.ladder`; the rules: ``workflow/rules/ladder.smk``)."""
+(the computation: :mod:`intruders.studies.ladder.analysis`; the rules:
+``workflow/rules/ladder.smk``)."""
 
 from __future__ import annotations
 

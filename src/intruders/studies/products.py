@@ -1,6 +1,7 @@
 """A study's products in one call each: its dataset (netCDF), figure (PNG/PDF) and markdown
-summary.  Apart from the studies' computations (:mod:`intruders.calibration`,
-:mod:`intruders.sensitivity`) so that those import no figures and the figures may import them."""
+summary.  Apart from the studies' computations (:mod:`intruders.studies.calibration.analysis`,
+:mod:`intruders.studies.sensitivity.analysis`) so that those import no figures and the figures may
+import them."""
 
 from __future__ import annotations
 
@@ -10,14 +11,16 @@ from typing import Any
 
 import xarray as xr
 
-from intruders import calibration, sensitivity, slab_study
 from intruders.aggregate import aggregate_runs
 from intruders.files import load_dataset, write_text
 from intruders.models import describe
-from intruders.studies.calibration import CalibrationSection
-from intruders.studies.sensitivity import SensitivitySection
-from intruders.studies.slab import SlabSection
-from intruders.study_figures import calibration_figure, sensitivity_figure
+from intruders.studies.calibration import analysis as calibration
+from intruders.studies.calibration.section import CalibrationSection
+from intruders.studies.figures import calibration_figure, sensitivity_figure
+from intruders.studies.sensitivity import analysis as sensitivity
+from intruders.studies.sensitivity.section import SensitivitySection
+from intruders.studies.slab import analysis as slab_study
+from intruders.studies.slab.section import SlabSection
 from intruders.trajectory import write_atomic
 
 

@@ -23,9 +23,9 @@ from typing import Any
 
 import numpy as np
 
-from intruders import parallel
 from intruders.config import config_hash
 from intruders.files import CorruptInputError, read_json, write_json
+from intruders.kernel import parallel
 
 #: bump when the saved Python state changes meaning, so old restarts are never misread
 RESTART_FORMAT = 1

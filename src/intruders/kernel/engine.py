@@ -56,11 +56,11 @@ def open_lammps(log_path: str | os.PathLike[str] | None = None) -> Any:
     preload_mpi()
     import lammps  # noqa: PLC0415  (import only after libmpi is loaded)
 
-    from intruders.parallel import record_world  # noqa: PLC0415
+    from intruders.kernel.parallel import record_world  # noqa: PLC0415  (parallel imports engine)
 
     log = str(log_path) if log_path is not None else "none"
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", log, "-nocite"])
-    # several ranks when launched by srun/mpiexec (intruders.parallel): which one is this
+    # several ranks when launched by srun/mpiexec (intruders.kernel.parallel): which one is this
     record_world(lmp.extract_setting("world_rank"), lmp.extract_setting("world_size"))
     _finalize_mpi_at_exit(lmp.lib)
     return lmp

@@ -1,5 +1,5 @@
 """The slab study's section: 3D slab rungs beside the committed 2D reference and the paper (the
-computation: :mod:`intruders.slab_study`; the rules: ``workflow/rules/slab.smk``)."""
+computation: :mod:`intruders.studies.slab.analysis`; the rules: ``workflow/rules/slab.smk``)."""
 
 from __future__ import annotations
 

@@ -1,0 +1,1 @@
+"""The calibration study: its config section (``section``) and its computation (``analysis``)."""

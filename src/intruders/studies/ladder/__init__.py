@@ -1,0 +1,1 @@
+"""The ladder study: its config section (``section``) and its computation (``analysis``)."""

@@ -1,0 +1,1 @@
+"""The sensitivity study: its config section (``section``) and its computation (``analysis``)."""

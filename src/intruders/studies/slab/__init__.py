@@ -1,0 +1,1 @@
+"""The slab study: its config section (``section``) and its computation (``analysis``)."""

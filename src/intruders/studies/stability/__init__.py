@@ -1,0 +1,1 @@
+"""The stability study: its config section (``section``) and its computation (``analysis``)."""
