@@ -246,7 +246,7 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
     import matplotlib  # noqa: PLC0415  (figures only)
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt  # noqa: PLC0415
+    import matplotlib.pyplot as plt  # noqa: PLC0415  (figures only)
 
     ref = ds.attrs["reference_2d"]
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), width_ratios=(3, 2))
