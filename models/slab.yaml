@@ -59,3 +59,25 @@ slab_coarse_e01_hh:
   extends: slab_coarse_e01
   bed_from: slab_coarse
   contact: {pair_style: hertz/history}
+
+# Checks of the slab's own numerics and geometry (not yet run; docs/models.md says what each asks)
+slab_coarse_wide:
+  description: >-
+    slab_coarse in the paper's whole 47.5 cm cell (its own beds, ~12 300 grains): does the
+    25 cm cell change what the scenes that fit it measure?
+  extends: slab_coarse
+  container: {width_m: 0.475}
+
+slab_coarse_step24:
+  description: "slab_coarse at 24 steps per Hertz contact (half the step), on slab_coarse's beds"
+  extends: slab_coarse
+  bed_from: slab_coarse
+  steps_per_contact: 24
+
+slab_coarse_E500M:
+  description: >-
+    slab_coarse with 10x stiffer contacts (E = 0.5 GPa) at its 12 steps per contact, on
+    slab_coarse's beds (relaxed at 50 MPa; they re-settle in the first steps)
+  extends: slab_coarse
+  bed_from: slab_coarse
+  contact: {youngs_modulus_Pa: 5.0e+8}
