@@ -14,9 +14,9 @@ Rest criterion (relaxation): the root-mean-square grain speed ``sqrt(2 KE / M)``
 ``relax.rest_rms_speed_m_s``; checked after every chunk of ``relax.chunk_s``.
 
 Relaxation writes restarts (:mod:`intruders.kernel.restart`) every ``restart.interval_s`` of
-simulated
-time, at a chunk's end, and a rerun of a killed job resumes from the newest.  Pouring does not:
-its random insertion state lives in Python and a poured bed costs little next to its relaxation.
+simulated time, at a chunk's end, and a rerun of a killed job resumes from the newest.  Pouring does
+not: its random insertion state lives in Python and a poured bed costs little next to its
+relaxation.
 """
 
 from __future__ import annotations

@@ -284,9 +284,8 @@ def claim_8(ds: xr.Dataset) -> Claim:
 
 
 def claim_9(ds: xr.Dataset) -> Claim:
-    """:func:`intruders.studies.calibration.analysis.rotation_parts`: NearTwin's Δθ above 0, paired
-    Far − Near
-    and Near − Single(0) above 0 (the last across scenes: same cell only)."""
+    """:func:`intruders.studies.calibration.analysis.rotation_parts`: NearTwin's Δθ above 0,
+    paired Far − Near and Near − Single(0) above 0 (the last across scenes: same cell only)."""
     c = Claim(9, "Both twins rotate clockwise, FarTwin more than NearTwin, both more than Single "
               "at x0 = 0.", "Δθ_Far > Δθ_Near > Δθ_Single(0), Δθ_Near > 0 (main text, Fig. 8; "
               "supplement: the paper's DEM only qualitatively)", "", "not measured",

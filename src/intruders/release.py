@@ -6,8 +6,7 @@ rest or ``release.t_max_s``; write one netCDF.  Every run ends with a classified
 (:mod:`intruders.status`) instead of a crash or silent NaNs.
 
 Restarts (:mod:`intruders.kernel.restart`): every ``restart.interval_s`` of simulated time, at a
-sample,
-the run saves a LAMMPS restart and its Python state (samples so far, rest detection, overlap
+sample, the run saves a LAMMPS restart and its Python state (samples so far, rest detection, overlap
 record, pending snapshots, the spin integral behind theta); a rerun of a killed job resumes from
 the newest.  What a resumed run reproduces, and why not bit for bit: ``docs/restarts.md``.
 """

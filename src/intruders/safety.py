@@ -5,9 +5,8 @@ LAMMPS reads each command as one line of its input language: ``#`` starts a comm
 that carried a newline, a ``$`` or a quote into a command could therefore change or add a command.
 So every name and path that comes from config is checked against a pattern here, at config load
 (:mod:`intruders.config`, naming the key), and again where commands are written
-(:mod:`intruders.kernel.lammps_input`) and fed (:mod:`intruders.kernel.simulation`): the second
-check is a
-guard against a path built elsewhere, not the place users meet errors.
+(:mod:`intruders.kernel.lammps_input`) and fed (:mod:`intruders.kernel.simulation`): the
+second check is a guard against a path built elsewhere, not the place users meet errors.
 """
 
 from __future__ import annotations

@@ -1,9 +1,8 @@
 """The one place that writes LAMMPS input, for every model dimension and every stage.
 
 Every function returns a list of LAMMPS commands; :mod:`intruders.kernel.simulation` feeds them to
-the
-engine and keeps them in the run's log.  2D and 3D share all of it: only the box, the walls and the
-vertical axis differ, decided here from ``model.dimension``.
+the engine and keeps them in the run's log.  2D and 3D share all of it: only the box, the walls and
+the vertical axis differ, decided here from ``model.dimension``.
 
 Units: LAMMPS ``units si`` (m, kg, s).  Atom type 1 is a grain, type 2 an intruder atom.
 LAMMPS's 2D plane is x-y, so in 2D the vertical coordinate is y; in 3D it is z and y spans the
@@ -65,10 +64,9 @@ def _rolling_args(model: Model) -> str:
 def contact_args(model: Model, friction: float | None = None) -> str:
     """Arguments of the granular contact law shared by pair_coeff and fix wall/gran.
 
-    ``hertz/material E e nu`` with ``damping tsuji`` or ``coeff_restitution`` (what each makes
-    of e: :mod:`intruders.kernel.contact_law`), ``tangential mindlin NULL 1.0 mu``: Mindlin
-    stiffness
-    from E and nu, tangential damping equal to the normal one, Coulomb friction mu; optionally
+    ``hertz/material E e nu`` with ``damping tsuji`` or ``coeff_restitution`` (what each makes of e:
+    :mod:`intruders.kernel.contact_law`), ``tangential mindlin NULL 1.0 mu``: Mindlin stiffness from
+    E and nu, tangential damping equal to the normal one, Coulomb friction mu; optionally
     ``rolling sds`` resistance.  For ``hertz/history`` the same springs as Kn Kt gamma_n gamma_t.
     """
     c = model.contact

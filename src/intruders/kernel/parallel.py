@@ -4,8 +4,8 @@ One rank is the default everywhere.  A job whose resources ask for ``tasks`` > 1
 launcher (``srun`` in the SLURM profile, for the 3D models) re-runs its own Snakemake script as
 ``<mpi> -n <tasks> python <script>`` (:func:`relaunch_under_mpi`): every rank executes the same
 Python, LAMMPS splits the particles among them,
-:meth:`intruders.kernel.simulation.Simulation.particles`
-gathers them back so every rank takes the same decisions, and rank 0 alone writes files.
+:meth:`intruders.kernel.simulation.Simulation.particles` gathers them back so every rank takes the
+same decisions, and rank 0 alone writes files.
 
 The rank and size are those of the engine's communicator, recorded when LAMMPS opens
 (:func:`intruders.kernel.engine.open_lammps`); before that a process counts as rank 0 of 1.

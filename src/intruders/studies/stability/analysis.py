@@ -1,16 +1,14 @@
 """The stability study: push the time step (and stiffness) past where integration fails.
 
-Each sweep point is the base model with another Young's modulus E and a time step set as a number
-of steps per Hertz contact time, k = t_c / dt (:mod:`intruders.stability`), so that every stiffness
-is pushed to the same relative edge.  Each point is an ordinary model, derived at config load
+Each sweep point is the base model with another Young's modulus E and a time step set as a number of
+steps per Hertz contact time, k = t_c / dt (:mod:`intruders.stability`), so that every stiffness is
+pushed to the same relative edge.  Each point is an ordinary model, derived at config load
 (:mod:`intruders.studies.stability.section`) and released by the ordinary ``release`` rule; it opts
-out of
-the step bound (``enforce_step_bound: false``), so that it runs and records how it fails.  It
+out of the step bound (``enforce_step_bound: false``), so that it runs and records how it fails.  It
 releases the sweep's scene on the base model's relaxed beds (a bed relaxed at one E re-settles
-within a few contact times at another: overlaps under the bed's own weight are far below a
-percent of a radius), and is classified like any run.
-The bias before outright failure is the normalised RMSE of the ensemble-mean trajectory against the
-finest step of the same stiffness.
+within a few contact times at another: overlaps under the bed's own weight are far below a percent
+of a radius), and is classified like any run. The bias before outright failure is the normalised
+RMSE of the ensemble-mean trajectory against the finest step of the same stiffness.
 """
 
 from __future__ import annotations
