@@ -63,12 +63,39 @@ def test_rungs_on_the_same_beds_are_compared_per_seed_against_the_first():
     ds = slab_study.study_dataset({"slab_coarse": base, "same": same, "moved": moved,
                                    "alone": other_beds}, ("2d_ref", reference))
     ds.attrs.update(same_beds="slab_coarse", moved_beds="slab_coarse", alone_beds="alone")
-    rows = {(rung_, name): (estimate, judged)
-            for rung_, name, estimate, _, judged in slab_study.paired_rows(ds)}
+    ds.attrs["moved_against"] = "same"  # compared with its parent, not the first rung
+    rows = {(rung_, name): (base, estimate, judged)
+            for rung_, base, name, estimate, _, judged in slab_study.paired_rows(ds)}
     assert {r for r, _ in rows} == {"same", "moved"}  # not the rung on its own beds
-    estimate, judged = rows[("same", "single_x0_4cm_dx")]
+    assert rows[("same", "CMTwin_dx")][0] == "slab_coarse"
+    assert rows[("moved", "CMTwin_dx")][0] == "same"
+    _, estimate, judged = rows[("same", "single_x0_4cm_dx")]
     assert estimate.mean == pytest.approx(1e-4) and estimate.n == SEEDS and judged == "agrees"
-    assert rows[("moved", "single_x0_4cm_dx")][1] == "disagrees"
-    assert rows[("moved", "twin_single_dx_ratio")][1] == "disagrees"
+    assert rows[("moved", "single_x0_4cm_dx")][2] == "disagrees"
+    assert rows[("moved", "twin_single_dx_ratio")][2] == "disagrees"
     text = slab_study.summary_markdown(ds)
-    assert "paired per seed" in text and "| moved | single x0 4cm dx |" in text
+    assert "paired per seed" in text and "| moved | same | single x0 4cm dx |" in text
+
+
+@pytest.mark.parametrize(("against", "why"), [("2d_stiff", "another rung"),
+                                              ("slab_coarse_e01_hh", "another rung")])
+def test_a_rung_is_compared_only_with_another_rung(default_config, against, why):
+    from intruders.config import ConfigError, load_study
+
+    default_config["slab_study"]["models"]["slab_coarse_e01_hh"]["against"] = against
+    with pytest.raises(ConfigError) as error:
+        load_study(default_config, check_engine=False)
+    assert "slab_study.models.slab_coarse_e01_hh.against" in str(error.value)
+    assert why in str(error.value)
+
+
+def test_a_rung_on_other_beds_cannot_be_compared_per_seed(default_config):
+    from intruders.config import ConfigError, load_study
+
+    models = default_config["slab_study"]["models"]
+    models["slab_coarse_wide"] = {"seeds": 2, "scenes": ["single_x0_4cm"],
+                                  "against": "slab_coarse"}
+    with pytest.raises(ConfigError) as error:
+        load_study(default_config, check_engine=False)
+    assert "slab_study.models.slab_coarse_wide.against" in str(error.value)
+    assert "other beds" in str(error.value)

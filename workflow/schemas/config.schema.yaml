@@ -120,6 +120,7 @@ properties:
                     - {type: integer, minimum: 1}
                     - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
                 scenes: {type: array, items: {type: string}, minItems: 1}
+                against: {type: string, description: "the rung on the same beds it is compared with"}
       reference_2d:
         type: object
         additionalProperties: false

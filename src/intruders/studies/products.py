@@ -87,6 +87,8 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     for model in datasets:
         ds.attrs[f"{model}_describe"] = describe(study.models[model])
         ds.attrs[f"{model}_beds"] = study.models[model].bed_from or model
+        if model in section.compared_with:
+            ds.attrs[f"{model}_against"] = section.compared_with[model]
     ds.attrs[f"{reference[0]}_describe"] = describe(study.models[reference[0]])
     write_atomic(ds, out.data)
     slab_study.figure(ds, out.png)

@@ -191,21 +191,22 @@ PAIRED_QUANTITIES = ("single_x0_4cm_dx", "single_x0_4cm_dz", "CMTwin_dx", "CMTwi
                      "NearTwin_dtheta", "FarTwin_dtheta", "twin_single_dx_ratio")
 
 
-def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, Estimate, float, str]]:
-    """Each rung that shares the first rung's beds against it, per quantity: (rung, quantity,
-    the mean per-seed difference rung − first with its interval, the band, the verdict).
+def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, str]]:
+    """Each rung that shares the beds of the rung it is compared with (``{rung}_against``, by
+    default the first rung), per quantity: (rung, the rung compared with, quantity, the mean
+    per-seed difference with its interval, the band, the verdict).
 
-    The band is set before any data: ± the first rung's seed std (ddof 1) of that quantity, so a
-    change within it is one the seeds' own scatter hides.  **agrees** (the rung gives the same
+    The band is set before any data: ± the compared rung's seed std (ddof 1) of that quantity,
+    so a change within it is one the seeds' own scatter hides.  **agrees** (the rung gives the same
     result) when the whole interval lies inside, **disagrees** (it changes the result) when the
     whole interval lies outside, else inconclusive (:func:`intruders.statistics.verdict`)."""
     beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
     slab = [m for m in beds if m != ds.attrs["reference_2d"]]
     if not slab:
         return []
-    base = slab[0]
     rows = []
     for rung in slab[1:]:
+        base = ds.attrs.get(f"{rung}_against", slab[0])
         if beds[rung] != beds[base]:
             continue
         for name in PAIRED_QUANTITIES:
@@ -217,7 +218,7 @@ def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, Estimate, float, str]]:
             band = seed_estimate(theirs[both]).std
             judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
                       else verdict(estimate, (0.0, 0.0)))
-            rows.append((rung, name, estimate, band, judged))
+            rows.append((rung, base, name, estimate, band, judged))
     return rows
 
 
@@ -226,14 +227,15 @@ def paired_markdown(ds: xr.Dataset) -> list[str]:
     rows = paired_rows(ds)
     if not rows:
         return []
-    base = [m for m in (str(x) for x in ds.model.values) if m != ds.attrs["reference_2d"]][0]
-    lines = ["", f"## Rungs on {base}'s beds, paired per seed", "",
-             f"Mean per-seed difference (rung − {base}) ± its std [90 % t interval]; the band, "
-             f"set before the data, is ± {base}'s seed std: inside it the rung gives the same "
-             "result (agrees), wholly outside it the rung changes it (disagrees).", "",
-             "| rung | quantity | difference | band | verdict |", "| --- | --- | --- | --- | --- |"]
-    for rung, name, estimate, band, judged in rows:
-        lines.append(f"| {rung} | {name.replace('_', ' ')} | {_shown(name, estimate)} | "
+    lines = ["", "## Rungs on shared beds, paired per seed", "",
+             "Mean per-seed difference (rung − the rung it is compared with) ± its std [90 % t "
+             "interval]; the band, set before the data, is ± the compared rung's seed std: "
+             "inside it the rung gives the same result (agrees), wholly outside it the rung "
+             "changes it (disagrees).", "",
+             "| rung | against | quantity | difference | band | verdict |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for rung, base, name, estimate, band, judged in rows:
+        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {_shown(name, estimate)} | "
                      f"± {_shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
                      f" | {judged} |")
     return lines

@@ -15,7 +15,8 @@ from intruders.studies.base import Context, Publication, Runs
 @dataclass(frozen=True)
 class SlabSection:
     """``slab_study``: each rung's own seeds (and, where given, its own scenes among the
-    section's), the scenes, the committed 2D reference dataset."""
+    section's, and the rung it is compared with seed by seed), the scenes, the committed 2D
+    reference dataset."""
 
     key: ClassVar[str] = "slab_study"
     models: Mapping[str, tuple[int, ...]]
@@ -23,12 +24,15 @@ class SlabSection:
     reference_model: str
     reference_dataset: str
     model_scenes: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    #: rung -> the rung on the same beds it is compared with per seed (default: the first rung)
+    compared_with: Mapping[str, str] = field(default_factory=dict)
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> SlabSection:
         scenes = context.scene_names("slab_study.scenes", list(section.get("scenes", [])))
         chosen: dict[str, tuple[int, ...]] = {}
         own_scenes: dict[str, tuple[str, ...]] = {}
+        against: dict[str, str] = {}
         for name, entry in section.get("models", {}).items():
             model = context.model("slab_study.models", name)
             key = f"slab_study.models.{name}"
@@ -42,6 +46,17 @@ class SlabSection:
                     raise context.error(f"{key}.scenes", outside[0],
                                         "is not among slab_study.scenes")
                 own_scenes[name] = own
+            if isinstance(entry, Mapping) and "against" in entry:
+                other = entry["against"]
+                if other not in section.get("models", {}) or other == name:
+                    raise context.error(f"{key}.against", other,
+                                        "must name another rung of slab_study.models")
+                mine, theirs = model.bed_from or name, context.model(f"{key}.against", other)
+                if mine != (theirs.bed_from or other):
+                    raise context.error(f"{key}.against", other,
+                                        "releases on other beds: a per-seed comparison needs "
+                                        "the same beds")
+                against[name] = other
             for scene in own_scenes.get(name, scenes):
                 context.check_scene(scene, model)
         reference = dict(section.get("reference_2d") or {})
@@ -49,7 +64,7 @@ class SlabSection:
         why = path_problem(reference.get("dataset"))
         if why:
             raise context.error("slab_study.reference_2d.dataset", reference.get("dataset"), why)
-        return cls(chosen, scenes, reference["model"], reference["dataset"], own_scenes)
+        return cls(chosen, scenes, reference["model"], reference["dataset"], own_scenes, against)
 
     def derived_models(self) -> Mapping[str, Model]:
         return {}
