@@ -80,9 +80,6 @@ calibration:
 # rungs on slab_coarse's beds are also compared with it seed by seed
 slab_study:
   scenes: [twins, single_x0_4cm, single_x0_0cm, single_x0_11.25cm]
-  models: {slab_coarse: 6,
-           slab_coarse_e01: {seeds: 6, scenes: [twins, single_x0_4cm]},
-           slab_coarse_e01_hh: {seeds: 3, scenes: [twins, single_x0_4cm],
-                                against: slab_coarse_e01}}
+  models: {slab_coarse: 6}
   reference_2d: {model: 2d_ref_roll2_mu0p8,
                  dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc}

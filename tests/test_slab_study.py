@@ -82,7 +82,9 @@ def test_rungs_on_the_same_beds_are_compared_per_seed_against_the_first():
 def test_a_rung_is_compared_only_with_another_rung(default_config, against, why):
     from intruders.config import ConfigError, load_study
 
-    default_config["slab_study"]["models"]["slab_coarse_e01_hh"]["against"] = against
+    default_config["slab_study"]["models"] = {
+        "slab_coarse": 2, "slab_coarse_e01_hh": {"seeds": 2, "scenes": ["single_x0_4cm"],
+                                                 "against": against}}
     with pytest.raises(ConfigError) as error:
         load_study(default_config, check_engine=False)
     assert "slab_study.models.slab_coarse_e01_hh.against" in str(error.value)
