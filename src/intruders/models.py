@@ -39,7 +39,7 @@ NORMAL_MODELS = ("hertz/material", "dmt", "jkr")
 DAMPING_MODELS = ("tsuji", "coeff_restitution")
 
 #: LAMMPS pair styles offered: ``granular`` (any law above) or ``hertz/history``
-#: (``gran/hertz/history``, the same springs at about twice the speed;
+#: (``gran/hertz/history``, the same springs, Pair 1.65x as fast;
 #: :mod:`intruders.kernel.contact_law`)
 PAIR_STYLES = ("granular", "hertz/history")
 

@@ -11,17 +11,18 @@ damping equal to the normal one) and a normal damping eta(delta) (``contact.damp
   another effective-mass convention.  Every model made before this was known keeps it.
 * ``coeff_restitution``: the same form with the coefficient that gives e exactly (0.100 measured).
 
-``gran/hertz/history Kn Kt gamma_n gamma_t mu 1`` (``contact.pair_style: hertz/history``) has
-the same springs with Kn = 4/3 E* and Kt = 8 G* (the force is sqrt(R* delta) times Kn delta),
-the same wall stiffness (measured: a grain resting on the floor sinks by the same overlap), and
-runs about twice as fast (it has an OpenMP variant; ``pair granular`` has none).  Its damping is
-eta = m* gamma_n a, proportional to the contact radius (LAMMPS's ``viscoelastic`` form) where
-Tsuji's grows as sqrt(a), so it is not the same law: its restitution falls as the impact speed
-rises, by the dimensionless damping c = gamma_n sqrt(R*) delta0^3/2 / v, delta0 = (m* v^2 /
-(Kn sqrt(R*)))^2/5, which grows as v^1/5.  Here gamma_n is set so that two mean grains meeting
-head-on at ``contact.damping_match_speed_m_s`` rebound with ``contact.restitution``; the speed
-defaults to a mean grain's after falling one mean diameter (0.41 m/s for grains of 2-6.5 mm).
-It has no rolling resistance and one friction for every grain pair, so it suits the slab only.
+``gran/hertz/history Kn Kt gamma_n gamma_t mu 1`` (``contact.pair_style: hertz/history``) has the
+same springs with Kn = 4/3 E* and Kt = 8 G* (the force is sqrt(R* delta) times Kn delta), the same
+wall stiffness (measured: a grain resting on the floor sinks by the same overlap), and computes Pair
+1.65x as fast, a slab release 1.34x (measured: docs/benchmarks.md; it has an OpenMP variant,
+``pair granular`` has none).  Its damping is eta = m* gamma_n a, proportional to the contact radius
+(LAMMPS's ``viscoelastic`` form) where Tsuji's grows as sqrt(a), so it is not the same law: its
+restitution falls as the impact speed rises, by the dimensionless damping c = gamma_n sqrt(R*)
+delta0^3/2 / v, delta0 = (m* v^2 / (Kn sqrt(R*)))^2/5, which grows as v^1/5.  Here gamma_n is set so
+that two mean grains meeting head-on at ``contact.damping_match_speed_m_s`` rebound with
+``contact.restitution``; the speed defaults to a mean grain's after falling one mean diameter (0.41
+m/s for grains of 2-6.5 mm). It has no rolling resistance and one friction for every grain pair, so
+it suits the slab only.
 """
 
 from __future__ import annotations
