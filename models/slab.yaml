@@ -55,7 +55,8 @@ slab_coarse_e01:
 slab_coarse_e01_hh:
   description: >-
     slab_coarse_e01 through gran/hertz/history: the same springs, damping proportional to the
-    contact radius (restitution 0.1 at 0.41 m/s), a slab release 1.34x as fast; on slab_coarse's beds
+    contact radius (restitution 0.1 for two mean grains at 0.41 m/s, 0.62 for two small, 0.01
+    on a wall), a slab release 1.34x as fast; on slab_coarse's beds
   extends: slab_coarse_e01
   bed_from: slab_coarse
   contact: {pair_style: hertz/history}

@@ -13,6 +13,7 @@ import pytest
 from intruders.config import ConfigError, check_model
 from intruders.kernel.contact_law import (
     hertz_history,
+    hertz_history_restitution,
     match_speed_m_s,
     viscoelastic_damping_for,
     viscoelastic_restitution,
@@ -31,7 +32,7 @@ def model(**contact) -> Model:
                  contact=replace(Contact(youngs_modulus_Pa=5e7, friction=0.5), **contact))
 
 
-def _engine(m: Model, positions: list[float]):
+def _engine(m: Model, positions: list[float], radius_m: float = RADIUS_M):
     lmp = open_lammps()
     for command in ["units si", "dimension 3", "atom_style sphere", "boundary f f f",
                     "newton off", "comm_modify vel yes",
@@ -39,16 +40,16 @@ def _engine(m: Model, positions: list[float]):
         lmp.command(command)
     for x in positions:
         lmp.command(f"create_atoms 1 single {x} 0 0")
-    lmp.command(f"set type 1 diameter {2 * RADIUS_M}")
+    lmp.command(f"set type 1 diameter {2 * radius_m}")
     lmp.command(f"set type 1 density {m.bed.density_kg_m3}")
     for command in pair_commands(m):
         lmp.command(command)
     return lmp
 
 
-def head_on_restitution(m: Model, speed_m_s: float) -> float:
+def head_on_restitution(m: Model, speed_m_s: float, radius_m: float = RADIUS_M) -> float:
     """Two grains meeting head-on at a relative speed: rebound speed over impact speed."""
-    lmp = _engine(m, [0.0, 2 * RADIUS_M * 1.0001])
+    lmp = _engine(m, [0.0, 2 * radius_m * 1.0001], radius_m)
     for command in ["group a id 1", "group b id 2", f"velocity a set {speed_m_s / 2} 0 0",
                     f"velocity b set {-speed_m_s / 2} 0 0", "fix move all nve/sphere",
                     f"timestep {m.time_step_s}", "run 20000"]:
@@ -56,6 +57,18 @@ def head_on_restitution(m: Model, speed_m_s: float) -> float:
     v = np.array(lmp.numpy.extract_atom("v"))
     lmp.close()
     return float((v[1, 0] - v[0, 0]) / speed_m_s)
+
+
+def wall_restitution(m: Model, speed_m_s: float) -> float:
+    """A grain hitting the floor head-on, no gravity: rebound speed over impact speed."""
+    lmp = _engine(m, [RADIUS_M * 1.0001])
+    for command in [f"fix floor all wall/gran {wall_style(m)} xplane 0 NULL",
+                    f"velocity all set {-speed_m_s} 0 0", "fix move all nve/sphere",
+                    f"timestep {m.time_step_s}", "run 20000"]:
+        lmp.command(command)
+    v = float(np.array(lmp.numpy.extract_atom("v"))[0, 0])
+    lmp.close()
+    return v / speed_m_s
 
 
 def resting_overlap_m(m: Model) -> float:
@@ -89,6 +102,20 @@ def test_hertz_history_has_the_restitution_at_its_match_speed_and_more_below_it(
     assert head_on_restitution(m, speed) == pytest.approx(0.1, abs=0.005)
     # damping proportional to the contact radius: slower impacts rebound more
     assert head_on_restitution(m, speed / 10) > 0.15
+
+
+def test_hertz_history_restitution_depends_on_the_pair_as_predicted():
+    # one gamma_n for every pair: small grains rebound more, a grain on a wall far less
+    m = model(damping="coeff_restitution", pair_style="hertz/history")
+    speed = match_speed_m_s(m)
+    small = hertz_history_restitution(m, 0.002, 0.002)
+    on_wall = hertz_history_restitution(m, RADIUS_M, None)
+    assert small > 0.5 and on_wall < 0.03
+    assert head_on_restitution(m, speed, radius_m=0.002) == pytest.approx(small, abs=0.01)
+    assert wall_restitution(m, speed) == pytest.approx(on_wall, abs=0.005)
+    # pair granular with coeff_restitution keeps 0.1 on the wall too
+    assert wall_restitution(model(damping="coeff_restitution"), speed) == pytest.approx(0.1,
+                                                                                      abs=0.003)
 
 
 def test_hertz_history_has_the_same_springs_on_the_wall():

@@ -74,7 +74,7 @@ def test_rungs_on_the_same_beds_are_compared_per_seed_against_the_first():
     assert rows[("moved", "single_x0_4cm_dx")][2] == "disagrees"
     assert rows[("moved", "twin_single_dx_ratio")][2] == "disagrees"
     text = slab_study.summary_markdown(ds)
-    assert "paired per seed" in text and "| moved | same | single x0 4cm dx |" in text
+    assert "paired per seed" in text and "| moved | same | single x0 4cm dx | 4 |" in text
 
 
 @pytest.mark.parametrize(("against", "why"), [("2d_stiff", "another rung"),

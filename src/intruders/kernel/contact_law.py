@@ -21,8 +21,11 @@ restitution falls as the impact speed rises, by the dimensionless damping c = ga
 delta0^3/2 / v, delta0 = (m* v^2 / (Kn sqrt(R*)))^2/5, which grows as v^1/5.  Here gamma_n is set so
 that two mean grains meeting head-on at ``contact.damping_match_speed_m_s`` rebound with
 ``contact.restitution``; the speed defaults to a mean grain's after falling one mean diameter (0.41
-m/s for grains of 2-6.5 mm). It has no rolling resistance and one friction for every grain pair, so
-it suits the slab only.
+m/s for grains of 2-6.5 mm).  One gamma_n serves every pair, and the dimensionless damping grows
+as R^2 for spheres of one density, so only the mean pair has that restitution: two 2 mm grains
+rebound with 0.62, a mean grain on a wall with 0.011 (:func:`hertz_history_restitution`, checked
+in the engine).  It has no rolling resistance and one friction for every grain pair, so it suits
+the slab only, and only as a rung measured against ``pair granular``.
 """
 
 from __future__ import annotations
@@ -55,14 +58,15 @@ def viscoelastic_restitution(damping: float) -> float:
     u(0) = 0, u'(0) = 1 (overlap in units of delta0, time in delta0 / v), unclamped as LAMMPS
     integrates it; c is the dimensionless damping."""
     steps = _COLLISION_STEPS
-    dt = 3.5 / steps  # an undamped collision lasts 3.22 delta0 / v; damped ones are shorter
+    dt = 3.5 / steps  # an undamped collision lasts 3.22 delta0 / v; e = 0.1 takes 5.2
     u, w = 0.0, 1.0
-    for _ in range(4 * steps):
+    for _ in range(20 * steps):
         w -= (u**1.5 + damping * math.sqrt(u) * w) * dt
         u += w * dt
         if u < 0.0:
             return -w
-    raise ValueError(f"the collision did not end (dimensionless damping {damping:g})")
+    # overdamped: the grains creep apart too slowly to call it a rebound
+    return 0.0
 
 
 @lru_cache(maxsize=64)
@@ -103,8 +107,7 @@ def match_speed_m_s(model: Model) -> float:
     speed = model.contact.damping_match_speed_m_s
     if speed is not None:
         return speed
-    mean_diameter = model.bed.radius_min_m + model.bed.radius_max_m  # radii drawn uniformly
-    return math.sqrt(2.0 * GRAVITY_M_S2 * mean_diameter)
+    return math.sqrt(2.0 * GRAVITY_M_S2 * 2.0 * model.bed.radius_moment(1))
 
 
 def hertz_history(model: Model) -> HertzHistory:
@@ -112,11 +115,37 @@ def hertz_history(model: Model) -> HertzHistory:
     kn = 4.0 / 3.0 * effective_youngs_Pa(model)
     kt = 8.0 * effective_shear_Pa(model)
     speed = match_speed_m_s(model)
-    radius = 0.5 * (model.bed.radius_min_m + model.bed.radius_max_m)
-    m_eff = model.grain_mass_kg(radius) / 2.0
-    r_eff = radius / 2.0
-    delta0 = (m_eff * speed**2 / (kn * math.sqrt(r_eff))) ** 0.4
+    radius = model.bed.radius_moment(1)
+    m_eff, r_eff = _pair(model, radius, radius)
     damping = viscoelastic_damping_for(model.contact.restitution)
-    gamma = damping * speed / (math.sqrt(r_eff) * delta0**1.5)
+    gamma = damping * speed / (math.sqrt(r_eff) * _delta0(m_eff, r_eff, kn, speed) ** 1.5)
     return HertzHistory(kn_Pa=kn, kt_Pa=kt, gamma_n_per_m_s=gamma, gamma_t_per_m_s=gamma,
                         match_speed_m_s=speed)
+
+
+def _pair(model: Model, radius_m: float, other_m: float | None) -> tuple[float, float]:
+    """Effective mass (kg) and radius (m) of two grains, or of a grain and a wall (None)."""
+    mass = model.grain_mass_kg(radius_m)
+    if other_m is None:
+        return mass, radius_m
+    other = model.grain_mass_kg(other_m)
+    return mass * other / (mass + other), radius_m * other_m / (radius_m + other_m)
+
+
+def _delta0(m_eff: float, r_eff: float, kn: float, speed: float) -> float:
+    return (m_eff * speed**2 / (kn * math.sqrt(r_eff))) ** 0.4
+
+
+def hertz_history_restitution(model: Model, radius_m: float, other_m: float | None,
+                              speed_m_s: float | None = None) -> float:
+    """The head-on restitution ``gran/hertz/history`` gives two grains (or a grain and a wall,
+    ``other_m`` None) at a speed (default the match speed).  One gamma_n serves every pair, and
+    the dimensionless damping grows as R^2 for spheres of one density (m* ~ R^3), so only the
+    mean pair rebounds with the model's restitution: small grains more, large ones and walls
+    (m* = m, R* = R) far less."""
+    coefficients = hertz_history(model)
+    speed = coefficients.match_speed_m_s if speed_m_s is None else speed_m_s
+    m_eff, r_eff = _pair(model, radius_m, other_m)
+    damping = (coefficients.gamma_n_per_m_s * math.sqrt(r_eff)
+               * _delta0(m_eff, r_eff, coefficients.kn_Pa, speed) ** 1.5 / speed)
+    return viscoelastic_restitution(damping)

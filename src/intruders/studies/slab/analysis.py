@@ -196,8 +196,11 @@ def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, st
     default the first rung), per quantity: (rung, the rung compared with, quantity, the mean
     per-seed difference with its interval, the band, the verdict).
 
-    The band is set before any data: ± the compared rung's seed std (ddof 1) of that quantity,
-    so a change within it is one the seeds' own scatter hides.  **agrees** (the rung gives the same
+    The band's rule is fixed before any data: ± the compared rung's seed std (ddof 1) of that
+    quantity, estimated from its seeds, so a change within it is one the seeds' own scatter
+    hides (a margin of one std: a generous equivalence margin, and itself uncertain by ~30 %
+    with six seeds).  Only seeds where both rungs have a final are paired; the table says how
+    many.  **agrees** (the rung gives the same
     result) when the whole interval lies inside, **disagrees** (it changes the result) when the
     whole interval lies outside, else inconclusive (:func:`intruders.statistics.verdict`)."""
     beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
@@ -207,7 +210,7 @@ def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, st
     rows = []
     for rung in slab[1:]:
         base = ds.attrs.get(f"{rung}_against", slab[0])
-        if beds[rung] != beds[base]:
+        if base not in beds or beds[rung] != beds[base]:
             continue
         for name in PAIRED_QUANTITIES:
             mine = ds.value.sel(model=rung, quantity=name).values
@@ -229,15 +232,16 @@ def paired_markdown(ds: xr.Dataset) -> list[str]:
         return []
     lines = ["", "## Rungs on shared beds, paired per seed", "",
              "Mean per-seed difference (rung − the rung it is compared with) ± its std [90 % t "
-             "interval]; the band, set before the data, is ± the compared rung's seed std: "
-             "inside it the rung gives the same result (agrees), wholly outside it the rung "
-             "changes it (disagrees).", "",
-             "| rung | against | quantity | difference | band | verdict |",
-             "| --- | --- | --- | --- | --- | --- |"]
+             "interval]; the band, a rule fixed before the data, is ± the compared rung's "
+             "seed std: inside it the rung gives the same result (agrees), wholly outside it "
+             "the rung changes it (disagrees).", "",
+             "| rung | against | quantity | seeds paired | difference | band | verdict |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
     for rung, base, name, estimate, band, judged in rows:
-        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {_shown(name, estimate)} | "
-                     f"± {_shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
-                     f" | {judged} |")
+        shown_band = (f"± {_shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
+                      if np.isfinite(band) else "—")
+        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
+                     f"{_shown(name, estimate)} | {shown_band} | {judged} |")
     return lines
 
 
