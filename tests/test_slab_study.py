@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import xarray as xr
 from test_claims import scenes_dataset
 
 from intruders.studies.slab import analysis as slab_study
@@ -101,3 +102,18 @@ def test_a_rung_on_other_beds_cannot_be_compared_per_seed(default_config):
         load_study(default_config, check_engine=False)
     assert "slab_study.models.slab_coarse_wide.against" in str(error.value)
     assert "other beds" in str(error.value)
+
+
+def test_the_dataset_says_which_runs_were_made_and_which_ended_final():
+    slab = rung(0.01, 0.06)
+    capped = rung(0.01, 0.06)
+    capped["run_stop_reason"].loc[dict(scene="twins")] = "t_max"
+    capped["run_at_rest"] = xr.where(capped.scene == "twins", 0, 1) * (capped.run_cell_width_m * 0
+                                                                       + 1)
+    ds = slab_study.study_dataset({"slab_coarse": slab, "capped": capped},
+                                  ("2d_ref", rung(0.05, 0.055)))
+    assert (ds.run_final.sel(model="slab_coarse", scene="twins") == 1).all()
+    assert (ds.run_final.sel(model="capped", scene="twins") == 0).all()
+    assert (ds.run_final.sel(model="capped", scene="single_x0_4cm") == 1).all()
+    assert np.isnan(ds.run_final.sel(model="2d_ref")).all()
+    assert "capped twins 0/4" in slab_study.summary_markdown(ds)

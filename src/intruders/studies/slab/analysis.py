@@ -126,7 +126,41 @@ def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, x
                                     for d in [*datasets.values(), ref_ds]])
     ds["cpu_s"] = ("model", [float(np.nansum(d.run_cpu_s.values)) if "run_cpu_s" in d
                              else np.nan for d in [*datasets.values(), ref_ds]])
+    ds["run_final"] = _run_finals(datasets, list(SCENES), seeds, models, ref_name)
     return ds
+
+
+#: the scenes a slab study may run, in its table's order
+SCENES = ("twins", "single_x0_4cm", "single_x0_0cm", "single_x0_11.25cm")
+
+
+def _run_finals(datasets: Mapping[str, xr.Dataset], scenes: list[str], seeds: list[int],
+                models: list[str], reference: str) -> xr.DataArray:
+    """(model, scene, seed): 1 where the run ended final (at rest or at the floor), 0 where it
+    ran but has no final (capped while moving, or failed), NaN where it did not run; the 2D
+    reference's runs are not judged for it (NaN)."""
+    out = np.full((len(models), len(scenes), len(seeds)), np.nan)
+    for i, model in enumerate(models):
+        if model == reference:
+            continue
+        ds = datasets[model]
+        final = final_mask(ds)
+        for scene in ds.scene.values:
+            if str(scene) not in scenes:
+                continue
+            for seed in ds.seed.values:
+                ended = ds.run_end_time_s.sel(scene=scene, seed=seed) if "run_end_time_s" in ds \
+                    else ds.run_status.sel(scene=scene, seed=seed)
+                ran = bool(np.isfinite(float(ended))) if "run_end_time_s" in ds \
+                    else str(ended.values) not in ("", "nan")
+                if ran:
+                    out[i, scenes.index(str(scene)), seeds.index(int(seed))] = float(
+                        bool(final.sel(scene=scene, seed=seed)))
+    return xr.DataArray(out, dims=("model", "scene", "seed"),
+                        coords={"model": models, "scene": scenes, "seed": seeds},
+                        attrs={"long_name": "1: the run ended final (at rest or at the floor); "
+                               "0: it ran without a final (capped while moving, or failed); "
+                               "NaN: not run"})
 
 
 def _judge(name: str, estimate: Estimate) -> str:
@@ -182,6 +216,13 @@ def summary_markdown(ds: xr.Dataset) -> str:
         f"{m} {float(ds.cell_width_m.sel(model=m)):g}" for m in models),
         "CPU s of the runs: " + ", ".join(
         f"{m} {float(ds.cpu_s.sel(model=m)):.0f}" for m in models), ""]
+    if "run_final" in ds:
+        lines += ["Runs with a final (at rest or at the floor) / runs made: " + "; ".join(
+            f"{m} " + ", ".join(
+                f"{sc} {int(np.nansum(v))}/{int(np.isfinite(v).sum())}"
+                for sc in ds.scene.values
+                if np.isfinite(v := ds.run_final.sel(model=m, scene=sc).values).any())
+            for m in slab) + ".  A run capped while still moving has no final value.", ""]
     lines += paired_markdown(ds)
     return "\n".join(lines) + ("\n" if lines[-1] else "")
 
