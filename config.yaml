@@ -77,9 +77,11 @@ calibration:
   chosen: 2d_ref_roll2_mu0p8
 
 # `snakemake --cores 2 slab`: 3D slab rungs beside the committed 2D reference and the paper;
-# rungs on slab_coarse's beds are also compared with it seed by seed
+# a rung on another's beds is compared with it seed by seed (`against`, default the first rung)
 slab_study:
   scenes: [twins, single_x0_4cm, single_x0_0cm, single_x0_11.25cm]
-  models: {slab_coarse: 6}
+  models: {slab_coarse: 6,
+           slab_coarse_e01: {seeds: 6, scenes: [twins, single_x0_4cm]},
+           slab_coarse_e01_hh: {seeds: 2, scenes: [twins], against: slab_coarse_e01}}
   reference_2d: {model: 2d_ref_roll2_mu0p8,
                  dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc}
