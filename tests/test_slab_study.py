@@ -117,3 +117,15 @@ def test_the_dataset_says_which_runs_were_made_and_which_ended_final():
     assert (ds.run_final.sel(model="capped", scene="single_x0_4cm") == 1).all()
     assert np.isnan(ds.run_final.sel(model="2d_ref")).all()
     assert "capped twins 0/4" in slab_study.summary_markdown(ds)
+
+
+def test_a_rung_is_compared_only_on_the_scenes_it_ran():
+    base = rung(0.01, 0.06)
+    twins_only = rung(0.01, 0.06).drop_sel(scene=["single_x0_4cm", "single_x0_0cm",
+                                                  "single_x0_11.25cm"])
+    ds = slab_study.study_dataset({"slab_coarse": base, "twins_only": twins_only},
+                                  ("2d_ref", rung(0.05, 0.055)))
+    ds.attrs["twins_only_beds"] = "slab_coarse"
+    names = {name for _, _, name, *_ in slab_study.paired_rows(ds)}
+    assert "CMTwin_dx" in names and "single_x0_4cm_dx" not in names
+    assert "twin_single_dx_ratio" not in names

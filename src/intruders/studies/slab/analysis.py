@@ -254,6 +254,8 @@ def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, st
         if base not in beds or beds[rung] != beds[base]:
             continue
         for name in PAIRED_QUANTITIES:
+            if not _ran(ds, rung, name):
+                continue
             mine = ds.value.sel(model=rung, quantity=name).values
             theirs = ds.value.sel(model=base, quantity=name).values
             both = np.isfinite(mine) & np.isfinite(theirs)
@@ -264,6 +266,17 @@ def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, st
                       else verdict(estimate, (0.0, 0.0)))
             rows.append((rung, base, name, estimate, band, judged))
     return rows
+
+
+def _ran(ds: xr.Dataset, rung: str, name: str) -> bool:
+    """Whether the rung made any run of the scenes a quantity is measured on (a rung may run
+    some of the section's scenes only); without the record, assume it did."""
+    if "run_final" not in ds:
+        return True
+    scenes = {n: scene for n, scene, _, _ in QUANTITIES}
+    needed = ["twins", "single_x0_4cm"] if name == "twin_single_dx_ratio" else [scenes[name]]
+    made = ds.run_final.sel(model=rung, scene=needed)
+    return bool(np.isfinite(made.values).any(axis=-1).all())
 
 
 def paired_markdown(ds: xr.Dataset) -> list[str]:
