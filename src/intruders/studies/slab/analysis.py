@@ -328,7 +328,8 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
                 errs.append((est.mean - est.low) * CM if est.has_interval else 0.0)
         seeds = int(np.isfinite(ds.value.sel(model=model, quantity=[
             f"{scene}_dx" for scene in SINGLE_X0_M])).any("quantity").sum())
-        style = dict(fmt=next(markers) + "-", capsize=3, label=f"{model} ({seeds} seeds)")
+        style = dict(fmt=next(markers) + "-", capsize=3, color=f"C{i}",
+                     label=f"{model} ({seeds} seeds)")
         if model == ref:
             style.update(mfc="none", label=f"{model} at its 0.5 s cap (2D)")
         left.errorbar(xs, means, yerr=errs, **style)
@@ -336,7 +337,7 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
                              ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
         if ratio.n:
             err = (ratio.mean - ratio.low) if ratio.has_interval else 0.0
-            right.errorbar([i], [ratio.mean], yerr=[err], fmt="o", capsize=4,
+            right.errorbar([i], [ratio.mean], yerr=[err], fmt="o", capsize=4, color=f"C{i}",
                            mfc="none" if model == ref else None)
     stated = BY_NAME["twin_single_dx_ratio"]
     right.axhspan(*stated.band, color="0.85", label="paper 6 ± 30 %")
