@@ -66,6 +66,19 @@ def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
     return out / "tiny", config
 
 
+@pytest.fixture(scope="session")
+def smoke_report(tiny_results, tmp_path_factory, root, snakemake_cmd, clean_env) -> Path:
+    """``snakemake --report`` of the smoke study, built once for the tests that read it."""
+    out, _ = tiny_results
+    report = tmp_path_factory.mktemp("report") / "report.html"
+    built = subprocess.run(
+        snakemake_cmd + ["--configfile", TINY, "--config", f"results_dir={out.parent}",
+                         "--report", str(report)],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert built.returncode == 0, built.stderr[-3000:]
+    return report
+
+
 #: fixtures that run real Snakemake and LAMMPS end to end: a test using one is ``slow``
 SLOW_FIXTURES = {"tiny_results", "slurm_run", "snakemake_cmd"}
 

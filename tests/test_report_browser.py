@@ -38,20 +38,14 @@ def _browse(browser: str, page: Path, profile: Path, *mode: str) -> subprocess.C
 
 
 @pytest.fixture(scope="module")
-def browsed(tiny_results, tmp_path_factory, root, snakemake_cmd, clean_env):
+def browsed(smoke_report, tiny_results, root):
     """(what the probe saw, screenshot path, the report's folder) of the smoke study's report."""
     browser = chromium()
     if browser is None:
         pytest.skip("no Chromium on PATH (looked for " + ", ".join(BROWSERS) + "); install "
                     "Debian's package: apt-get install chromium")
-    out, _ = tiny_results
-    where = tmp_path_factory.mktemp("report")
-    report = where / "report.html"
-    built = subprocess.run(
-        snakemake_cmd + ["--configfile", "configs/smoke.yaml", "--config",
-                         f"results_dir={out.parent}", "--report", str(report)],
-        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
-    assert built.returncode == 0, built.stderr[-3000:]
+    out, report = tiny_results[0], smoke_report
+    where = report.parent
     probe = where / "report_probe.html"
     shutil.copyfile(root / "tests" / "report_probe.html", probe)
     dom = _browse(browser, probe, where / "profile", "--dump-dom")

@@ -23,16 +23,8 @@ def test_rule_files_are_snakefmt_formatted(root):
     assert result.returncode == 0, result.stderr[-3000:]
 
 
-def test_snakemake_report_holds_the_figures_and_the_claims_table(tiny_results, tmp_path, root,
-                                                                 snakemake_cmd, clean_env):
-    out, _ = tiny_results
-    report = tmp_path / "report.html"
-    result = subprocess.run(
-        snakemake_cmd + ["--configfile", "configs/smoke.yaml", "--config",
-                         f"results_dir={out.parent}", "--report", str(report)],
-        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
-    assert result.returncode == 0, result.stderr[-3000:]
-    html = report.read_text()
+def test_snakemake_report_holds_the_figures_and_the_claims_table(smoke_report):
+    html = smoke_report.read_text()
     for name in ("fig3_trajectories.png", "fig4_dx.png", "fig5_dz.png", "fig8_dtheta.png",
                  "x0_sweep.png", "snapshots_twins.png", "figS1_bed.png"):
         assert name in html, name
