@@ -72,5 +72,6 @@ def test_publish_parts_run_alone_and_publish_needs_all(root, snakemake_cmd, clea
     result = subprocess.run(snakemake_cmd + ["-n", "publish"], cwd=root, capture_output=True,
                             text=True, env=clean_env, timeout=300)
     assert result.returncode == 0, result.stderr[-3000:]
-    for part in ("ladder", "stability", "sensitivity", "calibration", "slab", "study"):
+    for part in ("ladder", "stability", "stability_slab_coarse", "sensitivity", "calibration",
+                 "slab", "study"):
         assert f"rule publish_{part}:" in result.stdout

@@ -142,3 +142,32 @@ def test_the_sweep_reads_each_runs_point_from_its_model(tmp_path):
         ds.stable.sel(steps_per_contact=1.0))
     assert ds.bias_dx.sel(steps_per_contact=20.0).item() == 0.0
     assert last_stable(ds) == {5e7: 1e-6} and ds.attrs["base_model"] == "b"
+
+
+def test_a_second_model_is_swept_on_the_same_scene_and_published_in_its_own_folder(
+        default_config):
+    """`stability.also` sweeps another model (e.g. the 3D slab) on the same scene, seeds and
+    duration: its points are models of their own, each base gets its own map and publishes
+    alone into `studies/stability/<base>/`; a base swept twice is one clear error."""
+    from intruders.config import ConfigError, load_study
+
+    default_config["stability"]["also"] = [
+        {"base_model": "slab_coarse", "youngs_modulus_Pa": [5e7], "steps_per_contact": [12, 3]}]
+    study = load_study(default_config, check_engine=False)
+    section = study.section("stability")
+    assert section.base_models == ("2dn", "slab_coarse")
+    slab = section.points_of("slab_coarse")
+    assert set(slab) == {"slab_coarse__E5e07_k12", "slab_coarse__E5e07_k3"}
+    assert set(section.points_of("2dn")).isdisjoint(slab)
+    for name, (_, k) in slab.items():
+        model = study.models[name]
+        assert model.dimension == 3 and model.bed_model == "slab_coarse"
+        assert step_bounds(model).steps_per_contact == pytest.approx(k)
+        assert study.runs_for(name) == [("twins", seed) for seed in section.seeds]
+    main, extra = section.publication("results", lambda m: m)
+    assert (main.name, main.target) == ("stability", "stability")
+    assert (extra.name, extra.target) == ("stability_slab_coarse", "stability/slab_coarse")
+    assert extra.netcdf == ("results/stability/slab_coarse/stability.nc",)
+    default_config["stability"]["also"].append(dict(default_config["stability"]["also"][0]))
+    with pytest.raises(ConfigError, match=r"stability\.also\[1\]\.base_model.*slab_coarse"):
+        load_study(default_config, check_engine=False)

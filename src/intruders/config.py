@@ -84,14 +84,19 @@ class Study:
         section = self.sections.get(key)
         return section.runs() if section is not None else {}
 
-    def runs_for(self, model: str) -> list[tuple[str, int]]:
-        """Every (scene, seed) the workflow releases with ``model``: the study's, then each
-        section's (in :data:`intruders.studies.SECTIONS` order), each run once."""
+    def default_runs(self, model: str) -> list[tuple[str, int]]:
+        """The (scene, seed) runs of the default study (``study:``) made with ``model``."""
         runs: list[tuple[str, int]] = []
         for scene in self.study_scenes:
             owner = self.scene_models.get(scene, (None, ""))[0]
             if (owner is None and model in self.study_models) or owner == model:
                 runs += [(scene, seed) for seed in self.seeds]
+        return runs
+
+    def runs_for(self, model: str) -> list[tuple[str, int]]:
+        """Every (scene, seed) the workflow releases with ``model``: the study's, then each
+        section's (in :data:`intruders.studies.SECTIONS` order), each run once."""
+        runs = self.default_runs(model)
         for section in self.sections.values():
             runs += [run for run in section.runs().get(model, []) if run not in runs]
         return runs

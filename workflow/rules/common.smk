@@ -167,8 +167,9 @@ def publications():
     """What `publish` copies of each configured study, by its name (its section says)."""
     out = {}
     for section in STUDY.sections.values():
-        publication = section.publication(RESULTS, ladder_dataset)
-        out[publication.name] = publication
+        made = section.publication(RESULTS, ladder_dataset)
+        for publication in made if isinstance(made, tuple) else (made,):
+            out[publication.name] = publication
     return out
 
 

@@ -25,7 +25,7 @@ for part, publication in PUBLICATIONS.items():
             "../../envs/analysis.yaml"
         params:
             config_hash=PUBLISH_HASH,
-            target=Path("studies", part),
+            target=Path("studies", publication.target),
             rename=dict(publication.rename),
         script:
             "../scripts/publish.py"

@@ -1,4 +1,5 @@
-# The stability study: the sweep's scene released by every (stiffness, steps per contact) point,
+# The stability study: the sweep's scene released by every (stiffness, steps per contact) point
+# of each swept model (`base_model`, then `also`),
 # each an ordinary model of its own (intruders.studies.stability.section) released by the ordinary
 # `release` rule on the base model's relaxed beds, then the map.
 # Target: `snakemake --cores 2 stability`.
@@ -6,7 +7,12 @@
 
 rule stability_map:
     input:
-        study_runs("stability"),
+        lambda wc: [
+            res(f"{point}/runs/{scene}/seed{seed}.nc")
+            for point, runs in STUDY.study_runs("stability").items()
+            if STUDY.section("stability").point_bases[point] == wc.base
+            for scene, seed in runs
+        ],
     output:
         data=res("stability/{base}/stability.nc"),
         png=res("stability/{base}/stability_map.png"),
@@ -23,7 +29,8 @@ rule stability_map:
 rule stability:
     input:
         [
-            res(f"stability/{section.base_model}/stability_map.png")
+            res(f"stability/{base}/stability_map.png")
             for section in [STUDY.section("stability")]
             if section
+            for base in section.base_models
         ],

@@ -45,6 +45,17 @@ properties:
       youngs_modulus_Pa: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       steps_per_contact: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2}
       t_max_s: {$ref: "#/definitions/positive"}
+      also:
+        description: further models swept on the same scene, seeds and t_max_s, one map each
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [base_model, youngs_modulus_Pa, steps_per_contact]
+          properties:
+            base_model: {type: string}
+            youngs_modulus_Pa: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+            steps_per_contact: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2}
   sensitivity:
     description: One knob at a time around base_model; knobs are dotted model keys -> values.
     type: object

@@ -1,7 +1,8 @@
-"""Snakemake script: the stability dataset, map and summary of a sweep."""
+"""Snakemake script: the stability dataset, map and summary of one base model's sweep."""
 
 from intruders.config import load_study
 from intruders.studies.stability.analysis import map_products
 
 study = load_study(snakemake.config, check_engine=False)  # noqa: F821
-map_products(snakemake.input, study.section("stability"), study, snakemake.output)  # noqa: F821
+sweep, base = study.section("stability"), snakemake.wildcards.base  # noqa: F821
+map_products(snakemake.input, sweep, base, study, snakemake.output)  # noqa: F821

@@ -26,16 +26,23 @@ Runs = dict[str, list[tuple[str, int]]]
 
 @dataclass(frozen=True)
 class Publication:
-    """What ``snakemake publish`` copies of a study into ``studies/<name>/``.
+    """What ``snakemake publish`` copies of a study into ``studies/<folder>/``.
 
-    ``name`` is also the marker ``<results>/published/<name>.txt``; ``rename`` maps a source
-    path to the file name it gets there (else it keeps its own).
+    ``name`` is the rule ``publish_<name>`` and its marker ``<results>/published/<name>.txt``;
+    ``folder`` is where under ``studies/`` (default: the name); ``rename`` maps a source path to
+    the file name it gets there (else it keeps its own).
     """
 
     name: str
     netcdf: tuple[str, ...]
     files: tuple[str, ...]
     rename: Mapping[str, str] = field(default_factory=dict)
+    folder: str = ""
+
+    @property
+    def target(self) -> str:
+        """The folder under ``studies/`` it is copied into."""
+        return self.folder or self.name
 
 
 class Context(Protocol):
@@ -92,5 +99,7 @@ class StudySection(Protocol):
     def runs(self) -> Runs:
         """Every (scene, seed) the study releases, per model: ordinary ``release`` jobs."""
 
-    def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
-        """What ``publish`` copies; ``dataset_of`` gives a model's aggregated dataset path."""
+    def publication(self, results: str, dataset_of: Callable[[str], str]
+                    ) -> Publication | tuple[Publication, ...]:
+        """What ``publish`` copies (one part, or several each published alone);
+        ``dataset_of`` gives a model's aggregated dataset path."""

@@ -147,14 +147,15 @@ def last_stable(ds: xr.Dataset) -> dict[float, float | None]:
     return out
 
 
-def map_products(run_paths: list[str], sweep: Any, study: Any, out: Any) -> None:
-    """Write the sweep dataset (netCDF), the map (PNG/PDF) and a short markdown summary.
+def map_products(run_paths: list[str], sweep: Any, base_model: str, study: Any,
+                 out: Any) -> None:
+    """Write one base model's sweep dataset (netCDF), map (PNG/PDF) and markdown summary.
 
     ``sweep`` is the study's :class:`intruders.studies.stability.section.StabilitySection`."""
     from intruders.chart_figures import stability_map  # noqa: PLC0415  (matplotlib: the map only)
 
-    base = study.models[sweep.base_model]
-    ds = sweep_dataset(run_paths, sweep.points, sweep.base_model)
+    base = study.models[base_model]
+    ds = sweep_dataset(run_paths, sweep.points_of(base_model), base_model)
     e_grid = np.logspace(6, 10, 60)
     rows = [step_bounds(dataclasses.replace(
         base, contact=dataclasses.replace(base.contact, youngs_modulus_Pa=e))) for e in e_grid]
