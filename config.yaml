@@ -6,7 +6,7 @@
 seeds: 3                  # N means seeds 1..N; or a list, e.g. [3, 7]
 
 study:                    # the models and scenes of the default study
-  models: [2d_stiff]
+  models: [2d_stiff_deep]
   scenes: [single, twins, rigid_twin, quartet_horizontal, quartet_vertical, drop_1x, drop_4x]
 
 # the model catalogue: each file maps model names to models (a model may `extends:` another)
@@ -27,7 +27,7 @@ scenes:                   # what is released; add your own here, no code needed
     {kind: single, x0_m: 0.0, height_m: 0.1125, labels: [Drop1x]}
   drop_4x:                # the same with 4x the intruder density, on stiff contacts
     {kind: single, x0_m: 0.0, height_m: 0.1125, density_factor: 4.0, labels: [Drop4x],
-     model: 2d_stiff}
+     model: 2d_stiff_deep}
 
 # `snakemake --cores 2 ladder`: each rung's cost against its error from the reference
 ladder:

@@ -79,3 +79,20 @@
   bed_from: 2d_coarse_beds
   bed: {radius_min_m: 0.002, radius_max_m: 0.0065}
   steps_per_contact: 12
+
+# the paper's depth: its 1e5 grains fill ~31 cm of the 47.5 x 5.3 cm cell; the container is 10 cm
+# taller than 2d's so that the vertical quartet's top intruder (22.5 cm above the surface) fits
+2d_deep:
+  description: "beds for the main job: 2d's grains filled to the paper's ~31 cm, in a 70 cm tall cell"
+  extends: 2d
+  container: {height_m: 0.70}
+  bed: {fill_height_m: 0.31}
+
+2d_stiff_deep:
+  description: >-
+    the main job's model: 2d_stiff (the ladder's numerics: E = 0.5 GPa, 12 steps per
+    contact, calibrated contacts, whole cell) on beds of the paper's depth (2d_deep)
+  extends: 2d_stiff
+  bed_from: 2d_deep
+  container: {height_m: 0.70}
+  bed: {fill_height_m: 0.31}

@@ -33,7 +33,7 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     study = load_study(default_config, check_engine=False)
     n_models, n_seeds = len(study.study_models), len(study.seeds)
     n_scenes = len(study.study_scenes)
-    # scenes may name a model of their own (drop_4x: 2d_stiff, on the study model's beds)
+    # scenes may name a model of their own (drop_4x names the study model)
     in_use = study.models_in_use
     n_bed_owners = len({study.models[m].bed_model for m in in_use})
     counts = job_stats(result.stdout)

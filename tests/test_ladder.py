@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -131,7 +133,13 @@ def test_the_committed_ladder_cannot_decide_the_default_yet(default_config, root
     by_cost = sorted(table.model.values, key=lambda m: float(table.cpu_s_per_run.sel(model=m)))
     point = [str(m) for m in by_cost if float(table.error.sel(model=m)) <= ladder[
         "default_tolerance"]]
-    assert default_config["study"]["models"] == point[:1]
+    # the default runs the pick's numerics and contacts; only its bed may differ (the paper's
+    # depth, and the taller cell that needs), which the ladder's scenes do not measure
+    study = load_study(default_config, check_engine=False)
+    (default,) = (study.models[m] for m in default_config["study"]["models"])
+    pick = study.models[point[0]]
+    assert dataclasses.replace(default, name=pick.name, bed_from=pick.bed_from, bed=pick.bed,
+                               container=pick.container) == pick, (default.name, pick.name)
 
 
 def test_a_point_within_the_tolerance_but_not_its_interval_is_inconclusive(table):
