@@ -96,3 +96,12 @@
   bed_from: 2d_deep
   container: {height_m: 0.70}
   bed: {fill_height_m: 0.31}
+
+2d_full_deep:
+  description: >-
+    the one-hour alternative to the main job: 2d_full (E = 50 MPa, 4 us steps) on the paper's
+    depth (2d_deep); the ladder measured its numerics erring beyond the tolerance
+  extends: 2d_full
+  bed_from: 2d_deep
+  container: {height_m: 0.70}
+  bed: {fill_height_m: 0.31}
