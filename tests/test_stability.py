@@ -99,9 +99,9 @@ def test_sweep_points_are_models_made_at_config_load(default_config):
     default_config["stability"]["steps_per_contact"] = [20, 1]
     study = load_study(default_config, check_engine=False)
     section = study.section("stability")
-    assert set(section.points) == {"2dn__E5e06_k20", "2dn__E5e06_k1", "2dn__E5e07_k20",
-                                   "2dn__E5e07_k1", "2dn__E5e08_k20", "2dn__E5e08_k1"}
-    for name, (e, k) in section.points.items():
+    assert set(section.points_of("2dn")) == {"2dn__E5e06_k20", "2dn__E5e06_k1", "2dn__E5e07_k20",
+                                            "2dn__E5e07_k1", "2dn__E5e08_k20", "2dn__E5e08_k1"}
+    for name, (e, k) in section.points_of("2dn").items():
         model = study.models[name]
         assert model.contact.youngs_modulus_Pa == e
         assert step_bounds(model).steps_per_contact == pytest.approx(k)
