@@ -8,10 +8,9 @@
 rule stability_map:
     input:
         lambda wc: [
-            res(f"{point}/runs/{scene}/seed{seed}.nc")
-            for point, runs in STUDY.study_runs("stability").items()
-            if STUDY.section("stability").point_bases[point] == wc.base
-            for scene, seed in runs
+            path
+            for point in STUDY.section("stability").points_of(wc.base)
+            for path in study_runs("stability", point)
         ],
     output:
         data=res("stability/{base}/stability.nc"),
