@@ -1,13 +1,16 @@
 """The published record agrees with the config that claims to have produced it: every run the
-slab study's section names is in its published dataset (made, whether or not it ended final),
-and the dataset was published from a clean revision."""
+slab study's section (or the default study) names is in its published dataset (made, whether or
+not it ended final), and the dataset was published from a clean revision."""
 
 from __future__ import annotations
+
+from dataclasses import asdict
 
 import numpy as np
 import xarray as xr
 
-from intruders.config import load_study
+from intruders.config import config_hash, load_study
+from intruders.models import model_identity
 
 
 def test_the_published_slab_study_is_the_configured_one(default_config, root):
@@ -20,3 +23,23 @@ def test_the_published_slab_study_is_the_configured_one(default_config, root):
         for scene, seed in runs:
             made = published.run_final.sel(model=model, scene=scene, seed=seed)
             assert np.isfinite(float(made)), f"{model} {scene} seed {seed} is not published"
+
+
+def test_the_published_default_study_is_the_configured_one(default_config, root):
+    """`studies/default/` is the default study of config.yaml: each model `study.models` (or a
+    scene) names has its dataset there, holding every (scene, seed) the study releases with it,
+    made by that model's current configuration and published from a clean revision."""
+    study = load_study(default_config, check_engine=False)
+    published = sorted(p.name for p in (root / "studies/default").iterdir() if p.is_dir())
+    assert published == sorted(study.models_in_use)
+    for model in study.models_in_use:
+        with xr.open_dataset(root / "studies/default" / model / "dataset.nc") as ds:
+            assert "dirty" not in ds.attrs["publish_git_revision"]
+            assert ds.attrs["model"] == model
+            identity = model_identity(study.models[model])
+            for scene, seed in study.default_runs(model):
+                run = ds.sel(scene=scene, seed=seed)
+                assert str(run.run_status.values) not in ("", "nan"), f"{model} {scene} {seed}"
+                expected = config_hash(identity, asdict(study.scenes[scene]), seed)
+                assert str(run.run_config_hash.values) == expected, (
+                    f"{model} {scene} seed {seed} was made by another configuration")
