@@ -5,7 +5,16 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from intruders.claims import claim_1, claim_6, claim_8, claim_10, claim_11, evaluate
+from intruders.claims import (
+    claim_1,
+    claim_6,
+    claim_8,
+    claim_10,
+    claim_11,
+    evaluate,
+    last_frame_claims,
+    report_markdown,
+)
 
 
 def scenes_dataset(finals: dict[str, dict[str, list]], width_m: dict[str, float]) -> xr.Dataset:
@@ -166,3 +175,23 @@ def test_a_run_capped_while_moving_has_no_final_value():
     growing["run_stop_reason"][:] = "t_max"
     growing["run_at_rest"] = xr.zeros_like(growing.run_cell_width_m)  # still moving at t_max
     assert claim_6(growing).verdict == "not measured"
+
+
+def test_at_the_last_frame_every_ok_run_counts_with_its_value_then():
+    growing = quartets([0.01, 0.02, 0.03, 0.04], [-0.05, -0.06, -0.07, -0.08], (0.1, -0.2))
+    growing["run_stop_reason"][:] = "t_max"
+    growing["run_at_rest"] = xr.zeros_like(growing.run_cell_width_m)  # still moving at t_max
+    assert claim_6(growing).verdict == "not measured"
+    # at 0.25 s the runs are half way: the row still grows, by half the steps
+    [frame] = [c for c in evaluate(growing, 0.25) if c.number == 6]
+    assert frame.verdict == "agrees" and frame.frame_s == 0.25
+    assert "final" not in frame.measured
+    # intruder 1 ends at 2 cm (the bed offsets average 0): half of it at 0.25 s
+    assert "Δx (cm): 0.50 ± 0.18 cm [0.20, 0.80], 1.00 ± 0.18 cm" in frame.measured
+    failed = growing.copy(deep=True)
+    failed["run_status"][:] = "overlap failure"
+    assert [c for c in evaluate(failed, 0.25) if c.number == 6][0].verdict == "not measured"
+    assert last_frame_claims(growing) is None  # its runs end at 0.5 s, before the paper's 0.62
+    markdown = report_markdown(growing, evaluate(growing), "", evaluate(growing, 0.25))
+    assert "## At the paper's last frame (t = 0.25 s)" in markdown
+    assert "quartet_horizontal 0/3" in markdown  # no final value: all capped while moving

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from intruders.paper import BARELY_M, NEAR_FROZEN_S, number
+from intruders.paper import BARELY_M, NEAR_FROZEN_S, SNAPSHOT_TIMES_S, number
 from intruders.statistics import (
     AGREES,
     DISAGREES,
@@ -53,12 +53,44 @@ class Claim:
     measured: str
     verdict: str
     figure: str
+    #: None: final values at rest; else the time (s) the values were read at (:func:`at_frame`)
+    frame_s: float | None = None
+
+
+#: the attribute :func:`at_frame` sets: claims read at this time (s) instead of at rest
+FRAME_ATTR = "claims_frame_s"
+
+
+def at_frame(ds: xr.Dataset, time_s: float) -> xr.Dataset:
+    """The dataset as it stood at ``time_s`` (the paper's last frame, 0.62 s): cut there, and
+    marked so that the claims take every ok run's value then, at rest or still moving.  Those are
+    not final values; they compare the model with the paper on the paper's own time axis."""
+    cut = ds.sel(time=slice(None, time_s + 1e-9))
+    cut.attrs = {**ds.attrs, FRAME_ATTR: float(time_s)}
+    return cut
+
+
+def _kept(ds: xr.Dataset) -> xr.DataArray:
+    """(scene, seed): the runs whose last sample counts: those at rest (or at the bottom) for
+    final values, every ok run on a dataset cut :func:`at_frame`."""
+    if FRAME_ATTR in ds.attrs:
+        return ds.run_status == "ok"
+    return final_mask(ds)
+
+
+def moving_at(ds: xr.Dataset) -> str:
+    """Per scene, how many ok runs have a final value (at rest or at the bottom) of how many
+    ok runs: the rest are kept for their time series only."""
+    ok, final = ds.run_status == "ok", final_mask(ds)
+    return ", ".join(f"{s} {int(final.sel(scene=s).sum())}/{int(ok.sel(scene=s).sum())}"
+                     for s in ds.scene.values)
 
 
 def _final(ds: xr.Dataset, scene: str, var: str, intruder: int | None = 0) -> np.ndarray:
     """Final value per seed of a per-intruder or a CM variable: NaN unless the run's end is
-    final, i.e. at rest (:func:`intruders.trajectory.final_mask`)."""
-    sub = ds[var].sel(scene=scene).where(final_mask(ds).sel(scene=scene))
+    final, i.e. at rest (:func:`intruders.trajectory.final_mask`); on a dataset cut
+    :func:`at_frame`, every ok run's value at that frame."""
+    sub = ds[var].sel(scene=scene).where(_kept(ds).sel(scene=scene))
     if intruder is not None and "intruder" in sub.dims:
         sub = sub.isel(intruder=intruder)
     return sub.isel(time=-1).values
@@ -180,7 +212,7 @@ def claim_4(ds: xr.Dataset) -> Claim:
               "|Δz_CM| < |Δz_Single|", "", "not measured", "fig5_dz.png")
     if not _need(ds, "twins", "single_x0_4cm"):
         return c
-    series = ds.cm_dz_m.sel(scene="twins").where(final_mask(ds).sel(scene="twins"))
+    series = ds.cm_dz_m.sel(scene="twins").where(_kept(ds).sel(scene="twins"))
     settle = seed_estimate([settle_time_of(ds.time.values, series.sel(seed=k).values)
                             for k in ds.seed.values])
     total = _final(ds, "twins", "cm_dz_m", None)
@@ -347,12 +379,30 @@ CLAIMS: tuple[Callable[[xr.Dataset], Claim], ...] = (
     claim_11)
 
 
-def evaluate(ds: xr.Dataset) -> list[Claim]:
-    return [check(ds) for check in CLAIMS]
+def evaluate(ds: xr.Dataset, frame_s: float | None = None) -> list[Claim]:
+    """Every claim on the finals at rest, or (``frame_s``) on every ok run at that time."""
+    if frame_s is None:
+        return [check(ds) for check in CLAIMS]
+    claims = [check(at_frame(ds, frame_s)) for check in CLAIMS]
+    for c in claims:
+        c.frame_s = frame_s
+        c.measured = c.measured.replace("final ", "")  # values at the frame, not at rest
+    return claims
 
 
-def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "") -> str:
-    """``results/report.md``: one row per claim, with provenance of the dataset."""
+def last_frame_claims(ds: xr.Dataset) -> list[Claim] | None:
+    """The claims at the paper's last frame (:data:`intruders.paper.SNAPSHOT_TIMES_S`), when the
+    dataset's runs reach it; None for a shorter study (the smoke test's)."""
+    frame = SNAPSHOT_TIMES_S[-1]
+    if ds.sizes.get("time", 0) == 0 or float(ds.time[-1]) < frame - 1e-6:
+        return None
+    return evaluate(ds, frame)
+
+
+def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
+                    at_last_frame: list[Claim] | None = None) -> str:
+    """``results/report.md``: one row per claim, with provenance of the dataset; then, when
+    given, the same claims read at the paper's last frame (:func:`at_frame`)."""
     lines = [
         f"# Claims of Espinosa et al. (2022), model `{ds.attrs.get('model', '')}`",
         "",
@@ -373,7 +423,20 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "") ->
         lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
     failed = [(str(s), int(k)) for s in ds.scene.values for k in ds.seed.values
               if str(ds.run_status.sel(scene=s, seed=k).values) not in ("ok", "nan", "")]
-    lines += ["", f"Runs not ok: {failed if failed else 'none'}."]
+    lines += ["", f"Runs not ok: {failed if failed else 'none'}.", "",
+              "Runs with a final value (at rest or at the bottom) / ok runs: "
+              f"{moving_at(ds)}.  A run capped while still moving has no final value."]
+    if at_last_frame:
+        frame = at_last_frame[0].frame_s
+        lines += ["", f"## At the paper's last frame (t = {frame:g} s)", "",
+                  f"The paper's figures and snapshots end at {frame:g} s.  Here every ok run "
+                  f"counts with its value at {frame:g} s, at rest or still moving, by the same "
+                  "interval rule: these are not final values, but they compare the model with "
+                  "the paper on the paper's own time axis.", "",
+                  f"| # | measured at {frame:g} s | verdict |", "| --- | --- | --- |"]
+        for c in at_last_frame:
+            cells = [str(c.number), c.measured, f"**{c.verdict}**"]
+            lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
     if wall_note:
         lines += ["", wall_note]
     return "\n".join(lines) + "\n"

@@ -229,14 +229,17 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
     """Claim 1: the final repulsion of a single intruder against its release distance x0.
 
     Finals are the last samples of runs whose end is final (at rest or at the bottom,
-    :func:`intruders.trajectory.final_mask`); each point says its run count and cell width."""
+    :func:`intruders.trajectory.final_mask`); each point says its run count and cell width.
+    Beside them, open grey circles: every ok run's value at the paper's last frame (0.62 s),
+    at rest or still moving, so that a sweep whose runs are capped while moving still shows
+    where they were on the paper's time axis."""
     scenes = [str(s) for s in ds.scene.values if str(s).startswith(prefix)]
     x0 = np.array([float(s.removeprefix(prefix).removesuffix("cm")) for s in scenes])
     order = np.argsort(x0)
     final = final_mask(ds)
     fig, (ax_x, ax_z) = plt.subplots(1, 2, figsize=(10, 4.4))
     sources: list[str] = []
-    for ax, quantity, label in ((ax_x, "dx", "final Δx (cm)"), (ax_z, "dz", "final Δz (cm)")):
+    for ax, quantity, label in ((ax_x, "dx", "Δx (cm)"), (ax_z, "dz", "Δz (cm)")):
         var, scale, _ = QUANTITY[quantity]
         values = np.array([ds.sel(scene=s)[var].isel(intruder=0, time=-1)
                            .where(final.sel(scene=s)).values for s in scenes])
@@ -246,7 +249,18 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
             mean = np.nanmean(values, axis=1) * scale
             std = np.nanstd(values, axis=1, ddof=1) * scale
         ax.errorbar(x0[order], mean[order], yerr=np.nan_to_num(std[order]), fmt="o-",
-                    color="black", capsize=3, label="this model: mean ± seed std")
+                    color="black", capsize=3, label="this model, final (at rest): mean ± seed std")
+        frame = paper.SNAPSHOT_TIMES_S[-1]
+        if ds.sizes["time"] and float(ds.time[-1]) >= frame - 1e-6:
+            then = np.array([ds.sel(scene=s)[var].isel(intruder=0).sel(time=frame, method="nearest")
+                             .where(ds.run_status.sel(scene=s) == "ok").values for s in scenes])
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                then_mean = np.nanmean(then, axis=1) * scale
+                then_std = np.nanstd(then, axis=1, ddof=1) * scale
+            ax.errorbar(x0[order] - 0.3, then_mean[order], yerr=np.nan_to_num(then_std[order]),
+                        fmt="o:", color="0.5", mfc="white", capsize=3,
+                        label=f"this model at {frame:g} s, every ok run (moving or not)")
         ticks = []
         for i in order:
             width = (ds.run_cell_width_m.sel(scene=scenes[i]).values if "run_cell_width_m" in ds
