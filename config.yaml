@@ -50,9 +50,10 @@ stability:
   youngs_modulus_Pa: [5.0e+6, 5.0e+7, 5.0e+8]
   steps_per_contact: [20, 10, 5, 3, 2]
   t_max_s: 0.15
-  # the cheapest 3D rung at its own stiffness: its step (12 per contact), 5, the paper's 3.5, 2
+  # the cheapest 3D rung at its own stiffness: its step (12 per contact), 8 (added after 5, 3.5
+  # and 2 all lost atoms: where between 12 and 5 it fails), 5, the paper's 3.5, 2
   also:
-    - {base_model: slab_coarse, youngs_modulus_Pa: [5.0e+7], steps_per_contact: [12, 5, 3.5, 2]}
+    - {base_model: slab_coarse, youngs_modulus_Pa: [5.0e+7], steps_per_contact: [12, 8, 5, 3.5, 2]}
 
 # `snakemake --cores 2 sensitivity`: one knob at a time around base_model
 sensitivity:
