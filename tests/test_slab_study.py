@@ -92,16 +92,31 @@ def test_a_rung_is_compared_only_with_another_rung(default_config, against, why)
     assert why in str(error.value)
 
 
-def test_a_rung_on_other_beds_cannot_be_compared_per_seed(default_config):
-    from intruders.config import ConfigError, load_study
+def test_a_rung_on_other_beds_is_compared_unpaired(default_config):
+    from intruders.config import load_study
 
     models = default_config["slab_study"]["models"]
     models["slab_coarse_wide"] = {"seeds": 2, "scenes": ["single_x0_4cm"],
                                   "against": "slab_coarse"}
-    with pytest.raises(ConfigError) as error:
-        load_study(default_config, check_engine=False)
-    assert "slab_study.models.slab_coarse_wide.against" in str(error.value)
-    assert "other beds" in str(error.value)
+    section = load_study(default_config, check_engine=False).section("slab_study")
+    assert section.compared_with["slab_coarse_wide"] == "slab_coarse"
+    base = rung(0.01, 0.06)
+    wide = rung(0.03, 0.06)  # its own beds: Single(4 cm) 2 cm farther
+    ds = slab_study.study_dataset({"slab_coarse": base, "wide": wide},
+                                  ("2d_ref", rung(0.05, 0.055)))
+    ds.attrs.update(wide_beds="wide", wide_against="slab_coarse")
+    assert slab_study.paired_rows(ds) == []  # nothing shared to pair
+    rows = {name: (estimate, judged)
+            for _, _, name, estimate, _, judged in slab_study.unpaired_rows(ds)}
+    estimate, judged = rows["single_x0_4cm_dx"]
+    assert estimate.mean == pytest.approx(0.02 * (1 + 10 * np.mean(OFFSET)))
+    assert estimate.n == 2 * SEEDS
+    assert judged == "disagrees"
+    # the twins are the same in both, but unpaired, 4 seeds a side cannot show it within one
+    # seed std: Welch's half-width is t(6) * sqrt(2 / 4) = 1.34 stds
+    same, judged = rows["CMTwin_dx"]
+    assert same.mean == pytest.approx(0.0, abs=1e-12) and judged == "inconclusive"
+    assert "## Rungs on their own beds, unpaired" in slab_study.summary_markdown(ds)
 
 
 def test_the_dataset_says_which_runs_were_made_and_which_ended_final():

@@ -148,3 +148,17 @@ def tiny_ensemble():
             coords={"scene": ["twins"], "seed": [1, 2, 3], "intruder": [0, 1], "time": t})
 
     return ds(0.01), ds(0.0)
+
+
+def test_unpaired_difference_is_welchs_interval():
+    from intruders.statistics import unpaired_difference
+
+    a, b = [1.0, 2.0, 3.0], [0.0, 0.5, 1.0, 1.5]
+    estimate = unpaired_difference(a, b)
+    assert estimate.mean == pytest.approx(1.25) and estimate.n == 7
+    se = np.sqrt(np.var(a, ddof=1) / 3 + np.var(b, ddof=1) / 4)
+    assert estimate.std == pytest.approx(se)
+    # Welch-Satterthwaite: df = 3.0 here (floored), t_0.95(3) = 2.353
+    assert estimate.high - estimate.mean == pytest.approx(2.353 * se, rel=1e-3)
+    assert not unpaired_difference([1.0], b).has_interval
+    assert unpaired_difference([], b).n == 0

@@ -100,6 +100,28 @@ def paired_difference(a: Sequence[float], b: Sequence[float]) -> Estimate:
     return seed_estimate(a - b)
 
 
+def unpaired_difference(a: Sequence[float], b: Sequence[float]) -> Estimate:
+    """The difference of the seed means a − b of two independent ensembles (rungs on their own
+    beds, nothing shared to cancel), with Welch's 90 % t interval (Welch-Satterthwaite degrees
+    of freedom).  ``std`` is the difference's standard error, ``n`` the finite values of both;
+    fewer than two on either side: no interval."""
+    x = np.asarray(a, dtype=float)
+    y = np.asarray(b, dtype=float)
+    x, y = x[np.isfinite(x)], y[np.isfinite(y)]
+    if x.size == 0 or y.size == 0:
+        return Estimate(math.nan, math.nan, 0, math.nan, math.nan)
+    mean = float(x.mean() - y.mean())
+    if x.size < 2 or y.size < 2:
+        return Estimate(mean, math.nan, int(x.size + y.size), math.nan, math.nan)
+    vx, vy = x.var(ddof=1) / x.size, y.var(ddof=1) / y.size
+    se = math.sqrt(vx + vy)
+    if se == 0.0:
+        return Estimate(mean, 0.0, int(x.size + y.size), mean, mean)
+    df = (vx + vy) ** 2 / (vx**2 / (x.size - 1) + vy**2 / (y.size - 1))
+    half = t_quantile(max(1, int(math.floor(df)))) * se  # floor: the conservative side
+    return Estimate(mean, se, int(x.size + y.size), mean - half, mean + half)
+
+
 def paired_ratio(a: Sequence[float], b: Sequence[float]) -> Estimate:
     """The interval of the mean of per-seed ratios a / b (a seed with b = 0 is not measured)."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)

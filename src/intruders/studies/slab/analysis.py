@@ -30,6 +30,7 @@ from intruders.statistics import (
     paired_difference,
     paired_ratio,
     seed_estimate,
+    unpaired_difference,
     verdict,
 )
 from intruders.trajectory import final_mask, settle_time_of
@@ -224,6 +225,7 @@ def summary_markdown(ds: xr.Dataset) -> str:
                 if np.isfinite(v := ds.run_final.sel(model=m, scene=sc).values).any())
             for m in slab) + ".  A run capped while still moving has no final value.", ""]
     lines += paired_markdown(ds)
+    lines += unpaired_markdown(ds)
     return "\n".join(lines) + ("\n" if lines[-1] else "")
 
 
@@ -266,6 +268,50 @@ def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, st
                       else verdict(estimate, (0.0, 0.0)))
             rows.append((rung, base, name, estimate, band, judged))
     return rows
+
+
+def unpaired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, str]]:
+    """Each rung compared (``{rung}_against``) with a rung on other beds, per quantity, as
+    :func:`paired_rows` but unpaired: the difference of the two seed means with Welch's
+    interval (:func:`intruders.statistics.unpaired_difference`; every final of each counts),
+    and the same band, ± the compared rung's seed std.  This is how a geometry change that
+    needs its own beds (the whole 47.5 cm cell) is judged."""
+    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
+    rows = []
+    for rung in beds:
+        base = ds.attrs.get(f"{rung}_against")
+        if base is None or base not in beds or beds[rung] == beds[base]:
+            continue
+        for name in PAIRED_QUANTITIES:
+            if not (_ran(ds, rung, name) and _ran(ds, base, name)):
+                continue
+            mine = ds.value.sel(model=rung, quantity=name).values
+            theirs = ds.value.sel(model=base, quantity=name).values
+            estimate = unpaired_difference(mine, theirs)
+            band = seed_estimate(theirs).std
+            judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
+                      else verdict(estimate, (0.0, 0.0)))
+            rows.append((rung, base, name, estimate, band, judged))
+    return rows
+
+
+def unpaired_markdown(ds: xr.Dataset) -> list[str]:
+    """The unpaired comparisons as a table (empty when no rung is compared across beds)."""
+    rows = unpaired_rows(ds)
+    if not rows:
+        return []
+    lines = ["", "## Rungs on their own beds, unpaired", "",
+             "Difference of the seed means (rung − the rung it is compared with) ± its standard "
+             "error [90 % Welch interval]; the same band as the paired table, ± the compared "
+             "rung's seed std, fixed before the data.", "",
+             "| rung | against | quantity | finals (both) | difference | band | verdict |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for rung, base, name, estimate, band, judged in rows:
+        shown_band = (f"± {_shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
+                      if np.isfinite(band) else "—")
+        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
+                     f"{_shown(name, estimate)} | {shown_band} | {judged} |")
+    return lines
 
 
 def _ran(ds: xr.Dataset, rung: str, name: str) -> bool:

@@ -15,8 +15,8 @@ from intruders.studies.base import Context, Publication, Runs
 @dataclass(frozen=True)
 class SlabSection:
     """``slab_study``: each rung's own seeds (and, where given, its own scenes among the
-    section's, and the rung it is compared with seed by seed), the scenes, the committed 2D
-    reference dataset."""
+    section's, and the rung it is compared with: seed by seed on the same beds, unpaired on its
+    own), the scenes, the committed 2D reference dataset."""
 
     key: ClassVar[str] = "slab_study"
     models: Mapping[str, tuple[int, ...]]
@@ -24,7 +24,7 @@ class SlabSection:
     reference_model: str
     reference_dataset: str
     model_scenes: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
-    #: rung -> the rung on the same beds it is compared with per seed (default: the first rung)
+    #: rung -> the rung it is compared with (default: the first rung, when on its beds)
     compared_with: Mapping[str, str] = field(default_factory=dict)
 
     @classmethod
@@ -51,11 +51,8 @@ class SlabSection:
                 if other not in section.get("models", {}) or other == name:
                     raise context.error(f"{key}.against", other,
                                         "must name another rung of slab_study.models")
-                mine, theirs = model.bed_from or name, context.model(f"{key}.against", other)
-                if mine != (theirs.bed_from or other):
-                    raise context.error(f"{key}.against", other,
-                                        "releases on other beds: a per-seed comparison needs "
-                                        "the same beds")
+                context.model(f"{key}.against", other)
+                # on the same beds: compared seed by seed; on other beds: unpaired (Welch)
                 against[name] = other
             for scene in own_scenes.get(name, scenes):
                 context.check_scene(scene, model)
