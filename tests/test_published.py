@@ -43,3 +43,22 @@ def test_the_published_default_study_is_the_configured_one(default_config, root)
                 expected = config_hash(identity, asdict(study.scenes[scene]), seed)
                 assert str(run.run_config_hash.values) == expected, (
                     f"{model} {scene} seed {seed} was made by another configuration")
+
+
+def test_each_published_stability_map_is_the_configured_sweep(default_config, root):
+    """Every swept model's published map (`studies/stability/` for the first,
+    `studies/stability/<base>/` for each of `stability.also`) holds exactly its configured
+    (E, steps per contact) points and seeds, each run made, from a clean revision."""
+    section = load_study(default_config, check_engine=False).section("stability")
+    for i, base in enumerate(section.base_models):
+        folder = root / "studies/stability" / ("" if i == 0 else base)
+        with xr.open_dataset(folder / "stability.nc") as ds:
+            published = ds.load()
+        assert published.attrs["base_model"] == base
+        assert "dirty" not in published.attrs.get("publish_git_revision", "dirty")
+        points = section.points_of(base).values()
+        assert {(float(e), float(k)) for e, k in points} == {
+            (float(e), float(k)) for e in published.youngs_modulus.values
+            for k in published.steps_per_contact.values}
+        assert sorted(published.seed.values.tolist()) == sorted(section.seeds)
+        assert not (published.status == "").any(), f"{base}: a point's run is missing"
