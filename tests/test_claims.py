@@ -13,8 +13,8 @@ from intruders.claims import (
     claim_11,
     evaluate,
     last_frame_claims,
-    report_markdown,
 )
+from intruders.claims_report import report_markdown
 
 
 def scenes_dataset(finals: dict[str, dict[str, list]], width_m: dict[str, float]) -> xr.Dataset:
@@ -146,7 +146,7 @@ def test_one_seed_decides_nothing():
 
 
 def test_fidelity_note_cites_the_calibration_and_the_ladder():
-    from intruders.claims import fidelity_note
+    from intruders.claims_report import fidelity_note
     from intruders.studies.calibration.analysis import TARGETS
 
     names = [t.name for t in TARGETS]

@@ -7,7 +7,9 @@ import pytest
 import xarray as xr
 from test_claims import scenes_dataset
 
+from intruders.statistics import seed_estimate
 from intruders.studies.slab import analysis as slab_study
+from intruders.studies.slab import comparison as slab_comparison
 
 SEEDS = 4
 OFFSET = np.array([-0.002, 0.0, 0.001, 0.003])  # each seed's bed, shared by its scenes
@@ -66,7 +68,7 @@ def test_rungs_on_the_same_beds_are_compared_per_seed_against_the_first():
     ds.attrs.update(same_beds="slab_coarse", moved_beds="slab_coarse", alone_beds="alone")
     ds.attrs["moved_against"] = "same"  # compared with its parent, not the first rung
     rows = {(rung_, name): (base, estimate, judged)
-            for rung_, base, name, estimate, _, judged in slab_study.paired_rows(ds)}
+            for rung_, base, name, estimate, _, judged in slab_comparison.paired_rows(ds)}
     assert {r for r, _ in rows} == {"same", "moved"}  # not the rung on its own beds
     assert rows[("same", "CMTwin_dx")][0] == "slab_coarse"
     assert rows[("moved", "CMTwin_dx")][0] == "same"
@@ -105,9 +107,9 @@ def test_a_rung_on_other_beds_is_compared_unpaired(default_config):
     ds = slab_study.study_dataset({"slab_coarse": base, "wide": wide},
                                   ("2d_ref", rung(0.05, 0.055)))
     ds.attrs.update(wide_beds="wide", wide_against="slab_coarse")
-    assert slab_study.paired_rows(ds) == []  # nothing shared to pair
+    assert slab_comparison.paired_rows(ds) == []  # nothing shared to pair
     rows = {name: (estimate, judged)
-            for _, _, name, estimate, _, judged in slab_study.unpaired_rows(ds)}
+            for _, _, name, estimate, _, judged in slab_comparison.unpaired_rows(ds)}
     estimate, judged = rows["single_x0_4cm_dx"]
     assert estimate.mean == pytest.approx(0.02 * (1 + 10 * np.mean(OFFSET)))
     assert estimate.n == 2 * SEEDS
@@ -141,6 +143,26 @@ def test_a_rung_is_compared_only_on_the_scenes_it_ran():
     ds = slab_study.study_dataset({"slab_coarse": base, "twins_only": twins_only},
                                   ("2d_ref", rung(0.05, 0.055)))
     ds.attrs["twins_only_beds"] = "slab_coarse"
-    names = {name for _, _, name, *_ in slab_study.paired_rows(ds)}
+    names = {name for _, _, name, *_ in slab_comparison.paired_rows(ds)}
     assert "CMTwin_dx" in names and "single_x0_4cm_dx" not in names
     assert "twin_single_dx_ratio" not in names
+
+
+def test_the_rung_closer_to_the_paper_is_decided_by_intervals():
+    from intruders.studies.slab import decision
+
+    # paper: Single(4 cm) 1 cm, ratio 6.  The 2D reference: Single(4 cm) 5 cm, ratio ~1.2
+    reference = rung(0.05, 0.06)
+    reference["run_stop_reason"][:] = "t_max"
+    near = rung(0.012, 0.06)  # Single(4 cm) 1.2 cm: ratio ~5
+    ds = slab_study.study_dataset({"near": near, "same": rung(0.05, 0.06)},
+                                  ("2d_ref", reference))
+    chosen, outcomes = decision.decide(ds)
+    assert chosen == "near"
+    assert outcomes["near"]["single_x0_4cm_dx"] == "near"
+    assert outcomes["near"]["twin_single_dx_ratio"] == "near"
+    assert outcomes["same"]["single_x0_4cm_dx"] == "inconclusive"  # the same numbers
+    assert "Closer to the paper: **near**" in slab_study.summary_markdown(ds)
+    alone = slab_study.study_dataset({"same": rung(0.05, 0.06)}, ("2d_ref", reference))
+    assert decision.decide(alone)[0] == ""
+    assert decision.distance_interval(seed_estimate([0.9, 1.1]), 1.0)[0] == 0.0

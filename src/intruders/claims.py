@@ -13,8 +13,6 @@ only when all parts agree).  ``not measured``: a scene it needs is missing or ev
 
 from __future__ import annotations
 
-import html
-import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -36,7 +34,7 @@ from intruders.statistics import (
     seed_estimate,
     verdict,
 )
-from intruders.studies.calibration.analysis import TARGETS, rotation_parts, verdicts
+from intruders.studies.calibration.analysis import rotation_parts
 from intruders.trajectory import final_mask, settle_time_of
 
 CM = 100.0
@@ -397,109 +395,3 @@ def last_frame_claims(ds: xr.Dataset) -> list[Claim] | None:
     if ds.sizes.get("time", 0) == 0 or float(ds.time[-1]) < frame - 1e-6:
         return None
     return evaluate(ds, frame)
-
-
-def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
-                    at_last_frame: list[Claim] | None = None) -> str:
-    """``results/report.md``: one row per claim, with provenance of the dataset; then, when
-    given, the same claims read at the paper's last frame (:func:`at_frame`)."""
-    lines = [
-        f"# Claims of Espinosa et al. (2022), model `{ds.attrs.get('model', '')}`",
-        "",
-        f"Seeds: {ds.sizes['seed']}; LAMMPS {ds.attrs.get('lammps_version', '')}; "
-        f"revision {ds.attrs.get('git_revision', '')}. Values are final (last sample) means "
-        "± seed std (ddof 1) [90 % t interval] over runs that ended `ok`; differences and "
-        "ratios are paired per seed (the scenes share each seed's bed).  Verdict: **agrees** "
-        "when the whole interval lies inside the paper's band (±30 % unless the paper gives "
-        "one; 'barely any' ±1 cm) or on the stated side of 0, **disagrees** when it lies wholly "
-        "outside, **inconclusive** otherwise (one seed: always); **not comparable**: the scenes "
-        "ran in different cell widths.",
-        "",
-        "| # | claim | paper | measured | verdict | figure |",
-        "| --- | --- | --- | --- | --- | --- |",
-    ]
-    for c in claims:
-        cells = [str(c.number), c.statement, c.paper, c.measured, f"**{c.verdict}**", c.figure]
-        lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
-    failed = [(str(s), int(k)) for s in ds.scene.values for k in ds.seed.values
-              if str(ds.run_status.sel(scene=s, seed=k).values) not in ("ok", "nan", "")]
-    lines += ["", f"Runs not ok: {failed if failed else 'none'}.", "",
-              "Runs with a final value (at rest or at the bottom) / ok runs: "
-              f"{moving_at(ds)}.  A run capped while still moving has no final value."]
-    if at_last_frame:
-        frame = at_last_frame[0].frame_s
-        lines += ["", f"## At the paper's last frame (t = {frame:g} s)", "",
-                  f"The paper's figures and snapshots end at {frame:g} s.  Here every ok run "
-                  f"counts with its value at {frame:g} s, at rest or still moving, by the same "
-                  "interval rule: these are not final values, but they compare the model with "
-                  "the paper on the paper's own time axis.", "",
-                  f"| # | measured at {frame:g} s | verdict |", "| --- | --- | --- |"]
-        for c in at_last_frame:
-            cells = [str(c.number), c.measured, f"**{c.verdict}**"]
-            lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
-    if wall_note:
-        lines += ["", wall_note]
-    return "\n".join(lines) + "\n"
-
-
-def fidelity_note(model: str, calibration: xr.Dataset | None,
-                  ladder: xr.Dataset | None) -> str:
-    """How far to trust the model: the calibrated reference's verdicts against the paper's
-    numbers (studies/calibration) and this model's error against that reference (the ladder)."""
-    lines = ["## Fidelity", ""]
-    if calibration is not None:
-        chosen = str(calibration.attrs.get("chosen", ""))
-        if chosen in calibration.candidate.values:
-            judged = verdicts(calibration, chosen)
-            met = [t.description for t in TARGETS if judged[t.name] == AGREES]
-            missed = [t.description for t in TARGETS if judged[t.name] == DISAGREES]
-            lines.append(f"Calibrated reference `{chosen}` (studies/calibration/calibration.md): "
-                         f"{len(met)} of {len(TARGETS)} of the paper's numbers agree (the seeds' "
-                         f"90 % interval inside the paper's band); disagree: "
-                         f"{'; '.join(missed) if missed else 'none'}; the rest inconclusive or "
-                         "not measured.")
-    if ladder is not None and model in ladder.model.values:
-        row = ladder.sel(model=model)
-        lines.append(f"Against the ladder's reference `{ladder.attrs.get('reference', '')}`: "
-                     f"worst nRMSE of Δx, Δz {float(row.error):.3f} at "
-                     f"{float(row.speedup):.1f}x less CPU ({float(row.cpu_s_per_run):.0f} CPU s "
-                     "per run; studies/ladder/speed_accuracy.md).")
-    elif ladder is not None:
-        lines.append(f"`{model}` is not on the ladder: its error against the reference is not "
-                     "measured.")
-    return "\n".join(lines) if len(lines) > 2 else ""
-
-
-def report_html(markdown: str) -> str:
-    """The claims report as a standalone HTML page, for Snakemake's HTML report (which shows
-    HTML inline but markdown only as a download).  Handles exactly what
-    :func:`report_markdown` writes: a heading, paragraphs, one table, bold and code spans."""
-
-    def inline(text: str) -> str:
-        text = html.escape(text.replace("\\|", "|"))
-        text = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", text)
-        return re.sub(r"`(.+?)`", r"<code>\1</code>", text)
-
-    body, rows = [], []
-    for line in markdown.splitlines() + [""]:
-        if line.startswith("|"):
-            cells = [c.strip() for c in re.split(r"(?<!\\)\|", line)[1:-1]]
-            if not all(set(c) <= {"-", " "} for c in cells):
-                rows.append(cells)
-            continue
-        if rows:
-            head = "".join(f"<th>{inline(c)}</th>" for c in rows[0])
-            rest = "".join("<tr>" + "".join(f"<td>{inline(c)}</td>" for c in r) + "</tr>"
-                           for r in rows[1:])
-            body.append(f"<table><tr>{head}</tr>{rest}</table>")
-            rows = []
-        if line.startswith("# "):
-            body.append(f"<h1>{inline(line[2:])}</h1>")
-        elif line.startswith("## "):
-            body.append(f"<h2>{inline(line[3:])}</h2>")
-        elif line.strip():
-            body.append(f"<p>{inline(line)}</p>")
-    style = ("body{font-family:sans-serif;font-size:14px} table{border-collapse:collapse} "
-             "td,th{border:1px solid #bbb;padding:4px;vertical-align:top}")
-    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><style>{style}</style></head>"
-            f"<body>{''.join(body)}</body></html>\n")

@@ -20,6 +20,7 @@ from intruders.studies.figures import calibration_figure, sensitivity_figure
 from intruders.studies.sensitivity import analysis as sensitivity
 from intruders.studies.sensitivity.section import SensitivitySection
 from intruders.studies.slab import analysis as slab_study
+from intruders.studies.slab import decision as slab_decision
 from intruders.studies.slab.section import SlabSection
 from intruders.trajectory import write_atomic
 
@@ -90,6 +91,7 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
         if model in section.compared_with:
             ds.attrs[f"{model}_against"] = section.compared_with[model]
     ds.attrs[f"{reference[0]}_describe"] = describe(study.models[reference[0]])
+    ds.attrs["closer_to_paper"] = slab_decision.decide(ds)[0]  # "" when no rung is
     write_atomic(ds, out.data)
     slab_study.figure(ds, out.png)
     write_text(out.summary, slab_study.summary_markdown(ds))

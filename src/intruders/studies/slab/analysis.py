@@ -27,34 +27,21 @@ from intruders.statistics import (
     NEGATIVE,
     POSITIVE,
     Estimate,
-    paired_difference,
     paired_ratio,
     seed_estimate,
-    unpaired_difference,
     verdict,
 )
+from intruders.studies.slab.comparison import paired_markdown, unpaired_markdown
+from intruders.studies.slab.decision import decision_markdown
+from intruders.studies.slab.quantities import (
+    CLOCKWISE,
+    CM,
+    PAPER_OF,
+    QUANTITIES,
+    SINGLE_X0_M,
+    shown,
+)
 from intruders.trajectory import final_mask, settle_time_of
-
-CM = 100.0
-#: the quantities of the table: (name, scene, variable, intruder index or None for the CM)
-QUANTITIES: tuple[tuple[str, str, str, int | None], ...] = tuple(
-    (f"{label}_{q}", scene, var if index is not None else f"cm_{var}", index)
-    for label, scene, index in (
-        ("single_x0_0cm", "single_x0_0cm", 0), ("single_x0_4cm", "single_x0_4cm", 0),
-        ("single_x0_11.25cm", "single_x0_11.25cm", 0), ("NearTwin", "twins", 0),
-        ("FarTwin", "twins", 1), ("CMTwin", "twins", None))
-    for q, var in (("dx", "dx_m"), ("dz", "dz_m"), ("dtheta", "dtheta_rad")))
-#: the paper's number for a quantity of the table, where it states one
-PAPER_OF = {"single_x0_0cm_dx": "single_x0_0cm_dx", "single_x0_0cm_dz": "single_x0_0cm_dz",
-            "single_x0_4cm_dx": "single_x0_4cm_dx",
-            "single_x0_11.25cm_dx": "single_x0_11.25cm_dx",
-            "single_x0_11.25cm_dz": "single_x0_11.25cm_dz", "CMTwin_dx": "cmtwin_dx",
-            "twin_single_dx_ratio": "twin_single_dx_ratio",
-            "twins_settle_time": "twins_settle_time"}
-#: rotations the paper states a sense of: both twins clockwise (positive)
-CLOCKWISE = ("NearTwin_dtheta", "FarTwin_dtheta")
-#: the x0 of the single scenes (m), for the decay figure
-SINGLE_X0_M = {"single_x0_0cm": 0.0, "single_x0_4cm": 0.04, "single_x0_11.25cm": 0.1125}
 
 
 def _values(ds: xr.Dataset, scene: str, var: str, index: int | None,
@@ -174,16 +161,6 @@ def _judge(name: str, estimate: Estimate) -> str:
     return ""
 
 
-def _shown(name: str, estimate: Estimate) -> str:
-    if name.endswith(("_dx", "_dz")):
-        return estimate.text(CM, "cm")
-    if name.endswith("_dtheta"):
-        return estimate.text(1.0, "rad")
-    if name.endswith("_time"):
-        return estimate.text(1.0, "s")
-    return estimate.text(1.0, "", digits=2)
-
-
 def summary_markdown(ds: xr.Dataset) -> str:
     """The side-by-side table: paper, the 2D reference (at its cap, unjudged), each slab rung
     (finals at rest, mean ± seed std [90 % interval], verdict against the paper's band)."""
@@ -207,7 +184,7 @@ def summary_markdown(ds: xr.Dataset) -> str:
             est = (paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
                                 ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
                    if name == "twin_single_dx_ratio" else seed_estimate(values))
-            cell = _shown(name, est)
+            cell = shown(name, est)
             if model != ref and est.n:
                 judged = _judge(name, est)
                 cell += f" **{judged}**" if judged else ""
@@ -226,123 +203,8 @@ def summary_markdown(ds: xr.Dataset) -> str:
             for m in slab) + ".  A run capped while still moving has no final value.", ""]
     lines += paired_markdown(ds)
     lines += unpaired_markdown(ds)
+    lines += decision_markdown(ds)
     return "\n".join(lines) + ("\n" if lines[-1] else "")
-
-
-#: what a paired comparison of two rungs on shared beds looks at
-PAIRED_QUANTITIES = ("single_x0_4cm_dx", "single_x0_4cm_dz", "CMTwin_dx", "CMTwin_dz",
-                     "NearTwin_dtheta", "FarTwin_dtheta", "twin_single_dx_ratio")
-
-
-def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, str]]:
-    """Each rung that shares the beds of the rung it is compared with (``{rung}_against``, by
-    default the first rung), per quantity: (rung, the rung compared with, quantity, the mean
-    per-seed difference with its interval, the band, the verdict).
-
-    The band's rule is fixed before any data: ± the compared rung's seed std (ddof 1) of that
-    quantity, estimated from its seeds, so a change within it is one the seeds' own scatter
-    hides (a margin of one std: a generous equivalence margin, and itself uncertain by ~30 %
-    with six seeds).  Only seeds where both rungs have a final are paired; the table says how
-    many.  **agrees** (the rung gives the same
-    result) when the whole interval lies inside, **disagrees** (it changes the result) when the
-    whole interval lies outside, else inconclusive (:func:`intruders.statistics.verdict`)."""
-    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
-    slab = [m for m in beds if m != ds.attrs["reference_2d"]]
-    if not slab:
-        return []
-    rows = []
-    for rung in slab[1:]:
-        base = ds.attrs.get(f"{rung}_against", slab[0])
-        if base not in beds or beds[rung] != beds[base]:
-            continue
-        for name in PAIRED_QUANTITIES:
-            if not _ran(ds, rung, name):
-                continue
-            mine = ds.value.sel(model=rung, quantity=name).values
-            theirs = ds.value.sel(model=base, quantity=name).values
-            both = np.isfinite(mine) & np.isfinite(theirs)
-            estimate = paired_difference(np.where(both, mine, np.nan),
-                                         np.where(both, theirs, np.nan))
-            band = seed_estimate(theirs[both]).std
-            judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
-                      else verdict(estimate, (0.0, 0.0)))
-            rows.append((rung, base, name, estimate, band, judged))
-    return rows
-
-
-def unpaired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, str]]:
-    """Each rung compared (``{rung}_against``) with a rung on other beds, per quantity, as
-    :func:`paired_rows` but unpaired: the difference of the two seed means with Welch's
-    interval (:func:`intruders.statistics.unpaired_difference`; every final of each counts),
-    and the same band, ± the compared rung's seed std.  This is how a geometry change that
-    needs its own beds (the whole 47.5 cm cell) is judged."""
-    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
-    rows = []
-    for rung in beds:
-        base = ds.attrs.get(f"{rung}_against")
-        if base is None or base not in beds or beds[rung] == beds[base]:
-            continue
-        for name in PAIRED_QUANTITIES:
-            if not (_ran(ds, rung, name) and _ran(ds, base, name)):
-                continue
-            mine = ds.value.sel(model=rung, quantity=name).values
-            theirs = ds.value.sel(model=base, quantity=name).values
-            estimate = unpaired_difference(mine, theirs)
-            band = seed_estimate(theirs).std
-            judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
-                      else verdict(estimate, (0.0, 0.0)))
-            rows.append((rung, base, name, estimate, band, judged))
-    return rows
-
-
-def unpaired_markdown(ds: xr.Dataset) -> list[str]:
-    """The unpaired comparisons as a table (empty when no rung is compared across beds)."""
-    rows = unpaired_rows(ds)
-    if not rows:
-        return []
-    lines = ["", "## Rungs on their own beds, unpaired", "",
-             "Difference of the seed means (rung − the rung it is compared with) ± its standard "
-             "error [90 % Welch interval]; the same band as the paired table, ± the compared "
-             "rung's seed std, fixed before the data.", "",
-             "| rung | against | quantity | finals (both) | difference | band | verdict |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
-    for rung, base, name, estimate, band, judged in rows:
-        shown_band = (f"± {_shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
-                      if np.isfinite(band) else "—")
-        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
-                     f"{_shown(name, estimate)} | {shown_band} | {judged} |")
-    return lines
-
-
-def _ran(ds: xr.Dataset, rung: str, name: str) -> bool:
-    """Whether the rung made any run of the scenes a quantity is measured on (a rung may run
-    some of the section's scenes only); without the record, assume it did."""
-    if "run_final" not in ds:
-        return True
-    scenes = {n: scene for n, scene, _, _ in QUANTITIES}
-    needed = ["twins", "single_x0_4cm"] if name == "twin_single_dx_ratio" else [scenes[name]]
-    made = ds.run_final.sel(model=rung, scene=needed)
-    return bool(np.isfinite(made.values).any(axis=-1).all())
-
-
-def paired_markdown(ds: xr.Dataset) -> list[str]:
-    """The paired comparisons as a table (empty when no rung shares the first rung's beds)."""
-    rows = paired_rows(ds)
-    if not rows:
-        return []
-    lines = ["", "## Rungs on shared beds, paired per seed", "",
-             "Mean per-seed difference (rung − the rung it is compared with) ± its std [90 % t "
-             "interval]; the band, a rule fixed before the data, is ± the compared rung's "
-             "seed std: inside it the rung gives the same result (agrees), wholly outside it "
-             "the rung changes it (disagrees).", "",
-             "| rung | against | quantity | seeds paired | difference | band | verdict |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
-    for rung, base, name, estimate, band, judged in rows:
-        shown_band = (f"± {_shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
-                      if np.isfinite(band) else "—")
-        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
-                     f"{_shown(name, estimate)} | {shown_band} | {judged} |")
-    return lines
 
 
 def figure(ds: xr.Dataset, path_png: str | Path) -> None:

@@ -1,0 +1,132 @@
+"""Slab rungs compared with each other: seed by seed where they share beds (what the beds share
+cancels), unpaired by Welch's interval where a rung needs its own (the whole cell's width).  The
+band, fixed before the data, is ± the compared rung's seed std in both."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from intruders.statistics import (
+    Estimate,
+    paired_difference,
+    seed_estimate,
+    unpaired_difference,
+    verdict,
+)
+from intruders.studies.slab.quantities import QUANTITIES, shown
+
+#: what a paired comparison of two rungs on shared beds looks at
+PAIRED_QUANTITIES = ("single_x0_4cm_dx", "single_x0_4cm_dz", "CMTwin_dx", "CMTwin_dz",
+                     "NearTwin_dtheta", "FarTwin_dtheta", "twin_single_dx_ratio")
+
+
+def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, str]]:
+    """Each rung that shares the beds of the rung it is compared with (``{rung}_against``, by
+    default the first rung), per quantity: (rung, the rung compared with, quantity, the mean
+    per-seed difference with its interval, the band, the verdict).
+
+    The band's rule is fixed before any data: ± the compared rung's seed std (ddof 1) of that
+    quantity, estimated from its seeds, so a change within it is one the seeds' own scatter
+    hides (a margin of one std: a generous equivalence margin, and itself uncertain by ~30 %
+    with six seeds).  Only seeds where both rungs have a final are paired; the table says how
+    many.  **agrees** (the rung gives the same
+    result) when the whole interval lies inside, **disagrees** (it changes the result) when the
+    whole interval lies outside, else inconclusive (:func:`intruders.statistics.verdict`)."""
+    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
+    slab = [m for m in beds if m != ds.attrs["reference_2d"]]
+    if not slab:
+        return []
+    rows = []
+    for rung in slab[1:]:
+        base = ds.attrs.get(f"{rung}_against", slab[0])
+        if base not in beds or beds[rung] != beds[base]:
+            continue
+        for name in PAIRED_QUANTITIES:
+            if not _ran(ds, rung, name):
+                continue
+            mine = ds.value.sel(model=rung, quantity=name).values
+            theirs = ds.value.sel(model=base, quantity=name).values
+            both = np.isfinite(mine) & np.isfinite(theirs)
+            estimate = paired_difference(np.where(both, mine, np.nan),
+                                         np.where(both, theirs, np.nan))
+            band = seed_estimate(theirs[both]).std
+            judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
+                      else verdict(estimate, (0.0, 0.0)))
+            rows.append((rung, base, name, estimate, band, judged))
+    return rows
+
+
+def unpaired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, str]]:
+    """Each rung compared (``{rung}_against``) with a rung on other beds, per quantity, as
+    :func:`paired_rows` but unpaired: the difference of the two seed means with Welch's
+    interval (:func:`intruders.statistics.unpaired_difference`; every final of each counts),
+    and the same band, ± the compared rung's seed std.  This is how a geometry change that
+    needs its own beds (the whole 47.5 cm cell) is judged."""
+    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
+    rows = []
+    for rung in beds:
+        base = ds.attrs.get(f"{rung}_against")
+        if base is None or base not in beds or beds[rung] == beds[base]:
+            continue
+        for name in PAIRED_QUANTITIES:
+            if not (_ran(ds, rung, name) and _ran(ds, base, name)):
+                continue
+            mine = ds.value.sel(model=rung, quantity=name).values
+            theirs = ds.value.sel(model=base, quantity=name).values
+            estimate = unpaired_difference(mine, theirs)
+            band = seed_estimate(theirs).std
+            judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
+                      else verdict(estimate, (0.0, 0.0)))
+            rows.append((rung, base, name, estimate, band, judged))
+    return rows
+
+
+def unpaired_markdown(ds: xr.Dataset) -> list[str]:
+    """The unpaired comparisons as a table (empty when no rung is compared across beds)."""
+    rows = unpaired_rows(ds)
+    if not rows:
+        return []
+    lines = ["", "## Rungs on their own beds, unpaired", "",
+             "Difference of the seed means (rung − the rung it is compared with) ± its standard "
+             "error [90 % Welch interval]; the same band as the paired table, ± the compared "
+             "rung's seed std, fixed before the data.", "",
+             "| rung | against | quantity | finals (both) | difference | band | verdict |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for rung, base, name, estimate, band, judged in rows:
+        shown_band = (f"± {shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
+                      if np.isfinite(band) else "—")
+        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
+                     f"{shown(name, estimate)} | {shown_band} | {judged} |")
+    return lines
+
+
+def _ran(ds: xr.Dataset, rung: str, name: str) -> bool:
+    """Whether the rung made any run of the scenes a quantity is measured on (a rung may run
+    some of the section's scenes only); without the record, assume it did."""
+    if "run_final" not in ds:
+        return True
+    scenes = {n: scene for n, scene, _, _ in QUANTITIES}
+    needed = ["twins", "single_x0_4cm"] if name == "twin_single_dx_ratio" else [scenes[name]]
+    made = ds.run_final.sel(model=rung, scene=needed)
+    return bool(np.isfinite(made.values).any(axis=-1).all())
+
+
+def paired_markdown(ds: xr.Dataset) -> list[str]:
+    """The paired comparisons as a table (empty when no rung shares the first rung's beds)."""
+    rows = paired_rows(ds)
+    if not rows:
+        return []
+    lines = ["", "## Rungs on shared beds, paired per seed", "",
+             "Mean per-seed difference (rung − the rung it is compared with) ± its std [90 % t "
+             "interval]; the band, a rule fixed before the data, is ± the compared rung's "
+             "seed std: inside it the rung gives the same result (agrees), wholly outside it "
+             "the rung changes it (disagrees).", "",
+             "| rung | against | quantity | seeds paired | difference | band | verdict |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for rung, base, name, estimate, band, judged in rows:
+        shown_band = (f"± {shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
+                      if np.isfinite(band) else "—")
+        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
+                     f"{shown(name, estimate)} | {shown_band} | {judged} |")
+    return lines

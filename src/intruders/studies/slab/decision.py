@@ -1,0 +1,93 @@
+"""Which model comes closer to the paper where the paper's headline lives: the x0 decay of a
+single intruder's repulsion and the twins' ratio CMTwin Δx / Single(4 cm) Δx.
+
+The rule (fixed in code, with the issue that asked for it; the first slab table existed when it
+was written, so it is stated here, not tuned): for each decisive quantity, each model's 90 %
+interval gives an interval of distances to the paper's number (zero where it covers it).  Model A
+is **closer** than B when A's largest distance is below B's smallest; otherwise neither is
+(inconclusive); a model without an interval decides nothing (not measured).  A slab rung
+**comes closer** than the 2D reference when it is closer on at least one x0 point and on the
+ratio, and the reference is closer on none.  The 2D reference never comes to rest within its
+cap, so its values are those at the cap (the study's table says so too).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import xarray as xr
+
+from intruders.paper import BY_NAME
+from intruders.statistics import Estimate, paired_ratio, seed_estimate
+
+#: the x0 decay's points (table quantity -> the paper's number) and the twins' ratio
+DECAY = {"single_x0_0cm_dx": "single_x0_0cm_dx", "single_x0_4cm_dx": "single_x0_4cm_dx",
+         "single_x0_11.25cm_dx": "single_x0_11.25cm_dx"}
+RATIO = ("twin_single_dx_ratio", "twin_single_dx_ratio")
+NEITHER, UNMEASURED = "inconclusive", "not measured"
+
+
+def distance_interval(estimate: Estimate, paper: float) -> tuple[float, float]:
+    """(smallest, largest) distance to ``paper`` over the estimate's 90 % interval; NaN without
+    an interval."""
+    if not estimate.has_interval:
+        return (math.nan, math.nan)
+    low, high = estimate.low - paper, estimate.high - paper
+    nearest = 0.0 if low <= 0.0 <= high else min(abs(low), abs(high))
+    return (nearest, max(abs(low), abs(high)))
+
+
+def _estimate(ds: xr.Dataset, model: str, quantity: str) -> Estimate:
+    if quantity == RATIO[0]:
+        return paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
+                            ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
+    return seed_estimate(ds.value.sel(model=model, quantity=quantity).values)
+
+
+def compare(ds: xr.Dataset, a: str, b: str, quantity: str, paper_name: str) -> str:
+    """``a`` (closer than b), ``b``, inconclusive, or not measured (either has no interval),
+    on one quantity."""
+    paper = BY_NAME[paper_name].value
+    da = distance_interval(_estimate(ds, a, quantity), paper)
+    db = distance_interval(_estimate(ds, b, quantity), paper)
+    if not all(np.isfinite(da + db)):
+        return UNMEASURED
+    if da[1] < db[0]:
+        return a
+    if db[1] < da[0]:
+        return b
+    return NEITHER
+
+
+def decide(ds: xr.Dataset) -> tuple[str, dict[str, dict[str, str]]]:
+    """The first slab rung (in the study's order) that comes closer to the paper than the 2D
+    reference, or "" when none does; and every rung's outcome per decisive quantity."""
+    reference = ds.attrs["reference_2d"]
+    rungs = [str(m) for m in ds.model.values if str(m) != reference]
+    outcomes = {rung: {q: compare(ds, rung, reference, q, p)
+                       for q, p in [*DECAY.items(), RATIO]} for rung in rungs}
+    for rung in rungs:
+        won = outcomes[rung]
+        decay = [won[q] for q in DECAY]
+        if rung in decay and won[RATIO[0]] == rung and reference not in won.values():
+            return rung, outcomes
+    return "", outcomes
+
+
+def decision_markdown(ds: xr.Dataset) -> list[str]:
+    """The decision as a short section of the slab study's table."""
+    chosen, outcomes = decide(ds)
+    reference = ds.attrs["reference_2d"]
+    quantities = [*DECAY, RATIO[0]]
+    lines = ["", "## Which model comes closer to the paper", "",
+             "Per decisive quantity, the model whose 90 % interval lies wholly nearer the paper's "
+             f"number than the other's (else inconclusive), each slab rung against `{reference}` "
+             "(at its cap).  A rung comes closer when it is closer on an x0 point and on the "
+             "ratio, and the 2D reference on none (`intruders.studies.slab.decision`).", "",
+             "| rung | " + " | ".join(q.replace("_", " ") for q in quantities) + " |",
+             "|" + " --- |" * (len(quantities) + 1)]
+    for rung, won in outcomes.items():
+        lines.append(f"| {rung} | " + " | ".join(won[q] for q in quantities) + " |")
+    lines += ["", f"Closer to the paper: **{chosen or 'none'}**."]
+    return lines
