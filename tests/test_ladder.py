@@ -204,3 +204,22 @@ def test_each_rung_carries_an_interval_on_its_worst_error_and_the_chart_draws_it
     bars = [c for c in fig.axes[0].collections if type(c).__name__ == "LineCollection"]
     assert len(bars) == table.sizes["model"] - 1
     assert "90 % bootstrap interval" in " ".join(t.get_text() for t in fig.texts)
+
+
+def test_error_intervals_are_paired_only_on_the_references_beds():
+    """A rung that follows the reference seed by seed (its own scatter is the reference's, each
+    seed's bed shared) errs by nearly the same amount in every resample when paired (only the
+    reference's own scale, its largest |value|, moves with the draw); the same numbers on other
+    beds (equal seed numbers, nothing shared) are resampled independently."""
+    reference = fake_dataset(1.0, 1000.0, noise=0.002)
+    follows = reference.copy(deep=True)
+    follows["dx_m"] = reference.dx_m + 0.003  # the reference's own seeds, shifted by 3 mm
+    shared = speed_accuracy_table({"ref": reference, "rung": follows}, "ref", ["twins"],
+                                  beds={"ref": "ref", "rung": "ref"})
+    apart = speed_accuracy_table({"ref": reference, "rung": follows}, "ref", ["twins"],
+                                 beds={"ref": "ref", "rung": "rung"})
+    width = {name: float(t.error_high.sel(model="rung") - t.error_low.sel(model="rung"))
+             for name, t in (("shared", shared), ("apart", apart))}
+    assert width["shared"] < 0.5 * width["apart"]
+    unknown = speed_accuracy_table({"ref": reference, "rung": follows}, "ref", ["twins"])
+    assert float(unknown.error_low.sel(model="rung")) == float(apart.error_low.sel(model="rung"))

@@ -65,19 +65,25 @@ def scene_error(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
 
 
 def scene_error_interval(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
-                         quantity: str, resamples: int = 2000) -> tuple[float, float, float]:
-    """(nRMSE, bootstrap 90 % low, high) of one scene and quantity; seeds drawn jointly where the
-    model ran on the reference's beds (the same seeds: the rungs reuse its beds)."""
+                         quantity: str, resamples: int = 2000,
+                         shared_beds: bool = False) -> tuple[float, float, float]:
+    """(nRMSE, bootstrap 90 % low, high) of one scene and quantity; seeds drawn jointly only where
+    the model ran on the reference's beds (``shared_beds``, and the same seeds), independently
+    otherwise: equal seed numbers on other beds (another cell, other grains, 3D) share nothing."""
     model = _seed_curves(model_ds, scene, quantity)
     reference = _seed_curves(reference_ds, scene, quantity)
-    paired = list(model.seed.values) == list(reference.seed.values)
+    paired = shared_beds and list(model.seed.values) == list(reference.seed.values)
     return nrmse_interval(model.values, model.time.values, reference.values,
                           reference.time.values, paired, resamples)
 
 
 def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
-                         scenes: Iterable[str]) -> xr.Dataset:
-    """Error (model, scene, quantity), noise floor (scene, quantity) and cost (model)."""
+                         scenes: Iterable[str], beds: Mapping[str, str] | None = None
+                         ) -> xr.Dataset:
+    """Error (model, scene, quantity), noise floor (scene, quantity) and cost (model); ``beds``
+    (model -> the model whose beds it releases on) says which rungs share the reference's beds,
+    so that only their error intervals are paired by seed (none, where it is not given)."""
+    beds = dict(beds or {})
     scenes = list(scenes)
     models = list(datasets)
     error = np.full((len(models), len(scenes), len(QUANTITIES)), np.nan)
@@ -121,8 +127,9 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
         if name == reference or not np.isfinite(errors.values).any():
             continue
         j, q = np.unravel_index(int(np.nanargmax(errors.values)), errors.shape)
+        shared = name in beds and beds.get(name) == beds.get(reference)
         _, low[i], high[i] = scene_error_interval(datasets[name], datasets[reference],
-                                                  scenes[j], ("dx", "dz")[q])
+                                                  scenes[j], ("dx", "dz")[q], shared_beds=shared)
     table["error_low"] = ("model", low, {"long_name": "90 % bootstrap low of the worst nRMSE "
                                          "(seeds resampled; the scene and quantity that set it)"})
     table["error_high"] = ("model", high, {"long_name": "90 % bootstrap high of the worst nRMSE"})
@@ -201,12 +208,14 @@ def _interval(row: xr.Dataset) -> str:
 
 def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
                           scenes: Iterable[str], tolerance: float, out,  # noqa: ANN001
-                          descriptions: Mapping[str, str] | None = None) -> xr.Dataset:
+                          descriptions: Mapping[str, str] | None = None,
+                          beds: Mapping[str, str] | None = None) -> xr.Dataset:
     """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice;
-    ``descriptions`` (model -> physics and numerics in one line) label the rungs."""
+    ``descriptions`` (model -> physics and numerics in one line) label the rungs; ``beds`` as in
+    :func:`speed_accuracy_table`."""
     from intruders.chart_figures import speed_accuracy_chart  # noqa: PLC0415  (matplotlib)
 
-    table = speed_accuracy_table(datasets, reference, scenes)
+    table = speed_accuracy_table(datasets, reference, scenes, beds)
     # models with failed runs are not candidates: their error is that of the survivors only
     candidate_error = np.where(table.ok_fraction.values >= 1.0, table.error.values, np.nan)
     front = pareto_front(table.cpu_s_per_run.values, candidate_error)
