@@ -166,3 +166,10 @@ def test_the_rung_closer_to_the_paper_is_decided_by_intervals():
     alone = slab_study.study_dataset({"same": rung(0.05, 0.06)}, ("2d_ref", reference))
     assert decision.decide(alone)[0] == ""
     assert decision.distance_interval(seed_estimate([0.9, 1.1]), 1.0)[0] == 0.0
+
+
+def test_the_figure_draws_as_many_rungs_as_the_study_names(tmp_path):
+    rungs = {f"rung{i}": rung(0.01 * (i + 1), 0.06) for i in range(7)}
+    ds = slab_study.study_dataset(rungs, ("2d_ref", rung(0.05, 0.055)))
+    slab_study.figure(ds, tmp_path / "slab.png")  # eight models: more than one marker cycle
+    assert (tmp_path / "slab.png").stat().st_size > 0

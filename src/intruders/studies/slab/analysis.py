@@ -16,6 +16,7 @@ moving, so its column shows its values at the cap, marked, and is never judged.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -217,13 +218,13 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
     import matplotlib.pyplot as plt  # noqa: PLC0415  (figures only)
 
     ref = ds.attrs["reference_2d"]
-    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), width_ratios=(3, 2))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.8), width_ratios=(3, 2))
     paper = [(0.0, BY_NAME["single_x0_0cm_dx"]), (0.04, BY_NAME["single_x0_4cm_dx"]),
              (0.1125, BY_NAME["single_x0_11.25cm_dx"])]
     for x0, stated in paper:
         left.errorbar(x0 * CM, stated.value * CM, yerr=stated.allowed * CM, fmt="k*", ms=11,
                       capsize=4, label="paper (band)" if x0 == 0 else None)
-    markers = iter("osD^v")
+    markers = itertools.cycle("osD^vPX")  # as many rungs as the study names
     n_models = ds.sizes["model"]
     for i, model in enumerate(str(m) for m in ds.model.values):
         offset = (i - (n_models - 1) / 2) * 0.35
@@ -249,7 +250,8 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
                            mfc="none" if model == ref else None)
     stated = BY_NAME["twin_single_dx_ratio"]
     right.axhspan(*stated.band, color="0.85", label="paper 6 ± 30 %")
-    right.set_xticks(range(n_models), [str(m) for m in ds.model.values], rotation=20)
+    right.set_xticks(range(n_models), [str(m) for m in ds.model.values], rotation=30,
+                     ha="right", fontsize=7)
     right.set_ylabel("CMTwin Δx / Single(x0 = 4 cm) Δx")
     right.legend(fontsize=8)
     left.axhline(0.0, color="0.6", lw=0.8)
