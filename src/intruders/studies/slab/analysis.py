@@ -227,7 +227,7 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
     markers = itertools.cycle("osD^vPX")  # as many rungs as the study names
     n_models = ds.sizes["model"]
     for i, model in enumerate(str(m) for m in ds.model.values):
-        offset = (i - (n_models - 1) / 2) * 0.35
+        offset = (i - (n_models - 1) / 2) * 0.15  # cm: side by side, near their x0
         xs, means, errs = [], [], []
         for scene, x0 in SINGLE_X0_M.items():
             est = seed_estimate(ds.value.sel(model=model, quantity=f"{scene}_dx").values)
