@@ -21,60 +21,45 @@ PAIRED_QUANTITIES = ("single_x0_4cm_dx", "single_x0_4cm_dz", "CMTwin_dx", "CMTwi
                      "NearTwin_dtheta", "FarTwin_dtheta", "twin_single_dx_ratio")
 
 
-def paired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, str]]:
-    """Each rung that shares the beds of the rung it is compared with (``{rung}_against``, by
-    default the first rung), per quantity: (rung, the rung compared with, quantity, the mean
-    per-seed difference with its interval, the band, the verdict).
+Row = tuple[str, str, str, Estimate, float, str]
+
+
+def _pairs(ds: xr.Dataset, shared: bool) -> list[tuple[str, str]]:
+    """(rung, the rung it is compared with): on the same beds (``shared``; by default the first
+    rung) or, where ``{rung}_against`` names one, on other beds."""
+    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
+    slab = [m for m in beds if m != ds.attrs["reference_2d"]]
+    pairs = []
+    for rung in slab[1:] if shared else slab:
+        base = ds.attrs.get(f"{rung}_against", slab[0] if shared else None)
+        if base in beds and (beds[rung] == beds[base]) == shared:
+            pairs.append((rung, base))
+    return pairs
+
+
+def _rows(ds: xr.Dataset, shared: bool) -> list[Row]:
+    """Per compared pair and quantity: (rung, the rung compared with, quantity, the difference
+    with its interval, the band, the verdict).
 
     The band's rule is fixed before any data: ± the compared rung's seed std (ddof 1) of that
     quantity, estimated from its seeds, so a change within it is one the seeds' own scatter
     hides (a margin of one std: a generous equivalence margin, and itself uncertain by ~30 %
-    with six seeds).  Only seeds where both rungs have a final are paired; the table says how
-    many.  **agrees** (the rung gives the same
-    result) when the whole interval lies inside, **disagrees** (it changes the result) when the
-    whole interval lies outside, else inconclusive (:func:`intruders.statistics.verdict`)."""
-    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
-    slab = [m for m in beds if m != ds.attrs["reference_2d"]]
-    if not slab:
-        return []
+    with six seeds).  **agrees** (the rung gives the same result) when the whole interval lies
+    inside, **disagrees** (it changes the result) when the whole interval lies outside, else
+    inconclusive (:func:`intruders.statistics.verdict`)."""
     rows = []
-    for rung in slab[1:]:
-        base = ds.attrs.get(f"{rung}_against", slab[0])
-        if base not in beds or beds[rung] != beds[base]:
-            continue
-        for name in PAIRED_QUANTITIES:
-            if not _ran(ds, rung, name):
-                continue
-            mine = ds.value.sel(model=rung, quantity=name).values
-            theirs = ds.value.sel(model=base, quantity=name).values
-            both = np.isfinite(mine) & np.isfinite(theirs)
-            estimate = paired_difference(np.where(both, mine, np.nan),
-                                         np.where(both, theirs, np.nan))
-            band = seed_estimate(theirs[both]).std
-            judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
-                      else verdict(estimate, (0.0, 0.0)))
-            rows.append((rung, base, name, estimate, band, judged))
-    return rows
-
-
-def unpaired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, str]]:
-    """Each rung compared (``{rung}_against``) with a rung on other beds, per quantity, as
-    :func:`paired_rows` but unpaired: the difference of the two seed means with Welch's
-    interval (:func:`intruders.statistics.unpaired_difference`; every final of each counts),
-    and the same band, ± the compared rung's seed std.  This is how a geometry change that
-    needs its own beds (the whole 47.5 cm cell) is judged."""
-    beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
-    rows = []
-    for rung in beds:
-        base = ds.attrs.get(f"{rung}_against")
-        if base is None or base not in beds or beds[rung] == beds[base]:
-            continue
+    for rung, base in _pairs(ds, shared):
         for name in PAIRED_QUANTITIES:
             if not (_ran(ds, rung, name) and _ran(ds, base, name)):
                 continue
             mine = ds.value.sel(model=rung, quantity=name).values
             theirs = ds.value.sel(model=base, quantity=name).values
-            estimate = unpaired_difference(mine, theirs)
+            if shared:  # only seeds where both rungs have a final
+                both = np.isfinite(mine) & np.isfinite(theirs)
+                mine, theirs = np.where(both, mine, np.nan), np.where(both, theirs, np.nan)
+                estimate = paired_difference(mine, theirs)
+            else:
+                estimate = unpaired_difference(mine, theirs)
             band = seed_estimate(theirs).std
             judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
                       else verdict(estimate, (0.0, 0.0)))
@@ -82,23 +67,18 @@ def unpaired_rows(ds: xr.Dataset) -> list[tuple[str, str, str, Estimate, float, 
     return rows
 
 
-def unpaired_markdown(ds: xr.Dataset) -> list[str]:
-    """The unpaired comparisons as a table (empty when no rung is compared across beds)."""
-    rows = unpaired_rows(ds)
-    if not rows:
-        return []
-    lines = ["", "## Rungs on their own beds, unpaired", "",
-             "Difference of the seed means (rung − the rung it is compared with) ± its standard "
-             "error [90 % Welch interval]; the same band as the paired table, ± the compared "
-             "rung's seed std, fixed before the data.", "",
-             "| rung | against | quantity | finals (both) | difference | band | verdict |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
-    for rung, base, name, estimate, band, judged in rows:
-        shown_band = (f"± {shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
-                      if np.isfinite(band) else "—")
-        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
-                     f"{shown(name, estimate)} | {shown_band} | {judged} |")
-    return lines
+def paired_rows(ds: xr.Dataset) -> list[Row]:
+    """Each rung on the beds of the rung it is compared with (``{rung}_against``, by default
+    the first rung): the mean per-seed difference with its t interval (:func:`_rows`)."""
+    return _rows(ds, shared=True)
+
+
+def unpaired_rows(ds: xr.Dataset) -> list[Row]:
+    """Each rung compared (``{rung}_against``) with a rung on other beds: the difference of the
+    two seed means with Welch's interval (:func:`intruders.statistics.unpaired_difference`;
+    every final of each counts), the same band.  This is how a geometry change that needs its
+    own beds (the whole 47.5 cm cell) is judged."""
+    return _rows(ds, shared=False)
 
 
 def _ran(ds: xr.Dataset, rung: str, name: str) -> bool:
@@ -112,17 +92,11 @@ def _ran(ds: xr.Dataset, rung: str, name: str) -> bool:
     return bool(np.isfinite(made.values).any(axis=-1).all())
 
 
-def paired_markdown(ds: xr.Dataset) -> list[str]:
-    """The paired comparisons as a table (empty when no rung shares the first rung's beds)."""
-    rows = paired_rows(ds)
+def _table(rows: list[Row], heading: str, explanation: str, count: str) -> list[str]:
     if not rows:
         return []
-    lines = ["", "## Rungs on shared beds, paired per seed", "",
-             "Mean per-seed difference (rung − the rung it is compared with) ± its std [90 % t "
-             "interval]; the band, a rule fixed before the data, is ± the compared rung's "
-             "seed std: inside it the rung gives the same result (agrees), wholly outside it "
-             "the rung changes it (disagrees).", "",
-             "| rung | against | quantity | seeds paired | difference | band | verdict |",
+    lines = ["", heading, "", explanation, "",
+             f"| rung | against | quantity | {count} | difference | band | verdict |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
     for rung, base, name, estimate, band, judged in rows:
         shown_band = (f"± {shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
@@ -130,3 +104,20 @@ def paired_markdown(ds: xr.Dataset) -> list[str]:
         lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
                      f"{shown(name, estimate)} | {shown_band} | {judged} |")
     return lines
+
+
+def paired_markdown(ds: xr.Dataset) -> list[str]:
+    """The paired comparisons as a table (empty when no rung shares another's beds)."""
+    return _table(paired_rows(ds), "## Rungs on shared beds, paired per seed",
+                  "Mean per-seed difference (rung − the rung it is compared with) ± its std "
+                  "[90 % t interval]; the band, a rule fixed before the data, is ± the compared "
+                  "rung's seed std: inside it the rung gives the same result (agrees), wholly "
+                  "outside it the rung changes it (disagrees).", "seeds paired")
+
+
+def unpaired_markdown(ds: xr.Dataset) -> list[str]:
+    """The unpaired comparisons as a table (empty when no rung is compared across beds)."""
+    return _table(unpaired_rows(ds), "## Rungs on their own beds, unpaired",
+                  "Difference of the seed means (rung − the rung it is compared with) ± its "
+                  "standard error [90 % Welch interval]; the same band as the paired table, ± "
+                  "the compared rung's seed std, fixed before the data.", "finals (both)")
