@@ -76,7 +76,7 @@ def _kept(ds: xr.Dataset) -> xr.DataArray:
     return final_mask(ds)
 
 
-def moving_at(ds: xr.Dataset) -> str:
+def finals_per_scene(ds: xr.Dataset) -> str:
     """Per scene, how many ok runs have a final value (at rest or at the bottom) of how many
     ok runs: the rest are kept for their time series only."""
     ok, final = ds.run_status == "ok", final_mask(ds)

@@ -10,7 +10,7 @@ import re
 
 import xarray as xr
 
-from intruders.claims import Claim, moving_at
+from intruders.claims import Claim, finals_per_scene
 from intruders.statistics import AGREES, DISAGREES
 from intruders.studies.calibration.analysis import TARGETS, verdicts
 
@@ -41,7 +41,7 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
               if str(ds.run_status.sel(scene=s, seed=k).values) not in ("ok", "nan", "")]
     lines += ["", f"Runs not ok: {failed if failed else 'none'}.", "",
               "Runs with a final value (at rest or at the bottom) / ok runs: "
-              f"{moving_at(ds)}.  A run capped while still moving has no final value."]
+              f"{finals_per_scene(ds)}.  A run capped while still moving has no final value."]
     if at_last_frame:
         frame = at_last_frame[0].frame_s
         lines += ["", f"## At the paper's last frame (t = {frame:g} s)", "",
