@@ -20,11 +20,11 @@ import xarray as xr
 
 from intruders.paper import BY_NAME
 from intruders.statistics import Estimate, paired_ratio, seed_estimate
+from intruders.studies.slab.quantities import PAPER_OF
 
 #: the x0 decay's points (table quantity -> the paper's number) and the twins' ratio
-DECAY = {"single_x0_0cm_dx": "single_x0_0cm_dx", "single_x0_4cm_dx": "single_x0_4cm_dx",
-         "single_x0_11.25cm_dx": "single_x0_11.25cm_dx"}
-RATIO = ("twin_single_dx_ratio", "twin_single_dx_ratio")
+DECAY = {q: PAPER_OF[q] for q in ("single_x0_0cm_dx", "single_x0_4cm_dx", "single_x0_11.25cm_dx")}
+RATIO = ("twin_single_dx_ratio", PAPER_OF["twin_single_dx_ratio"])
 NEITHER, UNMEASURED = "inconclusive", "not measured"
 
 
