@@ -15,7 +15,7 @@ SEEDS = 4
 OFFSET = np.array([-0.002, 0.0, 0.001, 0.003])  # each seed's bed, shared by its scenes
 
 
-def rung(single4_dx: float, cm_dx: float) -> object:
+def rung(single4_dx: float, cm_dx: float, width_m: float = 0.25) -> object:
     finals = {
         "single_x0_0cm": {"dx": [[0.05 + b] for b in OFFSET], "dz": [[-0.14 + b] for b in OFFSET],
                           "dtheta": [[-0.1]] * SEEDS},
@@ -25,7 +25,7 @@ def rung(single4_dx: float, cm_dx: float) -> object:
         "twins": {"dx": [[cm_dx - 0.01 + b, cm_dx + 0.01 + b] for b in OFFSET],
                   "dz": [[-0.12, -0.10]] * SEEDS, "dtheta": [[0.3, 0.6]] * SEEDS},
     }
-    return scenes_dataset(finals, dict.fromkeys(finals, 0.25))
+    return scenes_dataset(finals, dict.fromkeys(finals, width_m))
 
 
 def test_the_table_pairs_the_ratio_and_judges_only_the_slab(tmp_path):
@@ -166,6 +166,10 @@ def test_the_rung_closer_to_the_paper_is_decided_by_intervals():
     alone = slab_study.study_dataset({"same": rung(0.05, 0.06)}, ("2d_ref", reference))
     assert decision.decide(alone)[0] == ""
     assert decision.distance_interval(seed_estimate([0.9, 1.1]), 1.0)[0] == 0.0
+    # of two rungs that come closer, the one in the paper's 47.5 cm cell, whatever the order
+    wide = slab_study.study_dataset({"near": near, "near_wide": rung(0.012, 0.06, 0.475),
+                                     "far_wide": rung(0.05, 0.06, 0.475)}, ("2d_ref", reference))
+    assert decision.decide(wide)[0] == "near_wide"
 
 
 def test_the_figure_draws_as_many_rungs_as_the_study_names(tmp_path):

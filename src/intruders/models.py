@@ -30,6 +30,8 @@ from typing import Any
 
 import numpy as np
 
+from intruders import paper
+
 GRAVITY_M_S2 = 9.81
 
 NORMAL_MODELS = ("hertz/material", "dmt", "jkr")
@@ -90,11 +92,11 @@ class Container:
     """The cell: width (x), height (vertical) and thickness (y in 3D; the mass slice in 2D)."""
 
     #: cell width: from the near wall (x = 0) to the far wall
-    width_m: float = 0.475
+    width_m: float = paper.CELL_WIDTH_M
     #: cell height (the box is open above, shrink-wrapped)
-    height_m: float = 0.60
+    height_m: float = paper.CELL_HEIGHT_M
     #: gap between the front and back plates (3D); in 2D the slice a disk's mass stands for
-    thickness_m: float = 0.053
+    thickness_m: float = paper.CELL_THICKNESS_M
 
 
 @dataclass(frozen=True)

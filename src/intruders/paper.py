@@ -17,6 +17,12 @@ RELATIVE_BAND = 0.30
 #: what "barely any" displacement allows, m (either side of zero)
 BARELY_M = 0.01
 
+#: the experiment's container, the cell the paper's DEM reproduces ("cuboid with the same
+#: experimental dimensions", main text; 47.5 cm wide, 60 cm tall, plates 5.3 cm apart, supplement)
+CELL_WIDTH_M = 0.475
+CELL_HEIGHT_M = 0.60
+CELL_THICKNESS_M = 0.053
+
 MAIN_TEXT = "main text"
 FIGURE = "figure"
 SUPPLEMENT = "supplement"

@@ -9,6 +9,12 @@ is **closer** than B when A's largest distance is below B's smallest; otherwise 
 **comes closer** than the 2D reference when it is closer on at least one x0 point and on the
 ratio, and the reference is closer on none.  The 2D reference never comes to rest within its
 cap, so its values are those at the cap (the study's table says so too).
+
+Among the rungs that come closer, one in the paper's own cell (:data:`paper.CELL_WIDTH_M`) is
+chosen before a narrower one, then the study's order.  This preference was added after the first
+whole-cell runs: the slab's width check (the study's unpaired table) found the 25 cm cell moves
+CMTwin ~4 cm less than the whole cell, so a narrower cell is a model of a different experiment
+whatever its score, and a reference should be the paper's geometry where one is measured.
 """
 
 from __future__ import annotations
@@ -18,7 +24,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from intruders.paper import BY_NAME
+from intruders.paper import BY_NAME, CELL_WIDTH_M
 from intruders.statistics import Estimate, paired_ratio, seed_estimate
 from intruders.studies.slab.quantities import PAPER_OF
 
@@ -60,19 +66,25 @@ def compare(ds: xr.Dataset, a: str, b: str, quantity: str, paper_name: str) -> s
     return NEITHER
 
 
+def in_paper_cell(ds: xr.Dataset, model: str) -> bool:
+    """Whether the model's runs used the paper's whole cell (to the millimetre)."""
+    width = float(ds.cell_width_m.sel(model=model)) if "cell_width_m" in ds else math.nan
+    return abs(width - CELL_WIDTH_M) < 1e-3
+
+
 def decide(ds: xr.Dataset) -> tuple[str, dict[str, dict[str, str]]]:
-    """The first slab rung (in the study's order) that comes closer to the paper than the 2D
-    reference, or "" when none does; and every rung's outcome per decisive quantity."""
+    """The slab rung that comes closer to the paper than the 2D reference (one in the paper's
+    cell first, then the study's order), or "" when none does; and every rung's outcome per
+    decisive quantity."""
     reference = ds.attrs["reference_2d"]
     rungs = [str(m) for m in ds.model.values if str(m) != reference]
     outcomes = {rung: {q: compare(ds, rung, reference, q, p)
                        for q, p in [*DECAY.items(), RATIO]} for rung in rungs}
-    for rung in rungs:
-        won = outcomes[rung]
-        decay = [won[q] for q in DECAY]
-        if rung in decay and won[RATIO[0]] == rung and reference not in won.values():
-            return rung, outcomes
-    return "", outcomes
+    closer = [rung for rung in rungs
+              if rung in [outcomes[rung][q] for q in DECAY]
+              and outcomes[rung][RATIO[0]] == rung and reference not in outcomes[rung].values()]
+    closer.sort(key=lambda rung: not in_paper_cell(ds, rung))  # stable: the study's order next
+    return (closer[0] if closer else ""), outcomes
 
 
 def decision_markdown(ds: xr.Dataset) -> list[str]:
@@ -84,7 +96,8 @@ def decision_markdown(ds: xr.Dataset) -> list[str]:
              "Per decisive quantity, the model whose 90 % interval lies wholly nearer the paper's "
              f"number than the other's (else inconclusive), each slab rung against `{reference}` "
              "(at its cap).  A rung comes closer when it is closer on an x0 point and on the "
-             "ratio, and the 2D reference on none (`intruders.studies.slab.decision`).", "",
+             "ratio, and the 2D reference on none; of those, one in the paper's "
+             f"{CELL_WIDTH_M * 100:g} cm cell first (`intruders.studies.slab.decision`).", "",
              "| rung | " + " | ".join(q.replace("_", " ") for q in quantities) + " |",
              "|" + " --- |" * (len(quantities) + 1)]
     for rung, won in outcomes.items():
