@@ -61,7 +61,8 @@ slab_coarse_e01_hh:
   bed_from: slab_coarse
   contact: {pair_style: hertz/history}
 
-# Checks of the slab's own numerics and geometry (not yet run; docs/models.md says what each asks)
+# Checks of the slab's own numerics and geometry (rungs of the slab study; docs/models.md says what
+# each asks and what it measured)
 slab_coarse_wide:
   description: >-
     slab_coarse in the paper's whole 47.5 cm cell (its own beds, ~12 300 grains): does the
