@@ -9,7 +9,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from intruders.bed import bed_history_dataset, lattice_bed, plan_lattice
+from intruders.bed import lattice_bed, plan_lattice
+from intruders.bed_state import bed_history_dataset
 from intruders.models import Bed, Contact, Container, Model
 from intruders.stability import fall_model, step_bounds
 

@@ -7,7 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from intruders.bed import plan_batch, surface_profile
+from intruders.bed import plan_batch
+from intruders.bed_state import surface_profile
 from intruders.release import overlapping_grains
 from intruders.scenes import (
     PAPER_INTRUDER,

@@ -24,15 +24,18 @@ from __future__ import annotations
 import json
 import math
 import os
-from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 
-from intruders.files import check_data_file, read_json, replacing, write_text
+from intruders.bed_state import (
+    BedState,
+    bed_statistics,
+    rms_speed_m_s,
+)
+from intruders.files import check_data_file, replacing, write_text
 from intruders.kernel import parallel
 from intruders.kernel.lammps_input import (
-    GRAIN_TYPE,
     box_commands,
     fall_damping_commands,
     grain_commands,
@@ -43,12 +46,10 @@ from intruders.kernel.lammps_input import (
     write_bed_commands,
 )
 from intruders.kernel.restart import RestartStore, file_digest
-from intruders.kernel.simulation import Particles, Simulation
+from intruders.kernel.simulation import Simulation
 from intruders.models import Model, model_identity
 from intruders.progress import Progress
 from intruders.stability import check_time_step, fall_impact_speed_m_s, fall_model
-
-SURFACE_BIN_M = 0.01
 
 
 def plan_batch(
@@ -141,131 +142,7 @@ def plan_lattice(rng: np.random.Generator, radii: np.ndarray, width_m: float,
     return np.column_stack([x, y, z, radii])
 
 
-def grain_mask(particles: Particles) -> np.ndarray:
-    return particles.types == GRAIN_TYPE
-
-
-def surface_profile(x: np.ndarray, tops: np.ndarray, width_m: float,
-                    bin_m: float = SURFACE_BIN_M) -> tuple[np.ndarray, np.ndarray]:
-    """Free-surface height per horizontal bin: the highest grain top (centre + radius) in it."""
-    edges = np.arange(0.0, width_m + bin_m / 2, bin_m)
-    centres = 0.5 * (edges[1:] + edges[:-1])
-    heights = np.full(len(centres), np.nan)
-    index = np.clip(np.digitize(x, edges) - 1, 0, len(centres) - 1)
-    np.fmax.at(heights, index, tops)
-    return centres, heights
-
-
-def surface_height_m(particles: Particles, model: Model,
-                     x_span: tuple[float, float] | None = None) -> float:
-    """Mean free-surface height over ``x_span`` (or the whole width), from the bin profile."""
-    grains = grain_mask(particles)
-    axis = model.vertical_axis
-    x = particles.positions[grains, 0]
-    tops = particles.positions[grains, axis] + particles.radii[grains]
-    centres, heights = surface_profile(x, tops, model.container.width_m)
-    if x_span is not None:
-        inside = (centres >= x_span[0]) & (centres <= x_span[1])
-        if inside.any():
-            centres, heights = centres[inside], heights[inside]
-    return float(np.nanmean(heights))
-
-
-@dataclass
-class BedState:
-    """What a relaxed (or poured) bed looks like; written beside its LAMMPS data file.
-
-    The statistics (:func:`bed_statistics`): the free-surface profile's mean (``surface_height_m``)
-    and spread across the width (standard deviation, min and max of the 1 cm bins' heights, m),
-    the packing fraction (:func:`packing_fraction`), the grains' radius distribution (m).
-    """
-
-    model: str
-    seed: int
-    grain_count: int
-    surface_height_m: float
-    packing_fraction: float
-    rms_speed_m_s: float
-    time_s: float
-    cpu_s: float
-    steps: int
-    chunks: int = 0
-    batches: int = 0
-    at_rest: bool = False
-    status: str = "ok"
-    method: str = "pour"
-    surface_height_std_m: float | None = None
-    surface_height_min_m: float | None = None
-    surface_height_max_m: float | None = None
-    radius_mean_m: float | None = None
-    radius_std_m: float | None = None
-    radius_min_m: float | None = None
-    radius_p10_m: float | None = None
-    radius_p50_m: float | None = None
-    radius_p90_m: float | None = None
-    radius_max_m: float | None = None
-    #: lattice beds: top of the lattice before the fall (m), and the fall's own step (s)
-    lattice_top_m: float | None = None
-    fall_time_step_s: float | None = None
-
-    def write(self, path: str | Path) -> None:
-        write_text(path, json.dumps(asdict(self), indent=2) + "\n")
-
-
-def packing_fraction(particles: Particles, model: Model, surface_m: float) -> float:
-    """Solid fraction of grains between 2 cm above the floor and 2 cm below the surface.
-
-    Counts grains by centre inside the window; area (2D) or volume (3D) of the whole container
-    section.  Edge grains make this approximate to about one grain layer over the window height.
-    """
-    grains = grain_mask(particles)
-    z = particles.positions[grains, model.vertical_axis]
-    r = particles.radii[grains]
-    low, high = 0.02, surface_m - 0.02
-    if high <= low:
-        return float("nan")
-    inside = (z >= low) & (z <= high)
-    c = model.container
-    if model.dimension == 2:
-        return float(np.sum(math.pi * r[inside] ** 2) / (c.width_m * (high - low)))
-    volume = c.width_m * c.thickness_m * (high - low)
-    return float(np.sum(4 / 3 * math.pi * r[inside] ** 3) / volume)
-
-
-def bed_statistics(particles: Particles, model: Model) -> dict[str, float]:
-    """The bed's surface profile, packing fraction and radius distribution (SI), for BedState.
-
-    The surface is the profile of :func:`surface_profile` (1 cm bins across the width); its mean
-    is :func:`surface_height_m`, its spread the standard deviation of the bins' heights.
-    """
-    grains = grain_mask(particles)
-    x = particles.positions[grains, 0]
-    r = particles.radii[grains]
-    tops = particles.positions[grains, model.vertical_axis] + r
-    _, heights = surface_profile(x, tops, model.container.width_m)
-    surface = surface_height_m(particles, model)
-    stats = {"surface_height_m": surface,
-             "packing_fraction": packing_fraction(particles, model, surface),
-             "surface_height_std_m": float(np.nanstd(heights)),
-             "surface_height_min_m": float(np.nanmin(heights)),
-             "surface_height_max_m": float(np.nanmax(heights))}
-    if r.size:
-        quantiles = np.quantile(r, [0.0, 0.1, 0.5, 0.9, 1.0])
-        stats.update(radius_mean_m=float(r.mean()), radius_std_m=float(r.std()))
-        for name, value in zip(("min", "p10", "p50", "p90", "max"), quantiles, strict=True):
-            stats[f"radius_{name}_m"] = float(value)
-    return stats
-
-
-def rms_speed_m_s(particles: Particles) -> float:
-    """Mass-weighted root-mean-square grain speed."""
-    grains = grain_mask(particles)
-    v2 = np.sum(particles.velocities[grains] ** 2, axis=1)
-    m = particles.masses[grains]
-    return float(np.sqrt(np.sum(m * v2) / np.sum(m))) if m.size else 0.0
-
-
-def _band_capacity(model: Model, band_height_m: float) -> float:
+def band_capacity(model: Model, band_height_m: float) -> float:
     """How many grains of mean size fill an insertion band of this height completely."""
     b, c = model.bed, model.container
     mean_r = b.radius_moment(1)
@@ -300,7 +177,7 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
                     f"the {len(pending)} grains still to pour (the bed is far looser than "
                     f"bed.packing_fraction_2d/3d expects)")
             y_range = None if model.dimension == 2 else (0.0, c.thickness_m)
-            cap = max(1, int(b.batch_area_fraction * _band_capacity(model, z_hi - z_lo)))
+            cap = max(1, int(b.batch_area_fraction * band_capacity(model, z_hi - z_lo)))
             rows, left = plan_batch(rng, pending[:cap], (0.0, c.width_m), (z_lo, z_hi), y_range)
             pending = np.concatenate([left, pending[cap:]])
             # create_atoms numbers new atoms from the largest id present
@@ -508,36 +385,3 @@ def _write_record(chunk_dir: Path, record: dict) -> None:
     write_text(chunk_dir / f"chunk_{record['chunk']:03d}.json", json.dumps(record) + "\n")
 
 
-def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa: ANN201
-    """Relaxation records of all beds: rms speed per chunk (dims seed, chunk) and bed states."""
-    import xarray as xr  # noqa: PLC0415  (the relaxing jobs need no xarray; only this record)
-
-    states = [read_json(p) for p in state_paths]
-    seeds = [s["seed"] for s in states]
-    by_seed: dict[int, list[dict]] = {s: [] for s in seeds}
-    for path in chunk_paths:
-        seed = int(Path(path).parent.parent.name.removeprefix("seed"))
-        by_seed.setdefault(seed, []).append(read_json(path))
-    n_chunks = max((len(v) for v in by_seed.values()), default=0)
-    speed = np.full((len(seeds), n_chunks), np.nan)
-    for i, seed in enumerate(seeds):
-        for record in by_seed[seed]:
-            speed[i, record["chunk"] - 1] = record["rms_speed_m_s"]
-    ds = xr.Dataset(
-        {"rms_speed_m_s": (("seed", "chunk"), speed,
-                           {"units": "m s-1", "long_name": "rms grain speed after chunk"})},
-        coords={"seed": seeds, "chunk": np.arange(1, n_chunks + 1)},
-        attrs={"model": states[0]["model"] if states else ""},
-    )
-    for key in ("grain_count", "surface_height_m", "packing_fraction", "cpu_s"):
-        ds[key] = ("seed", np.array([s[key] for s in states], dtype=float))
-    # bed statistics (states written before they were recorded lack them: NaN)
-    for key in ("surface_height_std_m", "surface_height_min_m", "surface_height_max_m",
-                "radius_mean_m", "radius_std_m", "radius_p10_m", "radius_p50_m",
-                "radius_p90_m"):
-        values = [s.get(key) for s in states]
-        ds[key] = ("seed", np.array([np.nan if v is None else v for v in values], dtype=float),
-                   {"units": "m"})
-    ds["chunk_count"] = ("seed", np.array([s["chunks"] for s in states], dtype=int))
-    ds["status"] = ("seed", np.array([s["status"] for s in states], dtype=str))
-    return ds

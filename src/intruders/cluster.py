@@ -28,7 +28,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from intruders.bed import _band_capacity
+from intruders.bed import band_capacity
 from intruders.config import load_study, read_study_config
 from intruders.kernel.clumps import cylinder_clump
 from intruders.models import Model
@@ -70,7 +70,7 @@ def intruder_particles(model: Model, scene: Any) -> int:
 def pour_batches(model: Model) -> int:
     """Batches pouring takes, about: grains over what one insertion band holds (as ``pour_bed``)."""
     b = model.bed
-    per_batch = max(1.0, b.batch_area_fraction * _band_capacity(model, b.batch_band_height_m))
+    per_batch = max(1.0, b.batch_area_fraction * band_capacity(model, b.batch_band_height_m))
     return min(b.max_batches, math.ceil(1.3 * model.target_grain_count() / per_batch))
 
 

@@ -24,7 +24,7 @@ import numpy as np
 
 from intruders import rest
 from intruders import status as run_status
-from intruders.bed import surface_height_m
+from intruders.bed_state import surface_height_m
 from intruders.files import check_data_file
 from intruders.kernel import parallel
 from intruders.kernel.lammps_input import (

@@ -1,6 +1,6 @@
 """Snakemake script: relaxation history of every bed of {model} (chunk count is data-dependent)."""
 
-from intruders.bed import bed_history_dataset
+from intruders.bed_state import bed_history_dataset
 from intruders.trajectory import write_atomic
 
 ds = bed_history_dataset(snakemake.input.chunks, snakemake.input.states)  # noqa: F821
