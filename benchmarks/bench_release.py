@@ -11,6 +11,10 @@ With ``--timer``, every sampling chunk ends with LAMMPS's timer breakdown (each 
 its ``post`` output, otherwise identical) and the report sums it per section: where the
 release's time goes (Pair, Neigh, Comm, Output, Modify, Other).
 
+On MPI ranks (``mpirun -n 2 python benchmarks/bench_release.py ...``) LAMMPS splits the
+particles among them; the report (rank 0's) adds the wall time, the number to compare between
+rank counts; the CPU figures are summed over the ranks.
+
 Usage: python benchmarks/bench_release.py [--model 2d] [--scene twins] [--duration 0.05]
        [--bed results/2d/beds/seed1/relaxed.data] [--timer]
 """
@@ -25,7 +29,7 @@ import time
 from pathlib import Path
 
 from intruders.config import load_study, read_study_config
-from intruders.kernel import simulation
+from intruders.kernel import parallel, simulation
 from intruders.kernel.simulation import Simulation
 from intruders.release import release_run
 
@@ -88,14 +92,16 @@ def release_benchmark(model_name: str, scene_name: str, duration_s: float,
     if timer:  # every chunk a full ``run``: its timer breakdown goes to the log
         simulation.run_command = lambda steps, first: f"run {steps}"
     with tempfile.TemporaryDirectory() as tmp:
-        start = time.process_time()
+        start, wall = time.process_time(), time.perf_counter()
         attrs = release_run(model, scene, 1, bed, Path(tmp) / "run.nc", Path(tmp) / "run.log")
-        total = time.process_time() - start
+        total, wall = time.process_time() - start, time.perf_counter() - wall
+        total = parallel.total(total)  # every rank's CPU, as the engine's own figure
         shares = timer_shares((Path(tmp) / "run.log").read_text()) if timer else {}
     engine = attrs["engine_cpu_s"]
     return {**{f"share_{k.lower()}": round(v, 4) for k, v in shares.items()},
         "model": model_name, "scene": scene_name, "particles": attrs["particles"],
-        "steps": attrs["steps"], "engine_cpu_s": engine, "process_cpu_s": total,
+        "steps": attrs["steps"], "ranks": parallel.size(), "wall_s": wall,
+        "engine_cpu_s": engine, "process_cpu_s": total,
         "particle_steps_per_s": attrs["particles"] * attrs["steps"] / engine,
         "share_outside_lammps": 1.0 - engine / total,
     }
@@ -119,7 +125,8 @@ def main() -> None:
     }
     report["release_over_reference"] = (report["release"]["particle_steps_per_s"]
                                         / report["chute_reference"]["particle_steps_per_s"])
-    print(json.dumps(report, indent=2))
+    if parallel.is_root():
+        print(json.dumps(report, indent=2))
 
 
 if __name__ == "__main__":

@@ -121,6 +121,11 @@ def preamble_commands(model: Model) -> list[str]:
         "atom_style sphere",
         f"boundary {boundary}",
         "newton off",
+        # MPI ranks split the width only: left to itself LAMMPS cuts the longest side, the
+        # container's height, and the ranks above the bed hold no grains (2 ranks on a 3D slab
+        # release: 1.0x the wall time of one; split across the width 1.7-1.9x, docs/benchmarks.md).
+        # One rank: no effect.
+        "processors * 1 1",
     ]
 
 
