@@ -35,7 +35,7 @@ ladder:
   models: [2d_stiff, 2d_full, 2d_coarse_grains, 2d_ref, 2d, 2dn_ref, 2dn, 2dn_step12, 2dn_soft,
            2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
-  seeds: [1, 2]
+  seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
   # committed datasets that stand in for costly runs (provenance in their attributes)
   reference_dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc

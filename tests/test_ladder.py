@@ -190,6 +190,26 @@ def test_a_committed_dataset_stands_in_only_for_the_model_that_made_it(tmp_path,
                                                                      rest_hold_s=0.2))
     why = mismatch(tmp_path / "made_by_2dn.nc", changed, study.scenes)
     assert why is not None and "made by another 2dn" in why
+    # the study asks for a third seed: two committed seeds do not stand in for three
+    asked = [(s, seed) for s in scenes for seed in (1, 2, 3)]
+    why = mismatch(tmp_path / "made_by_2dn.nc", model, study.scenes, asked)
+    assert why is not None and "lacks 2 of the runs" in why and "seed 3" in why
+    assert mismatch(tmp_path / "made_by_2dn.nc", model, study.scenes, asked[:2]) is None
+
+
+def test_a_rung_may_release_at_its_own_seeds(default_config):
+    ladder = dict(default_config["ladder"], seeds=[1, 2])
+    rung = ladder["models"][0]
+    ladder["model_seeds"] = {rung: 6, ladder["reference"]: [1, 2, 3]}
+    section = load_study({**default_config, "ladder": ladder},
+                         check_engine=False).section("ladder")
+    runs = section.runs()
+    assert {seed for _, seed in runs[rung]} == set(range(1, 7))
+    assert {seed for _, seed in runs[ladder["reference"]]} == {1, 2, 3}
+    assert {seed for _, seed in runs[ladder["models"][1]]} == {1, 2}
+    with pytest.raises(ConfigError, match="ladder.model_seeds"):
+        load_study({**default_config, "ladder": dict(ladder, model_seeds={"slab": 3})},
+                   check_engine=False)
 
 
 def test_each_rung_carries_an_interval_on_its_worst_error_and_the_chart_draws_it(table,

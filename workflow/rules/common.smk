@@ -138,7 +138,9 @@ def ladder_dataset(model):
     and those of rungs whose runs are costly: ``ladder.committed_datasets``)."""
     path = LADDER.committed.get(model) if LADDER else None
     if path and Path(path).exists():
-        why = mismatch(path, STUDY.models[model], STUDY.scenes)
+        why = mismatch(
+            path, STUDY.models[model], STUDY.scenes, STUDY.study_runs("ladder").get(model, [])
+        )
         if why is None:
             return path
         if model not in STALE_INPUTS:  # said once: its runs are planned instead

@@ -158,6 +158,13 @@ properties:
         oneOf:
           - {type: integer, minimum: 1}
           - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      model_seeds:
+        description: rung (or the reference) -> its own seeds, N or a list, where not the ladder's
+        type: object
+        additionalProperties:
+          oneOf:
+            - {type: integer, minimum: 1}
+            - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
   study:
     type: object
     additionalProperties: false

@@ -17,7 +17,8 @@ DEFAULT_TABLE = "studies/ladder/speed_accuracy.nc"
 
 @dataclass(frozen=True)
 class LadderSection:
-    """``ladder``: the reference and the rungs, each releasing every scene at every seed."""
+    """``ladder``: the reference and the rungs, each releasing every scene at the ladder's seeds
+    or at its own (``model_seeds``: more where a rung decides something or costs little)."""
 
     key: ClassVar[str] = "ladder"
     reference: str
@@ -30,6 +31,8 @@ class LadderSection:
     #: committed aggregated datasets that stand in for a model's runs (the reference's included),
     #: used by the rules only while they belong to the current model (:mod:`intruders.committed`)
     committed: Mapping[str, str] = field(default_factory=dict)
+    #: a rung's (or the reference's) own seeds, where not the ladder's
+    model_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> LadderSection:
@@ -45,13 +48,19 @@ class LadderSection:
         for scene in scenes:
             for name in (reference, *models):
                 context.check_scene(scene, context.models[name])
+        model_seeds = {}
+        for name, seeds in (section.get("model_seeds") or {}).items():
+            if name not in (reference, *models):
+                raise context.error("ladder.model_seeds", name,
+                                    "names neither the reference nor a rung of the ladder")
+            model_seeds[name] = context.seeds_of(f"ladder.model_seeds.{name}", seeds)
         committed = dict(section.get("committed_datasets") or {})
         if section.get("reference_dataset"):
             committed[reference] = section["reference_dataset"]
         return cls(reference, tuple(models), tuple(scenes),
                    context.seeds_of("ladder.seeds", section.get("seeds")),
                    float(section.get("default_tolerance", 0.1)),
-                   str(section.get("table", DEFAULT_TABLE)), committed)
+                   str(section.get("table", DEFAULT_TABLE)), committed, model_seeds)
 
     @property
     def rungs(self) -> tuple[str, ...]:
@@ -61,8 +70,12 @@ class LadderSection:
     def derived_models(self) -> Mapping[str, Model]:
         return {}
 
+    def seeds_of(self, model: str) -> tuple[int, ...]:
+        """The seeds a rung (or the reference) releases at."""
+        return self.model_seeds.get(model, self.seeds)
+
     def runs(self) -> Runs:
-        return {model: [(scene, seed) for scene in self.scenes for seed in self.seeds]
+        return {model: [(scene, seed) for scene in self.scenes for seed in self.seeds_of(model)]
                 for model in self.rungs}
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
