@@ -35,6 +35,13 @@ def test_2d_models_run_on_one_rank_and_the_3d_ones_ask_srun(sizing):
     paper, slab = (sizing.resources("release", m, "twins") for m in ("paper", "slab"))
     assert paper["tasks"] > slab["tasks"]
     assert paper["mem_mb"] > slab["mem_mb"] > two_d["mem_mb"]
+    # the ranks split the width: where the particles alone would ask for hundreds of ranks, the
+    # slices stop at four largest grain diameters (not narrower, and not much wider: 4-8)
+    many = Sizing(sizing.study, sizing.results, particles_per_task=100)
+    for model in ("slab", "paper", "slab_coarse"):
+        m = sizing.study.models[model]
+        diameters = m.container.width_m / many.tasks(model) / (2 * m.bed.radius_max_m)
+        assert 4 <= diameters < 8, (model, diameters)
 
 
 def test_config_names_a_models_ranks_and_retries_ask_for_more(default_config, tmp_path):

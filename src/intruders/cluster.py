@@ -4,7 +4,10 @@ The LAMMPS rules (``prepare_bed``, ``relax``, ``release``) take their
 ``resources`` from here; the light rules take the profile's ``default-resources``.
 
 - **tasks** (MPI ranks): one for 2D models; a 3D model gets one rank per ``particles_per_task``
-  particles of its largest job (grains plus the intruders' clump spheres), at most ``max_tasks``.
+  particles of its largest job (grains plus the intruders' clump spheres), at most ``max_tasks``
+  and at most one per ``SLICE_DIAMETERS`` largest grain diameters of the cell's width (the ranks
+  split the width only, :func:`intruders.kernel.lammps_input.preamble_commands`: a thinner slice
+  is mostly ghost grains, and more ranks buy little).
   ``cluster.tasks`` in the config names a model's count outright.  More than one rank also sets
   ``mpi`` (the launcher, ``srun``), so the job runs as ``srun -n <tasks> python <script>``
   (:mod:`intruders.kernel.parallel`); off a cluster the same job runs on one rank.
@@ -44,6 +47,8 @@ BASE_MEM_MB = 400  # one rank: Python, numpy, xarray, the engine
 MEM_PER_PARTICLE_MB = 0.005  # atoms, contact history, neighbour lists (generous)
 PARTICLES_PER_TASK = 20_000
 MAX_TASKS = 64
+#: the narrowest slice of the cell's width one rank gets, in largest grain diameters
+SLICE_DIAMETERS = 4
 LAMMPS_RULES = ("prepare_bed", "relax", "release")
 
 
@@ -142,7 +147,9 @@ class Sizing:
         if model.dimension == 2:
             return 1
         particles = largest_job(model, self._scenes)
-        return max(1, min(self.max_tasks, math.ceil(particles / self.particles_per_task)))
+        slices = math.floor(model.container.width_m
+                            / (SLICE_DIAMETERS * 2 * model.bed.radius_max_m))
+        return max(1, min(self.max_tasks, slices, math.ceil(particles / self.particles_per_task)))
 
     def estimate_minutes(self, rule: str, model: Model, scene: Any, tasks: int) -> float:
         rate = RATE_2D if model.dimension == 2 else RATE_3D
