@@ -88,8 +88,8 @@ slab_study:
            slab_coarse_e01: {seeds: 6, scenes: [twins, single_x0_4cm]},
            slab_coarse_e01_hh: {seeds: 2, scenes: [twins], against: slab_coarse_e01},
            # the slab's own checks: the whole cell (its own beds: unpaired), half the step, 10x E
-           slab_coarse_wide: {seeds: [2, 3], scenes: [twins, single_x0_4cm], against: slab_coarse},
-           slab_coarse_step24: {seeds: [1, 2], scenes: [single_x0_4cm]},
+           slab_coarse_wide: {seeds: 3, against: slab_coarse},
+           slab_coarse_step24: {seeds: 3, scenes: [single_x0_4cm]},
            slab_coarse_E500M: {seeds: [1, 2, 3], scenes: [single_x0_4cm]}}
   reference_2d: {model: 2d_ref_roll2_mu0p8,
                  dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc}
