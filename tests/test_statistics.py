@@ -122,6 +122,18 @@ def test_nrmse_interval_of_a_paired_ensemble():
     assert (low, high) == (pytest.approx(0.1), pytest.approx(0.1))
     _, low_u, high_u = nrmse_interval(model, t, reference, t, paired=False, resamples=200)
     assert high_u - low_u > high - low  # drawn apart, the beds' scatter widens it
+    # the model has two seeds of its own beyond the five beds it shares: the five are drawn
+    # jointly, so the interval lies between the paired one (the extras add their scatter) and
+    # the one drawing every seed apart
+    extra = np.broadcast_to(t, (2, 1, t.size)) + 0.1 + np.array([0.2, -0.2])[:, None, None] * t * (
+        1 - t)
+    more = np.concatenate([model, extra])
+    _, low_s, high_s = nrmse_interval(more, t, reference, t, paired=False, resamples=200,
+                                      shared=5)
+    _, low_a, high_a = nrmse_interval(more, t, reference, t, paired=False, resamples=200)
+    assert high - low < high_s - low_s < high_a - low_a
+    with pytest.raises(ValueError, match="shared seeds"):
+        nrmse_interval(more, t, reference, t, paired=False, shared=6)
 
 
 def test_the_ladder_error_is_the_shared_nrmse(tiny_ensemble):

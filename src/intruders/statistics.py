@@ -204,16 +204,22 @@ def bootstrap_interval(statistic: Callable[[np.ndarray], float], n: int,
 
 def nrmse_interval(model: np.ndarray, model_time: np.ndarray, reference: np.ndarray,
                    reference_time: np.ndarray, paired: bool, resamples: int = 2000,
-                   seed: int = 0) -> tuple[float, float, float]:
+                   seed: int = 0, shared: int = 0) -> tuple[float, float, float]:
     """(nRMSE, bootstrap low, high) of the model's ensemble mean against the reference's.
 
     ``model`` and ``reference`` are (seed, intruder, time), NaN where a run failed.  ``paired``:
     the seeds are the same beds (rungs on the reference's beds), so one draw of seeds serves
-    both ensembles; otherwise each ensemble is drawn on its own.
+    both ensembles; otherwise each ensemble is drawn on its own.  ``shared``: only the first
+    ``shared`` seeds of both are the same beds (a rung with seeds of its own beyond the
+    reference's, or fewer): those are drawn jointly, each side's others on their own.
     """
     model, reference = np.asarray(model, float), np.asarray(reference, float)
-    if paired and model.shape[0] != reference.shape[0]:
+    n_mod, n_ref = model.shape[0], reference.shape[0]
+    if paired and n_mod != n_ref:
         raise ValueError("paired ensembles need the same seeds")
+    shared = n_ref if paired else int(shared)
+    if not 0 <= shared <= min(n_mod, n_ref):
+        raise ValueError(f"{shared} shared seeds of {n_mod} and {n_ref}")
 
     def error(mod_seeds: np.ndarray, ref_seeds: np.ndarray) -> float:
         with warnings.catch_warnings():
@@ -222,13 +228,19 @@ def nrmse_interval(model: np.ndarray, model_time: np.ndarray, reference: np.ndar
             ref = np.nanmean(reference[ref_seeds], axis=0)
         return nrmse(hold_interp(mod, model_time, reference_time), ref)
 
-    everything = error(np.arange(model.shape[0]), np.arange(reference.shape[0]))
-    n_mod, n_ref = model.shape[0], reference.shape[0]
-    if paired:
-        low, high = bootstrap_interval(lambda k: error(k, k), n_ref, resamples, seed)
-    else:
-        rng = np.random.default_rng(seed + 1)
+    everything = error(np.arange(n_mod), np.arange(n_ref))
+    rng = np.random.default_rng(seed + 1)
 
+    def own(n: int) -> np.ndarray:
+        """A draw of one side's seeds beyond the shared ones."""
+        return shared + rng.integers(0, n - shared, n - shared)
+
+    if shared >= 2:
+        def stratified(k: np.ndarray) -> float:
+            return error(np.concatenate([k, own(n_mod)]), np.concatenate([k, own(n_ref)]))
+
+        low, high = bootstrap_interval(stratified, shared, resamples, seed)
+    else:
         def independent(k: np.ndarray) -> float:
             return error(rng.integers(0, n_mod, n_mod), k)
 

@@ -68,13 +68,18 @@ def scene_error_interval(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: 
                          quantity: str, resamples: int = 2000,
                          shared_beds: bool = False) -> tuple[float, float, float]:
     """(nRMSE, bootstrap 90 % low, high) of one scene and quantity; seeds drawn jointly only where
-    the model ran on the reference's beds (``shared_beds``, and the same seeds), independently
+    the model ran on the reference's beds (``shared_beds``: the seeds both have), independently
     otherwise: equal seed numbers on other beds (another cell, other grains, 3D) share nothing."""
     model = _seed_curves(model_ds, scene, quantity)
     reference = _seed_curves(reference_ds, scene, quantity)
-    paired = shared_beds and list(model.seed.values) == list(reference.seed.values)
+    common = [s for s in reference.seed.values if s in set(model.seed.values)] \
+        if shared_beds else []
+    if common:  # the same beds first, in the same order; each side's own seeds after them
+        model = model.sel(seed=common + [s for s in model.seed.values if s not in common])
+        reference = reference.sel(seed=common + [s for s in reference.seed.values
+                                                 if s not in common])
     return nrmse_interval(model.values, model.time.values, reference.values,
-                          reference.time.values, paired, resamples)
+                          reference.time.values, False, resamples, shared=len(common))
 
 
 def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
