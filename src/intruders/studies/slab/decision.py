@@ -12,9 +12,10 @@ cap, so its values are those at the cap (the study's table says so too).
 
 Among the rungs that come closer, one in the paper's own cell (:data:`paper.CELL_WIDTH_M`) is
 chosen before a narrower one, then the study's order.  This preference was added after the first
-whole-cell runs: the slab's width check (the study's unpaired table) found the 25 cm cell moves
-CMTwin ~4 cm less than the whole cell, so a narrower cell is a model of a different experiment
-whatever its score, and a reference should be the paper's geometry where one is measured.
+whole-cell runs: the slab's width check (the study's unpaired table) found that the 25 cm cell
+holds the twins back, beyond the seeds' scatter, so a narrower cell is a model of a different
+experiment whatever its score, and a reference should be the paper's geometry where one is
+measured.
 """
 
 from __future__ import annotations
