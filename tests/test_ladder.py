@@ -244,7 +244,8 @@ def test_error_intervals_are_paired_only_on_the_references_beds():
     unknown = speed_accuracy_table({"ref": reference, "rung": follows}, "ref", ["twins"])
     assert float(unknown.error_low.sel(model="rung")) == float(apart.error_low.sel(model="rung"))
     # a fourth seed of the rung's own (ladder.model_seeds): the three shared beds stay paired
-    more = xr.concat([follows, follows.isel(seed=[0]).assign_coords(seed=[4])], "seed")
+    more = xr.concat([follows, follows.isel(seed=[0]).assign_coords(seed=[4])], "seed",
+                     data_vars="minimal")
     widths = [float(t.error_high.sel(model="rung") - t.error_low.sel(model="rung"))
               for t in (speed_accuracy_table({"ref": reference, "rung": more}, "ref", ["twins"],
                                              beds={"ref": "ref", "rung": b})
