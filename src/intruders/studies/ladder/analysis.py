@@ -72,8 +72,8 @@ def scene_error_interval(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: 
     otherwise: equal seed numbers on other beds (another cell, other grains, 3D) share nothing."""
     model = _seed_curves(model_ds, scene, quantity)
     reference = _seed_curves(reference_ds, scene, quantity)
-    common = [s for s in reference.seed.values if s in set(model.seed.values)] \
-        if shared_beds else []
+    model_seeds = set(model.seed.values)
+    common = [s for s in reference.seed.values if s in model_seeds] if shared_beds else []
     if common:  # the same beds first, in the same order; each side's own seeds after them
         model = model.sel(seed=common + [s for s in model.seed.values if s not in common])
         reference = reference.sel(seed=common + [s for s in reference.seed.values
