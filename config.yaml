@@ -29,18 +29,20 @@ scenes:                   # what is released; add your own here, no code needed
     {kind: single, x0_m: 0.0, height_m: 0.1125, density_factor: 4.0, labels: [Drop4x],
      model: 2d_stiff_deep}
 
-# `snakemake --cores 2 ladder`: each rung's cost against its error from the reference
+# `snakemake --cores 2 ladder`: each rung's cost against its error from the reference, the model
+# the slab study found closer to the paper (studies/slab: its decision); the 2D rungs on other
+# beds are compared with it unpaired
 ladder:
-  reference: 2d_ref_roll2_mu0p8
-  models: [2d_stiff, 2d_full, 2d_coarse_grains, 2d_ref, 2d, 2dn_ref, 2dn, 2dn_step12, 2dn_soft,
-           2dn_coarse_step, 2dn_truncated, 2dn_coarse_grains]
+  reference: slab_coarse
+  models: [slab_coarse_wide, 2d_stiff_deep]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
+  model_seeds: {slab_coarse: 6, slab_coarse_wide: 3, 2d_stiff_deep: 3}
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
   # committed datasets that stand in for costly runs (provenance in their attributes)
-  reference_dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc
-  committed_datasets: {2dn_ref: inputs/ladder/2dn_ref_dataset.nc,
-                       2d_ref: inputs/ladder/2d_ref_dataset.nc}
+  reference_dataset: inputs/ladder/slab_coarse_dataset.nc
+  committed_datasets: {slab_coarse_wide: inputs/ladder/slab_coarse_wide_dataset.nc,
+                       2d_stiff_deep: inputs/ladder/2d_stiff_deep_dataset.nc}
 
 # `snakemake --cores 2 stability`: the scene at every (E, steps per Hertz contact) point
 stability:
@@ -70,15 +72,17 @@ sensitivity:
     - {key: bed.packing_fraction_2d, values: [0.78]}
     - {key: release.cut_beyond_m, values: [0.5]}
 
-# `snakemake --cores 2 calibration`: candidate references against the paper's numbers
+# `snakemake --cores 2 calibration`: candidate references against the paper's numbers; the 3D
+# slab rungs and the main job's 2D model (each candidate at its own seeds where given)
 calibration:
   scenes: [single_x0_0cm, single_x0_11.25cm, twins, single_x0_4cm]
-  seeds: [1, 2]
+  seeds: 6
   candidates:
-    - {model: 2d_ref, scenes: [single_x0_0cm, twins, single_x0_4cm]}
-    - {model: 2d_ref_roll2, scenes: [single_x0_0cm, single_x0_11.25cm]}
-    - {model: 2d_ref_roll2_mu0p8}
-  chosen: 2d_ref_roll2_mu0p8
+    - {model: slab_coarse}
+    - {model: slab_coarse_wide, seeds: 3}
+    - {model: slab_coarse_e01, scenes: [twins, single_x0_4cm]}
+    - {model: 2d_stiff_deep, seeds: 3}
+  chosen: slab_coarse
 
 # `snakemake --cores 2 slab`: 3D slab rungs beside the committed 2D reference and the paper;
 # a rung on another's beds is compared with it seed by seed (`against`, default the first rung)
@@ -91,5 +95,5 @@ slab_study:
            slab_coarse_wide: {seeds: 3, against: slab_coarse},
            slab_coarse_step24: {seeds: 3, scenes: [single_x0_4cm]},
            slab_coarse_E500M: {seeds: [1, 2, 3], scenes: [single_x0_4cm]}}
-  reference_2d: {model: 2d_ref_roll2_mu0p8,
-                 dataset: inputs/ladder/2d_ref_roll2_mu0p8_dataset.nc}
+  # the 2D side: the main job's model, from its published study (clean, 3 seeds, every scene)
+  reference_2d: {model: 2d_stiff_deep, dataset: studies/default/2d_stiff_deep/dataset.nc}

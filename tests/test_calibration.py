@@ -132,8 +132,26 @@ def test_candidates_release_their_own_scenes(default_config):
     section = study.section("calibration")
     for model, scenes in section.candidates.items():
         runs = study.runs_for(model)
-        assert all((scene, seed) in runs for scene in scenes for seed in section.seeds)
+        assert all((scene, seed) in runs for scene in scenes
+                   for seed in section.seeds_of(model))
     assert set(section.candidates) <= set(study.models_released)
+
+
+def test_a_candidate_may_release_at_its_own_seeds(default_config):
+    config = copy.deepcopy(default_config)
+    config["calibration"]["seeds"] = [1, 2]
+    config["calibration"]["candidates"][0]["seeds"] = 4
+    config["calibration"]["candidates"][1].pop("seeds", None)
+    study = load_study(config, check_engine=False)
+    section = study.section("calibration")
+    first, second = list(section.candidates)[:2]
+    assert section.seeds_of(first) == (1, 2, 3, 4) and section.seeds_of(second) == (1, 2)
+    assert section.all_seeds == (1, 2, 3, 4)
+    assert (section.candidates[first][0], 4) in study.runs_for(first)
+    config["calibration"]["candidates"][0]["seeds"] = [0]
+    with pytest.raises(ConfigError, match="seeds"):
+        load_study(config, check_engine=False)
+
 def test_the_chosen_reference_is_the_one_the_committed_table_picks(default_config, root):
     """The committed calibration table picks the configured reference, and the ladder measures
     against it (re-publish both after changing either)."""

@@ -115,31 +115,30 @@ def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
     assert (tmp_path / "compare.pdf").exists()
 
 
-def test_the_committed_ladder_cannot_decide_the_default_yet(default_config, root):
-    """The committed ladder table (two seeds, no error intervals) decides nothing by the interval
-    rule, and says so; the default study's model is its point-estimate pick, kept provisionally
-    until the ladder is re-run with intervals (re-publish the ladder after changing either)."""
+def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_config, root):
+    """The ladder's reference is the model the committed slab study found closer to the paper,
+    the committed ladder table was made against it, and the default study follows the table's
+    pick by its intervals; where no rung cheaper than a 3D reference qualifies, the default is a
+    rung of the ladder (its error against the reference is published) chosen for the main job's
+    budget.  Re-publish the ladder and the slab study after changing either."""
     ladder = default_config["ladder"]
+    with xr.open_dataset(root / "studies/slab/slab.nc") as slab:
+        assert slab.attrs["closer_to_paper"] == ladder["reference"]
     path = root / ladder.get("table", "studies/ladder/speed_accuracy.nc")
     with xr.open_dataset(path) as table:
         table = table.load()
+    assert "dirty" not in table.attrs["publish_git_revision"]
     assert table.attrs["reference"] == ladder["reference"]
     assert set(table.model.values) == {ladder["reference"], *ladder["models"]}
+    assert "error_high" in table  # decided by intervals
     pick, why = select_model(table, ladder["default_tolerance"])
-    if "error_high" in table:  # a re-run ladder decides by its intervals
-        assert default_config["study"]["models"] == [pick], why
-        return
-    assert pick is None and why.startswith("inconclusive"), why
-    by_cost = sorted(table.model.values, key=lambda m: float(table.cpu_s_per_run.sel(model=m)))
-    point = [str(m) for m in by_cost if float(table.error.sel(model=m)) <= ladder[
-        "default_tolerance"]]
-    # the default runs the pick's numerics and contacts; only its bed may differ (the paper's
-    # depth, and the taller cell that needs), which the ladder's scenes do not measure
     study = load_study(default_config, check_engine=False)
-    (default,) = (study.models[m] for m in default_config["study"]["models"])
-    pick = study.models[point[0]]
-    assert dataclasses.replace(default, name=pick.name, bed_from=pick.bed_from, bed=pick.bed,
-                               container=pick.container) == pick, (default.name, pick.name)
+    (default,) = default_config["study"]["models"]
+    if pick == ladder["reference"] and study.models[pick].dimension == 3:
+        assert "no model cheaper than the reference qualifies" in why, why
+        assert default in ladder["models"], default
+    else:
+        assert default == pick, why
 
 
 def test_a_point_within_the_tolerance_but_not_its_interval_is_inconclusive(table):
@@ -168,7 +167,6 @@ def test_products_name_each_rung_physics(tmp_path):
 
 
 def test_a_committed_dataset_stands_in_only_for_the_model_that_made_it(tmp_path, default_config):
-    import dataclasses
     from dataclasses import asdict
 
     import numpy as np

@@ -103,6 +103,10 @@ properties:
           properties:
             model: {type: string}
             scenes: {type: array, items: {type: string}, minItems: 1}
+            seeds:
+              oneOf:
+                - {type: integer, minimum: 1}
+                - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
   slab_study:
     description: >-
       3D slab rungs released on the singles and the twins, side by side with the committed 2D

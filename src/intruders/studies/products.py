@@ -34,7 +34,7 @@ def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out:
     runs: dict[str, list[str]] = {c: [] for c in section.candidates}
     for path in run_paths:
         runs[Path(path).parts[-4]].append(str(path))
-    ds = calibration.calibration_dataset(runs, study.models, list(section.seeds))
+    ds = calibration.calibration_dataset(runs, study.models, list(section.all_seeds))
     ds.attrs["chosen"] = section.chosen
     write_atomic(ds, out.data)
     calibration_figure(ds, out.png)

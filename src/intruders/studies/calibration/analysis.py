@@ -115,8 +115,10 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
     candidates = list(runs)
     names = [t.name for t in TARGETS] + [f"dtheta_{b}" for b in ROTATION] + ["rotation_order"]
     data = np.full((len(candidates), len(names), len(seeds)), np.nan)
-    cpu = np.full((len(candidates), len(seeds)), 0.0)
+    cpu = np.full((len(candidates), len(seeds)), np.nan)
+    ran = np.zeros((len(candidates), len(seeds)), dtype=bool)
     status: dict[str, list[str]] = {}
+    finals: dict[str, list[int]] = {}
     for i, candidate in enumerate(candidates):
         by_seed: dict[int, dict[str, xr.Dataset]] = {seed: {} for seed in seeds}
         for path in runs[candidate]:
@@ -124,7 +126,12 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
             seed = int(run.attrs["seed"])
             if seed in by_seed:
                 by_seed[seed][str(run.attrs["scene"])] = run
-                cpu[i, seeds.index(seed)] += float(run.attrs.get("cpu_s", 0.0))
+                k = seeds.index(seed)
+                cpu[i, k] = np.nansum([cpu[i, k], float(run.attrs.get("cpu_s", 0.0))])
+                ran[i, k] = True
+                tally = finals.setdefault(candidate, [0, 0])
+                tally[0] += int(is_final(run))
+                tally[1] += 1
                 if run.attrs.get("status") != "ok":
                     status.setdefault(candidate, []).append(
                         f"{run.attrs['scene']} seed {seed}: {run.attrs.get('status')}")
@@ -147,8 +154,14 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
     ds["std"] = ds.value.std("seed", ddof=1)
     ds["cpu_s"] = (("candidate", "seed"), cpu, {"units": "s",
                                                "long_name": "CPU time of the seed's runs"})
+    ds["ran"] = (("candidate", "seed"), ran, {
+        "long_name": "whether the candidate released at this seed (candidates have own seeds)"})
     for candidate in candidates:
         model = models[candidate]
+        ds.attrs[f"{candidate}_dimension"] = model.dimension
+        ds.attrs[f"{candidate}_cell_width_m"] = model.container.width_m
+        done, made = finals.get(candidate, [0, 0])
+        ds.attrs[f"{candidate}_runs_final"] = f"{done} of {made}"
         ds.attrs[f"{candidate}_rolling_friction"] = model.contact.rolling_friction
         ds.attrs[f"{candidate}_friction"] = model.contact.friction
         ds.attrs[f"{candidate}_youngs_modulus_Pa"] = model.contact.youngs_modulus_Pa
@@ -234,8 +247,9 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
     """Targets against candidates, with intervals and verdicts, the score and the rotation."""
     candidates = [str(c) for c in ds.candidate.values]
     lines = ["# Calibration of the reference against the paper", "",
-             f"Mean ± seed std (ddof 1) [90 % t interval] over seeds "
-             f"{list(map(int, ds.seed.values))} (final values: last sample).  ✓ the whole "
+             "Mean ± seed std (ddof 1) [90 % t interval] over each candidate's own seeds "
+             "(listed below), of final values: at rest or at the floor; a run capped while "
+             "still moving has none, so its targets are not measured.  ✓ the whole "
              "interval lies inside the paper's band (±30 % unless the paper gives one), ✗ wholly "
              "outside, ? inconclusive (the interval straddles an edge of the band, or one seed).  "
              f"Chosen reference: `{chosen}`; the best by targets agreeing: "
@@ -275,13 +289,18 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
     lines.append(f"| mean NearTwin / mean Single(0) (source, not the published text: about "
                  f"{NEAR_TWIN_OVER_SINGLE_ROTATION:g}) | " + " | ".join(cells)
                  + " |")
-    lines += ["", "| candidate | rolling friction | grain friction | E (Pa) | step (s) | CPU s per "
-              "seed, all its scenes | runs not ok |", "| --- | --- | --- | --- | --- | --- | --- |"]
+    lines += ["", "| candidate | dimension | cell width (m) | seeds | runs with a final | "
+              "rolling friction | grain friction | E (Pa) | step (s) | CPU s per seed, all its "
+              "scenes | runs not ok |", "| --- |" + " --- |" * 10]
     for c in candidates:
-        lines.append(f"| `{c}` | {ds.attrs[f'{c}_rolling_friction']:g} | "
+        seeds = ", ".join(str(int(s)) for s in ds.seed.values[ds.ran.sel(candidate=c).values])
+        lines.append(f"| `{c}` | {ds.attrs.get(f'{c}_dimension', '')}D | "
+                     f"{ds.attrs.get(f'{c}_cell_width_m', math.nan):g} | {seeds} | "
+                     f"{ds.attrs.get(f'{c}_runs_final', '')} | "
+                     f"{ds.attrs[f'{c}_rolling_friction']:g} | "
                      f"{ds.attrs[f'{c}_friction']:g} | "
                      f"{ds.attrs[f'{c}_youngs_modulus_Pa']:.3g} | "
                      f"{ds.attrs[f'{c}_time_step_s']:.3g} | "
-                     f"{float(ds.cpu_s.sel(candidate=c).mean()):.0f} | "
+                     f"{float(ds.cpu_s.sel(candidate=c).mean(skipna=True)):.0f} | "
                      f"{ds.attrs[f'{c}_runs_not_ok']} |")
     return "\n".join(lines) + "\n"

@@ -5,7 +5,7 @@ paper's numbers (the computation: :mod:`intruders.studies.calibration.analysis`;
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from intruders.models import Model
@@ -14,17 +14,22 @@ from intruders.studies.base import Context, Publication, Runs
 
 @dataclass(frozen=True)
 class CalibrationSection:
-    """``calibration``: each candidate's scenes (its own or the section's), the seeds, the pick."""
+    """``calibration``: each candidate's scenes and seeds (its own or the section's), the pick.
+
+    A candidate may have its own seeds: a cheap or decisive one more, one whose runs cost more
+    fewer; every target's interval is then over that candidate's own seeds."""
 
     key: ClassVar[str] = "calibration"
     candidates: Mapping[str, tuple[str, ...]]
     chosen: str
     seeds: tuple[int, ...]
+    candidate_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> CalibrationSection:
         wanted = list(section.get("scenes", []))
         candidates: dict[str, tuple[str, ...]] = {}
+        own_seeds: dict[str, tuple[int, ...]] = {}
         for entry in section.get("candidates", []):
             name = entry.get("model")
             model = context.model("calibration.candidates.model", name)
@@ -32,16 +37,28 @@ class CalibrationSection:
                                                    entry.get("scenes", wanted))
             for scene in candidates[name]:
                 context.check_scene(scene, model)
+            if "seeds" in entry:
+                own_seeds[name] = context.seeds_of(f"calibration.candidates.{name}.seeds",
+                                                   entry["seeds"])
         if section.get("chosen") not in candidates:
             raise context.error("calibration.chosen", section.get("chosen"), "names no candidate")
         return cls(candidates, section["chosen"],
-                   context.seeds_of("calibration.seeds", section.get("seeds")))
+                   context.seeds_of("calibration.seeds", section.get("seeds")), own_seeds)
+
+    def seeds_of(self, candidate: str) -> tuple[int, ...]:
+        """The seeds a candidate releases at (its own, or the section's)."""
+        return self.candidate_seeds.get(candidate, self.seeds)
+
+    @property
+    def all_seeds(self) -> tuple[int, ...]:
+        """Every seed any candidate releases at, in order (the dataset's seed axis)."""
+        return tuple(sorted({s for c in self.candidates for s in self.seeds_of(c)}))
 
     def derived_models(self) -> Mapping[str, Model]:
         return {}
 
     def runs(self) -> Runs:
-        return {model: [(scene, seed) for scene in scenes for seed in self.seeds]
+        return {model: [(scene, seed) for scene in scenes for seed in self.seeds_of(model)]
                 for model, scenes in self.candidates.items()}
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:

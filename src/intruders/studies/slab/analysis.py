@@ -10,8 +10,9 @@ Per model and seed: every intruder's final Δx, Δz, Δθ (final means at rest,
 :func:`intruders.trajectory.final_mask`), CMTwin's, the ratio CMTwin / Single(4 cm) paired per seed
 (the scenes of one seed share its bed), and when the twins stop sinking.  Each seed mean carries
 its 90 % t interval and the paper's numbers their verdict (:mod:`intruders.statistics`).  A run
-capped while moving has no final value; the 2D reference's runs were capped at 0.5 s while
-moving, so its column shows its values at the cap, marked, and is never judged.
+capped while moving has no final value; the 2D reference's runs end at their cap (its dataset's
+last time), most still moving, so its column shows its values at the end, marked, and is never
+judged.
 """
 
 from __future__ import annotations
@@ -91,6 +92,7 @@ def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, x
     names = [q[0] for q in QUANTITIES] + ["twin_single_dx_ratio", "twins_settle_time",
                                           "NearTwin_minus_FarTwin_dz"]
     ref_name, ref_ds = reference_2d
+    cap_s = float(np.nanmax(ref_ds.time.values))
     tables = {m: seed_table(ds) for m, ds in datasets.items()}
     tables[ref_name] = seed_table(ref_ds, final_only=False)
     seeds = sorted({int(s) for ds in [*datasets.values(), ref_ds] for s in ds.seed.values})
@@ -107,9 +109,10 @@ def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, x
         coords={"model": models, "quantity": names, "seed": seeds,
                 "paper": ("quantity", [BY_NAME[PAPER_OF[n]].value if n in PAPER_OF else np.nan
                                        for n in names])},
-        attrs={"reference_2d": ref_name,
-               "comment": f"{ref_name}: values at its runs' cap (0.5 s, still moving), not "
-                          "finals; the slab models' values are finals at rest"})
+        attrs={"reference_2d": ref_name, "reference_2d_cap_s": cap_s,
+               "comment": f"{ref_name}: values at the end of its runs (capped at {cap_s:g} s, "
+                          "most still moving), not finals; the slab models' values are finals "
+                          "at rest"})
     ds["cell_width_m"] = ("model", [float(np.nanmax(d.run_cell_width_m.values))
                                     if "run_cell_width_m" in d else np.nan
                                     for d in [*datasets.values(), ref_ds]])
@@ -168,12 +171,13 @@ def summary_markdown(ds: xr.Dataset) -> str:
     ref = ds.attrs["reference_2d"]
     models = [str(m) for m in ds.model.values]
     slab = [m for m in models if m != ref]
-    header = ["quantity", "paper", f"{ref} (2D, at its 0.5 s cap)", *slab]
+    cap = f"{ds.attrs.get('reference_2d_cap_s', 0.5):g} s"
+    header = ["quantity", "paper", f"{ref} (2D, at its {cap} cap)", *slab]
     lines = ["# The paper's geometry in 3D: slab rungs against the 2D reference", "",
              "Finals at rest, mean ± seed std [90 % t interval], per seed in `slab.nc`; the "
              "verdict is the interval against the paper's band (± 30 % unless it gives one; "
-             "rotations and depths by their sign).  The 2D reference's runs stopped at 0.5 s "
-             "while still moving: its column is its value then, not judged.", "",
+             "rotations and depths by their sign).  The 2D reference's runs end at their "
+             f"{cap} cap, most still moving: its column is its value there, not judged.", "",
              "| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
     for name in [str(q) for q in ds.quantity.values]:
         paper: Stated | None = BY_NAME.get(PAPER_OF.get(name, ""))
@@ -240,7 +244,8 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
         style = dict(fmt=next(markers) + "-", capsize=3, color=f"C{i}",
                      label=f"{model} ({seeds} seeds)")
         if model == ref:
-            style.update(mfc="none", label=f"{model} at its 0.5 s cap (2D)")
+            cap = ds.attrs.get("reference_2d_cap_s", 0.5)
+            style.update(mfc="none", label=f"{model} at its {cap:g} s cap (2D)")
         left.errorbar(xs, means, yerr=errs, **style)
         ratio = paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
                              ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
