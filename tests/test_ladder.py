@@ -116,14 +116,15 @@ def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
 
 
 def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_config, root):
-    """The ladder's reference is the model the committed slab study found closer to the paper,
-    the committed ladder table was made against it, and the default study follows the table's
-    pick by its intervals; where no rung cheaper than a 3D reference qualifies, the default is a
-    rung of the ladder (its error against the reference is published) chosen for the main job's
-    budget.  Re-publish the ladder and the slab study after changing either."""
+    """The ladder's reference is the one the committed calibration table picks (the candidate
+    with most of the paper's targets met at rest), the committed ladder table was made against
+    it, and the default study follows the table's pick by its intervals; where no rung cheaper
+    than a 3D reference qualifies, the default is a rung of the ladder (its error against the
+    reference is published) chosen for the main job's budget.  Re-publish the ladder and the
+    calibration after changing either."""
     ladder = default_config["ladder"]
-    with xr.open_dataset(root / "studies/slab/slab.nc") as slab:
-        assert slab.attrs["closer_to_paper"] == ladder["reference"]
+    with xr.open_dataset(root / "studies/calibration/calibration.nc") as calibration:
+        assert calibration.attrs["chosen"] == ladder["reference"]
     path = root / ladder.get("table", "studies/ladder/speed_accuracy.nc")
     with xr.open_dataset(path) as table:
         table = table.load()

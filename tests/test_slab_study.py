@@ -170,6 +170,12 @@ def test_the_rung_closer_to_the_paper_is_decided_by_intervals():
     wide = slab_study.study_dataset({"near": near, "near_wide": rung(0.012, 0.06, 0.475),
                                      "far_wide": rung(0.05, 0.06, 0.475)}, ("2d_ref", reference))
     assert decision.decide(wide)[0] == "near_wide"
+    # a rung that never ran Single(0) and Single(11.25 cm) cannot come closer on what it lacks
+    partial = rung(0.012, 0.06).drop_sel(scene=["single_x0_0cm", "single_x0_11.25cm"])
+    both = slab_study.study_dataset({"partial": partial}, ("2d_ref", reference))
+    chosen, outcomes = decision.decide(both)
+    assert outcomes["partial"]["single_x0_4cm_dx"] == "partial"
+    assert outcomes["partial"]["single_x0_0cm_dx"] == "not measured" and chosen == ""
 
 
 def test_the_figure_draws_as_many_rungs_as_the_study_names(tmp_path):

@@ -7,7 +7,11 @@ interval gives an interval of distances to the paper's number (zero where it cov
 is **closer** than B when A's largest distance is below B's smallest; otherwise neither is
 (inconclusive); a model without an interval decides nothing (not measured).  A slab rung
 **comes closer** than the 2D reference when it is closer on at least one x0 point and on the
-ratio, and the reference is closer on none.  The 2D reference never comes to rest within its
+ratio, and the reference is closer on none, and the rung is measured on every decisive quantity
+the reference is measured on.  That last clause was added after the 2D side became the main
+job's model (session of 2026-12-16): a rung measured on two of the four quantities was then
+chosen over rungs measured on all four, because a quantity it never ran could not go against
+it.  The 2D reference never comes to rest within its
 cap, so its values are those at the cap (the study's table says so too).
 
 Among the rungs that come closer, one in the paper's own cell (:data:`paper.CELL_WIDTH_M`) is
@@ -81,9 +85,12 @@ def decide(ds: xr.Dataset) -> tuple[str, dict[str, dict[str, str]]]:
     rungs = [str(m) for m in ds.model.values if str(m) != reference]
     outcomes = {rung: {q: compare(ds, rung, reference, q, p)
                        for q, p in [*DECAY.items(), RATIO]} for rung in rungs}
+    decisive = [*DECAY, RATIO[0]]
+    measured = [q for q in decisive if _estimate(ds, reference, q).has_interval]
     closer = [rung for rung in rungs
               if rung in [outcomes[rung][q] for q in DECAY]
-              and outcomes[rung][RATIO[0]] == rung and reference not in outcomes[rung].values()]
+              and outcomes[rung][RATIO[0]] == rung and reference not in outcomes[rung].values()
+              and all(outcomes[rung][q] != UNMEASURED for q in measured)]
     closer.sort(key=lambda rung: not in_paper_cell(ds, rung))  # stable: the study's order next
     return (closer[0] if closer else ""), outcomes
 
@@ -97,7 +104,8 @@ def decision_markdown(ds: xr.Dataset) -> list[str]:
              "Per decisive quantity, the model whose 90 % interval lies wholly nearer the paper's "
              f"number than the other's (else inconclusive), each slab rung against `{reference}` "
              "(at its cap).  A rung comes closer when it is closer on an x0 point and on the "
-             "ratio, and the 2D reference on none; of those, one in the paper's "
+             "ratio, the 2D reference on none, and the rung is measured wherever the reference "
+             "is; of those, one in the paper's "
              f"{CELL_WIDTH_M * 100:g} cm cell first (`intruders.studies.slab.decision`).", "",
              "| rung | " + " | ".join(q.replace("_", " ") for q in quantities) + " |",
              "|" + " --- |" * (len(quantities) + 1)]
