@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 
 import numpy as np
@@ -250,3 +251,44 @@ def test_error_intervals_are_paired_only_on_the_references_beds():
                                              beds={"ref": "ref", "rung": b})
                         for b in ("ref", "rung"))]
     assert widths[0] < 0.5 * widths[1]
+
+
+def test_the_convergence_verdict_is_the_interval_against_the_tolerance():
+    from intruders.studies.ladder.analysis import convergence_verdict
+
+    assert convergence_verdict(0.01, 0.05, 0.2) == "converged"
+    assert convergence_verdict(0.25, 0.40, 0.2) == "not converged"
+    assert convergence_verdict(0.10, 0.30, 0.2) == "inconclusive"  # straddles the tolerance
+    assert convergence_verdict(float("nan"), float("nan"), 0.2) == "inconclusive"
+
+
+def test_the_report_holds_the_reference_convergence_table(tmp_path):
+    from types import SimpleNamespace
+
+    from intruders.studies.ladder.analysis import write_ladder_products
+
+    datasets = {"ref": fake_dataset(1.0, 1000.0, noise=0.001),
+                "finer": fake_dataset(1.0, 2000.0, noise=0.001),  # the same motion: converged
+                "stiffer": fake_dataset(0.4, 3000.0, noise=0.001)}  # moves 60 % less: not
+    out = SimpleNamespace(table=tmp_path / "t.nc", png=tmp_path / "t.png",
+                          summary=tmp_path / "t.md")
+    beds = dict.fromkeys(datasets, "ref")
+    table = write_ladder_products(datasets, "ref", ["twins"], 0.2, out, {"ref": "the reference"},
+                                  beds, ["finer", "stiffer"])
+    verdicts = dict(zip(table.model.values, table.convergence_verdict.values, strict=True))
+    assert verdicts == {"ref": "", "finer": "converged", "stiffer": "not converged"}
+    text = out.summary.read_text()
+    assert "## The reference's convergence (`ref`: the reference)" in text
+    assert "| finer |" in text and "**converged**" in text and "**not converged**" in text
+
+
+def test_a_convergence_rung_must_be_a_rung_on_the_reference_beds(default_config):
+    config = copy.deepcopy(default_config)
+    config["ladder"]["convergence"] = ["slab_coarse_step24"]
+    with pytest.raises(ConfigError, match="ladder.convergence = 'slab_coarse_step24'.*not a rung"):
+        load_study(config, check_engine=False)
+    config["ladder"]["models"].append("slab_coarse_step24")
+    load_study(config, check_engine=False)
+    config["ladder"]["convergence"] = ["slab_coarse_wide"]  # its own beds: unpaired
+    with pytest.raises(ConfigError, match="ladder.convergence = 'slab_coarse_wide'.*beds"):
+        load_study(config, check_engine=False)

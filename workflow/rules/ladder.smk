@@ -35,6 +35,7 @@ rule speed_accuracy:
         tolerance=LADDER.default_tolerance if LADDER else None,
         descriptions={m: describe(STUDY.models[m]) for m in LADDER.rungs} if LADDER else {},
         beds={m: STUDY.models[m].bed_from or m for m in LADDER.rungs} if LADDER else {},
+        convergence=list(LADDER.convergence) if LADDER else [],
     script:
         "../scripts/speed_accuracy.py"
 

@@ -169,6 +169,12 @@ properties:
           oneOf:
             - {type: integer, minimum: 1}
             - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      convergence:
+        description: >-
+          rungs that are the reference with one numerical knob changed (step, stiffness), on its
+          beds: the report's convergence table
+        type: array
+        items: {type: string}
   study:
     type: object
     additionalProperties: false

@@ -7,4 +7,5 @@ params = snakemake.params  # noqa: F821
 paths = snakemake.input.datasets  # noqa: F821
 datasets = {m: load_dataset(p) for m, p in zip(params.models, paths, strict=True)}
 write_ladder_products(datasets, params.reference, params.scenes, params.tolerance,
-                      snakemake.output, params.descriptions, params.beds)  # noqa: F821
+                      snakemake.output, params.descriptions, params.beds,  # noqa: F821
+                      params.convergence)

@@ -211,13 +211,56 @@ def _interval(row: xr.Dataset) -> str:
     return f" [{float(row.error_low):.3f}, {float(row.error_high):.3f}]"
 
 
+CONVERGED, NOT_CONVERGED, UNDECIDED = "converged", "not converged", "inconclusive"
+
+
+def convergence_verdict(low: float, high: float, tolerance: float) -> str:
+    """The reference's convergence in one knob, from the changed rung's 90 % interval of its
+    worst nRMSE: converged when the whole interval is within ``tolerance`` (the ladder's, set
+    before the runs), not converged when wholly beyond it, inconclusive otherwise."""
+    if not (np.isfinite(low) and np.isfinite(high)):
+        return UNDECIDED
+    if high <= tolerance:
+        return CONVERGED
+    return NOT_CONVERGED if low > tolerance else UNDECIDED
+
+
+def convergence_markdown(table: xr.Dataset, convergence: Iterable[str], tolerance: float,
+                         descriptions: Mapping[str, str]) -> list[str]:
+    """The report's convergence section: each rung that changes one numerical knob of the
+    reference, on its beds (paired), with its verdict."""
+    convergence = list(convergence)
+    if not convergence:
+        return []
+    reference = table.attrs["reference"]
+    lines = ["", f"## The reference's convergence (`{reference}`: "
+             f"{descriptions.get(reference, '')})", "",
+             "Each rung is the reference with one numerical knob changed, on the reference's "
+             "beds, its seeds paired with the reference's in the bootstrap.  Verdict on its worst "
+             f"nRMSE (dx, dz, over the ladder's scenes) against the ladder's tolerance "
+             f"{tolerance:g}: **{CONVERGED}** when the whole 90 % interval lies within it, "
+             f"**{NOT_CONVERGED}** when wholly beyond, {UNDECIDED} otherwise.", "",
+             "| rung | physics and numerics | worst nRMSE [90 % interval] | per scene dx / dz "
+             "| verdict |", "| --- | --- | --- | --- | --- |"]
+    for name in convergence:
+        row = table.sel(model=name)
+        scenes = ", ".join(f"{s}: {float(row.nrmse.sel(scene=s, quantity='dx')):.3f} / "
+                           f"{float(row.nrmse.sel(scene=s, quantity='dz')):.3f}"
+                           for s in table.scene.values)
+        verdict = convergence_verdict(float(row.error_low), float(row.error_high), tolerance)
+        lines.append(f"| {name} | {descriptions.get(name, '')} | {float(row.error):.3f}"
+                     f"{_interval(row)} | {scenes} | **{verdict}** |")
+    return lines
+
+
 def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
                           scenes: Iterable[str], tolerance: float, out,  # noqa: ANN001
                           descriptions: Mapping[str, str] | None = None,
-                          beds: Mapping[str, str] | None = None) -> xr.Dataset:
+                          beds: Mapping[str, str] | None = None,
+                          convergence: Iterable[str] = ()) -> xr.Dataset:
     """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice;
     ``descriptions`` (model -> physics and numerics in one line) label the rungs; ``beds`` as in
-    :func:`speed_accuracy_table`."""
+    :func:`speed_accuracy_table`; ``convergence`` names the rungs of the convergence table."""
     from intruders.chart_figures import speed_accuracy_chart  # noqa: PLC0415  (matplotlib)
 
     table = speed_accuracy_table(datasets, reference, scenes, beds)
@@ -229,6 +272,12 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     table.attrs["git_revisions"] = "; ".join(f"{m}: {r}" for m, r in provenance.items())
     choice, why = select_model(table, tolerance)
     table.attrs.update(default_tolerance=tolerance, chosen_model=choice or "", choice_reason=why)
+    convergence = list(convergence)
+    table["convergence_verdict"] = ("model", [
+        convergence_verdict(float(table.error_low.sel(model=m)),
+                            float(table.error_high.sel(model=m)), tolerance)
+        if str(m) in convergence else "" for m in table.model.values], {
+        "long_name": "the reference's convergence in the knob this rung changes (else empty)"})
     descriptions = dict(descriptions or {})
     if descriptions:
         table["description"] = ("model", [descriptions.get(str(m), "") for m in table.model.values])
@@ -265,5 +314,6 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     lines += ["", "Noise floor (mean over scenes): " + ", ".join(
         f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",
         f"Choice at tolerance {tolerance:g}: **{choice or 'none'}**: {why}."]
+    lines += convergence_markdown(table, convergence, tolerance, descriptions)
     write_text(out.summary, "\n".join(lines) + "\n")
     return table

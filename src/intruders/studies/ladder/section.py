@@ -33,6 +33,9 @@ class LadderSection:
     committed: Mapping[str, str] = field(default_factory=dict)
     #: a rung's (or the reference's) own seeds, where not the ladder's
     model_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
+    #: rungs that are the reference with one numerical knob changed, on its beds (the report's
+    #: convergence table: is the reference converged in its step and stiffness?)
+    convergence: tuple[str, ...] = ()
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> LadderSection:
@@ -57,10 +60,20 @@ class LadderSection:
         committed = dict(section.get("committed_datasets") or {})
         if section.get("reference_dataset"):
             committed[reference] = section["reference_dataset"]
+        convergence = list(section.get("convergence") or [])
+        beds_of = {name: context.models[name].bed_from or name for name in (reference, *models)}
+        for name in convergence:
+            if name not in models:
+                raise context.error("ladder.convergence", name, "is not a rung of ladder.models")
+            if beds_of[name] != beds_of[reference]:
+                raise context.error("ladder.convergence", name,
+                                    f"releases on {beds_of[name]}'s beds, not the reference's "
+                                    f"({beds_of[reference]}): a convergence check is paired")
         return cls(reference, tuple(models), tuple(scenes),
                    context.seeds_of("ladder.seeds", section.get("seeds")),
                    float(section.get("default_tolerance", 0.1)),
-                   str(section.get("table", DEFAULT_TABLE)), committed, model_seeds)
+                   str(section.get("table", DEFAULT_TABLE)), committed, model_seeds,
+                   tuple(convergence))
 
     @property
     def rungs(self) -> tuple[str, ...]:
