@@ -115,7 +115,7 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
     candidates = list(runs)
     names = [t.name for t in TARGETS] + [f"dtheta_{b}" for b in ROTATION] + ["rotation_order"]
     data = np.full((len(candidates), len(names), len(seeds)), np.nan)
-    cpu = np.full((len(candidates), len(seeds)), np.nan)
+    cpu = np.zeros((len(candidates), len(seeds)))
     ran = np.zeros((len(candidates), len(seeds)), dtype=bool)
     status: dict[str, list[str]] = {}
     finals: dict[str, list[int]] = {}
@@ -127,7 +127,7 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
             if seed in by_seed:
                 by_seed[seed][str(run.attrs["scene"])] = run
                 k = seeds.index(seed)
-                cpu[i, k] = np.nansum([cpu[i, k], float(run.attrs.get("cpu_s", 0.0))])
+                cpu[i, k] += float(run.attrs.get("cpu_s", 0.0))
                 ran[i, k] = True
                 tally = finals.setdefault(candidate, [0, 0])
                 tally[0] += int(is_final(run))
@@ -152,8 +152,8 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
                                     ("1" if n == "rotation_order" else "rad") for n in names])})
     ds["mean"] = ds.value.mean("seed")
     ds["std"] = ds.value.std("seed", ddof=1)
-    ds["cpu_s"] = (("candidate", "seed"), cpu, {"units": "s",
-                                               "long_name": "CPU time of the seed's runs"})
+    ds["cpu_s"] = (("candidate", "seed"), np.where(ran, cpu, np.nan), {
+        "units": "s", "long_name": "CPU time of the seed's runs (NaN: the candidate did not run)"})
     ds["ran"] = (("candidate", "seed"), ran, {
         "long_name": "whether the candidate released at this seed (candidates have own seeds)"})
     for candidate in candidates:

@@ -228,7 +228,7 @@ def convergence_verdict(low: float, high: float, tolerance: float) -> str:
 def convergence_markdown(table: xr.Dataset, convergence: Iterable[str], tolerance: float,
                          descriptions: Mapping[str, str]) -> list[str]:
     """The report's convergence section: each rung that changes one numerical knob of the
-    reference, on its beds (paired), with its verdict."""
+    reference, on its beds (paired), with its verdict (the table's ``convergence_verdict``)."""
     convergence = list(convergence)
     if not convergence:
         return []
@@ -247,7 +247,7 @@ def convergence_markdown(table: xr.Dataset, convergence: Iterable[str], toleranc
         scenes = ", ".join(f"{s}: {float(row.nrmse.sel(scene=s, quantity='dx')):.3f} / "
                            f"{float(row.nrmse.sel(scene=s, quantity='dz')):.3f}"
                            for s in table.scene.values)
-        verdict = convergence_verdict(float(row.error_low), float(row.error_high), tolerance)
+        verdict = str(row.convergence_verdict.values)
         lines.append(f"| {name} | {descriptions.get(name, '')} | {float(row.error):.3f}"
                      f"{_interval(row)} | {scenes} | **{verdict}** |")
     return lines

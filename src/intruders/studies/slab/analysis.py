@@ -171,7 +171,7 @@ def summary_markdown(ds: xr.Dataset) -> str:
     ref = ds.attrs["reference_2d"]
     models = [str(m) for m in ds.model.values]
     slab = [m for m in models if m != ref]
-    cap = f"{ds.attrs.get('reference_2d_cap_s', 0.5):g} s"
+    cap = f"{ds.attrs['reference_2d_cap_s']:g} s"
     header = ["quantity", "paper", f"{ref} (2D, at its {cap} cap)", *slab]
     lines = ["# The paper's geometry in 3D: slab rungs against the 2D reference", "",
              "Finals at rest, mean ± seed std [90 % t interval], per seed in `slab.nc`; the "
@@ -244,8 +244,8 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
         style = dict(fmt=next(markers) + "-", capsize=3, color=f"C{i}",
                      label=f"{model} ({seeds} seeds)")
         if model == ref:
-            cap = ds.attrs.get("reference_2d_cap_s", 0.5)
-            style.update(mfc="none", label=f"{model} at its {cap:g} s cap (2D)")
+            style.update(mfc="none",
+                         label=f"{model} at its {ds.attrs['reference_2d_cap_s']:g} s cap (2D)")
         left.errorbar(xs, means, yerr=errs, **style)
         ratio = paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
                              ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
