@@ -36,7 +36,7 @@ def _run(path, scene, seed, dx, dz, dtheta, status="ok"):
         coords={"intruder": [f"I{k}" for k in range(n)], "time": TIME, "x0_m": ("intruder", x0),
                 "z0_m": ("intruder", np.full(n, 0.25)), "mass_kg": ("intruder", np.ones(n))},
         attrs={"scene": scene, "seed": seed, "status": status, "cpu_s": 10.0, "stop_reason": "rest",
-               "bed_packing_fraction": 0.84})
+               "bed_packing_fraction": 0.84, "git_revision": f"rev{seed}"})
     ds.to_netcdf(path)
     return str(path)
 
@@ -69,6 +69,8 @@ def test_targets_are_measured_per_seed_and_judged(tmp_path):
     # 2D: measured 0.84 at the assumed 0.84 is the assumed 3D packing
     assert float(good.sel(target="packing_3d_equivalent")) == pytest.approx(0.65)
     assert float(good.sel(target="rotation_order")) == 1.0
+    assert ds.attrs["good_git_revision"] == "rev1; rev2"  # its runs' revisions, every one
+    assert ds.attrs["good_runs_final"] == "8 of 8" and bool(ds.ran.sel(candidate="good").all())
     judged = verdicts(ds, "good")
     assert judged["single_x0_0cm_dz"] == judged["single_x0_11.25cm_dx"] == "agrees"
     # 5.2 and 5.4 cm: the mean 5.3 cm is near 5 cm, and so is the whole interval [4.67, 5.93]

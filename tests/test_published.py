@@ -62,3 +62,16 @@ def test_each_published_stability_map_is_the_configured_sweep(default_config, ro
             for k in published.steps_per_contact.values}
         assert sorted(published.seed.values.tolist()) == sorted(section.seeds)
         assert not (published.status == "").any(), f"{base}: a point's run is missing"
+
+
+def test_no_committed_dataset_carries_a_dirty_revision(root):
+    """Every netCDF under studies/ and inputs/ (published studies, committed inputs, the archive):
+    no revision it records, its own or any of its runs', is one of a modified tree."""
+    paths = sorted([*(root / "studies").rglob("*.nc"), *(root / "inputs").rglob("*.nc")])
+    assert paths
+    for path in paths:
+        with xr.open_dataset(path) as ds:
+            recorded = [str(v) for k, v in ds.attrs.items() if "revision" in k]
+            if "run_git_revision" in ds:
+                recorded += [str(v) for v in ds.run_git_revision.values.ravel()]
+        assert not [r for r in recorded if "dirty" in r], path

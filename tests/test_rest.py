@@ -49,7 +49,8 @@ def test_aggregation_holds_positions_and_drops_velocities_after_a_run_ends(tmp_p
                          mass_kg=np.array([0.255]), radius_m=np.array([RADIUS_M]),
                          attrs={"scene": "single", "model": "m", "seed": seed, "status": "ok",
                                 "stop_reason": "rest" if seed == 2 else "t_max",
-                                "at_rest": 1, "trailing_motion_m": 1e-5})
+                                "at_rest": 1, "trailing_motion_m": 1e-5,
+                                "git_revision": f"rev{seed}"})
         paths.append(tmp_path / f"seed{seed}.nc")
         write_atomic(ds, paths[-1])
     agg = aggregate_runs(paths, "m")
@@ -59,3 +60,6 @@ def test_aggregation_holds_positions_and_drops_velocities_after_a_run_ends(tmp_p
     assert np.all(np.isnan(short.vx_m_s.values[60:]))  # nothing moves on after the end
     assert np.all(np.isfinite(short.vx_m_s.values[:60]))
     assert agg.run_at_rest.sel(scene="single", seed=2) == 1
+    # each run's revision is kept, and the dataset names every one (not only the first run's)
+    assert str(agg.run_git_revision.sel(scene="single", seed=2).values) == "rev2"
+    assert agg.attrs["git_revision"] == "rev1; rev2"

@@ -21,7 +21,7 @@ from intruders.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
                      "config_hash", "surface_height_m", "cell_width_m", "step_verdict",
-                     "at_rest", "trailing_motion_m")
+                     "at_rest", "trailing_motion_m", "git_revision")
 NUMERIC_RUN_ATTRS = ("cpu_s", "engine_cpu_s", "steps", "particles", "surface_height_m",
                      "cell_width_m", "at_rest", "trailing_motion_m")
 
@@ -91,7 +91,9 @@ def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
                           "with run_status ok (std with ddof=1)",
                "model": model, "featureType": "trajectory", "Conventions": "CF-1.10",
                "lammps_version": runs[0].attrs.get("lammps_version", ""),
-               "git_revision": runs[0].attrs.get("git_revision", "")},
+               # every revision the runs were made at (one, normally; per run: run_git_revision)
+               "git_revision": "; ".join(sorted({str(r.attrs.get("git_revision", ""))
+                                                 for r in runs}))},
     )
     ds["intruder_label"] = (("scene", "intruder"), labels.astype(str))
     ds["x0_m"] = (dims[:3], x0, {"units": "m", "long_name": "initial centre x"})

@@ -119,6 +119,7 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
     ran = np.zeros((len(candidates), len(seeds)), dtype=bool)
     status: dict[str, list[str]] = {}
     finals: dict[str, list[int]] = {}
+    revisions: dict[str, set[str]] = {}
     for i, candidate in enumerate(candidates):
         by_seed: dict[int, dict[str, xr.Dataset]] = {seed: {} for seed in seeds}
         for path in runs[candidate]:
@@ -129,6 +130,7 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
                 k = seeds.index(seed)
                 cpu[i, k] += float(run.attrs.get("cpu_s", 0.0))
                 ran[i, k] = True
+                revisions.setdefault(candidate, set()).add(str(run.attrs.get("git_revision", "")))
                 tally = finals.setdefault(candidate, [0, 0])
                 tally[0] += int(is_final(run))
                 tally[1] += 1
@@ -162,6 +164,7 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
         ds.attrs[f"{candidate}_cell_width_m"] = model.container.width_m
         done, made = finals.get(candidate, [0, 0])
         ds.attrs[f"{candidate}_runs_final"] = f"{done} of {made}"
+        ds.attrs[f"{candidate}_git_revision"] = "; ".join(sorted(revisions.get(candidate, ())))
         ds.attrs[f"{candidate}_rolling_friction"] = model.contact.rolling_friction
         ds.attrs[f"{candidate}_friction"] = model.contact.friction
         ds.attrs[f"{candidate}_youngs_modulus_Pa"] = model.contact.youngs_modulus_Pa
