@@ -133,3 +133,16 @@ def test_publishing_refuses_a_dirty_checkout(tmp_path):
     with pytest.raises(DirtyTreeError, match="refusing to publish"):
         clean_revision(tmp_path)
     git_revision.cache_clear()
+
+
+def test_a_publication_prunes_the_files_it_no_longer_makes(tmp_path):
+    from intruders.files import prune
+
+    for name in ("table.md", "compare_old.png", "compare_new.png"):
+        (tmp_path / name).write_text(name)
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "kept.nc").write_text("a sub-study's file")
+    removed = prune(tmp_path, [tmp_path / "table.md", str(tmp_path / "compare_new.png")])
+    assert removed == [tmp_path / "compare_old.png"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["compare_new.png", "sub", "table.md"]
+    assert (tmp_path / "sub" / "kept.nc").exists()

@@ -75,3 +75,13 @@ def test_no_committed_dataset_carries_a_dirty_revision(root):
             if "run_git_revision" in ds:
                 recorded += [str(v) for v in ds.run_git_revision.values.ravel()]
         assert not [r for r in recorded if "dirty" in r], path
+
+
+def test_the_published_ladder_holds_its_rungs_and_nothing_else(default_config, root):
+    """studies/ladder is the configured ladder's publication: one comparison figure per rung,
+    the table, the reference's dataset, and no figure of a rung no longer on the ladder."""
+    ladder = default_config["ladder"]
+    expected = {f"speed_accuracy.{ext}" for ext in ("nc", "md", "png", "pdf")}
+    expected |= {f"{ladder['reference']}_dataset.nc"}
+    expected |= {f"compare_{m}.{ext}" for m in ladder["models"] for ext in ("png", "pdf")}
+    assert {p.name for p in (root / "studies/ladder").iterdir()} == expected

@@ -14,7 +14,7 @@ import json
 import os
 import shutil
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -95,6 +95,18 @@ def save_figure(fig: Figure, path_png: str | Path, dpi: int = 150) -> None:
 def copy_file(source: str | Path, destination: str | Path) -> None:
     with replacing(destination) as tmp:
         shutil.copyfile(source, tmp)
+
+
+def prune(directory: str | Path, keep: Iterable[str | Path]) -> list[Path]:
+    """Remove the files directly in ``directory`` that are not in ``keep`` (its subfolders are
+    left alone): a publication owns its folder's files, so a product it no longer makes (a rung
+    taken off the ladder) does not linger beside the new ones.  Returns what was removed."""
+    kept = {Path(p).resolve() for p in keep}
+    removed = [p for p in sorted(Path(directory).iterdir())
+               if p.is_file() and p.resolve() not in kept]
+    for path in removed:
+        path.unlink()
+    return removed
 
 
 def load_dataset(path: str | Path) -> xr.Dataset:

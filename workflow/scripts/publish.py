@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from intruders.files import copy_file, load_dataset, write_text
+from intruders.files import copy_file, load_dataset, prune, write_text
 from intruders.provenance import clean_revision
 from intruders.trajectory import write_atomic
 
@@ -43,4 +43,6 @@ for source in inp.files:
     if Path(source).suffix == ".png" and pdf.exists() and getattr(params, "pdf", True):
         copy_file(pdf, path.with_suffix(".pdf"))
         written.append(path.with_suffix(".pdf"))
+if not mirror:  # a flat publication owns its folder's files: drop what it no longer makes
+    prune(target, written)
 write_text(snakemake.output[0], "\n".join(str(p) for p in written) + "\n")  # noqa: F821
