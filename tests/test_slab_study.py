@@ -7,6 +7,7 @@ import pytest
 import xarray as xr
 from test_claims import scenes_dataset
 
+from intruders.config import load_study
 from intruders.statistics import seed_estimate
 from intruders.studies.slab import analysis as slab_study
 from intruders.studies.slab import comparison as slab_comparison
@@ -183,3 +184,33 @@ def test_the_figure_draws_as_many_rungs_as_the_study_names(tmp_path):
     ds = slab_study.study_dataset(rungs, ("2d_ref", rung(0.05, 0.055)))
     slab_study.figure(ds, tmp_path / "slab.png")  # eight models: more than one marker cycle
     assert (tmp_path / "slab.png").stat().st_size > 0
+
+
+def test_the_stiffness_is_extrapolated_per_seed_from_a_pair_that_differs_only_in_e(
+        default_config):
+    from intruders.studies.slab import stiffness
+
+    study = load_study(default_config, check_engine=False)
+    models = study.models
+    assert stiffness.differs_only_in_stiffness(models["slab_coarse_E500M"], models["slab_coarse"])
+    assert not stiffness.differs_only_in_stiffness(models["slab_coarse_step24"],
+                                                   models["slab_coarse"])  # same E, other step
+    assert not stiffness.differs_only_in_stiffness(models["slab_coarse_wide"],
+                                                   models["slab_coarse"])
+    # overlap linear in 1/E (exponent 1): 10x and 100x E leave 1/10 and 1/100 of it
+    assert stiffness.extrapolation_factor(1.0, 10.0, 100.0, 1.0) == pytest.approx(1.1)
+    # Single(4 cm) sinks 19 cm at 50 MPa and 18 cm at 500 MPa (per seed): at 5 GPa ~17.8 cm
+    soft, stiff = rung(0.01, 0.06), rung(0.01, 0.06)
+    ramp = (soft.time / soft.time[-1]) * (soft.scene == "single_x0_4cm")
+    soft["dz_m"], stiff["dz_m"] = soft.dz_m - 0.04 * ramp, stiff.dz_m - 0.03 * ramp
+    ds = slab_study.study_dataset({"soft": soft, "stiff": stiff}, ("2d_ref", rung(0.05, 0.055)))
+    ds.attrs.update(soft_youngs_modulus_Pa=5e7, stiff_youngs_modulus_Pa=5e8,
+                    stiff_stiffness_of="soft")
+    text = "\n".join(stiffness.stiffness_markdown(ds))
+    row = next(line for line in text.splitlines() if "| single x0 4cm dz |" in line)
+    f = stiffness.extrapolation_factor(5e7, 5e8, 5e9, 2 / 3)
+    base = float(ds.value.sel(model="soft", quantity="single_x0_4cm_dz").mean())
+    assert f"{(base + f * 0.01) * 100:.2f}" in row  # the k = 2/3 column: 1.22 x the change
+    assert "## The stiffness, extrapolated to the paper's E (5 GPa)" in text
+    del ds.attrs["stiff_stiffness_of"]
+    assert stiffness.stiffness_markdown(ds) == []

@@ -23,6 +23,10 @@ CELL_WIDTH_M = 0.475
 CELL_HEIGHT_M = 0.60
 CELL_THICKNESS_M = 0.053
 
+#: the paper's DEM contacts: Young's modulus 5 GPa (supplement, "DEM simulations"); the step it
+#: needs (5.6e-7 s there) is out of reach here, so the slab runs softer and extrapolates
+PAPER_YOUNGS_MODULUS_PA = 5.0e9
+
 MAIN_TEXT = "main text"
 FIGURE = "figure"
 SUPPLEMENT = "supplement"

@@ -43,6 +43,7 @@ from intruders.studies.slab.quantities import (
     SINGLE_X0_M,
     shown,
 )
+from intruders.studies.slab.stiffness import stiffness_markdown
 from intruders.trajectory import final_mask, settle_time_of
 
 
@@ -207,6 +208,7 @@ def summary_markdown(ds: xr.Dataset) -> str:
                 if np.isfinite(v := ds.run_final.sel(model=m, scene=sc).values).any())
             for m in slab) + ".  A run capped while still moving has no final value.", ""]
     lines += paired_markdown(ds)
+    lines += stiffness_markdown(ds)
     lines += unpaired_markdown(ds)
     lines += decision_markdown(ds)
     return "\n".join(lines) + ("\n" if lines[-1] else "")
