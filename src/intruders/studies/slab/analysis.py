@@ -111,7 +111,7 @@ def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, x
                 "paper": ("quantity", [BY_NAME[PAPER_OF[n]].value if n in PAPER_OF else np.nan
                                        for n in names])},
         attrs={"reference_2d": ref_name, "reference_2d_cap_s": cap_s,
-               "comment": f"{ref_name}: values at the end of its runs (capped at {cap_s:g} s, "
+               "comment": f"{ref_name}: values at the end of its runs (capped at {cap_s:.3g} s, "
                           "most still moving), not finals; the slab models' values are finals "
                           "at rest"})
     ds["cell_width_m"] = ("model", [float(np.nanmax(d.run_cell_width_m.values))
@@ -172,7 +172,7 @@ def summary_markdown(ds: xr.Dataset) -> str:
     ref = ds.attrs["reference_2d"]
     models = [str(m) for m in ds.model.values]
     slab = [m for m in models if m != ref]
-    cap = f"{ds.attrs['reference_2d_cap_s']:g} s"
+    cap = f"{ds.attrs['reference_2d_cap_s']:.3g} s"
     header = ["quantity", "paper", f"{ref} (2D, at its {cap} cap)", *slab]
     lines = ["# The paper's geometry in 3D: slab rungs against the 2D reference", "",
              "Finals at rest, mean ± seed std [90 % t interval], per seed in `slab.nc`; the "
@@ -247,7 +247,7 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
                      label=f"{model} ({seeds} seeds)")
         if model == ref:
             style.update(mfc="none",
-                         label=f"{model} at its {ds.attrs['reference_2d_cap_s']:g} s cap (2D)")
+                         label=f"{model} at its {ds.attrs['reference_2d_cap_s']:.3g} s cap (2D)")
         left.errorbar(xs, means, yerr=errs, **style)
         ratio = paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
                              ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
