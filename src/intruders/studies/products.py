@@ -21,6 +21,7 @@ from intruders.studies.sensitivity import analysis as sensitivity
 from intruders.studies.sensitivity.section import SensitivitySection
 from intruders.studies.slab import analysis as slab_study
 from intruders.studies.slab import decision as slab_decision
+from intruders.studies.slab.comparison import compared_pairs
 from intruders.studies.slab.section import SlabSection
 from intruders.studies.slab.stiffness import differs_only_in_stiffness
 from intruders.trajectory import write_atomic
@@ -86,18 +87,15 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     datasets = {m: aggregate_runs(paths, m) for m, paths in runs.items() if paths}
     reference = (section.reference_model, load_dataset(reference_path))
     ds = slab_study.study_dataset(datasets, reference)
-    first = next(iter(datasets), None)
-    beds = {m: study.models[m].bed_from or m for m in datasets}
     for model in datasets:
         ds.attrs[f"{model}_describe"] = describe(study.models[model])
-        ds.attrs[f"{model}_beds"] = beds[model]
+        ds.attrs[f"{model}_beds"] = study.models[model].bed_from or model
         ds.attrs[f"{model}_youngs_modulus_Pa"] = study.models[model].contact.youngs_modulus_Pa
         if model in section.compared_with:
             ds.attrs[f"{model}_against"] = section.compared_with[model]
-        base = section.compared_with.get(model, first)
-        if (base in datasets and base != model and beds[base] == beds[model]
-                and differs_only_in_stiffness(study.models[model], study.models[base])):
-            ds.attrs[f"{model}_stiffness_of"] = base  # the stiffness extrapolation's pair
+    for rung, base in compared_pairs(ds, shared=True):  # the pairs of the paired table
+        if differs_only_in_stiffness(study.models[rung], study.models[base]):
+            ds.attrs[f"{rung}_stiffness_of"] = base  # the stiffness extrapolation's pair
     ds.attrs[f"{reference[0]}_describe"] = describe(study.models[reference[0]])
     ds.attrs["closer_to_paper"] = slab_decision.decide(ds)[0]  # "" when no rung is
     write_atomic(ds, out.data)

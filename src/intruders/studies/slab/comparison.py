@@ -24,7 +24,7 @@ PAIRED_QUANTITIES = ("single_x0_4cm_dx", "single_x0_4cm_dz", "CMTwin_dx", "CMTwi
 Row = tuple[str, str, str, Estimate, float, str]
 
 
-def _pairs(ds: xr.Dataset, shared: bool) -> list[tuple[str, str]]:
+def compared_pairs(ds: xr.Dataset, shared: bool) -> list[tuple[str, str]]:
     """(rung, the rung it is compared with): on the same beds (``shared``; by default the first
     rung) or, where ``{rung}_against`` names one, on other beds."""
     beds = {m: ds.attrs.get(f"{m}_beds", m) for m in (str(x) for x in ds.model.values)}
@@ -48,7 +48,7 @@ def _rows(ds: xr.Dataset, shared: bool) -> list[Row]:
     inside, **disagrees** (it changes the result) when the whole interval lies outside, else
     inconclusive (:func:`intruders.statistics.verdict`)."""
     rows = []
-    for rung, base in _pairs(ds, shared):
+    for rung, base in compared_pairs(ds, shared):
         for name in PAIRED_QUANTITIES:
             if not (_ran(ds, rung, name) and _ran(ds, base, name)):
                 continue
