@@ -94,6 +94,8 @@ slab_study:
            # the slab's own checks: the whole cell (its own beds: unpaired), half the step, 10x E
            slab_coarse_wide: {seeds: 3, against: slab_coarse},
            slab_coarse_step24: {seeds: 3, scenes: [single_x0_4cm]},
-           slab_coarse_E500M: {seeds: [1, 2, 3], scenes: [single_x0_4cm]}}
+           slab_coarse_E500M: {seeds: [1, 2, 3], scenes: [single_x0_4cm]},
+           # the paper's grains (radius 1-3.25 mm): does the coarse slab's depth come from its grains?
+           slab: {seeds: [1], scenes: [single_x0_0cm], against: slab_coarse}}
   # the 2D side: the main job's model, from its published study (clean, 3 seeds, every scene)
   reference_2d: {model: 2d_stiff_deep, dataset: studies/default/2d_stiff_deep/dataset.nc}
