@@ -284,6 +284,9 @@ def test_the_report_holds_the_reference_convergence_table(tmp_path):
 
 def test_a_convergence_rung_must_be_a_rung_on_the_reference_beds(default_config):
     config = copy.deepcopy(default_config)
+    config["ladder"]["models"] = [m for m in config["ladder"]["models"]
+                                  if m != "slab_coarse_step24"]
+    config["ladder"]["model_seeds"].pop("slab_coarse_step24", None)
     config["ladder"]["convergence"] = ["slab_coarse_step24"]
     with pytest.raises(ConfigError, match="ladder.convergence = 'slab_coarse_step24'.*not a rung"):
         load_study(config, check_engine=False)
