@@ -34,7 +34,7 @@ rule speed_accuracy:
         scenes=list(LADDER.scenes) if LADDER else None,
         tolerance=LADDER.default_tolerance if LADDER else None,
         descriptions={m: describe(STUDY.models[m]) for m in LADDER.rungs} if LADDER else {},
-        beds={m: STUDY.models[m].bed_from or m for m in LADDER.rungs} if LADDER else {},
+        beds={m: STUDY.models[m].bed_model for m in LADDER.rungs} if LADDER else {},
         convergence=list(LADDER.convergence) if LADDER else [],
     script:
         "../scripts/speed_accuracy.py"

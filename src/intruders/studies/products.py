@@ -89,7 +89,7 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     ds = slab_study.study_dataset(datasets, reference)
     for model in datasets:
         ds.attrs[f"{model}_describe"] = describe(study.models[model])
-        ds.attrs[f"{model}_beds"] = study.models[model].bed_from or model
+        ds.attrs[f"{model}_beds"] = study.models[model].bed_model
         ds.attrs[f"{model}_youngs_modulus_Pa"] = study.models[model].contact.youngs_modulus_Pa
         if model in section.compared_with:
             ds.attrs[f"{model}_against"] = section.compared_with[model]

@@ -61,7 +61,7 @@ class LadderSection:
         if section.get("reference_dataset"):
             committed[reference] = section["reference_dataset"]
         convergence = list(section.get("convergence") or [])
-        beds_of = {name: context.models[name].bed_from or name for name in (reference, *models)}
+        beds_of = {name: context.models[name].bed_model for name in (reference, *models)}
         for name in convergence:
             if name not in models:
                 raise context.error("ladder.convergence", name, "is not a rung of ladder.models")
