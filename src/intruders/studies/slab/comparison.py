@@ -52,19 +52,28 @@ def _rows(ds: xr.Dataset, shared: bool) -> list[Row]:
         for name in PAIRED_QUANTITIES:
             if not (_ran(ds, rung, name) and _ran(ds, base, name)):
                 continue
-            mine = ds.value.sel(model=rung, quantity=name).values
-            theirs = ds.value.sel(model=base, quantity=name).values
-            if shared:  # only seeds where both rungs have a final
-                both = np.isfinite(mine) & np.isfinite(theirs)
-                mine, theirs = np.where(both, mine, np.nan), np.where(both, theirs, np.nan)
+            if shared:
+                mine, theirs = paired_finals(ds, rung, base, name)
                 estimate = paired_difference(mine, theirs)
             else:
+                mine = ds.value.sel(model=rung, quantity=name).values
+                theirs = ds.value.sel(model=base, quantity=name).values
                 estimate = unpaired_difference(mine, theirs)
             band = seed_estimate(theirs).std
             judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
                       else verdict(estimate, (0.0, 0.0)))
             rows.append((rung, base, name, estimate, band, judged))
     return rows
+
+
+def paired_finals(ds: xr.Dataset, rung: str, base: str, name: str
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """Two rungs' per-seed values of a quantity on shared beds, NaN on the seeds where either
+    has no final (a pair counts only where both ended at rest)."""
+    mine = ds.value.sel(model=rung, quantity=name).values
+    theirs = ds.value.sel(model=base, quantity=name).values
+    both = np.isfinite(mine) & np.isfinite(theirs)
+    return np.where(both, mine, np.nan), np.where(both, theirs, np.nan)
 
 
 def paired_rows(ds: xr.Dataset) -> list[Row]:

@@ -36,6 +36,8 @@ from intruders.studies.slab.quantities import PAPER_OF
 #: the x0 decay's points (table quantity -> the paper's number) and the twins' ratio
 DECAY = {q: PAPER_OF[q] for q in ("single_x0_0cm_dx", "single_x0_4cm_dx", "single_x0_11.25cm_dx")}
 RATIO = ("twin_single_dx_ratio", PAPER_OF["twin_single_dx_ratio"])
+#: every quantity the decision looks at, in the table's order
+DECISIVE = (*DECAY, RATIO[0])
 NEITHER, UNMEASURED = "inconclusive", "not measured"
 
 
@@ -85,8 +87,7 @@ def decide(ds: xr.Dataset) -> tuple[str, dict[str, dict[str, str]]]:
     rungs = [str(m) for m in ds.model.values if str(m) != reference]
     outcomes = {rung: {q: compare(ds, rung, reference, q, p)
                        for q, p in [*DECAY.items(), RATIO]} for rung in rungs}
-    decisive = [*DECAY, RATIO[0]]
-    measured = [q for q in decisive if _estimate(ds, reference, q).has_interval]
+    measured = [q for q in DECISIVE if _estimate(ds, reference, q).has_interval]
     closer = [rung for rung in rungs
               if rung in [outcomes[rung][q] for q in DECAY]
               and outcomes[rung][RATIO[0]] == rung and reference not in outcomes[rung].values()
@@ -99,7 +100,7 @@ def decision_markdown(ds: xr.Dataset) -> list[str]:
     """The decision as a short section of the slab study's table."""
     chosen, outcomes = decide(ds)
     reference = ds.attrs["reference_2d"]
-    quantities = [*DECAY, RATIO[0]]
+    quantities = list(DECISIVE)
     lines = ["", "## Which model comes closer to the paper", "",
              "Per decisive quantity, the model whose 90 % interval lies wholly nearer the paper's "
              f"number than the other's (else inconclusive), each slab rung against `{reference}` "

@@ -23,7 +23,7 @@ import xarray as xr
 from intruders.models import Model
 from intruders.paper import PAPER_YOUNGS_MODULUS_PA
 from intruders.statistics import seed_estimate
-from intruders.studies.slab.comparison import PAIRED_QUANTITIES
+from intruders.studies.slab.comparison import PAIRED_QUANTITIES, paired_finals
 from intruders.studies.slab.quantities import shown
 
 #: the overlap's exponents in E: at a fixed force (static Hertz), at a fixed impact speed
@@ -70,9 +70,8 @@ def stiffness_markdown(ds: xr.Dataset) -> list[str]:
                      + " | ".join(f"extrapolated ({name})" for name in EXPONENTS) + " |",
                      "|" + " --- |" * (6 + len(EXPONENTS))]
         for name in PAIRED_QUANTITIES:
-            q_base = ds.value.sel(model=base, quantity=name).values
-            q_rung = ds.value.sel(model=rung, quantity=name).values
-            both = np.isfinite(q_base) & np.isfinite(q_rung)
+            q_rung, q_base = paired_finals(ds, rung, base, name)
+            both = np.isfinite(q_base)
             if both.sum() < 2:
                 continue
             q_base, q_rung = q_base[both], q_rung[both]
