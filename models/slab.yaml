@@ -83,3 +83,12 @@ slab_coarse_E500M:
   extends: slab_coarse
   bed_from: slab_coarse
   contact: {youngs_modulus_Pa: 5.0e+8}
+
+slab_coarse_shell6:
+  description: >-
+    slab_coarse with 6 mm clump spheres (498 per intruder against 2 105 at 3 mm; 1.5x the
+    smallest grain's diameter, below the 9.7 mm a grain slips through): does a 4x cheaper,
+    rougher clump change the result? On slab_coarse's beds
+  extends: slab_coarse
+  bed_from: slab_coarse
+  shell: {lattice_spacing_m: 0.006}

@@ -59,3 +59,16 @@ def test_grain_in_a_dimple_is_not_an_overlap_but_a_pressed_grain_is():
     pressed[0] -= outward * 0.3 * r
     assert deepest_overlap_fraction(pressed[:, [0, 2]], radii, is_grain, centre, [R], 1.0,
                                     positions=pressed) > 0.25
+
+
+def test_the_widest_shell_spacing_is_where_the_smallest_grain_fits_a_square_hole():
+    from intruders.kernel.clumps import largest_shell_spacing_m
+
+    r_min = 0.002
+    spacing = largest_shell_spacing_m(r_min)
+    # four touching spheres on a square of side `spacing`: a grain centred in the hole, in their
+    # plane, touches all four exactly at the bound; any wider and it passes
+    corners = np.array([[0, 0], [spacing, 0], [0, spacing], [spacing, spacing]])
+    gap = np.linalg.norm(corners - spacing / 2, axis=1) - spacing / 2
+    assert gap == pytest.approx(np.full(4, r_min))
+    assert 2 * r_min < spacing < 5 * r_min

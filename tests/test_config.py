@@ -235,3 +235,14 @@ def test_the_configuration_reference_is_current_and_says_what_every_key_means():
     rows = [line for line in text.splitlines() if line.startswith("| `") and line.count("|") == 5]
     assert rows and all(line.rstrip(" |").split("|")[-1].strip() for line in rows), \
         "a model key without a meaning: give its field a #: comment in intruders.models"
+
+
+def test_a_shell_the_smallest_grains_slip_through_is_named(default_config):
+    from intruders.kernel.clumps import largest_shell_spacing_m
+
+    widest = largest_shell_spacing_m(default_config["models"]["slab"]["bed"]["radius_min_m"])
+    default_config["models"]["slab"]["shell"]["lattice_spacing_m"] = widest * 1.01
+    err = error_of(default_config)
+    assert err.key == "models.slab.shell.lattice_spacing_m" and "slip through" in err.reason
+    default_config["models"]["slab"]["shell"]["lattice_spacing_m"] = widest * 0.99
+    load_study(default_config)  # rougher than the paper's shell, but it holds every grain

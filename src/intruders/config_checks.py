@@ -11,6 +11,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
+from intruders.kernel.clumps import largest_shell_spacing_m
 from intruders.kernel.lammps_input import required_styles
 from intruders.models import BED_METHODS, DAMPING_MODELS, NORMAL_MODELS, PAIR_STYLES, Model
 from intruders.safety import ENGINE_SUFFIXES, MODEL_NAME, SCENE_NAME, name_problem, path_problem
@@ -234,11 +235,12 @@ def check_scene(scene: Scene, model: Model) -> None:
             raise ConfigError(f"{key}.intruder.length_m", member.length_m,
                               f"a 3D intruder must fit between model {model.name}'s plates "
                               f"(thickness {model.container.thickness_m} m)")
-        if model.dimension == 3 and model.shell.lattice_spacing_m >= 2 * model.bed.radius_min_m:
+        widest = largest_shell_spacing_m(model.bed.radius_min_m)
+        if model.dimension == 3 and model.shell.lattice_spacing_m >= widest:
             raise ConfigError(f"models.{model.name}.shell.lattice_spacing_m",
                               model.shell.lattice_spacing_m,
-                              "must be below the smallest grain diameter "
-                              f"({2 * model.bed.radius_min_m} m), or grains slip into the shell")
+                              f"must be below {widest:.4g} m, the smallest grain diameter / "
+                              "(sqrt 2 - 1), or the smallest grains slip through the shell")
         top = model.bed.fill_height_m + member.height_m + 2 * member.radius_m
         if top > model.container.height_m:
             raise ConfigError(f"{key}.height_m", member.height_m,

@@ -253,11 +253,12 @@ class Release:
 class Shell:
     """3D intruders as rigid clumps of equal spheres on a lattice over the cylinder's surface.
 
-    Sphere diameter = ``lattice_spacing_m`` (neighbours touch), centres set in by half a spacing so
-    the clump's outer surface is the cylinder's.  A spacing below the smallest grain diameter keeps
-    grains out of the shell (the paper: 1 mm).  ``filled`` also fills the interior, to show that
-    the shell alone changes nothing: the body's mass and inertia come from the solid cylinder
-    (``fix rigid infile``), never from the spheres.  2D models ignore this section.
+    Sphere diameter = ``lattice_spacing_m`` (neighbours touch), centres set in by half a spacing
+    so the clump's outer surface is the cylinder's.  A spacing below the smallest grain diameter /
+    (sqrt 2 - 1) keeps grains out of the shell (``largest_shell_spacing_m``; the paper: 1 mm).
+    ``filled`` also fills the interior, to show that the shell alone changes nothing: the body's
+    mass and inertia come from the solid cylinder (``fix rigid infile``), never from the spheres.
+    2D models ignore this section.
     """
 
     #: 3D intruders: sphere diameter and spacing of the clump's lattice

@@ -15,6 +15,19 @@ import math
 import numpy as np
 
 
+def largest_shell_spacing_m(grain_radius_min_m: float) -> float:
+    """The widest clump spacing whose holes the smallest grain cannot pass (m).
+
+    Neighbouring clump spheres touch on a lattice of side ``spacing`` (rings and layers about a
+    spacing apart); the widest hole is the middle of a square of four.  A grain of radius R
+    passes it when R + spacing / 2 < spacing / sqrt(2), i.e. when its diameter is below
+    (sqrt 2 - 1) x spacing.  So the shell holds every grain while spacing < 2 R_min / (sqrt 2 -
+    1), about 4.8 R_min.  Below that a coarser shell is a rougher surface, not a leaky one: how
+    much roughness matters is measured (``slab_coarse_shell6``), not assumed.
+    """
+    return 2 * grain_radius_min_m / (math.sqrt(2) - 1)
+
+
 def _ring(rho: float, spacing: float) -> np.ndarray:
     """Points evenly on a circle of radius ``rho`` about the axis, about ``spacing`` apart."""
     if rho < spacing / 2:
