@@ -113,25 +113,43 @@ def test_progress_reports_every_tenth_and_on_a_wall_clock():
     assert slow.update(0.01, steps=10) is not None  # a slow run still speaks up
 
 
-def test_publishing_refuses_a_dirty_checkout(tmp_path):
+def _committed_repo(path, text):
     import subprocess
 
-    from intruders.provenance import DirtyTreeError, clean_revision, git_revision
-
     def git(*args):
-        subprocess.run(["git", "-C", str(tmp_path), *args], check=True, capture_output=True)
+        subprocess.run(["git", "-C", str(path), *args], check=True, capture_output=True)
 
+    path.mkdir(exist_ok=True)
     git("init", "-q")
     git("config", "user.email", "t@example.org")
     git("config", "user.name", "t")
-    (tmp_path / "a.txt").write_text("one\n")
+    (path / "a.txt").write_text(text)
     git("add", "a.txt")
-    git("commit", "-qm", "one")
-    assert clean_revision(tmp_path) == git_revision(str(tmp_path))
+    git("commit", "-qm", text)
+    return path
+
+
+def test_publishing_refuses_a_dirty_checkout(tmp_path):
+    from intruders.provenance import DirtyTreeError, clean_revision, git_revision
+
+    _committed_repo(tmp_path, "one\n")
+    assert clean_revision(tmp_path, package_dir=tmp_path) == git_revision(str(tmp_path))
     git_revision.cache_clear()
     (tmp_path / "a.txt").write_text("two\n")
     with pytest.raises(DirtyTreeError, match="refusing to publish"):
-        clean_revision(tmp_path)
+        clean_revision(tmp_path, package_dir=tmp_path)
+    git_revision.cache_clear()
+
+
+def test_a_package_imported_from_another_checkout_is_named_and_refused(tmp_path):
+    from intruders.provenance import DirtyTreeError, clean_revision, code_revision, git_revision
+
+    workflow = _committed_repo(tmp_path / "worktree", "rules\n")
+    package = _committed_repo(tmp_path / "main", "package\n")
+    label = code_revision(workflow, package)
+    assert label == f"{git_revision(str(workflow))}+package:{git_revision(str(package))}"
+    with pytest.raises(DirtyTreeError, match="PYTHONPATH"):
+        clean_revision(workflow, package_dir=package)
     git_revision.cache_clear()
 
 

@@ -27,19 +27,38 @@ def git_revision(where: str = ".") -> str:
         return "unknown"
 
 
+#: where this process imports the package from (its checkout, for an editable install)
+PACKAGE_DIR = Path(__file__).resolve().parent
+
+
+def code_revision(workflow_dir: str | Path = ".", package_dir: str | Path = PACKAGE_DIR) -> str:
+    """Revision of the code a job runs: the workflow checkout's, or both where they differ.
+
+    The rules and scripts come from the workflow checkout, the ``intruders`` package from
+    wherever Python imports it.  An editable install made in one checkout and used from
+    another (a worktree) would run one revision's package under another's label; then the
+    record names both (``<workflow>+package:<package>``), so a clean-looking label can never
+    hide other code.
+    """
+    workflow = git_revision(str(workflow_dir))
+    package = git_revision(str(package_dir))
+    return workflow if package in (workflow, "unknown") else f"{workflow}+package:{package}"
+
+
 class DirtyTreeError(RuntimeError):
     """Publishing from a checkout with uncommitted changes: the record could not be reproduced."""
 
 
-def clean_revision(where: str | Path = ".") -> str:
+def clean_revision(where: str | Path = ".", package_dir: str | Path = PACKAGE_DIR) -> str:
     """The checkout's commit, or :class:`DirtyTreeError`: a published study must come from a
     clean revision (tracked files as committed), so that its ``publish_git_revision`` says
     exactly what produced it."""
-    revision = git_revision(str(where))
-    if revision.endswith("-dirty") or revision == "unknown":
+    revision = code_revision(where, package_dir)
+    if "-dirty" in revision or "+package:" in revision or revision == "unknown":
         raise DirtyTreeError(
             f"refusing to publish from {where}: revision {revision}; commit (or stash) the "
-            "changes to tracked files first, then publish again")
+            "changes to tracked files first, and import the package from this checkout "
+            "(PYTHONPATH=src), then publish again")
     return revision
 
 
@@ -50,5 +69,5 @@ def run_provenance(model: Model, scene: Scene, seed: int,
         "config_hash": config_hash(model_identity(model), asdict(scene), seed),
         "model_config_hash": config_hash(model_identity(model)),
         "lammps_version": lammps_version(),
-        "git_revision": git_revision(str(workflow_dir)),
+        "git_revision": code_revision(str(workflow_dir)),
     }
