@@ -23,8 +23,9 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
         f"# Claims of Espinosa et al. (2022), model `{ds.attrs.get('model', '')}`",
         "",
         f"Seeds: {ds.sizes['seed']}; LAMMPS {ds.attrs.get('lammps_version', '')}; "
-        f"revision {ds.attrs.get('git_revision', '')}. Values are final (last sample) means "
-        "± seed std (ddof 1) [90 % t interval] over runs that ended `ok`; differences and "
+        f"revision {ds.attrs.get('git_revision', '')}. Values are finals (the last sample of a run "
+        "that came to rest or reached the floor; a run stopped by its cap while moving has "
+        "none) as means ± seed std (ddof 1) [90 % t interval]; differences and "
         "ratios are paired per seed (the scenes share each seed's bed).  Verdict: **agrees** "
         "when the whole interval lies inside the paper's band (±30 % unless the paper gives "
         "one; 'barely any' ±1 cm) or on the stated side of 0, **disagrees** when it lies wholly "
