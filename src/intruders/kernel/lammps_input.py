@@ -2,7 +2,9 @@
 
 Every function returns a list of LAMMPS commands; :mod:`intruders.kernel.simulation` feeds them to
 the engine and keeps them in the run's log.  2D and 3D share all of it: only the box, the walls and
-the vertical axis differ, decided here from ``model.dimension``.
+the vertical axis differ, decided here from ``model.dimension``.  It is longer than the project's
+other modules on purpose: one module to audit for what may reach the engine (no config string
+becomes a command: :mod:`intruders.safety`).
 
 Units: LAMMPS ``units si`` (m, kg, s).  Atom type 1 is a grain, type 2 an intruder atom.
 LAMMPS's 2D plane is x-y, so in 2D the vertical coordinate is y; in 3D it is z and y spans the
