@@ -118,9 +118,26 @@ def test_table_marks_the_paper_targets_and_ranks_knobs(tmp_path):
     assert ds.final_dtheta_rad.sel(point="2d", scene="single_x0_0cm", seed=1) == pytest.approx(0.05)
     text = summary_markdown(ds, "2d")
     # 5.2 and 5.4 cm: the two seeds' interval [4.67, 5.93] cm lies inside 5 cm ± 30 %
-    assert "| contact.friction | 0.3 | 4/4 | 5.30 ± 0.14 ✓ |" in text
+    assert "| contact.friction | 0.3 | 4/4 | 5.30 ± 0.14 [4.67, 5.93] ✓ |" in text
     # 3.2 and 3.4 cm: the mean is outside the band, but the interval [2.67, 3.93] reaches into it
-    assert "| base | nan | 3/4 | 3.30 ± 0.14 ? |" in text
+    assert "| base | nan | 3/4 | 3.30 ± 0.14 [2.67, 3.93] ? |" in text
+    # paired on the shared beds: +2 cm in both seeds is a change far outside the base's ± 0.14 cm
+    assert ("| contact.friction | 0.3 | single_x0_0cm | dx | 2 | 2.00 ± 0.00 cm [2.00, 2.00] | "
+            "± 0.14 cm | **changes** |") in text
+
+
+def test_a_run_capped_while_moving_has_no_final_value(tmp_path):
+    scenes, seeds = ["single_x0_0cm"], [1, 2]
+    runs = {"b": [_run(tmp_path / f"b{k}.nc", scenes[0], k, 0.03, -0.14) for k in seeds]}
+    capped = xr.load_dataset(runs["b"][1])
+    capped.attrs.update(stop_reason="t_max", at_rest=0)
+    capped.to_netcdf(tmp_path / "capped.nc")
+    runs["b"][1] = str(tmp_path / "capped.nc")
+    ds = sensitivity_dataset(runs, {"b": ("base", None)}, scenes, seeds)
+    capped_run = ds.sel(point="b", scene=scenes[0], seed=2)
+    assert str(capped_run.status.values) == "ok" and int(capped_run.final) == 0
+    assert np.isnan(capped_run.final_dx_m)
+    assert ds.final_dx_m.sel(point="b", scene=scenes[0], seed=1) == pytest.approx(0.03)
 
 
 def test_targets_are_judged_by_the_seeds_interval():

@@ -5,10 +5,12 @@ e.g. ``contact.rolling_friction``).  Its step keeps the base's number of steps p
 (``dt = t_c / k``, :mod:`intruders.stability`), so that a stiffer point is resolved as finely as
 the base, and a knob that leaves the contact time alone keeps the base's step exactly.  Points
 release on the base model's relaxed beds; a ``bed.*`` knob pours beds of its own.  What is
-compared is each run's final Δx, Δz and Δθ (the last sample, m and rad), mean and spread over
-seeds, with the paper's single-intruder numbers (:data:`PAPER_TARGETS`, from
-:mod:`intruders.paper`) judged by the seeds' interval against each number's band
-(:func:`intruders.statistics.verdict`).
+compared is each run's final Δx, Δz and Δθ (m and rad): its last sample where the run came to rest
+or reached the floor (:func:`intruders.trajectory.is_final`); a run capped while moving has none.
+Each point gets its seed mean with interval against the paper's single-intruder numbers
+(:data:`PAPER_TARGETS`, from :mod:`intruders.paper`; :func:`intruders.statistics.verdict`), and
+its effect as the paired per-seed difference from the base on the shared beds, judged against the
+base's own seed spread, the band fixed before any data (:func:`effects`).
 """
 
 from __future__ import annotations
@@ -23,8 +25,16 @@ import xarray as xr
 
 from intruders.files import load_dataset
 from intruders.paper import BY_NAME, Stated
-from intruders.statistics import AGREES, DISAGREES, INCONCLUSIVE, seed_estimate, verdict
-from intruders.trajectory import final_values
+from intruders.statistics import (
+    AGREES,
+    DISAGREES,
+    INCONCLUSIVE,
+    Estimate,
+    paired_difference,
+    seed_estimate,
+    verdict,
+)
+from intruders.trajectory import final_values, is_final
 
 #: The paper's single-intruder numbers by (scene, quantity): those of intruders.paper whose name
 #: is "<scene>_<dx|dz>" of a single scene ("barely any Δx" keeps its ±1 cm band there).
@@ -95,6 +105,8 @@ def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping
     status = np.full(shape, "missing", dtype=object)
     cpu = np.full(shape, np.nan)
     packing = np.full((len(points), len(seeds)), np.nan)
+    final = np.zeros(shape, dtype=bool)
+    revision = np.full(shape, "", dtype=object)
     for i, point in enumerate(points):
         for path in runs[point]:
             run = load_dataset(path)
@@ -102,8 +114,11 @@ def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping
             status[i, j, k] = run.attrs.get("status", "")
             cpu[i, j, k] = float(run.attrs.get("cpu_s", np.nan))
             packing[i, k] = float(run.attrs.get("bed_packing_fraction", np.nan))
-            for q, value in final_values(run).items():
-                data[q][i, j, k] = value
+            revision[i, j, k] = str(run.attrs.get("git_revision", ""))
+            final[i, j, k] = is_final(run)
+            if final[i, j, k]:  # a run capped while moving keeps its status, not a value
+                for q, value in final_values(run).items():
+                    data[q][i, j, k] = value
     units = {"dx": "m", "dz": "m", "dtheta": "rad"}
     ds = xr.Dataset(
         {VARIABLE[q]: (("point", "scene", "seed"), data[q],
@@ -116,6 +131,10 @@ def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping
     )
     ds["status"] = (("point", "scene", "seed"), status.astype(str))
     ds["cpu_s"] = (("point", "scene", "seed"), cpu, {"units": "s"})
+    ds["final"] = (("point", "scene", "seed"), final.astype(np.int8),
+                   {"long_name": "1: the run ended at rest or at the floor (its values count)"})
+    ds["run_git_revision"] = (("point", "scene", "seed"), revision.astype(str))
+    ds.attrs["git_revision"] = "; ".join(sorted({r for r in revision.ravel() if r}))
     ds["bed_packing_fraction"] = (("point", "seed"), packing,
                                   {"long_name": "area (2D) or volume (3D) fraction of the bed"})
     for q in QUANTITIES:
@@ -141,38 +160,54 @@ def target_verdict(values: np.ndarray, target: Stated) -> str:
 MARK = {AGREES: " ✓", DISAGREES: " ✗", INCONCLUSIVE: " ?"}
 
 
-def effects(ds: xr.Dataset) -> list[tuple[str, str, str, float, float]]:
-    """(knob, scene, quantity, largest change of the mean from the base, base seed spread),
-    largest first relative to the spread: the tornado's bars."""
+Effect = tuple[str, str, float, str, str, Estimate, float, str]
+
+
+def effects(ds: xr.Dataset) -> list[Effect]:
+    """(knob, value's point, value, scene, quantity, paired change from the base, the base's
+    seed std, verdict), largest first relative to that std: the tornado's bars.
+
+    The change is the mean of per-seed differences point − base on the shared beds (seeds where
+    both have a final), with its 90 % t interval; **changes** (disagrees with the base) when the
+    whole interval lies outside ± the base's seed std, **same** (agrees) when inside, otherwise
+    inconclusive.  A bed knob pours its own beds: its pairs share only the seed."""
     base = ds.sel(point=base_point(ds))
     rows = []
-    for knob in dict.fromkeys(str(k) for k in ds.knob.values if k != "base"):
-        sub = ds.sel(point=ds.point[ds.knob == knob])
+    for point in ds.point.values:
+        knob = str(ds.knob.sel(point=point).values)
+        if knob == "base":
+            continue
         for scene in ds.scene.values:
             for q in QUANTITIES:
-                mean = VARIABLE[q] + "_mean"
-                change = sub[mean].sel(scene=scene) - base[mean].sel(scene=scene)
-                if not np.isfinite(change).any():
+                mine = ds[VARIABLE[q]].sel(point=point, scene=scene).values
+                theirs = base[VARIABLE[q]].sel(scene=scene).values
+                both = np.isfinite(mine) & np.isfinite(theirs)
+                change = paired_difference(np.where(both, mine, np.nan),
+                                           np.where(both, theirs, np.nan))
+                if change.n == 0:
                     continue
-                biggest = float(change[np.nanargmax(np.abs(change.values))])
-                rows.append((knob, str(scene), q, biggest,
-                             float(base[VARIABLE[q] + "_std"].sel(scene=scene))))
-    def rank(row: tuple[str, str, str, float, float]) -> tuple[int, float]:
-        spread = row[4]
+                spread = seed_estimate(theirs).std
+                judged = verdict(change, (-spread, spread)) if np.isfinite(spread) else INCONCLUSIVE
+                rows.append((knob, str(point), float(ds.value.sel(point=point)), str(scene), q,
+                             change, spread, judged))
+
+    def rank(row: Effect) -> tuple[int, float]:
+        change, spread = row[5], row[6]
         if np.isfinite(spread) and spread > 0:
-            return (0, -abs(row[3]) / spread)
-        return (1, -abs(row[3]))  # one seed: no spread, ranked after, by size alone
+            return (0, -abs(change.mean) / spread)
+        return (1, -abs(change.mean))  # one seed: no spread, ranked after, by size alone
 
     return sorted(rows, key=rank)
 
 
 def summary_markdown(ds: xr.Dataset, base: str) -> str:
-    """Each point's final values against the paper's targets, and the knobs ranked."""
+    """Each point's final values against the paper's targets, and the knobs' paired effects."""
     lines = [f"# Sensitivity around `{base}` (one knob at a time)", "",
-             "Final values of the first intruder, mean ± seed std (ddof 1; cm, rad).  Against the "
-             "paper's numbers: ✓ the seeds' 90 % t interval lies inside the paper's band (±30 %; "
-             "±1 cm for 'barely any'), ✗ wholly outside it, ? inconclusive.", ""]
-    header = "| knob | value | runs ok |"
+             "Finals of the first intruder (at rest or at the floor; a run capped while moving "
+             "has none), mean ± seed std (ddof 1) [90 % t interval], cm and rad.  Against the "
+             "paper's numbers: ✓ the interval lies inside the paper's band (±30 %; ±1 cm for "
+             "'barely any'), ✗ wholly outside it, ? inconclusive.", ""]
+    header = "| knob | value | finals / runs |"
     rule = "| --- | --- | --- |"
     for scene in ds.scene.values:
         for q in QUANTITIES:
@@ -181,29 +216,32 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
     lines += [header, rule]
     for point in ds.point.values:
         row = ds.sel(point=point)
-        ok = int((row.status == "ok").sum())
-        text = f"| {str(row.knob.values)} | {float(row.value):g} | {ok}/{row.status.size} |"
+        finals = int(row.final.sum()) if "final" in row else int((row.status == "ok").sum())
+        text = f"| {str(row.knob.values)} | {float(row.value):g} | {finals}/{row.status.size} |"
         for scene in ds.scene.values:
             for q in QUANTITIES:
                 scale = 1.0 if q == "dtheta" else 100.0
-                mean = float(row[VARIABLE[q] + "_mean"].sel(scene=scene))
-                std = float(row[VARIABLE[q] + "_std"].sel(scene=scene))
-                target = PAPER_TARGETS.get((str(scene), q))
                 seeds = row[VARIABLE[q]].sel(scene=scene).values
+                target = PAPER_TARGETS.get((str(scene), q))
                 mark = MARK.get(target_verdict(seeds, target), "") if target is not None else ""
-                text += f" {mean * scale:.2f} ± {std * scale:.2f}{mark} |"
+                text += f" {seed_estimate(seeds).text(scale)}{mark} |"
         lines.append(text)
     lines += ["", "Paper: " + "; ".join(f"{s} {q} {v.text()}"
                                         for (s, q), v in PAPER_TARGETS.items()) + ".", "",
-              "## Knobs ranked (largest change of a mean from the base, over the base's seed "
-              "spread)", "", "| knob | scene | quantity | change | base spread | ratio |",
-              "| --- | --- | --- | --- | --- | --- |"]
-    for knob, scene, q, change, spread in effects(ds):
+              "## Effects, paired on the shared beds, largest first", "",
+              "Per-seed difference point − base, mean ± std [90 % t interval]; the band, fixed "
+              "before the data, is ± the base's seed std: **changes** when the interval lies "
+              "wholly outside it, **same** when inside, inconclusive otherwise.", "",
+              "| knob | value | scene | quantity | seeds paired | change | band | verdict |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    words = {AGREES: "same", DISAGREES: "**changes**"}
+    for knob, _, value, scene, q, change, spread, judged in effects(ds):
         scale, unit = (1.0, "rad") if q == "dtheta" else (100.0, "cm")
-        ratio = f"{abs(change) / spread:.1f}" if np.isfinite(spread) and spread > 0 else "n/a"
-        lines.append(f"| {knob} | {scene} | {q} | {change * scale:+.2f} {unit} | "
-                     f"{spread * scale:.2f} {unit} | {ratio} |")
+        band = f"± {spread * scale:.2f} {unit}" if np.isfinite(spread) else "—"
+        lines.append(f"| {knob} | {value:g} | {scene} | {q} | {change.n} | "
+                     f"{change.text(scale, unit)} | {band} | {words.get(judged, judged)} |")
     packing = ds.bed_packing_fraction.sel(point=base_point(ds))
-    lines += ["", f"Bed packing (area fraction, base beds): {float(packing.mean()):.3f} "
-              f"± {float(packing.std(ddof=1)):.3f}."]
+    lines += ["", f"Bed packing (base beds): {seed_estimate(packing.values).text()}."]
+    if ds.attrs.get("git_revision"):
+        lines += ["", f"Runs made at revision(s) {ds.attrs['git_revision']}."]
     return "\n".join(lines) + "\n"
