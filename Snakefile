@@ -59,7 +59,7 @@ rule all:
     input:
         # Every relax checkpoint is listed here too, so that all beds relax in parallel
         # instead of one after another (checkpoint .get() in a loop stops at the first).
-        beds_for(STUDY.models_in_use),
+        beds_for({model: STUDY.runs_for(model) for model in STUDY.models_in_use}),
         expand(res("{model}/dataset.nc"), model=STUDY.models_in_use),
         expand(
             res("{model}/bed_history.nc"),

@@ -60,20 +60,15 @@ stability:
   also:
     - {base_model: slab_coarse, youngs_modulus_Pa: [5.0e+7], steps_per_contact: [12, 8, 5, 3.5, 2]}
 
-# `snakemake --cores 2 sensitivity`: one knob at a time around base_model
+# `snakemake --cores 2 sensitivity`: one knob at a time around base_model, on its beds (paired);
+# around the 3D reference: what moves its singles' depth (the calibration's main miss)
 sensitivity:
-  base_model: 2d
+  base_model: slab_coarse
   scenes: [single_x0_0cm, single_x0_11.25cm]
-  seeds: [1, 2]
+  seeds: [1, 2, 3]
   knobs:
-    - {key: contact.rolling_friction, values: [0.5, 2.0]}
-    - {key: contact.friction, values: [0.3, 0.8]}
-    - {key: contact.intruder_friction, values: [1.0]}
-    - {key: contact.wall_friction, values: [0.2]}
-    - {key: contact.restitution, values: [0.5]}
-    - {key: bed.radius_mode_m, values: [0.0029]}
-    - {key: bed.packing_fraction_2d, values: [0.78]}
-    - {key: release.cut_beyond_m, values: [0.5]}
+    - {key: contact.friction, values: [0.8]}       # grain friction: the 2D calibration's step
+    - {key: contact.wall_friction, values: [0.2]}  # the plates' and walls' hold on the bed
 
 # `snakemake --cores 2 calibration`: candidate references against the paper's numbers; the 3D
 # slab rungs and the main job's 2D model (each candidate at its own seeds where given)

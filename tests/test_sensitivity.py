@@ -28,11 +28,17 @@ def test_point_names_are_wildcard_safe():
     assert point_name("2d", "bed.radius_mode_m", 0.0029) == "2d__radius_mode_m_0p0029"
 
 
+def _around_2d(config, knobs):
+    """The study's mechanics on the cheap 2D model, whatever base the committed config names."""
+    config["sensitivity"].update(base_model="2d", knobs=knobs)
+    return config
+
+
 def test_points_keep_the_base_steps_per_contact_and_beds(default_config):
-    default_config["sensitivity"]["knobs"] = [
+    _around_2d(default_config, [
         {"key": "contact.friction", "values": [0.3]},
         {"key": "contact.youngs_modulus_Pa", "values": [5.0e8]},
-        {"key": "bed.radius_mode_m", "values": [0.0029]}]
+        {"key": "bed.radius_mode_m", "values": [0.0029]}])
     study = load_study(default_config, check_engine=False)
     base = study.models["2d"]
     k_base = step_bounds(base).limiting_time_s / base.time_step_s
@@ -57,8 +63,7 @@ def test_a_knob_that_names_nothing_is_refused(default_config):
 
 
 def test_a_bad_knob_value_is_refused_by_the_model_checks(default_config):
-    default_config["sensitivity"]["knobs"].append({"key": "contact.restitution",
-                                                   "values": [1.5]})
+    _around_2d(default_config, [{"key": "contact.restitution", "values": [1.5]}])
     with pytest.raises(ConfigError) as info:
         load_study(default_config, check_engine=False)
     assert info.value.key == "models.2d__restitution_1p5.contact.restitution"
@@ -77,6 +82,7 @@ def test_peaked_radii_follow_their_distribution():
 
 
 def test_intruder_friction_has_its_own_pair_coefficients(default_config):
+    _around_2d(default_config, [{"key": "contact.intruder_friction", "values": [1.0]}])
     study = load_study(default_config, check_engine=False)
     plain = interaction_commands(study.models["2d"])
     rough = interaction_commands(study.models["2d__intruder_friction_1"])

@@ -61,15 +61,13 @@ def bed_of(wildcards, name):
     return f"{RESULTS}/{owner}/beds/seed{wildcards.seed}/{name}"
 
 
-def beds_for(models):
-    """Relaxed beds that releases of these models use (every checkpoint is listed, so that
-    all beds relax in parallel instead of one after another)."""
-    owners = sorted({STUDY.models[m].bed_model for m in models})
-    return [
-        f"{RESULTS}/{owner}/beds/seed{seed}/relaxed.data"
-        for owner in owners
-        for seed in STUDY.seeds_for_beds(owner)
-    ]
+def beds_for(runs):
+    """Relaxed beds that these runs ({model: [(scene, seed)]}) release on (every checkpoint is
+    listed, so that all beds relax in parallel instead of one after another); only their seeds."""
+    beds = {
+        (STUDY.models[model].bed_model, seed) for model, pairs in runs.items() for _, seed in pairs
+    }
+    return [f"{RESULTS}/{owner}/beds/seed{seed}/relaxed.data" for owner, seed in sorted(beds)]
 
 
 BED_PARTS = ("dimension", "time_step_s", "container", "bed", "contact", "relax", "engine")

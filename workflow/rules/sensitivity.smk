@@ -21,7 +21,7 @@ rule sensitivity_table:
 
 rule sensitivity:
     input:
-        beds_for(list(STUDY.study_runs("sensitivity"))),
+        beds_for(STUDY.study_runs("sensitivity")),
         [
             res(f"sensitivity/{section.base_model}/sensitivity.png")
             for section in [STUDY.section("sensitivity")]
