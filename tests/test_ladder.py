@@ -119,10 +119,11 @@ def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
 def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_config, root):
     """The ladder's reference is the one the committed calibration table picks (the candidate
     with most of the paper's targets met at rest), the committed ladder table was made against
-    it, and the default study follows the table's pick by its intervals; where no rung cheaper
-    than a 3D reference qualifies, the default is a rung of the ladder (its error against the
-    reference is published) chosen for the main job's budget.  Re-publish the ladder and the
-    calibration after changing either."""
+    it, and the default study follows the table's pick by its intervals; where the pick is a 3D
+    model (the reference itself, or a cheaper 3D rung), whose every-scene study does not fit the
+    main job's budget, the default is a 2D rung of the ladder (its error against the reference
+    is published) chosen for that budget.  Re-publish the ladder and the calibration after
+    changing either."""
     ladder = default_config["ladder"]
     with xr.open_dataset(root / "studies/calibration/calibration.nc") as calibration:
         assert calibration.attrs["chosen"] == ladder["reference"]
@@ -136,9 +137,8 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     pick, why = select_model(table, ladder["default_tolerance"])
     study = load_study(default_config, check_engine=False)
     (default,) = default_config["study"]["models"]
-    if pick == ladder["reference"] and study.models[pick].dimension == 3:
-        assert "no model cheaper than the reference qualifies" in why, why
-        assert default in ladder["models"], default
+    if pick is not None and study.models[pick].dimension == 3:
+        assert default in ladder["models"] and study.models[default].dimension == 2, default
     else:
         assert default == pick, why
 
