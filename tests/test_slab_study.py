@@ -214,3 +214,15 @@ def test_the_stiffness_is_extrapolated_per_seed_from_a_pair_that_differs_only_in
     assert "## The stiffness, extrapolated to the paper's E (5 GPa)" in text
     del ds.attrs["stiff_stiffness_of"]
     assert stiffness.stiffness_markdown(ds) == []
+
+
+def test_the_slab_publishes_the_claims_of_its_first_rung():
+    from intruders.studies.products import claims_markdown
+
+    text = claims_markdown("slab_coarse", rung(0.01, 0.06))
+    assert text.startswith("# Claims of Espinosa et al. (2022), model `slab_coarse`")
+    row = next(line for line in text.splitlines() if line.startswith("| 2 |"))
+    assert "**agrees**" in row  # CMTwin 6 cm against Single(4 cm) 1 cm, paired per seed
+    quartet = next(line for line in text.splitlines() if line.startswith("| 6 |"))
+    assert "**not measured**" in quartet  # a scene the slab did not run
+    assert "No runs" in claims_markdown("slab", None)

@@ -14,6 +14,7 @@ rule slab_table:
         png=report(res("slab/slab.png"), category="slab"),
         pdf=res("slab/slab.pdf"),
         summary=res("slab/slab.md"),
+        claims=res("slab/claims.md"),
     log:
         res("logs/slab/table.log"),
     conda:

@@ -11,6 +11,7 @@ from typing import Any
 
 import xarray as xr
 
+from intruders import claims, claims_report
 from intruders.aggregate import aggregate_runs
 from intruders.files import load_dataset, write_text
 from intruders.models import describe
@@ -74,7 +75,9 @@ def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
 
 def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_path: str | Path,
                         out: Any) -> xr.Dataset:
-    """The slab study's dataset (netCDF), figure (PNG/PDF) and side-by-side table.
+    """The slab study's dataset (netCDF), figure (PNG/PDF), side-by-side table, and the paper's
+    claims checked on its first rung (``out.claims``: the claims report of
+    :mod:`intruders.claims`, on the scenes the slab runs; the project's 3D reference).
 
     ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc`` of the slab rungs: each
     model's runs are aggregated (:func:`intruders.aggregate.aggregate_runs`); the 2D reference
@@ -101,4 +104,14 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     write_atomic(ds, out.data)
     slab_study.figure(ds, out.png)
     write_text(out.summary, slab_study.summary_markdown(ds))
+    first = next(iter(section.models))
+    write_text(out.claims, claims_markdown(first, datasets.get(first)))
     return ds
+
+
+def claims_markdown(model: str, ds: xr.Dataset | None) -> str:
+    """The paper's claims on one model's aggregated runs (the claims report), or a line saying
+    it has none; a claim whose scenes it did not run reads "not measured"."""
+    if ds is None:
+        return f"# Claims of Espinosa et al. (2022), model `{model}`\n\nNo runs of it here.\n"
+    return claims_report.report_markdown(ds.assign_attrs(model=model), claims.evaluate(ds))

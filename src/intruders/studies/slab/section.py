@@ -73,4 +73,5 @@ class SlabSection:
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
         return Publication("slab", (f"{results}/slab/slab.nc",),
-                           tuple(f"{results}/slab/slab.{ext}" for ext in ("png", "pdf", "md")))
+                           (*(f"{results}/slab/slab.{ext}" for ext in ("png", "pdf", "md")),
+                            f"{results}/slab/claims.md"))
