@@ -15,6 +15,7 @@ from intruders.paper import number
 from intruders.stability import step_bounds
 from intruders.studies.sensitivity.analysis import (
     base_value,
+    effects,
     point_name,
     sensitivity_dataset,
     summary_markdown,
@@ -174,3 +175,17 @@ def test_an_unset_intruder_friction_is_the_grain_friction(default_config):
     study = load_study(default_config, check_engine=False)
     assert base_value(study.models["2d"], "contact.intruder_friction") == 0.5
     assert base_value(study.models["2d"], "contact.rolling_friction") == 1.0
+
+
+def test_a_bed_knob_is_compared_unpaired(tmp_path):
+    scenes, seeds = ["single_x0_0cm"], [1, 2, 3]
+    runs = {p: [_run(tmp_path / f"{p}{k}.nc", scenes[0], k, dx + 0.001 * k, -0.14) for k in seeds]
+            for p, dx in (("b", 0.03), ("b__radius_mode_m_0p0029", 0.04))}
+    knobs = {"b": ("base", None), "b__radius_mode_m_0p0029": ("bed.radius_mode_m", 0.0029)}
+    ds = sensitivity_dataset(runs, knobs, scenes, seeds)
+    (row,) = [e for e in effects(ds) if e[4] == "dx"]
+    # the same per-seed spread on both sides: paired it would be 1.00 ± 0.00 cm; unpaired, the
+    # standard error of the means' difference is sqrt(2/3) x 0.1 cm and the interval is wider
+    assert row[5].mean == pytest.approx(0.01)
+    assert row[5].std == pytest.approx(0.001 * np.sqrt(2 / 3))
+    assert row[5].n == 6

@@ -32,6 +32,7 @@ from intruders.statistics import (
     Estimate,
     paired_difference,
     seed_estimate,
+    unpaired_difference,
     verdict,
 )
 from intruders.trajectory import final_values, is_final
@@ -170,7 +171,8 @@ def effects(ds: xr.Dataset) -> list[Effect]:
     The change is the mean of per-seed differences point − base on the shared beds (seeds where
     both have a final), with its 90 % t interval; **changes** (disagrees with the base) when the
     whole interval lies outside ± the base's seed std, **same** (agrees) when inside, otherwise
-    inconclusive.  A bed knob pours its own beds: its pairs share only the seed."""
+    inconclusive.  A bed knob pours its own beds, so nothing is shared to pair: its change is the
+    unpaired difference of the seed means (Welch's interval)."""
     base = ds.sel(point=base_point(ds))
     rows = []
     for point in ds.point.values:
@@ -181,9 +183,12 @@ def effects(ds: xr.Dataset) -> list[Effect]:
             for q in QUANTITIES:
                 mine = ds[VARIABLE[q]].sel(point=point, scene=scene).values
                 theirs = base[VARIABLE[q]].sel(scene=scene).values
-                both = np.isfinite(mine) & np.isfinite(theirs)
-                change = paired_difference(np.where(both, mine, np.nan),
-                                           np.where(both, theirs, np.nan))
+                if knob.startswith("bed."):
+                    change = unpaired_difference(mine, theirs)
+                else:
+                    both = np.isfinite(mine) & np.isfinite(theirs)
+                    change = paired_difference(np.where(both, mine, np.nan),
+                                               np.where(both, theirs, np.nan))
                 if change.n == 0:
                     continue
                 spread = seed_estimate(theirs).std
@@ -229,8 +234,9 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
     lines += ["", "Paper: " + "; ".join(f"{s} {q} {v.text()}"
                                         for (s, q), v in PAPER_TARGETS.items()) + ".", "",
               "## Effects, paired on the shared beds, largest first", "",
-              "Per-seed difference point − base, mean ± std [90 % t interval]; the band, fixed "
-              "before the data, is ± the base's seed std: **changes** when the interval lies "
+              "Per-seed difference point − base, mean ± std [90 % t interval] (a bed knob: its "
+              "own beds, the difference of the means ± its standard error [Welch]); the band, "
+              "fixed before the data, is ± the base's seed std: **changes** when the interval lies "
               "wholly outside it, **same** when inside, inconclusive otherwise.", "",
               "| knob | value | scene | quantity | seeds paired | change | band | verdict |",
               "| --- | --- | --- | --- | --- | --- | --- | --- |"]
