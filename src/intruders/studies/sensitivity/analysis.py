@@ -238,7 +238,7 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
               "own beds, the difference of the means ± its standard error [Welch]); the band, "
               "fixed before the data, is ± the base's seed std: **changes** when the interval lies "
               "wholly outside it, **same** when inside, inconclusive otherwise.", "",
-              "| knob | value | scene | quantity | seeds paired | change | band | verdict |",
+              "| knob | value | scene | quantity | finals compared | change | band | verdict |",
               "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     words = {AGREES: "same", DISAGREES: "**changes**"}
     for knob, _, value, scene, q, change, spread, judged in effects(ds):
