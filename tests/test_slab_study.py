@@ -225,4 +225,5 @@ def test_the_slab_publishes_the_claims_of_its_first_rung():
     assert "**agrees**" in row  # CMTwin 6 cm against Single(4 cm) 1 cm, paired per seed
     quartet = next(line for line in text.splitlines() if line.startswith("| 6 |"))
     assert "**not measured**" in quartet  # a scene the slab did not run
+    assert "| # | claim | paper | measured | verdict |" in text.splitlines()  # no figures here
     assert "No runs" in claims_markdown("slab", None)

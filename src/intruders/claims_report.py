@@ -16,9 +16,10 @@ from intruders.studies.calibration.analysis import TARGETS, verdicts
 
 
 def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
-                    at_last_frame: list[Claim] | None = None) -> str:
+                    at_last_frame: list[Claim] | None = None, figures: bool = True) -> str:
     """``results/report.md``: one row per claim, with provenance of the dataset; then, when
-    given, the same claims read at the paper's last frame (:func:`at_frame`)."""
+    given, the same claims read at the paper's last frame (:func:`at_frame`).  ``figures``:
+    the column naming the study's figure of each claim (off where no figures sit beside it)."""
     lines = [
         f"# Claims of Espinosa et al. (2022), model `{ds.attrs.get('model', '')}`",
         "",
@@ -32,11 +33,12 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
         "outside, **inconclusive** otherwise (one seed: always); **not comparable**: the scenes "
         "ran in different cell widths.",
         "",
-        "| # | claim | paper | measured | verdict | figure |",
-        "| --- | --- | --- | --- | --- | --- |",
+        "| # | claim | paper | measured | verdict |" + (" figure |" if figures else ""),
+        "| --- | --- | --- | --- | --- |" + (" --- |" if figures else ""),
     ]
     for c in claims:
-        cells = [str(c.number), c.statement, c.paper, c.measured, f"**{c.verdict}**", c.figure]
+        cells = [str(c.number), c.statement, c.paper, c.measured or "—", f"**{c.verdict}**",
+                 *([c.figure] if figures else [])]
         lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
     failed = [(str(s), int(k)) for s in ds.scene.values for k in ds.seed.values
               if str(ds.run_status.sel(scene=s, seed=k).values) not in ("ok", "nan", "")]

@@ -114,4 +114,5 @@ def claims_markdown(model: str, ds: xr.Dataset | None) -> str:
     it has none; a claim whose scenes it did not run reads "not measured"."""
     if ds is None:
         return f"# Claims of Espinosa et al. (2022), model `{model}`\n\nNo runs of it here.\n"
-    return claims_report.report_markdown(ds.assign_attrs(model=model), claims.evaluate(ds))
+    return claims_report.report_markdown(ds.assign_attrs(model=model), claims.evaluate(ds),
+                                         figures=False)
