@@ -34,12 +34,13 @@ scenes:                   # what is released; add your own here, no code needed
 # beds are compared with it unpaired
 ladder:
   reference: slab_coarse
-  models: [slab_coarse_wide, 2d_stiff_deep, slab_coarse_step24]
+  models: [slab_coarse_wide, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
-  model_seeds: {slab_coarse: 6, slab_coarse_wide: 3, 2d_stiff_deep: 3, slab_coarse_step24: 3}
+  model_seeds: {slab_coarse: 6, slab_coarse_wide: 3, 2d_stiff_deep: 3, slab_coarse_step24: 3,
+                slab_coarse_E500M: 3}
   # the reference with one numerical knob changed, on its beds: the convergence table
-  convergence: [slab_coarse_step24]
+  convergence: [slab_coarse_step24, slab_coarse_E500M]
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
   # committed datasets that stand in for costly runs (provenance in their attributes)
   reference_dataset: inputs/ladder/slab_coarse_dataset.nc
@@ -92,7 +93,7 @@ slab_study:
            # the slab's own checks: the whole cell (its own beds: unpaired), half the step, 10x E
            slab_coarse_wide: {seeds: 3, against: slab_coarse},
            slab_coarse_step24: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
-           slab_coarse_E500M: {seeds: [1, 2, 3], scenes: [single_x0_4cm]},
+           slab_coarse_E500M: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            # the paper's grains (radius 1-3.25 mm): does the coarse slab's depth come from its grains?
            slab: {seeds: [1], scenes: [single_x0_0cm], against: slab_coarse}}
   # the 2D side: the main job's model, from its published study (clean, 3 seeds, every scene)
