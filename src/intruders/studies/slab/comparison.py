@@ -16,9 +16,12 @@ from intruders.statistics import (
 )
 from intruders.studies.slab.quantities import QUANTITIES, shown
 
-#: what a paired comparison of two rungs on shared beds looks at
-PAIRED_QUANTITIES = ("single_x0_4cm_dx", "single_x0_4cm_dz", "CMTwin_dx", "CMTwin_dz",
-                     "NearTwin_dtheta", "FarTwin_dtheta", "twin_single_dx_ratio")
+#: what a comparison of two rungs looks at: the calibration's single-intruder targets (x0 = 0
+#: and 11.25 cm), Single(4 cm), the twins and their ratio (a rung that did not run a quantity's
+#: scenes has no row for it)
+PAIRED_QUANTITIES = ("single_x0_0cm_dx", "single_x0_0cm_dz", "single_x0_11.25cm_dx",
+                     "single_x0_11.25cm_dz", "single_x0_4cm_dx", "single_x0_4cm_dz", "CMTwin_dx",
+                     "CMTwin_dz", "NearTwin_dtheta", "FarTwin_dtheta", "twin_single_dx_ratio")
 
 
 Row = tuple[str, str, str, Estimate, float, str]
