@@ -174,3 +174,18 @@ def test_unpaired_difference_is_welchs_interval():
     assert estimate.high - estimate.mean == pytest.approx(2.353 * se, rel=1e-3)
     assert not unpaired_difference([1.0], b).has_interval
     assert unpaired_difference([], b).n == 0
+
+
+def test_a_change_from_the_base_is_judged_by_the_base_seed_spread():
+    from intruders.statistics import change_from_base
+
+    base = [1.0, 2.0, 3.0, np.nan]
+    # paired: the fourth seed has no base value, so it is left out of both sides
+    same = change_from_base([1.1, 2.1, 3.1, 9.0], base, paired=True)
+    assert same[0].n == 3 and same[0].mean == pytest.approx(0.1) and same[1] == pytest.approx(1.0)
+    assert same[2] == "agrees"  # +0.1 in every seed, inside ± 1.0
+    moved = change_from_base([3.0, 4.0, 5.0, np.nan], base, paired=True)
+    assert moved[2] == "disagrees"  # +2 in every seed, outside ± 1.0
+    unpaired = change_from_base([3.0, 4.0, 5.0], base, paired=False)
+    assert unpaired[0].mean == pytest.approx(2.0) and unpaired[0].n == 6
+    assert unpaired[2] == "inconclusive"  # the means' difference is uncertain by more than 1

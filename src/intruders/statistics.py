@@ -150,6 +150,31 @@ def verdict(estimate: Estimate, band: tuple[float, float]) -> str:
     return INCONCLUSIVE
 
 
+def change_from_base(mine: Sequence[float], theirs: Sequence[float], paired: bool
+                     ) -> tuple[Estimate, float, str]:
+    """A model's change from the one it is compared with, per seed: (the difference with its
+    interval, the band, the verdict), by the one rule the studies' comparisons share.
+
+    ``paired``: both on the same beds, so the per-seed differences count where both have a value
+    (:func:`paired_difference`), and the band is estimated on those seeds; else the difference of
+    the seed means (:func:`unpaired_difference`).  The band, fixed before any data, is ± the
+    base's seed std (ddof 1): a change within it is one the seeds' own scatter hides.  **agrees**
+    (the same result) when the whole interval lies inside it, **disagrees** (a change) when wholly
+    outside, else inconclusive; with no std to form a band, a change is one whose interval
+    excludes 0."""
+    a, b = np.asarray(mine, dtype=float), np.asarray(theirs, dtype=float)
+    if paired:
+        both = np.isfinite(a) & np.isfinite(b)
+        a, b = np.where(both, a, np.nan), np.where(both, b, np.nan)
+        estimate = paired_difference(a, b)
+    else:
+        estimate = unpaired_difference(a, b)
+    band = seed_estimate(b).std
+    judged = verdict(estimate, (-band, band)) if math.isfinite(band) else verdict(estimate,
+                                                                                  (0.0, 0.0))
+    return estimate, band, judged
+
+
 #: precedence of parts when a statement has several: one decided failure fails it; otherwise a
 #: part that could not be judged leaves it unjudged; it agrees only when every part agrees
 _PRECEDENCE = (DISAGREES, NOT_MEASURED, NOT_COMPARABLE, INCONCLUSIVE, AGREES)

@@ -30,9 +30,8 @@ from intruders.statistics import (
     DISAGREES,
     INCONCLUSIVE,
     Estimate,
-    paired_difference,
+    change_from_base,
     seed_estimate,
-    unpaired_difference,
     verdict,
 )
 from intruders.trajectory import final_values, is_final
@@ -183,16 +182,11 @@ def effects(ds: xr.Dataset) -> list[Effect]:
             for q in QUANTITIES:
                 mine = ds[VARIABLE[q]].sel(point=point, scene=scene).values
                 theirs = base[VARIABLE[q]].sel(scene=scene).values
-                if knob.startswith("bed."):
-                    change = unpaired_difference(mine, theirs)
-                else:
-                    both = np.isfinite(mine) & np.isfinite(theirs)
-                    change = paired_difference(np.where(both, mine, np.nan),
-                                               np.where(both, theirs, np.nan))
+                # a bed knob pours its own beds: nothing shared to pair
+                change, spread, judged = change_from_base(mine, theirs,
+                                                          paired=not knob.startswith("bed."))
                 if change.n == 0:
                     continue
-                spread = seed_estimate(theirs).std
-                judged = verdict(change, (-spread, spread)) if np.isfinite(spread) else INCONCLUSIVE
                 rows.append((knob, str(point), float(ds.value.sel(point=point)), str(scene), q,
                              change, spread, judged))
 

@@ -7,13 +7,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from intruders.statistics import (
-    Estimate,
-    paired_difference,
-    seed_estimate,
-    unpaired_difference,
-    verdict,
-)
+from intruders.statistics import Estimate, change_from_base
 from intruders.studies.slab.quantities import QUANTITIES, shown
 
 #: what a comparison of two rungs looks at: the calibration's single-intruder targets (x0 = 0
@@ -49,22 +43,15 @@ def _rows(ds: xr.Dataset, shared: bool) -> list[Row]:
     hides (a margin of one std: a generous equivalence margin, and itself uncertain by ~30 %
     with six seeds).  **agrees** (the rung gives the same result) when the whole interval lies
     inside, **disagrees** (it changes the result) when the whole interval lies outside, else
-    inconclusive (:func:`intruders.statistics.verdict`)."""
+    inconclusive (:func:`intruders.statistics.change_from_base`)."""
     rows = []
     for rung, base in compared_pairs(ds, shared):
         for name in PAIRED_QUANTITIES:
             if not (_ran(ds, rung, name) and _ran(ds, base, name)):
                 continue
-            if shared:
-                mine, theirs = paired_finals(ds, rung, base, name)
-                estimate = paired_difference(mine, theirs)
-            else:
-                mine = ds.value.sel(model=rung, quantity=name).values
-                theirs = ds.value.sel(model=base, quantity=name).values
-                estimate = unpaired_difference(mine, theirs)
-            band = seed_estimate(theirs).std
-            judged = (verdict(estimate, (-band, band)) if np.isfinite(band)
-                      else verdict(estimate, (0.0, 0.0)))
+            estimate, band, judged = change_from_base(
+                ds.value.sel(model=rung, quantity=name).values,
+                ds.value.sel(model=base, quantity=name).values, paired=shared)
             rows.append((rung, base, name, estimate, band, judged))
     return rows
 
