@@ -150,6 +150,14 @@ def verdict(estimate: Estimate, band: tuple[float, float]) -> str:
     return INCONCLUSIVE
 
 
+def common_seeds(a: Sequence[float], b: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+    """Two per-seed value arrays, NaN on the seeds where either has none: a pair counts only
+    where both were measured."""
+    x, y = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    both = np.isfinite(x) & np.isfinite(y)
+    return np.where(both, x, np.nan), np.where(both, y, np.nan)
+
+
 def change_from_base(mine: Sequence[float], theirs: Sequence[float], paired: bool
                      ) -> tuple[Estimate, float, str]:
     """A model's change from the one it is compared with, per seed: (the difference with its
@@ -162,12 +170,11 @@ def change_from_base(mine: Sequence[float], theirs: Sequence[float], paired: boo
     (the same result) when the whole interval lies inside it, **disagrees** (a change) when wholly
     outside, else inconclusive; with no std to form a band, a change is one whose interval
     excludes 0."""
-    a, b = np.asarray(mine, dtype=float), np.asarray(theirs, dtype=float)
     if paired:
-        both = np.isfinite(a) & np.isfinite(b)
-        a, b = np.where(both, a, np.nan), np.where(both, b, np.nan)
+        a, b = common_seeds(mine, theirs)
         estimate = paired_difference(a, b)
     else:
+        a, b = np.asarray(mine, dtype=float), np.asarray(theirs, dtype=float)
         estimate = unpaired_difference(a, b)
     band = seed_estimate(b).std
     judged = verdict(estimate, (-band, band)) if math.isfinite(band) else verdict(estimate,

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from intruders.statistics import Estimate, change_from_base
+from intruders.statistics import Estimate, change_from_base, common_seeds
 from intruders.studies.slab.quantities import QUANTITIES, shown
 
 #: what a comparison of two rungs looks at: the calibration's single-intruder targets (x0 = 0
@@ -60,10 +60,8 @@ def paired_finals(ds: xr.Dataset, rung: str, base: str, name: str
                   ) -> tuple[np.ndarray, np.ndarray]:
     """Two rungs' per-seed values of a quantity on shared beds, NaN on the seeds where either
     has no final (a pair counts only where both ended at rest)."""
-    mine = ds.value.sel(model=rung, quantity=name).values
-    theirs = ds.value.sel(model=base, quantity=name).values
-    both = np.isfinite(mine) & np.isfinite(theirs)
-    return np.where(both, mine, np.nan), np.where(both, theirs, np.nan)
+    return common_seeds(ds.value.sel(model=rung, quantity=name).values,
+                        ds.value.sel(model=base, quantity=name).values)
 
 
 def paired_rows(ds: xr.Dataset) -> list[Row]:
