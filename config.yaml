@@ -39,7 +39,8 @@ ladder:
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 3, 2d_stiff_deep: 3, slab_coarse_step24: 3,
                 slab_coarse_E500M: 3}
-  # the reference with one numerical knob changed, on its beds: the convergence table
+  # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
+  # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
   # committed datasets that stand in for costly runs (provenance in their attributes)

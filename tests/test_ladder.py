@@ -262,27 +262,36 @@ def test_the_convergence_verdict_is_the_interval_against_the_tolerance():
     assert convergence_verdict(float("nan"), float("nan"), 0.2) == "inconclusive"
 
 
-def test_the_report_holds_the_reference_convergence_table(tmp_path):
+def test_the_report_holds_the_convergence_table_each_rung_against_its_base(tmp_path):
+    """A convergence rung is measured against the rung whose beds it shares: the reference, or
+    another rung (the narrow cell's step check when the reference is the whole cell)."""
     from types import SimpleNamespace
 
     from intruders.studies.ladder.analysis import write_ladder_products
 
     datasets = {"ref": fake_dataset(1.0, 1000.0, noise=0.001),
                 "finer": fake_dataset(1.0, 2000.0, noise=0.001),  # the same motion: converged
-                "stiffer": fake_dataset(0.4, 3000.0, noise=0.001)}  # moves 60 % less: not
+                "stiffer": fake_dataset(0.4, 3000.0, noise=0.001),  # moves 60 % less: not
+                "narrow": fake_dataset(0.5, 500.0, noise=0.001),  # far from the reference
+                "narrow_finer": fake_dataset(0.5, 900.0, noise=0.001)}  # but like its base
     out = SimpleNamespace(table=tmp_path / "t.nc", png=tmp_path / "t.png",
                           summary=tmp_path / "t.md")
-    beds = dict.fromkeys(datasets, "ref")
+    beds = {"ref": "ref", "finer": "ref", "stiffer": "ref", "narrow": "narrow",
+            "narrow_finer": "narrow"}
     table = write_ladder_products(datasets, "ref", ["twins"], 0.2, out, {"ref": "the reference"},
-                                  beds, ["finer", "stiffer"])
+                                  beds, ["finer", "stiffer", "narrow_finer"])
     verdicts = dict(zip(table.model.values, table.convergence_verdict.values, strict=True))
-    assert verdicts == {"ref": "", "finer": "converged", "stiffer": "not converged"}
+    assert verdicts == {"ref": "", "finer": "converged", "stiffer": "not converged",
+                        "narrow": "", "narrow_finer": "converged"}
+    assert str(table.convergence_against.sel(model="narrow_finer").values) == "narrow"
+    assert float(table.error.sel(model="narrow_finer")) > 0.2  # against the reference: far
     text = out.summary.read_text()
-    assert "## The reference's convergence (`ref`: the reference)" in text
-    assert "| finer |" in text and "**converged**" in text and "**not converged**" in text
+    assert "## Convergence in the numerical knobs" in text
+    assert "| finer | ref |" in text and "| narrow_finer | narrow |" in text
+    assert "**converged**" in text and "**not converged**" in text
 
 
-def test_a_convergence_rung_must_be_a_rung_on_the_reference_beds(default_config):
+def test_a_convergence_rung_must_be_a_rung_on_another_rungs_beds(default_config):
     config = copy.deepcopy(default_config)
     config["ladder"]["models"] = [m for m in config["ladder"]["models"]
                                   if m != "slab_coarse_step24"]
@@ -292,6 +301,6 @@ def test_a_convergence_rung_must_be_a_rung_on_the_reference_beds(default_config)
         load_study(config, check_engine=False)
     config["ladder"]["models"].append("slab_coarse_step24")
     load_study(config, check_engine=False)
-    config["ladder"]["convergence"] = ["slab_coarse_wide"]  # its own beds: unpaired
+    config["ladder"]["convergence"] = ["slab_coarse_wide"]  # its own beds: nothing to pair with
     with pytest.raises(ConfigError, match="ladder.convergence = 'slab_coarse_wide'.*beds"):
         load_study(config, check_engine=False)

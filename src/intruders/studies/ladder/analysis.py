@@ -128,13 +128,10 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     table["error"] = worst.assign_attrs(long_name="worst nRMSE over the ladder scenes, dx and dz")
     low, high = np.full(len(models), np.nan), np.full(len(models), np.nan)
     for i, name in enumerate(models):
-        errors = table.nrmse.sel(model=name, quantity=["dx", "dz"])
-        if name == reference or not np.isfinite(errors.values).any():
+        if name == reference:
             continue
-        j, q = np.unravel_index(int(np.nanargmax(errors.values)), errors.shape)
         shared = name in beds and beds.get(name) == beds.get(reference)
-        _, low[i], high[i] = scene_error_interval(datasets[name], datasets[reference],
-                                                  scenes[j], ("dx", "dz")[q], shared_beds=shared)
+        _, low[i], high[i] = worst_error(datasets[name], datasets[reference], scenes, shared)
     table["error_low"] = ("model", low, {"long_name": "90 % bootstrap low of the worst nRMSE "
                                          "(seeds resampled; the scene and quantity that set it)"})
     table["error_high"] = ("model", high, {"long_name": "90 % bootstrap high of the worst nRMSE"})
@@ -225,31 +222,73 @@ def convergence_verdict(low: float, high: float, tolerance: float) -> str:
     return NOT_CONVERGED if low > tolerance else UNDECIDED
 
 
-def convergence_markdown(table: xr.Dataset, convergence: Iterable[str], tolerance: float,
+def worst_error(model_ds: xr.Dataset, base_ds: xr.Dataset, scenes: Iterable[str],
+                shared_beds: bool) -> tuple[float, float, float]:
+    """(worst nRMSE over the scenes on dx and dz, its 90 % bootstrap low, high) of a model against
+    a base: the interval is that of the scene and quantity that set the worst, seeds paired
+    where the two share beds (:func:`scene_error_interval`)."""
+    scenes = list(scenes)
+    errors = np.array([[scene_error(model_ds, base_ds, scene, q)[0] for q in ("dx", "dz")]
+                       for scene in scenes])
+    if not np.isfinite(errors).any():
+        return (float("nan"),) * 3
+    j, q = np.unravel_index(int(np.nanargmax(errors)), errors.shape)
+    _, low, high = scene_error_interval(model_ds, base_ds, scenes[j], ("dx", "dz")[q],
+                                        shared_beds=shared_beds)
+    return float(errors[j, q]), low, high
+
+
+def convergence_table(datasets: Mapping[str, xr.Dataset], scenes: Iterable[str],
+                      beds: Mapping[str, str], convergence: Iterable[str],
+                      tolerance: float) -> xr.Dataset:
+    """Each convergence rung against the rung whose beds it releases on (its base: the reference,
+    or another rung, such as the narrow cell when the reference is the whole cell), paired by
+    seed: the worst nRMSE (dx, dz), its interval and the verdict (:func:`convergence_verdict`)."""
+    scenes, convergence = list(scenes), list(convergence)
+    base = [beds[name] for name in convergence]
+    rows = [worst_error(datasets[name], datasets[b], scenes, True)
+            for name, b in zip(convergence, base, strict=True)]
+    per_scene = np.array([[[scene_error(datasets[name], datasets[b], s, q)[0]
+                            for q in ("dx", "dz")] for s in scenes]
+                          for name, b in zip(convergence, base, strict=True)]).reshape(
+                              len(convergence), len(scenes), 2)
+    return xr.Dataset({
+        "against": ("rung", base, {"long_name": "the rung whose beds it shares (its base)"}),
+        "worst_nrmse": ("rung", [r[0] for r in rows], {"long_name": "worst nRMSE against the "
+                                                       "base, dx and dz over the scenes"}),
+        "worst_low": ("rung", [r[1] for r in rows], {"long_name": "its 90 % bootstrap low"}),
+        "worst_high": ("rung", [r[2] for r in rows], {"long_name": "its 90 % bootstrap high"}),
+        "nrmse": (("rung", "scene", "quantity"), per_scene,
+                  {"long_name": "nRMSE against the base per scene"}),
+        "verdict": ("rung", [convergence_verdict(r[1], r[2], tolerance) for r in rows]),
+    }, coords={"rung": convergence, "scene": scenes, "quantity": ["dx", "dz"]})
+
+
+def convergence_markdown(convergence: xr.Dataset, reference: str, tolerance: float,
                          descriptions: Mapping[str, str]) -> list[str]:
-    """The report's convergence section: each rung that changes one numerical knob of the
-    reference, on its beds (paired), with its verdict (the table's ``convergence_verdict``)."""
-    convergence = list(convergence)
-    if not convergence:
+    """The report's convergence section: each rung that changes one numerical knob of its base
+    (the rung whose beds it shares), paired, with its verdict."""
+    if not convergence.sizes.get("rung"):
         return []
-    reference = table.attrs["reference"]
-    lines = ["", f"## The reference's convergence (`{reference}`: "
-             f"{descriptions.get(reference, '')})", "",
-             "Each rung is the reference with one numerical knob changed, on the reference's "
-             "beds, its seeds paired with the reference's in the bootstrap.  Verdict on its worst "
-             f"nRMSE (dx, dz, over the ladder's scenes) against the ladder's tolerance "
-             f"{tolerance:g}: **{CONVERGED}** when the whole 90 % interval lies within it, "
-             f"**{NOT_CONVERGED}** when wholly beyond, {UNDECIDED} otherwise.", "",
-             "| rung | physics and numerics | worst nRMSE [90 % interval] | per scene dx / dz "
-             "| verdict |", "| --- | --- | --- | --- | --- |"]
-    for name in convergence:
-        row = table.sel(model=name)
+    lines = ["", "## Convergence in the numerical knobs", "",
+             "Each rung is its base (the rung whose beds it releases on) with one numerical knob "
+             "changed, its seeds paired with the base's in the bootstrap.  Verdict on its worst "
+             f"nRMSE against the base (dx, dz, over the ladder's scenes) against the ladder's "
+             f"tolerance {tolerance:g}: **{CONVERGED}** when the whole 90 % interval lies within "
+             f"it, **{NOT_CONVERGED}** when wholly beyond, {UNDECIDED} otherwise.  Where the base "
+             f"is not the reference (`{reference}`), the verdict is the base's convergence; it "
+             "speaks for the reference as far as the two share grains, contacts and step (the "
+             "descriptions say what differs).", "",
+             "| rung | against | physics and numerics | worst nRMSE [90 % interval] "
+             "| per scene dx / dz | verdict |", "| --- | --- | --- | --- | --- | --- |"]
+    for name in convergence.rung.values:
+        row = convergence.sel(rung=name)
         scenes = ", ".join(f"{s}: {float(row.nrmse.sel(scene=s, quantity='dx')):.3f} / "
                            f"{float(row.nrmse.sel(scene=s, quantity='dz')):.3f}"
-                           for s in table.scene.values)
-        verdict = str(row.convergence_verdict.values)
-        lines.append(f"| {name} | {descriptions.get(name, '')} | {float(row.error):.3f}"
-                     f"{_interval(row)} | {scenes} | **{verdict}** |")
+                           for s in convergence.scene.values)
+        lines.append(f"| {name} | {row.against.values} | {descriptions.get(str(name), '')} | "
+                     f"{float(row.worst_nrmse):.3f} [{float(row.worst_low):.3f}, "
+                     f"{float(row.worst_high):.3f}] | {scenes} | **{row.verdict.values}** |")
     return lines
 
 
@@ -272,12 +311,20 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     table.attrs["git_revisions"] = "; ".join(f"{m}: {r}" for m, r in provenance.items())
     choice, why = select_model(table, tolerance)
     table.attrs.update(default_tolerance=tolerance, chosen_model=choice or "", choice_reason=why)
-    convergence = list(convergence)
-    table["convergence_verdict"] = ("model", [
-        convergence_verdict(float(table.error_low.sel(model=m)),
-                            float(table.error_high.sel(model=m)), tolerance)
-        if str(m) in convergence else "" for m in table.model.values], {
-        "long_name": "the reference's convergence in the knob this rung changes (else empty)"})
+    checks = convergence_table(datasets, table.scene.values, beds or {}, convergence, tolerance)
+    verdicts = dict(zip(checks.rung.values, checks.verdict.values, strict=True))
+    against = dict(zip(checks.rung.values, checks.against.values, strict=True))
+    table["convergence_verdict"] = ("model", [str(verdicts.get(m, "")) for m in table.model.values],
+                                    {"long_name": "its base's convergence in the knob this rung "
+                                     "changes (else empty)"})
+    table["convergence_against"] = ("model", [str(against.get(m, "")) for m in table.model.values],
+                                    {"long_name": "the base of a convergence rung: the rung "
+                                     "whose beds it shares (else empty)"})
+    for name, attrs in (("worst_nrmse", "its worst nRMSE against that base"),
+                        ("worst_low", "90 % low of it"), ("worst_high", "90 % high of it")):
+        values = [float(checks[name].sel(rung=m)) if m in against else np.nan
+                  for m in table.model.values]
+        table[f"convergence_{name.split('_')[1]}"] = ("model", values, {"long_name": attrs})
     descriptions = dict(descriptions or {})
     if descriptions:
         table["description"] = ("model", [descriptions.get(str(m), "") for m in table.model.values])
@@ -314,6 +361,6 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     lines += ["", "Noise floor (mean over scenes): " + ", ".join(
         f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",
         f"Choice at tolerance {tolerance:g}: **{choice or 'none'}**: {why}."]
-    lines += convergence_markdown(table, convergence, tolerance, descriptions)
+    lines += convergence_markdown(checks, reference, tolerance, descriptions)
     write_text(out.summary, "\n".join(lines) + "\n")
     return table

@@ -33,8 +33,8 @@ class LadderSection:
     committed: Mapping[str, str] = field(default_factory=dict)
     #: a rung's (or the reference's) own seeds, where not the ladder's
     model_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
-    #: rungs that are the reference with one numerical knob changed, on its beds (the report's
-    #: convergence table: is the reference converged in its step and stiffness?)
+    #: rungs that are another rung (their base: the one whose beds they share) with one numerical
+    #: knob changed (the report's convergence table: is the base converged in its step and E?)
     convergence: tuple[str, ...] = ()
 
     @classmethod
@@ -65,10 +65,11 @@ class LadderSection:
         for name in convergence:
             if name not in models:
                 raise context.error("ladder.convergence", name, "is not a rung of ladder.models")
-            if beds_of[name] != beds_of[reference]:
+            if beds_of[name] == name or beds_of[name] not in (reference, *models):
                 raise context.error("ladder.convergence", name,
-                                    f"releases on {beds_of[name]}'s beds, not the reference's "
-                                    f"({beds_of[reference]}): a convergence check is paired")
+                                    f"releases on {beds_of[name]}'s beds, which are not another "
+                                    "rung's: a convergence check is paired with the rung whose "
+                                    "beds it shares")
         return cls(reference, tuple(models), tuple(scenes),
                    context.seeds_of("ladder.seeds", section.get("seeds")),
                    float(section.get("default_tolerance", 0.1)),
