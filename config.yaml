@@ -34,11 +34,12 @@ scenes:                   # what is released; add your own here, no code needed
 # beds are compared with it unpaired
 ladder:
   reference: slab_coarse
-  models: [slab_coarse_wide, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M]
+  models: [slab_coarse_wide, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M,
+           slab_coarse_shell6]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 3, 2d_stiff_deep: 3, slab_coarse_step24: 3,
-                slab_coarse_E500M: 3}
+                slab_coarse_E500M: 3, slab_coarse_shell6: 3}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
   # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]
@@ -96,6 +97,8 @@ slab_study:
            slab_coarse_wide: {seeds: 3, against: slab_coarse},
            slab_coarse_step24: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            slab_coarse_E500M: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
+           # a 4x coarser clump (the intruder's surface; a speed lever)
+           slab_coarse_shell6: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            # the paper's grains (radius 1-3.25 mm): does the coarse slab's depth come from its grains?
            slab: {seeds: [1], scenes: [single_x0_0cm], against: slab_coarse}}
   # the 2D side: the main job's model, from its published study (clean, 3 seeds, every scene)
