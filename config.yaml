@@ -49,7 +49,8 @@ ladder:
   committed_datasets: {slab_coarse_wide: inputs/ladder/slab_coarse_wide_dataset.nc,
                        2d_stiff_deep: inputs/ladder/2d_stiff_deep_dataset.nc,
                        slab_coarse_step24: inputs/ladder/slab_coarse_step24_dataset.nc,
-                       slab_coarse_E500M: inputs/ladder/slab_coarse_E500M_dataset.nc}
+                       slab_coarse_E500M: inputs/ladder/slab_coarse_E500M_dataset.nc,
+                       slab_coarse_shell6: inputs/ladder/slab_coarse_shell6_dataset.nc}
 
 # `snakemake --cores 2 stability`: the scene at every (E, steps per Hertz contact) point
 stability:
