@@ -216,7 +216,28 @@ def test_the_stiffness_is_extrapolated_per_seed_from_a_pair_that_differs_only_in
     assert stiffness.stiffness_markdown(ds) == []
 
 
-def test_the_slab_publishes_the_claims_of_its_first_rung():
+def test_the_claims_are_those_of_the_reference_where_it_is_a_rung(default_config):
+    import copy
+
+    from intruders.studies.products import claims_subject
+
+    study = load_study(default_config, check_engine=False)
+    section = study.section("slab_study")
+    assert claims_subject(study, section) == default_config["ladder"]["reference"]
+    config = copy.deepcopy(default_config)  # the other of the two 3D cells as the reference
+    other = next(m for m in ("slab_coarse", "slab_coarse_wide")
+                 if m != config["ladder"]["reference"])
+    config["ladder"]["models"] = [config["ladder"]["reference"]] + [
+        m for m in config["ladder"]["models"] if m != other]
+    config["ladder"]["reference"] = other
+    study = load_study(config, check_engine=False)
+    assert claims_subject(study, study.section("slab_study")) == other
+    del config["ladder"]  # no reference: the study's first rung
+    study = load_study(config, check_engine=False)
+    assert claims_subject(study, study.section("slab_study")) == next(iter(section.models))
+
+
+def test_the_slab_publishes_the_claims_of_a_rung():
     from intruders.studies.products import claims_markdown
 
     text = claims_markdown("slab_coarse", rung(0.01, 0.06))

@@ -76,8 +76,8 @@ def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
 def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_path: str | Path,
                         out: Any) -> xr.Dataset:
     """The slab study's dataset (netCDF), figure (PNG/PDF), side-by-side table, and the paper's
-    claims checked on its first rung (``out.claims``: the claims report of
-    :mod:`intruders.claims`, on the scenes the slab runs; the project's 3D reference).
+    claims checked on the project's reference (``out.claims``: the claims report of
+    :mod:`intruders.claims`, on the scenes the slab runs; :func:`claims_subject`).
 
     ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc`` of the slab rungs: each
     model's runs are aggregated (:func:`intruders.aggregate.aggregate_runs`); the 2D reference
@@ -104,9 +104,18 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     write_atomic(ds, out.data)
     slab_study.figure(ds, out.png)
     write_text(out.summary, slab_study.summary_markdown(ds))
-    first = next(iter(section.models))
-    write_text(out.claims, claims_markdown(first, datasets.get(first)))
+    subject = claims_subject(study, section)
+    write_text(out.claims, claims_markdown(subject, datasets.get(subject)))
     return ds
+
+
+def claims_subject(study: Any, section: SlabSection) -> str:
+    """The rung the slab study checks the paper's claims on: the project's reference
+    (``ladder.reference``) where it is a rung of the study, else the study's first rung."""
+    ladder = study.section("ladder")
+    if ladder is not None and ladder.reference in section.models:
+        return ladder.reference
+    return next(iter(section.models))
 
 
 def claims_markdown(model: str, ds: xr.Dataset | None) -> str:
