@@ -29,9 +29,9 @@ scenes:                   # what is released; add your own here, no code needed
     {kind: single, x0_m: 0.0, height_m: 0.1125, density_factor: 4.0, labels: [Drop4x],
      model: 2d_stiff_deep}
 
-# `snakemake --cores 2 ladder`: each rung's cost against its error from the reference, the model
-# the slab study found closer to the paper (studies/slab: its decision); the 2D rungs on other
-# beds are compared with it unpaired
+# `snakemake --cores 2 ladder`: each rung's cost against its error from the reference (the
+# calibration's chosen model: the tests tie the two); rungs on other beds are compared with it
+# unpaired
 ladder:
   reference: slab_coarse
   models: [slab_coarse_wide, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M,
