@@ -38,7 +38,7 @@ ladder:
            slab_coarse_shell6]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
-  model_seeds: {slab_coarse: 6, slab_coarse_wide: 3, 2d_stiff_deep: 3, slab_coarse_step24: 3,
+  model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
                 slab_coarse_E500M: 3, slab_coarse_shell6: 3}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
   # convergence table
@@ -82,7 +82,7 @@ calibration:
   seeds: 6
   candidates:
     - {model: slab_coarse}
-    - {model: slab_coarse_wide, seeds: 3}
+    - {model: slab_coarse_wide}
     - {model: slab_coarse_e01, scenes: [twins, single_x0_4cm]}
     - {model: 2d_stiff_deep, seeds: 3}
   chosen: slab_coarse
@@ -95,7 +95,7 @@ slab_study:
            slab_coarse_e01: {seeds: 6, scenes: [twins, single_x0_4cm]},
            slab_coarse_e01_hh: {seeds: 2, scenes: [twins], against: slab_coarse_e01},
            # the slab's own checks: the whole cell (its own beds: unpaired), half the step, 10x E
-           slab_coarse_wide: {seeds: 3, against: slab_coarse},
+           slab_coarse_wide: {seeds: 6, against: slab_coarse},
            slab_coarse_step24: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            slab_coarse_E500M: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            # a 4x coarser clump (the intruder's surface; a speed lever)
