@@ -33,8 +33,8 @@ scenes:                   # what is released; add your own here, no code needed
 # calibration's chosen model: the tests tie the two); rungs on other beds are compared with it
 # unpaired
 ladder:
-  reference: slab_coarse
-  models: [slab_coarse_wide, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M,
+  reference: slab_coarse_wide
+  models: [slab_coarse, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M,
            slab_coarse_shell6]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
@@ -45,8 +45,8 @@ ladder:
   convergence: [slab_coarse_step24, slab_coarse_E500M]
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
   # committed datasets that stand in for costly runs (provenance in their attributes)
-  reference_dataset: inputs/ladder/slab_coarse_dataset.nc
-  committed_datasets: {slab_coarse_wide: inputs/ladder/slab_coarse_wide_dataset.nc,
+  reference_dataset: inputs/ladder/slab_coarse_wide_dataset.nc
+  committed_datasets: {slab_coarse: inputs/ladder/slab_coarse_dataset.nc,
                        2d_stiff_deep: inputs/ladder/2d_stiff_deep_dataset.nc,
                        slab_coarse_step24: inputs/ladder/slab_coarse_step24_dataset.nc,
                        slab_coarse_E500M: inputs/ladder/slab_coarse_E500M_dataset.nc,
@@ -85,7 +85,7 @@ calibration:
     - {model: slab_coarse_wide}
     - {model: slab_coarse_e01, scenes: [twins, single_x0_4cm]}
     - {model: 2d_stiff_deep, seeds: 3}
-  chosen: slab_coarse
+  chosen: slab_coarse_wide
 
 # `snakemake --cores 2 slab`: 3D slab rungs beside the committed 2D reference and the paper;
 # a rung on another's beds is compared with it seed by seed (`against`, default the first rung)

@@ -301,6 +301,7 @@ def test_a_convergence_rung_must_be_a_rung_on_another_rungs_beds(default_config)
         load_study(config, check_engine=False)
     config["ladder"]["models"].append("slab_coarse_step24")
     load_study(config, check_engine=False)
-    config["ladder"]["convergence"] = ["slab_coarse_wide"]  # its own beds: nothing to pair with
-    with pytest.raises(ConfigError, match="ladder.convergence = 'slab_coarse_wide'.*beds"):
+    own = next(m for m in ("slab_coarse", "slab_coarse_wide") if m in config["ladder"]["models"])
+    config["ladder"]["convergence"] = [own]  # a rung on its own beds: nothing to pair with
+    with pytest.raises(ConfigError, match=f"ladder.convergence = '{own}'.*beds"):
         load_study(config, check_engine=False)
