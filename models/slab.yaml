@@ -92,3 +92,13 @@ slab_coarse_shell6:
   extends: slab_coarse
   bed_from: slab_coarse
   shell: {lattice_spacing_m: 0.006}
+
+# The 3D depth calibration's candidate (studies/sensitivity: grain friction 0.8 brought the 25 cm
+# cell's singles into the paper's depth band, paired on its beds)
+slab_coarse_wide_mu0p8:
+  description: >-
+    slab_coarse_wide with grain friction 0.8 (grain-grain and grain-intruder; walls and plates
+    keep 0.5) at release, on slab_coarse_wide's beds: the calibrated 3D candidate
+  extends: slab_coarse_wide
+  bed_from: slab_coarse_wide
+  contact: {friction: 0.8}
