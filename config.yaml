@@ -66,7 +66,7 @@ stability:
     - {base_model: slab_coarse, youngs_modulus_Pa: [5.0e+7], steps_per_contact: [12, 8, 5, 3.5, 2]}
 
 # `snakemake --cores 2 sensitivity`: one knob at a time around base_model, on its beds (paired);
-# around the 3D reference: what moves its singles' depth (the calibration's main miss)
+# around the 25 cm slab (half the whole cell's cost per run): what moves the singles' depth
 sensitivity:
   base_model: slab_coarse
   scenes: [single_x0_0cm, single_x0_11.25cm]
