@@ -131,7 +131,8 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
         if name == reference:
             continue
         shared = name in beds and beds.get(name) == beds.get(reference)
-        _, low[i], high[i] = worst_error(datasets[name], datasets[reference], scenes, shared)
+        _, low[i], high[i] = worst_error(datasets[name], datasets[reference], scenes, shared,
+                                         table.nrmse.sel(model=name, quantity=["dx", "dz"]).values)
     table["error_low"] = ("model", low, {"long_name": "90 % bootstrap low of the worst nRMSE "
                                          "(seeds resampled; the scene and quantity that set it)"})
     table["error_high"] = ("model", high, {"long_name": "90 % bootstrap high of the worst nRMSE"})
@@ -222,14 +223,21 @@ def convergence_verdict(low: float, high: float, tolerance: float) -> str:
     return NOT_CONVERGED if low > tolerance else UNDECIDED
 
 
+def scene_errors(model_ds: xr.Dataset, base_ds: xr.Dataset, scenes: Iterable[str]) -> np.ndarray:
+    """(scene, dx / dz) nRMSE of a model against a base (:func:`scene_error`)."""
+    return np.array([[scene_error(model_ds, base_ds, scene, q)[0] for q in ("dx", "dz")]
+                     for scene in scenes]).reshape(-1, 2)
+
+
 def worst_error(model_ds: xr.Dataset, base_ds: xr.Dataset, scenes: Iterable[str],
-                shared_beds: bool) -> tuple[float, float, float]:
+                shared_beds: bool, errors: np.ndarray | None = None
+                ) -> tuple[float, float, float]:
     """(worst nRMSE over the scenes on dx and dz, its 90 % bootstrap low, high) of a model against
     a base: the interval is that of the scene and quantity that set the worst, seeds paired
-    where the two share beds (:func:`scene_error_interval`)."""
+    where the two share beds (:func:`scene_error_interval`); ``errors``: the
+    :func:`scene_errors` where the caller has them."""
     scenes = list(scenes)
-    errors = np.array([[scene_error(model_ds, base_ds, scene, q)[0] for q in ("dx", "dz")]
-                       for scene in scenes])
+    errors = scene_errors(model_ds, base_ds, scenes) if errors is None else errors
     if not np.isfinite(errors).any():
         return (float("nan"),) * 3
     j, q = np.unravel_index(int(np.nanargmax(errors)), errors.shape)
@@ -246,12 +254,11 @@ def convergence_table(datasets: Mapping[str, xr.Dataset], scenes: Iterable[str],
     seed: the worst nRMSE (dx, dz), its interval and the verdict (:func:`convergence_verdict`)."""
     scenes, convergence = list(scenes), list(convergence)
     base = [beds[name] for name in convergence]
-    rows = [worst_error(datasets[name], datasets[b], scenes, True)
-            for name, b in zip(convergence, base, strict=True)]
-    per_scene = np.array([[[scene_error(datasets[name], datasets[b], s, q)[0]
-                            for q in ("dx", "dz")] for s in scenes]
+    per_scene = np.array([scene_errors(datasets[name], datasets[b], scenes)
                           for name, b in zip(convergence, base, strict=True)]).reshape(
                               len(convergence), len(scenes), 2)
+    rows = [worst_error(datasets[name], datasets[b], scenes, True, errors)
+            for name, b, errors in zip(convergence, base, per_scene, strict=True)]
     return xr.Dataset({
         "against": ("rung", base, {"long_name": "the rung whose beds it shares (its base)"}),
         "worst_nrmse": ("rung", [r[0] for r in rows], {"long_name": "worst nRMSE against the "
@@ -320,11 +327,13 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     table["convergence_against"] = ("model", [str(against.get(m, "")) for m in table.model.values],
                                     {"long_name": "the base of a convergence rung: the rung "
                                      "whose beds it shares (else empty)"})
-    for name, attrs in (("worst_nrmse", "its worst nRMSE against that base"),
-                        ("worst_low", "90 % low of it"), ("worst_high", "90 % high of it")):
-        values = [float(checks[name].sel(rung=m)) if m in against else np.nan
+    for column, source, attrs in (
+            ("convergence_nrmse", "worst_nrmse", "its worst nRMSE against that base"),
+            ("convergence_low", "worst_low", "90 % low of it"),
+            ("convergence_high", "worst_high", "90 % high of it")):
+        values = [float(checks[source].sel(rung=m)) if m in against else np.nan
                   for m in table.model.values]
-        table[f"convergence_{name.split('_')[1]}"] = ("model", values, {"long_name": attrs})
+        table[column] = ("model", values, {"long_name": attrs})
     descriptions = dict(descriptions or {})
     if descriptions:
         table["description"] = ("model", [descriptions.get(str(m), "") for m in table.model.values])
