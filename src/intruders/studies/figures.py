@@ -62,7 +62,7 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
                 ax.set_ylabel(label)
             ax.tick_params(labelsize=7)
     axes[0, 0].legend(frameon=False, fontsize=7)
-    fig.suptitle(f"Sensitivity around {ds.attrs.get('base_model', '')}: one knob at a time "
+    fig.suptitle(f"Sensitivity around {ds.attrs.get('base_model', '')}: one knob at a time\n"
                  f"(open marker: base; dashed: paper, band ±{RELATIVE_BAND:.0%} or 1 cm; "
                  f"bars: seed std)", fontsize=9)
     fig.tight_layout()
