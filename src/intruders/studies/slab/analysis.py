@@ -244,11 +244,12 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
         seeds = int(np.isfinite(ds.value.sel(model=model, quantity=[
             f"{scene}_dx" for scene in SINGLE_X0_M])).any("quantity").sum())
         style = dict(fmt=next(markers) + "-", capsize=3, color=f"C{i}",
-                     label=f"{model} ({seeds} seeds)")
+                     label=f"{model} ({seeds} seed{'s' if seeds != 1 else ''} with a final)")
         if model == ref:
             style.update(mfc="none",
                          label=f"{model} at its {ds.attrs['reference_2d_cap_s']:.3g} s cap (2D)")
-        left.errorbar(xs, means, yerr=errs, **style)
+        if xs:  # a rung with no single at rest has no point here (and no legend entry)
+            left.errorbar(xs, means, yerr=errs, **style)
         ratio = paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
                              ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
         if ratio.n:
