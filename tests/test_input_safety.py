@@ -63,10 +63,11 @@ def test_labels_must_be_names_and_distinct(default_config):
 
 @pytest.mark.parametrize("path", ["results\nshell touch pwned", "res ults", "res$x", "a#b",
                                   "it's", '"q"', "../outside", "results/../../x", ""])
-def test_results_dir_must_be_a_safe_path(default_config, path):
-    default_config["results_dir"] = path
+@pytest.mark.parametrize("key", ["results_dir", "committed_runs"])
+def test_folders_must_be_safe_paths(default_config, key, path):
+    default_config[key] = path
     err = error_of(default_config)
-    assert err.key == "results_dir" and err.value == path
+    assert err.key == key and err.value == path
 
 
 def test_engine_suffix_is_one_lammps_knows(default_config):

@@ -1,4 +1,5 @@
-"""Committed datasets that stand in for runs: used only while they belong to the current model.
+"""Committed datasets and runs that stand in for releases: used only while they belong to the
+current model.
 
 A committed aggregated dataset (``inputs/``) records, per (scene, seed), the ``config_hash`` of
 the run that made it: the hash of the model's identity, the scene and the seed
@@ -18,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from intruders.config import config_hash
+from intruders.files import copy_file
 from intruders.models import Model, model_identity
 
 
@@ -58,3 +60,93 @@ def mismatch(path: str | Path, model: Model, scenes: dict[str, Any],
             return (f"{path} was made by another {model.name} (run {scene} seed {seed}: hash "
                     f"{recorded}, the current model's {expected})")
     return None
+
+
+# --- committed runs --------------------------------------------------------------------------
+# The results folder is not kept between sessions on every machine (a machine handed back takes
+# it along), and a 3D release costs 400-9 000 CPU s.  A finished run's file is therefore kept in
+# the repository (``committed_runs``, default ``inputs/runs``: ``<model>/<scene>/seed<seed>.nc``
+# and its Snakemake benchmark ``.tsv``) and copied back into results/ instead of re-running it,
+# but only while its ``config_hash`` is the one the current model, scene and seed give
+# (:func:`intruders.provenance.run_provenance`): the file is then what the release would write.
+
+#: where kept runs live unless ``committed_runs`` says otherwise (relative to the repository)
+COMMITTED_RUNS_DIR = "inputs/runs"
+
+
+def _run_attrs(path: Path) -> dict[str, Any]:
+    import xarray as xr  # noqa: PLC0415  (only where runs are committed)
+
+    with xr.open_dataset(path) as ds:
+        return dict(ds.attrs)
+
+
+def expected_run_hash(model: Model, scene: Any, seed: int) -> str:
+    """The ``config_hash`` a release of ``model`` on ``scene`` and ``seed`` records."""
+    return config_hash(model_identity(model), asdict(scene), seed)
+
+
+def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict[str, Any]
+                   ) -> tuple[dict[tuple[str, str, int], Path], list[str]]:
+    """The kept runs that stand in for releases, by (model, scene, seed), and a line for each
+    kept run that does not (its model or scene is gone, or it was made by another model)."""
+    usable: dict[tuple[str, str, int], Path] = {}
+    stale: list[str] = []
+    for path in sorted(Path(directory).glob("*/*/seed*.nc")):
+        model_name, scene_name, seed = path.parts[-3], path.parts[-2], int(path.stem[4:])
+        attrs = _run_attrs(path)
+        recorded = (attrs.get("model"), attrs.get("scene"), int(attrs.get("seed", -1)))
+        if recorded != (model_name, scene_name, seed):
+            stale.append(f"{path}: it holds run {recorded}, not the one its name says")
+        elif model_name not in models or scene_name not in scenes:
+            stale.append(f"{path}: model {model_name} or scene {scene_name} is not configured")
+        elif not path.with_suffix(".tsv").exists():
+            stale.append(f"{path}: its benchmark {path.with_suffix('.tsv').name} is missing")
+        else:
+            expected = expected_run_hash(models[model_name], scenes[scene_name], seed)
+            if attrs.get("config_hash") != expected:
+                stale.append(f"{path} was made by another {model_name} (hash "
+                             f"{attrs.get('config_hash')}, the current model's {expected})")
+            else:
+                usable[(model_name, scene_name, seed)] = path
+    return usable, stale
+
+
+def keep_runs(results_dir: str | Path, models: Iterable[str],
+              directory: str | Path = COMMITTED_RUNS_DIR) -> list[Path]:
+    """Copy every finished run of ``models`` (its file and benchmark) from ``results_dir`` into
+    the committed runs; returns the files written.  Only runs whose benchmark exists: a run still
+    being written, or one killed, has none."""
+    written = []
+    for model in models:
+        for run in sorted(Path(results_dir, model, "runs").glob("*/seed*.nc")):
+            scene, seed = run.parts[-2], run.stem
+            bench = Path(results_dir, "benchmarks", model, "release", scene, f"{seed}.tsv")
+            if not bench.exists():
+                continue
+            target = Path(directory, model, scene, run.name)
+            copy_file(run, target)
+            copy_file(bench, target.with_suffix(".tsv"))
+            written.append(target)
+    return written
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m intruders.committed [--results DIR] [--into DIR] MODEL...``: keep the finished
+    runs of the models in the repository (commit them afterwards)."""
+    import argparse  # noqa: PLC0415
+
+    parser = argparse.ArgumentParser(prog="python -m intruders.committed", description=main.__doc__)
+    parser.add_argument("models", nargs="+")
+    parser.add_argument("--results", default="results")
+    parser.add_argument("--into", default=COMMITTED_RUNS_DIR)
+    args = parser.parse_args(argv)
+    written = keep_runs(args.results, args.models, args.into)
+    for path in written:
+        print(path)
+    print(f"{len(written)} runs kept in {args.into}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -179,10 +179,11 @@ def check_config_values(config: dict[str, Any]) -> None:
         for k, member in enumerate((spec or {}).get("intruders") or []):
             if isinstance(member, dict) and "label" in member:
                 check_name(f"scenes.{name}.intruders[{k}].label", member["label"], SCENE_NAME)
-    if "results_dir" in config:
-        why = path_problem(config["results_dir"])
-        if why:
-            raise ConfigError("results_dir", config["results_dir"], why)
+    for key in ("results_dir", "committed_runs"):
+        if key in config:
+            why = path_problem(config[key])
+            if why:
+                raise ConfigError(key, config[key], why)
     ladder = config.get("ladder") or {}
     paths = {f"ladder.{k}": ladder[k] for k in ("reference_dataset", "table") if k in ladder}
     paths |= {f"ladder.committed_datasets.{m}": v

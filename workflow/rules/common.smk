@@ -15,7 +15,7 @@ from importlib.util import find_spec  # noqa: E402
 
 from intruders.cluster import Sizing  # noqa: E402
 
-from intruders.committed import mismatch  # noqa: E402
+from intruders.committed import COMMITTED_RUNS_DIR, committed_runs, mismatch  # noqa: E402
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
@@ -41,6 +41,24 @@ wildcard_constraints:
     model="[A-Za-z0-9_\-]+",
     scene="[A-Za-z0-9_.\-]+",
     seed="[0-9]+",
+
+
+# kept runs (intruders.committed) copied back instead of released: each only while its hash is
+# the current model's; the others are said once and released
+COMMITTED_RUNS, STALE_RUNS = committed_runs(
+    config.get("committed_runs", COMMITTED_RUNS_DIR), STUDY.models, STUDY.scenes
+)
+for _line in STALE_RUNS:
+    print(f"committed run not used: {_line}", file=sys.stderr)
+
+
+def committed_run(wildcards, suffix):
+    """The kept run's file (``.nc``) or benchmark (``.tsv``); for a run that is not kept, a
+    path no rule makes, so that ``release`` makes the run instead (``ruleorder``)."""
+    key = (wildcards.model, wildcards.scene, int(wildcards.seed))
+    if key in COMMITTED_RUNS:
+        return str(COMMITTED_RUNS[key].with_suffix(suffix))
+    return f"not-committed:{wildcards.model}/{wildcards.scene}/seed{wildcards.seed}{suffix}"
 
 
 def res(path):

@@ -1,4 +1,25 @@
-# Release: one run per (model, scene, seed), on the relaxed bed of (model, seed).
+# Release: one run per (model, scene, seed), on the relaxed bed of (model, seed); a run kept in
+# the repository (`committed_runs`, intruders.committed) is copied back instead, while its hash
+# is the current model's.
+
+
+ruleorder: restore_run > release
+
+
+rule restore_run:
+    input:
+        run=lambda wc: committed_run(wc, ".nc"),
+        benchmark=lambda wc: committed_run(wc, ".tsv"),
+    output:
+        run=res("{model}/runs/{scene}/seed{seed}.nc"),
+        benchmark=res("benchmarks/{model}/release/{scene}/seed{seed}.tsv"),
+    log:
+        res("logs/{model}/restore/{scene}/seed{seed}.log"),
+    localrule: True
+    conda:
+        "../../envs/analysis.yaml"
+    script:
+        "../scripts/restore_run.py"
 
 
 rule release:

@@ -13,6 +13,12 @@ properties:
   results_dir:
     description: Where products go (default results/).
     type: string
+  committed_runs:
+    description: >-
+      Where finished runs are kept in the repository (default inputs/runs/, <model>/<scene>/seed<N>.nc
+      and its benchmark .tsv; `python -m intruders.committed MODEL...` keeps them): each is copied
+      into the results instead of released while its hash is the current model's.
+    type: string
   model_files:
     description: >-
       YAML files of the model catalogue (name -> model), merged into models before this schema

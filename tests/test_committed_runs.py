@@ -1,0 +1,60 @@
+"""Kept runs (intruders.committed): a finished run copied into the repository comes back into a
+fresh results folder instead of being released, only while it belongs to the current model."""
+
+from __future__ import annotations
+
+import filecmp
+import subprocess
+
+import xarray as xr
+from conftest import TINY
+
+from intruders.committed import keep_runs
+from intruders.files import write_netcdf
+
+RUN = "tiny/runs/twins/seed1.nc"
+
+
+def _snakemake(cmd, root, env, results, kept, *extra):
+    return subprocess.run(
+        cmd + [*extra, "--configfile", TINY, "--config", f"results_dir={results}",
+               f"committed_runs={kept}", "--", f"{results}/{RUN}"],
+        cwd=root, capture_output=True, text=True, env=env, timeout=300)
+
+
+def _jobs(plan) -> set[str]:
+    """The rules a dry run would run (its job stats table)."""
+    table = plan.stdout.split("Job stats:")[1].split("total")[0]
+    return {line.split()[0] for line in table.splitlines()[3:] if line.strip()}
+
+
+def test_a_kept_run_is_copied_back_not_released(tiny_results, tmp_path, root, snakemake_cmd,
+                                                 clean_env):
+    out, _ = tiny_results
+    kept = tmp_path / "kept"
+    written = keep_runs(out.parent, ["tiny"], kept)
+    assert kept / "tiny/twins/seed1.nc" in written
+    assert (kept / "tiny/twins/seed1.tsv").exists()
+    fresh = tmp_path / "fresh"
+    plan = _snakemake(snakemake_cmd, root, clean_env, fresh, kept, "-n")
+    assert plan.returncode == 0, plan.stderr[-3000:]
+    assert _jobs(plan) == {"restore_run"}
+    made = _snakemake(snakemake_cmd, root, clean_env, fresh, kept, "--cores", "1")
+    assert made.returncode == 0, made.stderr[-3000:]
+    assert filecmp.cmp(fresh / RUN, out / "runs/twins/seed1.nc", shallow=False)
+
+
+def test_a_kept_run_of_another_model_is_released_and_said(tiny_results, tmp_path, root,
+                                                           snakemake_cmd, clean_env):
+    out, _ = tiny_results
+    kept = tmp_path / "kept"
+    keep_runs(out.parent, ["tiny"], kept)
+    stale = kept / "tiny/twins/seed1.nc"
+    with xr.open_dataset(stale) as ds:
+        other = ds.load().assign_attrs(config_hash="0123456789abcdef")  # made by another tiny
+    write_netcdf(other, stale)
+    plan = _snakemake(snakemake_cmd, root, clean_env, tmp_path / "fresh", kept, "-n")
+    assert plan.returncode == 0, plan.stderr[-3000:]
+    jobs = _jobs(plan)
+    assert "release" in jobs and "prepare_bed" in jobs and "restore_run" not in jobs
+    assert f"committed run not used: {stale} was made by another tiny" in plan.stderr

@@ -1,0 +1,7 @@
+"""Snakemake script: a kept run (and its benchmark) copied back into the results."""
+
+from intruders.files import copy_file, write_text
+
+copy_file(snakemake.input.run, snakemake.output.run)  # noqa: F821
+copy_file(snakemake.input.benchmark, snakemake.output.benchmark)  # noqa: F821
+write_text(snakemake.log[0], f"restored from {snakemake.input.run}\n")  # noqa: F821
