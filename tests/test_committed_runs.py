@@ -12,13 +12,13 @@ from conftest import TINY
 from intruders.committed import keep_runs
 from intruders.files import write_netcdf
 
-RUN = "tiny/runs/twins/seed1.nc"
+RUN = "tiny/runs/single_x0_0cm/seed1.nc"
 
 
-def _snakemake(cmd, root, env, results, kept, *extra):
+def _snakemake(cmd, root, env, results, kept, *extra, run=RUN):
     return subprocess.run(
         cmd + [*extra, "--configfile", TINY, "--config", f"results_dir={results}",
-               f"committed_runs={kept}", "--", f"{results}/{RUN}"],
+               f"committed_runs={kept}", "--", f"{results}/{run}"],
         cwd=root, capture_output=True, text=True, env=env, timeout=300)
 
 
@@ -33,15 +33,17 @@ def test_a_kept_run_is_copied_back_not_released(tiny_results, tmp_path, root, sn
     out, _ = tiny_results
     kept = tmp_path / "kept"
     written = keep_runs(out.parent, ["tiny"], kept)
-    assert kept / "tiny/twins/seed1.nc" in written
-    assert (kept / "tiny/twins/seed1.tsv").exists()
+    assert kept / "tiny/single_x0_0cm/seed1.nc" in written
+    assert (kept / "tiny/single_x0_0cm/seed1.tsv").exists()
     fresh = tmp_path / "fresh"
     plan = _snakemake(snakemake_cmd, root, clean_env, fresh, kept, "-n")
     assert plan.returncode == 0, plan.stderr[-3000:]
     assert _jobs(plan) == {"restore_run"}
     made = _snakemake(snakemake_cmd, root, clean_env, fresh, kept, "--cores", "1")
     assert made.returncode == 0, made.stderr[-3000:]
-    assert filecmp.cmp(fresh / RUN, out / "runs/twins/seed1.nc", shallow=False)
+    assert filecmp.cmp(fresh / RUN, out / "runs/single_x0_0cm/seed1.nc", shallow=False)
+    assert filecmp.cmp(fresh / "benchmarks/tiny/release/single_x0_0cm/seed1.tsv",
+                       kept / "tiny/single_x0_0cm/seed1.tsv", shallow=False)
 
 
 def test_a_kept_run_of_another_model_is_released_and_said(tiny_results, tmp_path, root,
@@ -49,7 +51,7 @@ def test_a_kept_run_of_another_model_is_released_and_said(tiny_results, tmp_path
     out, _ = tiny_results
     kept = tmp_path / "kept"
     keep_runs(out.parent, ["tiny"], kept)
-    stale = kept / "tiny/twins/seed1.nc"
+    stale = kept / "tiny/single_x0_0cm/seed1.nc"
     with xr.open_dataset(stale) as ds:
         other = ds.load().assign_attrs(config_hash="0123456789abcdef")  # made by another tiny
     write_netcdf(other, stale)
@@ -58,3 +60,18 @@ def test_a_kept_run_of_another_model_is_released_and_said(tiny_results, tmp_path
     jobs = _jobs(plan)
     assert "release" in jobs and "prepare_bed" in jobs and "restore_run" not in jobs
     assert f"committed run not used: {stale} was made by another tiny" in plan.stderr
+
+
+def test_a_kept_run_whose_particles_the_study_draws_is_released(tiny_results, tmp_path, root,
+                                                                 snakemake_cmd, clean_env):
+    """A kept run has no snapshots: the default study's first seed of twins is drawn from them,
+    so that run is released (else two rules would make it)."""
+    out, _ = tiny_results
+    kept = tmp_path / "kept"
+    keep_runs(out.parent, ["tiny"], kept)
+    plan = _snakemake(snakemake_cmd, root, clean_env, tmp_path / "fresh", kept, "-n",
+                      run="tiny/figures/snapshots_twins.png")
+    assert plan.returncode == 0, plan.stderr[-3000:]
+    assert "restore_run" not in _jobs(plan) and "release" in _jobs(plan)
+    assert (f"committed run not used: {kept / 'tiny/twins/seed1.nc'}: the default study draws "
+            "its particles") in plan.stderr

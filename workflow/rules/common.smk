@@ -43,11 +43,26 @@ wildcard_constraints:
     seed="[0-9]+",
 
 
+#: scenes whose particles the default study draws (figure_snapshots, first seed)
+SNAPSHOT_SCENES = ("twins", "quartet_horizontal", "quartet_vertical")
+
+
+def study_scenes_of(model):
+    """The default study's scenes released with a model."""
+    return {scene for scene, _ in STUDY.runs_for(model) if scene in STUDY.study_scenes}
+
+
 # kept runs (intruders.committed) copied back instead of released: each only while its hash is
-# the current model's; the others are said once and released
+# the current model's, and not where the default study draws its particles (a kept run has no
+# snapshots); the others are said once and released
 COMMITTED_RUNS, STALE_RUNS = committed_runs(
     config.get("committed_runs", COMMITTED_RUNS_DIR), STUDY.models, STUDY.scenes
 )
+for _model in STUDY.models_in_use:
+    for _scene in set(SNAPSHOT_SCENES) & study_scenes_of(_model):
+        _path = COMMITTED_RUNS.pop((_model, _scene, STUDY.seeds[0]), None)
+        if _path is not None:
+            STALE_RUNS.append(f"{_path}: the default study draws its particles (snapshots)")
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
 
@@ -106,7 +121,7 @@ def run_hash(wildcards):
 
 def figure_targets(model):
     """The figures a model's study can draw, given which scenes it has."""
-    scenes = {scene for scene, _ in STUDY.runs_for(model) if scene in STUDY.study_scenes}
+    scenes = study_scenes_of(model)
     out = [f"{RESULTS}/{model}/figures/figS1_bed.png", f"{RESULTS}/{model}/report.md"]
     if "twins" in scenes:
         out += [
@@ -116,7 +131,7 @@ def figure_targets(model):
         out += [f"{RESULTS}/{model}/figures/fig3_trajectories.png"]
     if sum(s.startswith("single_x0_") for s in scenes) >= 2:
         out.append(f"{RESULTS}/{model}/figures/x0_sweep.png")
-    for scene in ("twins", "quartet_horizontal", "quartet_vertical"):
+    for scene in SNAPSHOT_SCENES:
         if scene in scenes:
             out.append(f"{RESULTS}/{model}/figures/snapshots_{scene}.png")
     return out
