@@ -4,12 +4,14 @@ fresh results folder instead of being released, only while it belongs to the cur
 from __future__ import annotations
 
 import filecmp
+import shutil
 import subprocess
 
 import xarray as xr
 from conftest import TINY
 
-from intruders.committed import keep_runs
+from intruders.committed import committed_runs, keep_runs
+from intruders.config import load_study
 from intruders.files import write_netcdf
 
 RUN = "tiny/runs/single_x0_0cm/seed1.nc"
@@ -75,3 +77,23 @@ def test_a_kept_run_whose_particles_the_study_draws_is_released(tiny_results, tm
     assert "restore_run" not in _jobs(plan) and "release" in _jobs(plan)
     assert (f"committed run not used: {kept / 'tiny/twins/seed1.nc'}: the default study draws "
             "its particles") in plan.stderr
+
+
+def test_a_damaged_or_misplaced_kept_run_is_refused_and_said(tiny_results, tmp_path):
+    out, config = tiny_results
+    study = load_study(config, check_engine=False)
+    kept = tmp_path / "kept"
+    keep_runs(out.parent, ["tiny"], kept)
+    good = kept / "tiny/single_x0_0cm/seed1.nc"
+    (kept / "tiny/twins/seed1.nc").write_text("not netCDF")             # damaged
+    shutil.copy(good, kept / "tiny/twins/seed2.nc")                       # another run's file
+    shutil.copy(good.with_suffix(".tsv"), kept / "tiny/twins/seed2.tsv")
+    (kept / "tiny/single_x0_4cm/seed1.tsv").unlink()                      # no benchmark
+    usable, said = committed_runs(kept, study.models, study.scenes)
+    assert usable[("tiny", "single_x0_0cm", 1)] == good
+    assert not {("tiny", "twins", 1), ("tiny", "twins", 2),
+                ("tiny", "single_x0_4cm", 1)} & set(usable)
+    text = "\n".join(said)
+    assert f"{kept / 'tiny/twins/seed1.nc'} cannot be read" in text
+    assert "tiny/twins/seed2.nc: it holds run ('tiny', 'single_x0_0cm', 1)" in text
+    assert "tiny/single_x0_4cm/seed1.nc: its benchmark seed1.tsv is missing" in text

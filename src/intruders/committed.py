@@ -13,6 +13,7 @@ study has grown, and its runs are planned instead.
 from __future__ import annotations
 
 import functools
+import re
 from collections.abc import Iterable
 from dataclasses import asdict
 from pathlib import Path
@@ -72,6 +73,7 @@ def mismatch(path: str | Path, model: Model, scenes: dict[str, Any],
 
 #: where kept runs live unless ``committed_runs`` says otherwise (relative to the repository)
 COMMITTED_RUNS_DIR = "inputs/runs"
+RUN_FILE = re.compile(r"seed[0-9]+\.nc")
 
 
 def _run_attrs(path: Path) -> dict[str, Any]:
@@ -93,8 +95,15 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
     usable: dict[tuple[str, str, int], Path] = {}
     stale: list[str] = []
     for path in sorted(Path(directory).glob("*/*/seed*.nc")):
+        if not RUN_FILE.fullmatch(path.name):
+            stale.append(f"{path}: not a run's name (seed<N>.nc)")
+            continue
         model_name, scene_name, seed = path.parts[-3], path.parts[-2], int(path.stem[4:])
-        attrs = _run_attrs(path)
+        try:
+            attrs = _run_attrs(path)
+        except (OSError, ValueError) as error:  # truncated or not netCDF
+            stale.append(f"{path} cannot be read: {str(error).splitlines()[0]}")
+            continue
         recorded = (attrs.get("model"), attrs.get("scene"), int(attrs.get("seed", -1)))
         if recorded != (model_name, scene_name, seed):
             stale.append(f"{path}: it holds run {recorded}, not the one its name says")
