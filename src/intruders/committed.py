@@ -15,13 +15,12 @@ from __future__ import annotations
 import functools
 import re
 from collections.abc import Iterable
-from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
-from intruders.config import config_hash
 from intruders.files import copy_file
-from intruders.models import Model, model_identity
+from intruders.models import Model
+from intruders.provenance import run_config_hash
 
 
 @functools.cache
@@ -52,11 +51,10 @@ def mismatch(path: str | Path, model: Model, scenes: dict[str, Any],
     if missing:
         return (f"{path} lacks {len(missing)} of the runs the study asks of {model.name} "
                 f"(first: {missing[0][0]} seed {missing[0][1]})")
-    identity = model_identity(model)
     for scene, seed, recorded in records:
         if scene not in scenes:
             return f"{path}: its scene {scene} is no longer configured"
-        expected = config_hash(identity, asdict(scenes[scene]), seed)
+        expected = run_config_hash(model, scenes[scene], seed)
         if recorded != expected:
             return (f"{path} was made by another {model.name} (run {scene} seed {seed}: hash "
                     f"{recorded}, the current model's {expected})")
@@ -83,11 +81,6 @@ def _run_attrs(path: Path) -> dict[str, Any]:
         return dict(ds.attrs)
 
 
-def expected_run_hash(model: Model, scene: Any, seed: int) -> str:
-    """The ``config_hash`` a release of ``model`` on ``scene`` and ``seed`` records."""
-    return config_hash(model_identity(model), asdict(scene), seed)
-
-
 def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict[str, Any]
                    ) -> tuple[dict[tuple[str, str, int], Path], list[str]]:
     """The kept runs that stand in for releases, by (model, scene, seed), and a line for each
@@ -112,7 +105,7 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
         elif not path.with_suffix(".tsv").exists():
             stale.append(f"{path}: its benchmark {path.with_suffix('.tsv').name} is missing")
         else:
-            expected = expected_run_hash(models[model_name], scenes[scene_name], seed)
+            expected = run_config_hash(models[model_name], scenes[scene_name], seed)
             if attrs.get("config_hash") != expected:
                 stale.append(f"{path} was made by another {model_name} (hash "
                              f"{attrs.get('config_hash')}, the current model's {expected})")

@@ -62,11 +62,17 @@ def clean_revision(where: str | Path = ".", package_dir: str | Path = PACKAGE_DI
     return revision
 
 
+def run_config_hash(model: Model, scene: Scene, seed: int) -> str:
+    """The hash that names one run: the model's identity, the scene and the seed (what a kept run
+    or a committed dataset is checked against, :mod:`intruders.committed`)."""
+    return config_hash(model_identity(model), asdict(scene), seed)
+
+
 def run_provenance(model: Model, scene: Scene, seed: int,
                    workflow_dir: str | Path) -> dict[str, Any]:
     """Attributes identifying exactly what produced a run."""
     return {
-        "config_hash": config_hash(model_identity(model), asdict(scene), seed),
+        "config_hash": run_config_hash(model, scene, seed),
         "model_config_hash": config_hash(model_identity(model)),
         "lammps_version": lammps_version(),
         "git_revision": code_revision(str(workflow_dir)),
