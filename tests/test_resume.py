@@ -78,8 +78,11 @@ def test_a_killed_release_resumes_from_its_restart(tiny_results, tmp_path, root,
         # the deepest overlap, the last 0.1 s of motion and the step count of the end are
         # measured on that trajectory too
         if key not in ("cpu_s", "engine_cpu_s", "max_overlap_fraction", "trailing_motion_m",
-                       "steps"):
+                       "steps", "resumed_at_s"):
             assert np.all(resumed.attrs[key] == value), key
+    # the file says it was resumed, and when: the time the log gave
+    assert reference.attrs["resumed_at_s"] == ""
+    assert [float(t) for t in resumed.attrs["resumed_at_s"].split()] == [resumed_at]
     reference, resumed = reference.isel(time=slice(0, n)), resumed.isel(time=slice(0, n))
     t = reference.time.values
     before = t <= resumed_at + 1e-9

@@ -21,7 +21,7 @@ from intruders.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
                      "config_hash", "surface_height_m", "cell_width_m", "step_verdict",
-                     "at_rest", "trailing_motion_m", "git_revision")
+                     "at_rest", "trailing_motion_m", "git_revision", "resumed_at_s")
 NUMERIC_RUN_ATTRS = ("cpu_s", "engine_cpu_s", "steps", "particles", "surface_height_m",
                      "cell_width_m", "at_rest", "trailing_motion_m")
 

@@ -171,6 +171,9 @@ class ReleaseState:
     spin_offset: list[float] | None = None
     spin_from: int = 0
     steps_run: int = 0  # by earlier processes of this run (a resumed one)
+    #: simulated times (s since release) at which this run resumed from a restart: a resumed
+    #: run is another realisation of its seed, not its trajectory (docs/restarts.md)
+    resumed_at_s: list[float] = field(default_factory=list)
     engine_cpu_s: float = 0.0
     cpu_s: float = 0.0
 
@@ -218,6 +221,7 @@ def _resume(sim: Simulation, model: Model, scene: Scene, width: float,
     state.spin_offset = (np.array(state.spin_offset) - sim.fix_values("mean_spin", n)).tolist()
     state.spin_from = state.steps
     sim.steps_run = state.steps_run
+    state.resumed_at_s.append(state.steps * model.time_step_s)
     return state
 
 
@@ -319,7 +323,10 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         # "final" means at rest: whether the intruders were, by the release's rest rule, when
         # the run ended (a run capped at t_max while moving is kept for its time series only)
         "at_rest": int(rest.at_rest(motion, rel.rest_displacement_m)),
-        "trailing_motion_m": motion, **(extra_attrs or {}),
+        "trailing_motion_m": motion,
+        # blank-separated; empty: the run went through in one process (its seed's own trajectory)
+        "resumed_at_s": " ".join(f"{t:.6g}" for t in state.resumed_at_s),
+        **(extra_attrs or {}),
     }
     ds = run_dataset(np.array(state.samples.time_s), scene.labels, arrays,
                      x0_m=np.array([c[0] for c in centers]),
