@@ -1,0 +1,195 @@
+"""What a study still costs to (re)build: its runs and beds that neither the results folder nor
+the kept runs hold, and their CPU seconds, before any job starts.
+
+The results folder may not outlive a session (docs/restarts.md), and a 3D release costs
+400-9 000 CPU s, so a study is planned like money: ``python -m intruders.plan slab_study
+calibration`` lists, per model, the runs each study asks for, how many are already made (in
+``results_dir``) or kept (``committed_runs``, :mod:`intruders.committed`; for the ladder also its
+committed datasets), and the CPU the rest will take:
+
+- a release: the mean ``cpu_s`` of the made or kept runs of the same model and scene (and of
+  the runs behind the ladder's committed datasets, which record theirs), else of the model's
+  other scenes, else the particle-steps estimate of :mod:`intruders.cluster` (its engine rate,
+  no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
+- a bed (prepare + relax, for each (bed model, seed) a run to make needs and results lacks): the
+  mean of the model's measured beds (``poured.json``, ``bed_state.json``), else unmeasured.
+
+Measured CPU depends on what ran beside a job (two single-rank jobs on two cores are slower than
+one alone): an estimate to plan with, not a benchmark.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from statistics import fmean
+from typing import Any
+
+from intruders.cluster import RATE_2D, RATE_3D, job_size
+from intruders.committed import COMMITTED_RUNS_DIR, committed_runs, mismatch
+from intruders.config import load_study, read_study_config
+
+Run = tuple[str, str, int]  # (model, scene, seed)
+
+
+def _cpu_of_run(path: Path) -> float | None:
+    import xarray as xr  # noqa: PLC0415  (only where runs exist)
+
+    try:
+        with xr.open_dataset(path) as ds:
+            return float(ds.attrs["cpu_s"])
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+def _cpu_of_dataset(path: str) -> dict[tuple[str, int], float]:
+    """CPU s per (scene, seed) that a committed aggregated dataset recorded of its runs."""
+    import xarray as xr  # noqa: PLC0415
+
+    with xr.open_dataset(path) as ds:
+        if "run_cpu_s" not in ds:
+            return {}
+        return {(str(sc), int(se)): float(ds.run_cpu_s.sel(scene=sc, seed=se))
+                for sc in ds.scene.values for se in ds.seed.values
+                if float(ds.run_cpu_s.sel(scene=sc, seed=se)) > 0}
+
+
+def _cpu_of_bed(bed_dir: Path) -> float | None:
+    """Prepare plus relax CPU s of a made bed, from the records its rules write."""
+    try:
+        return sum(float(json.loads((bed_dir / name).read_text())["cpu_s"])
+                   for name in ("poured.json", "bed_state.json"))
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+@dataclass
+class Plan:
+    """The runs asked for, where each already is, and what the rest costs (CPU s)."""
+
+    wanted: dict[str, list[Run]] = field(default_factory=dict)  # by study key
+    made: dict[Run, Path] = field(default_factory=dict)
+    kept: dict[Run, Path] = field(default_factory=dict)
+    #: by study key: runs a committed dataset stands in for there (the ladder's)
+    stand_in: dict[str, set[Run]] = field(default_factory=dict)
+    release_cpu: dict[Run, tuple[float, str]] = field(default_factory=dict)
+    beds: dict[tuple[str, int], tuple[float | None, str]] = field(default_factory=dict)
+
+    def needed(self, key: str) -> list[Run]:
+        """The runs of study ``key`` that nothing holds yet."""
+        covered = self.stand_in.get(key, set())
+        return [r for r in self.wanted[key]
+                if r not in self.made and r not in self.kept and r not in covered]
+
+    def to_make(self) -> list[Run]:
+        """Every study's needed runs, each once, in the order the studies were asked."""
+        return list(dict.fromkeys(run for key in self.wanted for run in self.needed(key)))
+
+    def markdown(self) -> str:
+        lines = ["| study | model | runs asked | made | kept | to make | CPU s to make | from |",
+                 "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        counted: set[Run] = set()  # a run two studies ask for is costed in the first one only
+        for key, runs in self.wanted.items():
+            needed = self.needed(key)
+            for model in dict.fromkeys(m for m, _, _ in runs):
+                mine = [r for r in runs if r[0] == model]
+                todo = [r for r in needed if r[0] == model and r not in counted]
+                counted |= set(todo)
+                cpu = sum(self.release_cpu[r][0] for r in todo)
+                sources = ", ".join(sorted({self.release_cpu[r][1] for r in todo})) or "-"
+                made = sum(r in self.made for r in mine)
+                covered = self.stand_in.get(key, set())
+                kept = sum(r in self.kept or r in covered for r in mine)
+                lines.append(f"| {key} | {model} | {len(mine)} | {made} | {kept} | {len(todo)} "
+                             f"| {cpu:.0f} | {sources} |")
+        release = sum(self.release_cpu[r][0] for r in self.to_make())
+        bed_cpu = [c for c, _ in self.beds.values() if c is not None]
+        unmeasured = [f"{m} seed {s}" for (m, s), (c, _) in self.beds.items() if c is None]
+        lines += ["", f"Releases to make: {len(self.to_make())}, about {release:.0f} CPU s.",
+                  f"Beds to make: {len(self.beds)}, about {sum(bed_cpu):.0f} CPU s"
+                  + (f" plus {len(unmeasured)} unmeasured ({', '.join(unmeasured)})"
+                     if unmeasured else "") + "."]
+        return "\n".join(lines) + "\n"
+
+
+def _estimate(model: Any, scene: Any) -> float:
+    rate = RATE_2D if model.dimension == 2 else RATE_3D
+    return job_size("release", model, scene).particle_steps / rate
+
+
+def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None = None,
+         committed: str | Path | None = None) -> Plan:
+    """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
+    study = load_study(config, check_engine=False)
+    results = Path(results or config.get("results_dir", "results"))
+    kept, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
+                             study.models, study.scenes)
+    out = Plan(kept=kept)
+    for key in keys:
+        if key == "study":
+            runs = {m: study.default_runs(m) for m in study.models_in_use}
+        elif key in study.sections:
+            runs = study.study_runs(key)
+        else:
+            raise SystemExit(f"no study {key!r} configured (study, {', '.join(study.sections)})")
+        out.wanted[key] = [(m, scene, seed) for m, pairs in runs.items() for scene, seed in pairs]
+        ladder = study.section("ladder")
+        if key == "ladder" and ladder is not None:
+            for model, path in ladder.committed.items():
+                if Path(path).exists() and mismatch(path, study.models[model], study.scenes,
+                                                    runs.get(model, [])) is None:
+                    out.stand_in.setdefault(key, set()).update(
+                        (model, s, n) for s, n in runs.get(model, []))
+    every = {run for runs in out.wanted.values() for run in runs}
+    for run in every:
+        path = results / run[0] / "runs" / run[1] / f"seed{run[2]}.nc"
+        if path.exists():
+            out.made[run] = path
+    measured: dict[Run, float] = {}
+    ladder = study.section("ladder")
+    for model, path in (ladder.committed.items() if ladder is not None else ()):
+        if model in study.models and Path(path).exists():  # their runs' cpu, whatever the hash
+            measured.update({(model, sc, se): c for (sc, se), c in _cpu_of_dataset(path).items()})
+    for run, path in [*out.made.items(), *out.kept.items()]:
+        cpu = _cpu_of_run(path)
+        if cpu is not None:
+            measured[run] = cpu
+    for run in out.to_make():
+        model, scene, _ = run
+        same = [c for (m, s, _), c in measured.items() if (m, s) == (model, scene)]
+        other = [c for (m, _, _), c in measured.items() if m == model]
+        if same:
+            out.release_cpu[run] = (fmean(same), f"measured (mean of {len(same)})")
+        elif other:
+            out.release_cpu[run] = (fmean(other), "measured (other scenes)")
+        else:
+            out.release_cpu[run] = (_estimate(study.models[model], study.scenes[scene]),
+                                    "estimate (to t_max at the cluster's rate: high)")
+    for model, _, seed in out.to_make():
+        owner = study.models[model].bed_model
+        bed_dir = results / owner / "beds"
+        if (owner, seed) in out.beds or (bed_dir / f"seed{seed}" / "relaxed.data").exists():
+            continue
+        cpus = [c for d in sorted(bed_dir.glob("seed*")) if (c := _cpu_of_bed(d)) is not None]
+        out.beds[(owner, seed)] = ((fmean(cpus), f"measured (mean of {len(cpus)})") if cpus
+                                   else (None, "unmeasured"))
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("studies", nargs="+", help="config sections (study: the default study)")
+    parser.add_argument("--configfile", default="config.yaml")
+    parser.add_argument("--results", help="the results folder (default: results_dir)")
+    parser.add_argument("--committed", help="the kept runs (default: committed_runs)")
+    args = parser.parse_args(argv)
+    config = read_study_config(args.configfile)
+    print(plan(config, args.studies, args.results, args.committed).markdown(), end="")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

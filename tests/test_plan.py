@@ -1,0 +1,64 @@
+"""The study planner (intruders.plan): what is made, kept or still to make, and its CPU."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+import xarray as xr
+
+from intruders.config import load_study, read_study_config
+from intruders.plan import plan
+from intruders.provenance import run_config_hash
+
+
+@pytest.fixture()
+def smoke(root):
+    config = read_study_config(root / "configs/smoke.yaml", root)
+    config["seeds"] = 2
+    return config
+
+
+def _run_file(path, config, scene, seed, cpu_s):
+    study = load_study(config, check_engine=False)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    attrs = {"model": "tiny", "scene": scene, "seed": seed, "cpu_s": cpu_s,
+             "config_hash": run_config_hash(study.models["tiny"], study.scenes[scene], seed)}
+    xr.Dataset(attrs=attrs).to_netcdf(path)
+    path.with_suffix(".tsv").write_text("s\tcpu_time\n1\t1\n")
+
+
+def test_nothing_made_everything_to_make_at_the_estimate(smoke, tmp_path):
+    out = plan(smoke, ["study"], tmp_path / "results", tmp_path / "kept")
+    assert len(out.to_make()) == 10  # five scenes, two seeds
+    assert all(source.startswith("estimate") and cpu > 0
+               for cpu, source in out.release_cpu.values())
+    assert out.beds == {("tiny", 1): (None, "unmeasured"), ("tiny", 2): (None, "unmeasured")}
+    assert "Releases to make: 10" in out.markdown()
+
+
+def test_made_and_kept_runs_are_not_made_again_and_price_the_rest(smoke, tmp_path):
+    results, kept = tmp_path / "results", tmp_path / "kept"
+    _run_file(results / "tiny/runs/twins/seed1.nc", smoke, "twins", 1, 50.0)
+    _run_file(kept / "tiny/single_x0_0cm/seed1.nc", smoke, "single_x0_0cm", 1, 30.0)
+    bed = results / "tiny/beds/seed1"
+    bed.mkdir(parents=True)
+    (bed / "relaxed.data").write_text("")
+    (bed / "poured.json").write_text(json.dumps({"cpu_s": 10.0}))
+    (bed / "bed_state.json").write_text(json.dumps({"cpu_s": 5.0}))
+    out = plan(smoke, ["study"], results, kept)
+    todo = out.to_make()
+    assert ("tiny", "twins", 1) not in todo and ("tiny", "single_x0_0cm", 1) not in todo
+    assert len(todo) == 8
+    assert out.release_cpu[("tiny", "twins", 2)] == (50.0, "measured (mean of 1)")
+    assert out.release_cpu[("tiny", "single_x0_0cm", 2)] == (30.0, "measured (mean of 1)")
+    assert out.release_cpu[("tiny", "triplet", 1)] == (40.0, "measured (other scenes)")
+    # bed 1 is made; bed 2 is priced at bed 1's prepare + relax
+    assert out.beds == {("tiny", 2): (15.0, "measured (mean of 1)")}
+    row = next(line for line in out.markdown().splitlines() if line.startswith("| study | tiny"))
+    assert row.split(" | ")[2:6] == ["10", "1", "1", "8"]
+
+
+def test_a_study_the_config_lacks_is_named(smoke, tmp_path):
+    with pytest.raises(SystemExit, match="no study 'slab_study'"):
+        plan(smoke, ["slab_study"], tmp_path, tmp_path)
