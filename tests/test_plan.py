@@ -46,8 +46,12 @@ def test_made_and_kept_runs_are_not_made_again_and_price_the_rest(smoke, tmp_pat
     (bed / "relaxed.data").write_text("")
     (bed / "poured.json").write_text(json.dumps({"cpu_s": 10.0}))
     (bed / "bed_state.json").write_text(json.dumps({"cpu_s": 5.0}))
+    restart = results / "tiny/runs/rigid_twin/restart/seed2/key/step000000001000"
+    restart.mkdir(parents=True)
+    (restart / "state.json").write_text("{}")
     out = plan(smoke, ["study"], results, kept)
     todo = out.to_make()
+    assert out.in_flight == {("tiny", "rigid_twin", 2): pytest.approx(1000 * 4.0e-6)}
     assert ("tiny", "twins", 1) not in todo and ("tiny", "single_x0_0cm", 1) not in todo
     assert len(todo) == 8
     assert out.release_cpu[("tiny", "twins", 2)] == (50.0, "measured (mean of 1)")
@@ -56,7 +60,8 @@ def test_made_and_kept_runs_are_not_made_again_and_price_the_rest(smoke, tmp_pat
     # bed 1 is made; bed 2 is priced at bed 1's prepare + relax
     assert out.beds == {("tiny", 2): (15.0, "measured (mean of 1)")}
     row = next(line for line in out.markdown().splitlines() if line.startswith("| study | tiny"))
-    assert row.split(" | ")[2:6] == ["10", "1", "1", "8"]
+    assert row.split(" | ")[2:7] == ["10", "1", "1", "8", "1"]
+    assert "1 of them resume from a restart (at 0.004 s simulated)" in out.markdown()
 
 
 def test_a_study_the_config_lacks_is_named(smoke, tmp_path):

@@ -31,6 +31,7 @@ from typing import Any
 from intruders.cluster import RATE_2D, RATE_3D, job_size
 from intruders.committed import COMMITTED_RUNS_DIR, committed_runs, mismatch
 from intruders.config import load_study, read_study_config
+from intruders.kernel.restart import restart_root
 
 Run = tuple[str, str, int]  # (model, scene, seed)
 
@@ -43,6 +44,13 @@ def _cpu_of_run(path: Path) -> float | None:
             return float(ds.attrs["cpu_s"])
     except (OSError, ValueError, KeyError):
         return None
+
+
+def _restart_steps(run_file: Path) -> int | None:
+    """Steps reached by the newest restart an unfinished run left (None: it left none)."""
+    steps = [int(p.name[4:]) for p in restart_root(run_file).glob("*/step*")
+             if (p / "state.json").exists()]
+    return max(steps) if steps else None
 
 
 def _cpu_of_dataset(path: str) -> dict[tuple[str, int], float]:
@@ -77,6 +85,8 @@ class Plan:
     stand_in: dict[str, set[Run]] = field(default_factory=dict)
     release_cpu: dict[Run, tuple[float, str]] = field(default_factory=dict)
     beds: dict[tuple[str, int], tuple[float | None, str]] = field(default_factory=dict)
+    #: runs to make that left a restart: the simulated time (s) they resume from
+    in_flight: dict[Run, float] = field(default_factory=dict)
 
     def needed(self, key: str) -> list[Run]:
         """The runs of study ``key`` that nothing holds yet."""
@@ -89,8 +99,8 @@ class Plan:
         return list(dict.fromkeys(run for key in self.wanted for run in self.needed(key)))
 
     def markdown(self) -> str:
-        lines = ["| study | model | runs asked | made | kept | to make | CPU s to make | from |",
-                 "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        lines = ["| study | model | runs asked | made | kept | to make | of them resuming "
+                 "| CPU s to make | from |", "|" + " --- |" * 9]
         counted: set[Run] = set()  # a run two studies ask for is costed in the first one only
         for key, runs in self.wanted.items():
             needed = self.needed(key)
@@ -103,12 +113,17 @@ class Plan:
                 made = sum(r in self.made for r in mine)
                 covered = self.stand_in.get(key, set())
                 kept = sum(r in self.kept or r in covered for r in mine)
+                resuming = sum(r in self.in_flight for r in todo)
                 lines.append(f"| {key} | {model} | {len(mine)} | {made} | {kept} | {len(todo)} "
-                             f"| {cpu:.0f} | {sources} |")
+                             f"| {resuming} | {cpu:.0f} | {sources} |")
         release = sum(self.release_cpu[r][0] for r in self.to_make())
         bed_cpu = [c for c, _ in self.beds.values() if c is not None]
         unmeasured = [f"{m} seed {s}" for (m, s), (c, _) in self.beds.items() if c is None]
-        lines += ["", f"Releases to make: {len(self.to_make())}, about {release:.0f} CPU s.",
+        resuming = (f" {len(self.in_flight)} of them resume from a restart (at "
+                    + ", ".join(f"{t:.3g}" for t in self.in_flight.values())
+                    + " s simulated), priced whole." if self.in_flight else "")
+        lines += ["", f"Releases to make: {len(self.to_make())}, about {release:.0f} CPU s."
+                  + resuming,
                   f"Beds to make: {len(self.beds)}, about {sum(bed_cpu):.0f} CPU s"
                   + (f" plus {len(unmeasured)} unmeasured ({', '.join(unmeasured)})"
                      if unmeasured else "") + "."]
@@ -148,6 +163,8 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         path = results / run[0] / "runs" / run[1] / f"seed{run[2]}.nc"
         if path.exists():
             out.made[run] = path
+        elif (steps := _restart_steps(path)) is not None:
+            out.in_flight[run] = steps * study.models[run[0]].time_step_s
     measured: dict[Run, float] = {}
     ladder = study.section("ladder")
     for model, path in (ladder.committed.items() if ladder is not None else ()):
