@@ -112,7 +112,8 @@ class Plan:
                 sources = ", ".join(sorted({self.release_cpu[r][1] for r in todo})) or "-"
                 made = sum(r in self.made for r in mine)
                 covered = self.stand_in.get(key, set())
-                kept = sum(r in self.kept or r in covered for r in mine)
+                # a kept run already restored into the results counts as made only
+                kept = sum((r in self.kept or r in covered) and r not in self.made for r in mine)
                 resuming = sum(r in self.in_flight for r in todo)
                 lines.append(f"| {key} | {model} | {len(mine)} | {made} | {kept} | {len(todo)} "
                              f"| {resuming} | {cpu:.0f} | {sources} |")
