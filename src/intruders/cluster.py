@@ -94,6 +94,13 @@ def job_size(rule: str, model: Model, scene: Any = None) -> Job:
     raise ValueError(f"no size for rule {rule!r}")
 
 
+def estimate_cpu_s(rule: str, model: Model, scene: Any = None) -> float:
+    """CPU s of a job on one rank: its particle-steps at the engine rate measured here, no
+    margin (a release counted to ``t_max``: one stopped at rest takes less)."""
+    rate = RATE_2D if model.dimension == 2 else RATE_3D
+    return job_size(rule, model, scene).particle_steps / rate
+
+
 def largest_job(model: Model, scenes: list[Any]) -> int:
     """Particles of a model's largest job (its fullest release, or its bed)."""
     return max([model.target_grain_count()]
@@ -152,10 +159,8 @@ class Sizing:
         return max(1, min(self.max_tasks, slices, math.ceil(particles / self.particles_per_task)))
 
     def estimate_minutes(self, rule: str, model: Model, scene: Any, tasks: int) -> float:
-        rate = RATE_2D if model.dimension == 2 else RATE_3D
         speedup = 1 + MPI_EFFICIENCY * (tasks - 1)
-        wall_s = job_size(rule, model, scene).particle_steps / (rate * speedup)
-        return ESTIMATE_MARGIN * wall_s / 60
+        return ESTIMATE_MARGIN * estimate_cpu_s(rule, model, scene) / speedup / 60
 
     def estimate_mem_mb(self, rule: str, model: Model, scene: Any, tasks: int) -> float:
         return BASE_MEM_MB * tasks + MEM_PER_PARTICLE_MB * job_size(rule, model, scene).particles

@@ -74,7 +74,8 @@ COMMITTED_RUNS_DIR = "inputs/runs"
 RUN_FILE = re.compile(r"seed[0-9]+\.nc")
 
 
-def _run_attrs(path: Path) -> dict[str, Any]:
+def run_attrs(path: str | Path) -> dict[str, Any]:
+    """A run file's attributes (opened for them alone)."""
     import xarray as xr  # noqa: PLC0415  (only where runs are committed)
 
     with xr.open_dataset(path) as ds:
@@ -93,7 +94,7 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
             continue
         model_name, scene_name, seed = path.parts[-3], path.parts[-2], int(path.stem[4:])
         try:
-            attrs = _run_attrs(path)
+            attrs = run_attrs(path)
         except (OSError, ValueError) as error:  # truncated or not netCDF
             stale.append(f"{path} cannot be read: {str(error).splitlines()[0]}")
             continue

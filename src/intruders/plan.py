@@ -28,8 +28,8 @@ from pathlib import Path
 from statistics import fmean
 from typing import Any
 
-from intruders.cluster import RATE_2D, RATE_3D, job_size
-from intruders.committed import COMMITTED_RUNS_DIR, committed_runs, mismatch
+from intruders.cluster import estimate_cpu_s
+from intruders.committed import COMMITTED_RUNS_DIR, committed_runs, mismatch, run_attrs
 from intruders.config import load_study, read_study_config
 from intruders.kernel.restart import restart_root
 
@@ -37,11 +37,8 @@ Run = tuple[str, str, int]  # (model, scene, seed)
 
 
 def _cpu_of_run(path: Path) -> float | None:
-    import xarray as xr  # noqa: PLC0415  (only where runs exist)
-
     try:
-        with xr.open_dataset(path) as ds:
-            return float(ds.attrs["cpu_s"])
+        return float(run_attrs(path)["cpu_s"])
     except (OSError, ValueError, KeyError):
         return None
 
@@ -131,11 +128,6 @@ class Plan:
         return "\n".join(lines) + "\n"
 
 
-def _estimate(model: Any, scene: Any) -> float:
-    rate = RATE_2D if model.dimension == 2 else RATE_3D
-    return job_size("release", model, scene).particle_steps / rate
-
-
 def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None = None,
          committed: str | Path | None = None) -> Plan:
     """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
@@ -144,6 +136,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     kept, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
                              study.models, study.scenes)
     out = Plan(kept=kept)
+    ladder = study.section("ladder")
     for key in keys:
         if key == "study":
             runs = {m: study.default_runs(m) for m in study.models_in_use}
@@ -152,7 +145,6 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         else:
             raise SystemExit(f"no study {key!r} configured (study, {', '.join(study.sections)})")
         out.wanted[key] = [(m, scene, seed) for m, pairs in runs.items() for scene, seed in pairs]
-        ladder = study.section("ladder")
         if key == "ladder" and ladder is not None:
             for model, path in ladder.committed.items():
                 if Path(path).exists() and mismatch(path, study.models[model], study.scenes,
@@ -167,7 +159,6 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         elif (steps := _restart_steps(path)) is not None:
             out.in_flight[run] = steps * study.models[run[0]].time_step_s
     measured: dict[Run, float] = {}
-    ladder = study.section("ladder")
     for model, path in (ladder.committed.items() if ladder is not None else ()):
         if model in study.models and Path(path).exists():  # their runs' cpu, whatever the hash
             measured.update({(model, sc, se): c for (sc, se), c in _cpu_of_dataset(path).items()})
@@ -184,7 +175,8 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         elif other:
             out.release_cpu[run] = (fmean(other), "measured (other scenes)")
         else:
-            out.release_cpu[run] = (_estimate(study.models[model], study.scenes[scene]),
+            out.release_cpu[run] = (estimate_cpu_s("release", study.models[model],
+                                                   study.scenes[scene]),
                                     "estimate (to t_max at the cluster's rate: high)")
     for model, _, seed in out.to_make():
         owner = study.models[model].bed_model
