@@ -67,3 +67,14 @@ def test_made_and_kept_runs_are_not_made_again_and_price_the_rest(smoke, tmp_pat
 def test_a_study_the_config_lacks_is_named(smoke, tmp_path):
     with pytest.raises(SystemExit, match="no study 'slab_study'"):
         plan(smoke, ["slab_study"], tmp_path, tmp_path)
+
+
+def test_the_ladders_committed_datasets_stand_in_for_the_ladder_only(default_config, tmp_path):
+    """The repository's committed ladder datasets cover the ladder's runs (as the rules use
+    them), but not the same runs another study asks for: it reads run files."""
+    out = plan(default_config, ["ladder", "calibration"], tmp_path / "results", tmp_path / "kept")
+    assert out.wanted["ladder"] and not out.needed("ladder")
+    shared = set(out.wanted["ladder"]) & set(out.wanted["calibration"])
+    assert shared and shared <= set(out.needed("calibration"))
+    # priced from the runs behind the committed datasets, which recorded their CPU
+    assert all(out.release_cpu[run][1].startswith("measured") for run in shared)
