@@ -29,6 +29,16 @@ scenes:                   # what is released; add your own here, no code needed
     {kind: single, x0_m: 0.0, height_m: 0.1125, density_factor: 4.0, labels: [Drop4x],
      model: 2d_stiff_deep}
 
+# committed datasets of costly runs (provenance in their attributes): each run stands in for its
+# release while its hash is the current model's; the ladder takes a model's whole, the slab study
+# run by run
+committed_datasets: {slab_coarse_wide: inputs/ladder/slab_coarse_wide_dataset.nc,
+                     slab_coarse: inputs/ladder/slab_coarse_dataset.nc,
+                     2d_stiff_deep: inputs/ladder/2d_stiff_deep_dataset.nc,
+                     slab_coarse_step24: inputs/ladder/slab_coarse_step24_dataset.nc,
+                     slab_coarse_E500M: inputs/ladder/slab_coarse_E500M_dataset.nc,
+                     slab_coarse_shell6: inputs/ladder/slab_coarse_shell6_dataset.nc}
+
 # `snakemake --cores 2 ladder`: each rung's cost against its error from the reference (the
 # calibration's chosen model: the tests tie the two); rungs on other beds are compared with it
 # unpaired
@@ -44,13 +54,6 @@ ladder:
   # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
-  # committed datasets that stand in for costly runs (provenance in their attributes)
-  reference_dataset: inputs/ladder/slab_coarse_wide_dataset.nc
-  committed_datasets: {slab_coarse: inputs/ladder/slab_coarse_dataset.nc,
-                       2d_stiff_deep: inputs/ladder/2d_stiff_deep_dataset.nc,
-                       slab_coarse_step24: inputs/ladder/slab_coarse_step24_dataset.nc,
-                       slab_coarse_E500M: inputs/ladder/slab_coarse_E500M_dataset.nc,
-                       slab_coarse_shell6: inputs/ladder/slab_coarse_shell6_dataset.nc}
 
 # `snakemake --cores 2 stability`: the scene at every (E, steps per Hertz contact) point
 stability:

@@ -10,7 +10,7 @@ intruders, and ensemble mean and standard deviation over seeds (NaN-aware).
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Collection, Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -113,6 +113,90 @@ def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
     ds["run_cell_width_m"].attrs.update(units="m", long_name="width of the cell the run used "
                                         "(the container, or its cut at release)")
     return add_derived(ds)
+
+
+#: per-run variables of an aggregated dataset besides the trajectories (scene, seed[, intruder])
+_PER_RUN_FLOAT = ("x0_m", "z0_m", "mass_kg", "run_end_time_s", "run_benchmark_cpu_s")
+
+
+def _fit(values: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+    """Per-intruder values padded with NaN to ``shape`` (a scene with fewer intruders)."""
+    if not shape:
+        return values
+    out = np.full(shape, np.nan)
+    out[:values.shape[0]] = values
+    return out
+
+
+def combine_aggregates(parts: Sequence[tuple[xr.Dataset, Collection[tuple[str, int]]]],
+                       ) -> xr.Dataset:
+    """One model's aggregated dataset from several, each giving the (scene, seed) runs listed
+    beside it: what :func:`aggregate_runs` would give of all those runs' files.
+
+    So a committed dataset (:mod:`intruders.committed`) can stand in for some of a study's runs
+    and new run files for the rest.  A run is taken from one part only; the time axis is the
+    longest part's (every run of a model samples at the same times), and a shorter part is padded
+    as :func:`aggregate_runs` pads a shorter run: positions of an ok run held, the rest NaN.
+    """
+    taken = [(ds, sorted((str(sc), int(se)) for sc, se in runs)) for ds, runs in parts]
+    every = [run for _, runs in taken for run in runs]
+    if not every:
+        raise ValueError("no runs to combine")
+    if len(set(every)) != len(every):
+        raise ValueError("a run is given by more than one dataset")
+    models = {str(ds.attrs["model"]) for ds, _ in taken}
+    if len(models) != 1:
+        raise ValueError(f"datasets of several models to combine: {sorted(models)}")
+    longest = max((ds for ds, runs in taken if runs), key=lambda d: d.sizes["time"])
+    time = longest["time"].values
+    for ds, runs in taken:
+        n = min(ds.sizes["time"], len(time))
+        if runs and not np.allclose(ds["time"].values[:n], time[:n], rtol=0, atol=1e-12):
+            raise ValueError("datasets sampled at different times cannot be combined")
+    scenes = sorted({sc for sc, _ in every})
+    seeds = sorted({se for _, se in every})
+    n_intruders = max(ds.sizes["intruder"] for ds, _ in taken)
+    shape = (len(scenes), len(seeds), n_intruders, len(time))
+    data = {name: np.full(shape, np.nan) for name in VARIABLES}
+    per_run = {name: np.full(shape[:3] if name in ("x0_m", "z0_m", "mass_kg") else shape[:2],
+                             np.nan) for name in _PER_RUN_FLOAT}
+    text = {f"run_{k}": np.full(shape[:2], "nan", dtype=object) for k in RUN_ATTRS_PER_RUN
+            if k not in NUMERIC_RUN_ATTRS}
+    numeric = {f"run_{k}": np.full(shape[:2], np.nan) for k in NUMERIC_RUN_ATTRS}
+    labels = np.full((len(scenes), n_intruders), "", dtype=object)
+    for ds, runs in taken:
+        n = ds.sizes["intruder"]
+        for scene, seed in runs:
+            i, j = scenes.index(scene), seeds.index(seed)
+            cell = ds.sel(scene=scene, seed=seed)
+            hold = str(cell["run_status"].values) == "ok"
+            for name in VARIABLES:
+                data[name][i, j, :n] = _pad(cell[name].values, len(time),
+                                            hold and name in HELD_VARIABLES)
+            for name, values in per_run.items():
+                if name in ds:
+                    values[i, j, ...] = _fit(cell[name].values, values.shape[2:])
+            for name, values in (*text.items(), *numeric.items()):
+                if name in ds:
+                    values[i, j] = cell[name].values
+            labels[i, :n] = ds["intruder_label"].sel(scene=scene).values
+    dims = ("scene", "seed", "intruder", "time")
+    out = xr.Dataset(
+        {name: (dims, data[name], longest[name].attrs) for name in VARIABLES},
+        coords={"scene": scenes, "seed": seeds, "intruder": np.arange(n_intruders),
+                "time": ("time", time, longest["time"].attrs)},
+        attrs={**longest.attrs, "git_revision": "; ".join(sorted(
+            {str(r) for r in text["run_git_revision"].ravel() if str(r) != "nan"}))})
+    out["intruder_label"] = (("scene", "intruder"), labels.astype(str))
+    for name, values in per_run.items():
+        if any(name in ds for ds, _ in taken):
+            out[name] = (dims[:values.ndim], values, longest[name].attrs if name in longest
+                         else {})
+    for name, values in text.items():
+        out[name] = (("scene", "seed"), values.astype(str))
+    for name, values in numeric.items():
+        out[name] = (("scene", "seed"), values, longest[name].attrs if name in longest else {})
+    return add_derived(out)
 
 
 def add_derived(ds: xr.Dataset) -> xr.Dataset:

@@ -1,13 +1,21 @@
 """Committed datasets and runs that stand in for releases: used only while they belong to the
 current model.
 
-A committed aggregated dataset (``inputs/``) records, per (scene, seed), the ``config_hash`` of
-the run that made it: the hash of the model's identity, the scene and the seed
-(:func:`intruders.provenance.run_provenance`).  It may stand in for a model's runs only when every
-one of its runs has the hash the current model would give that run, and it holds every run the
-study asks of the model (a rung asked for more seeds than were committed is re-run, not padded
-with fewer); otherwise the model has changed since (a physics key, a rest rule, a step) or the
-study has grown, and its runs are planned instead.
+A committed aggregated dataset (``committed_datasets``: model -> a file under ``inputs/``) records,
+per (scene, seed), the ``config_hash`` of the run that made it: the hash of the model's identity,
+the scene and the seed (:func:`intruders.provenance.run_provenance`).  Studies take it in one of
+two ways (:data:`STANDS_IN`):
+
+- **whole** (the ladder, :func:`mismatch`): only when every one of its runs has the hash the
+  current model would give that run and it holds every run the study asks of the model (a rung
+  asked for more seeds than were committed is re-run, not padded with fewer);
+- **run by run** (the slab study, :func:`held_runs`): each run the study asks that the dataset
+  holds with the current hash stands in for that run (:func:`intruders.aggregate.
+  combine_aggregates`), and the others are released.
+
+Otherwise the model has changed since (a physics key, a rest rule, a step) or the study has grown,
+and its runs are planned instead.  A study that reads its runs' files themselves (the calibration
+reads each run's bed packing, which an aggregated dataset does not keep) takes none.
 """
 
 from __future__ import annotations
@@ -59,6 +67,20 @@ def mismatch(path: str | Path, model: Model, scenes: dict[str, Any],
             return (f"{path} was made by another {model.name} (run {scene} seed {seed}: hash "
                     f"{recorded}, the current model's {expected})")
     return None
+
+
+def held_runs(path: str | Path, model: Model, scenes: dict[str, Any],
+              runs: Iterable[tuple[str, int]]) -> list[tuple[str, int]]:
+    """The (scene, seed) of ``runs`` that the committed dataset at ``path`` holds as the current
+    ``model`` would make them (same hash): those it may stand in for, run by run."""
+    recorded = {(scene, seed): value for scene, seed, value in _recorded(str(path))}
+    return [(scene, seed) for scene, seed in runs
+            if scene in scenes and (scene, seed) in recorded
+            and recorded[(scene, seed)] == run_config_hash(model, scenes[scene], seed)]
+
+
+#: how each study takes committed datasets (the others take none): "whole" or "runs"
+STANDS_IN = {"ladder": "whole", "slab_study": "runs"}
 
 
 # --- committed runs --------------------------------------------------------------------------

@@ -55,6 +55,9 @@ class Study:
     #: the configured studies by config key (:data:`intruders.studies.SECTIONS`), each a typed
     #: section that owns its runs, its derived models and what it publishes
     sections: dict[str, StudySection] = field(default_factory=dict)
+    #: committed aggregated datasets that stand in for a model's costly runs (model -> path),
+    #: each run only while it is the current model's (:mod:`intruders.committed`)
+    committed_datasets: dict[str, str] = field(default_factory=dict)
 
     @property
     def models_in_use(self) -> tuple[str, ...]:
@@ -263,8 +266,12 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
             derived[name] = model
     models.update(derived)
     _check_bed_sharing(models)  # the derived models' borrowing too
+    committed = {str(k): str(v) for k, v in (config.get("committed_datasets") or {}).items()}
+    for name in committed:
+        if name not in models:
+            raise ConfigError(f"committed_datasets.{name}", committed[name], "names no model")
     return Study(models, scenes, seeds, study_models, tuple(study_scenes), scene_models,
-                 sections)
+                 sections, committed)
 
 
 def _check_bed_sharing(models: dict[str, Model]) -> None:

@@ -185,9 +185,9 @@ def check_config_values(config: dict[str, Any]) -> None:
             if why:
                 raise ConfigError(key, config[key], why)
     ladder = config.get("ladder") or {}
-    paths = {f"ladder.{k}": ladder[k] for k in ("reference_dataset", "table") if k in ladder}
-    paths |= {f"ladder.committed_datasets.{m}": v
-              for m, v in (ladder.get("committed_datasets") or {}).items()}
+    paths = {f"ladder.{k}": ladder[k] for k in ("table",) if k in ladder}
+    paths |= {f"committed_datasets.{m}": v
+              for m, v in (config.get("committed_datasets") or {}).items()}
     for where, value in paths.items():
         why = path_problem(value)
         if why:

@@ -4,11 +4,12 @@ the kept runs hold, and their CPU seconds, before any job starts.
 The results folder may not outlive a session (docs/restarts.md), and a 3D release costs
 400-9 000 CPU s, so a study is planned like money: ``python -m intruders.plan slab_study
 calibration`` lists, per model, the runs each study asks for, how many are already made (in
-``results_dir``) or kept (``committed_runs``, :mod:`intruders.committed`; for the ladder also its
-committed datasets), and the CPU the rest will take:
+``results_dir``) or kept (``committed_runs``, :mod:`intruders.committed`; for the ladder and
+the slab study also the committed datasets, ``committed_datasets``: the ladder's whole, the slab
+study's run by run), and the CPU the rest will take:
 
 - a release: the mean ``cpu_s`` of the made or kept runs of the same model and scene (and of
-  the runs behind the ladder's committed datasets, which record theirs), else of the model's
+  the runs behind the committed datasets, which record theirs), else of the model's
   other scenes, else the particle-steps estimate of :mod:`intruders.cluster` (its engine rate,
   no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
 - a bed (prepare + relax, for each (bed model, seed) a run to make needs and results lacks): the
@@ -29,7 +30,14 @@ from statistics import fmean
 from typing import Any
 
 from intruders.cluster import estimate_cpu_s
-from intruders.committed import COMMITTED_RUNS_DIR, committed_runs, mismatch, run_attrs
+from intruders.committed import (
+    COMMITTED_RUNS_DIR,
+    STANDS_IN,
+    committed_runs,
+    held_runs,
+    mismatch,
+    run_attrs,
+)
 from intruders.config import load_study, read_study_config
 from intruders.kernel.restart import restart_root
 
@@ -78,7 +86,7 @@ class Plan:
     wanted: dict[str, list[Run]] = field(default_factory=dict)  # by study key
     made: dict[Run, Path] = field(default_factory=dict)
     kept: dict[Run, Path] = field(default_factory=dict)
-    #: by study key: runs a committed dataset stands in for there (the ladder's)
+    #: by study key: runs a committed dataset stands in for there (the ladder, the slab study)
     stand_in: dict[str, set[Run]] = field(default_factory=dict)
     release_cpu: dict[Run, tuple[float, str]] = field(default_factory=dict)
     beds: dict[tuple[str, int], tuple[float | None, str]] = field(default_factory=dict)
@@ -136,7 +144,6 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     kept, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
                              study.models, study.scenes)
     out = Plan(kept=kept)
-    ladder = study.section("ladder")
     for key in keys:
         if key == "study":
             runs = {m: study.default_runs(m) for m in study.models_in_use}
@@ -145,12 +152,18 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         else:
             raise SystemExit(f"no study {key!r} configured (study, {', '.join(study.sections)})")
         out.wanted[key] = [(m, scene, seed) for m, pairs in runs.items() for scene, seed in pairs]
-        if key == "ladder" and ladder is not None:
-            for model, path in ladder.committed.items():
-                if Path(path).exists() and mismatch(path, study.models[model], study.scenes,
-                                                    runs.get(model, [])) is None:
-                    out.stand_in.setdefault(key, set()).update(
-                        (model, s, n) for s, n in runs.get(model, []))
+        for model, path in study.committed_datasets.items():
+            asked = runs.get(model, [])
+            if not (asked and Path(path).exists()):
+                continue
+            if STANDS_IN.get(key) == "whole":
+                held = asked if mismatch(path, study.models[model], study.scenes,
+                                         asked) is None else []
+            elif STANDS_IN.get(key) == "runs":
+                held = held_runs(path, study.models[model], study.scenes, asked)
+            else:
+                held = []
+            out.stand_in.setdefault(key, set()).update((model, s, n) for s, n in held)
     every = {run for runs in out.wanted.values() for run in runs}
     for run in every:
         path = results / run[0] / "runs" / run[1] / f"seed{run[2]}.nc"
@@ -159,7 +172,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         elif (steps := _restart_steps(path)) is not None:
             out.in_flight[run] = steps * study.models[run[0]].time_step_s
     measured: dict[Run, float] = {}
-    for model, path in (ladder.committed.items() if ladder is not None else ()):
+    for model, path in study.committed_datasets.items():
         if model in study.models and Path(path).exists():  # their runs' cpu, whatever the hash
             measured.update({(model, sc, se): c for (sc, se), c in _cpu_of_dataset(path).items()})
     for run, path in [*out.made.items(), *out.kept.items()]:

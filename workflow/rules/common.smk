@@ -15,7 +15,13 @@ from importlib.util import find_spec  # noqa: E402
 
 from intruders.cluster import Sizing  # noqa: E402
 
-from intruders.committed import COMMITTED_RUNS_DIR, committed_runs, mismatch  # noqa: E402
+from intruders.committed import (  # noqa: E402
+    COMMITTED_RUNS_DIR,
+    STANDS_IN,
+    committed_runs,
+    held_runs,
+    mismatch,
+)
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
@@ -146,14 +152,36 @@ def relax_chunk_records(wildcards):
     return records
 
 
+def stand_ins(name):
+    """{model: (dataset, [[scene, seed], ...])}: the runs of a study that takes committed
+    datasets run by run (``STANDS_IN``) which a committed dataset holds as the current model
+    makes them: they are not released."""
+    out = {}
+    if STANDS_IN.get(name) != "runs":
+        return out
+    for model, runs in STUDY.study_runs(name).items():
+        path = STUDY.committed_datasets.get(model)
+        if path and Path(path).exists():
+            held = held_runs(path, STUDY.models[model], STUDY.scenes, runs)
+            if held:
+                out[model] = (path, [[scene, seed] for scene, seed in held])
+    return out
+
+
+STAND_INS = {name: stand_ins(name) for name in STANDS_IN}
+
+
 def study_runs(name, model=None):
     """Trajectory files of a study (its config key), or of one of its models: the ordinary
-    release's, in the order the study's section lists them."""
+    release's, in the order the study's section lists them; not those a committed dataset
+    stands in for (``STAND_INS``)."""
+    held = STAND_INS.get(name, {})
     return [
         res(f"{owner}/runs/{scene}/seed{seed}.nc")
         for owner, runs in STUDY.study_runs(name).items()
         if model in (None, owner)
         for scene, seed in runs
+        if [scene, seed] not in held.get(owner, ("", []))[1]
     ]
 
 
@@ -165,9 +193,9 @@ def ladder_benchmarks(model):
 
 
 def ladder_dataset(model):
-    """A model's ladder dataset; a committed copy stands in when present (the reference's,
-    and those of rungs whose runs are costly: ``ladder.committed_datasets``)."""
-    path = LADDER.committed.get(model) if LADDER else None
+    """A model's ladder dataset; a committed copy stands in when it holds every ladder run of
+    the current model (``committed_datasets``: the reference's, and costly rungs')."""
+    path = STUDY.committed_datasets.get(model)
     if path and Path(path).exists():
         why = mismatch(
             path, STUDY.models[model], STUDY.scenes, STUDY.study_runs("ladder").get(model, [])

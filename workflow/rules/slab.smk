@@ -1,5 +1,6 @@
 # The slab study: 3D slab rungs release the singles and the twins on their own beds (the
-# ordinary release rule); the table sets them beside the committed 2D reference and the paper's
+# ordinary release rule), except the runs a committed dataset holds (`committed_datasets`: they
+# stand in run by run); the table sets them beside the committed 2D reference and the paper's
 # numbers.  Target: `snakemake --cores 2 slab`.
 
 
@@ -9,6 +10,7 @@ rule slab_table:
         reference=(
             STUDY.section("slab_study").reference_dataset if STUDY.section("slab_study") else []
         ),
+        committed=[path for path, _ in STAND_INS["slab_study"].values()],
     output:
         data=res("slab/slab.nc"),
         png=report(res("slab/slab.png"), category="slab"),
@@ -19,6 +21,8 @@ rule slab_table:
         res("logs/slab/table.log"),
     conda:
         "../../envs/analysis.yaml"
+    params:
+        stand_ins=STAND_INS["slab_study"],
     script:
         "../scripts/slab_study.py"
 

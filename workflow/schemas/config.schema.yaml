@@ -19,6 +19,14 @@ properties:
       and its benchmark .tsv; `python -m intruders.committed MODEL...` keeps them): each is copied
       into the results instead of released while its hash is the current model's.
     type: string
+  committed_datasets:
+    description: >-
+      Model -> a committed aggregated dataset of its runs (under inputs/; provenance in its
+      attributes) that stands in for costly runs while each run's hash is the current model's:
+      the ladder takes a model's whole (every run it asks, or none), the slab study run by run
+      (the others are released).
+    type: object
+    additionalProperties: {type: string}
   model_files:
     description: >-
       YAML files of the model catalogue (name -> model), merged into models before this schema
@@ -155,11 +163,6 @@ properties:
     required: [reference, models, scenes]
     properties:
       reference: {type: string}
-      reference_dataset: {type: string}
-      committed_datasets:
-        description: rung -> committed ladder dataset that stands in for its runs
-        type: object
-        additionalProperties: {type: string}
       table: {type: string}
       default_tolerance: {$ref: "#/definitions/positive"}
       models: {type: array, items: {type: string}, minItems: 1}

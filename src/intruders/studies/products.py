@@ -5,14 +5,14 @@ import them."""
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 import xarray as xr
 
 from intruders import claims, claims_report
-from intruders.aggregate import aggregate_runs
+from intruders.aggregate import aggregate_runs, combine_aggregates
 from intruders.files import load_dataset, write_text
 from intruders.models import describe
 from intruders.studies.calibration import analysis as calibration
@@ -74,25 +74,32 @@ def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
 
 
 def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_path: str | Path,
-                        out: Any) -> xr.Dataset:
+                        out: Any, stand_ins: Mapping[str, Any] | None = None) -> xr.Dataset:
     """The slab study's dataset (netCDF), figure (PNG/PDF), side-by-side table, and the paper's
     claims checked on the project's reference (``out.claims``: the claims report of
     :mod:`intruders.claims`, on the scenes the slab runs; :func:`claims_subject`).
 
     ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc`` of the slab rungs: each
     model's runs are aggregated (:func:`intruders.aggregate.aggregate_runs`); the 2D reference
-    is its committed aggregated dataset.
+    is its committed aggregated dataset.  ``stand_ins`` maps a rung to a committed dataset and
+    the [scene, seed] runs it stands in for (the workflow checked their hashes,
+    :func:`intruders.committed.held_runs`): they join the rung's run files.
     """
     section: SlabSection = study.section("slab_study")
+    stand_ins = dict(stand_ins or {})
     runs: dict[str, list[str]] = {m: [] for m in section.models}
     for path in run_paths:
         runs[Path(path).parts[-4]].append(str(path))
-    datasets = {m: aggregate_runs(paths, m) for m, paths in runs.items() if paths}
+    datasets = {m: _rung_dataset(m, paths, stand_ins.get(m)) for m, paths in runs.items()
+                if paths or m in stand_ins}
     reference = (section.reference_model, load_dataset(reference_path))
     ds = slab_study.study_dataset(datasets, reference)
+    for model, (path, held) in stand_ins.items():
+        ds.attrs[f"{model}_committed"] = f"{path}: {len(held)} runs"
     for model in datasets:
         ds.attrs[f"{model}_describe"] = describe(study.models[model])
         ds.attrs[f"{model}_beds"] = study.models[model].bed_model
+        ds.attrs[f"{model}_git_revision"] = datasets[model].attrs.get("git_revision", "")
         ds.attrs[f"{model}_youngs_modulus_Pa"] = study.models[model].contact.youngs_modulus_Pa
         if model in section.compared_with:
             ds.attrs[f"{model}_against"] = section.compared_with[model]
@@ -107,6 +114,18 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     subject = claims_subject(study, section)
     write_text(out.claims, claims_markdown(subject, datasets.get(subject)))
     return ds
+
+
+def _rung_dataset(model: str, paths: list[str], stand_in: Any) -> xr.Dataset:
+    """A rung's aggregated runs: its run files, and the runs a committed dataset stands in for."""
+    if not stand_in:
+        return aggregate_runs(paths, model)
+    committed, held = stand_in
+    parts = [(load_dataset(committed), [(str(sc), int(se)) for sc, se in held])]
+    if paths:
+        made = [(Path(p).parts[-2], int(Path(p).stem[4:])) for p in paths]
+        parts.append((aggregate_runs(paths, model), made))
+    return combine_aggregates(parts)
 
 
 def claims_subject(study: Any, section: SlabSection) -> str:

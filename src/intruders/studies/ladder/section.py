@@ -28,9 +28,6 @@ class LadderSection:
     #: nRMSE a cheaper rung may err by, where a scene asks for none
     default_tolerance: float = 0.1
     table: str = DEFAULT_TABLE
-    #: committed aggregated datasets that stand in for a model's runs (the reference's included),
-    #: used by the rules only while they belong to the current model (:mod:`intruders.committed`)
-    committed: Mapping[str, str] = field(default_factory=dict)
     #: a rung's (or the reference's) own seeds, where not the ladder's
     model_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
     #: rungs that are another rung (their base: the one whose beds they share) with one numerical
@@ -57,9 +54,6 @@ class LadderSection:
                 raise context.error("ladder.model_seeds", name,
                                     "names neither the reference nor a rung of the ladder")
             model_seeds[name] = context.seeds_of(f"ladder.model_seeds.{name}", seeds)
-        committed = dict(section.get("committed_datasets") or {})
-        if section.get("reference_dataset"):
-            committed[reference] = section["reference_dataset"]
         convergence = list(section.get("convergence") or [])
         beds_of = {name: context.models[name].bed_model for name in (reference, *models)}
         for name in convergence:
@@ -73,7 +67,7 @@ class LadderSection:
         return cls(reference, tuple(models), tuple(scenes),
                    context.seeds_of("ladder.seeds", section.get("seeds")),
                    float(section.get("default_tolerance", 0.1)),
-                   str(section.get("table", DEFAULT_TABLE)), committed, model_seeds,
+                   str(section.get("table", DEFAULT_TABLE)), model_seeds,
                    tuple(convergence))
 
     @property

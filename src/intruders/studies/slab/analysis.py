@@ -200,6 +200,12 @@ def summary_markdown(ds: xr.Dataset) -> str:
         f"{m} {float(ds.cell_width_m.sel(model=m)):g}" for m in models),
         "CPU s of the runs: " + ", ".join(
         f"{m} {float(ds.cpu_s.sel(model=m)):.0f}" for m in models), ""]
+    committed = [f"{m} ({ds.attrs[f'{m}_committed']})" for m in models
+                 if f"{m}_committed" in ds.attrs]
+    if committed:
+        lines += ["Runs taken from committed datasets (made earlier by the same model: the "
+                  "same hashes; the revisions of each rung's runs: `<rung>_git_revision` in "
+                  "slab.nc): " + "; ".join(committed) + ".", ""]
     if "run_final" in ds:
         lines += ["Runs with a final (at rest or at the floor) / runs made: " + "; ".join(
             f"{m} " + ", ".join(

@@ -1,0 +1,120 @@
+"""Committed datasets (``committed_datasets``, intruders.committed) that stand in for a study's
+runs one by one: combined with new run files they give what aggregating every file gives, only
+runs of the current model stand in, and the slab study's DAG releases exactly the rest."""
+
+from __future__ import annotations
+
+import dataclasses
+import shutil
+import subprocess
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import xarray as xr
+from test_dag import job_stats
+
+from intruders.aggregate import aggregate_runs, combine_aggregates
+from intruders.committed import held_runs
+from intruders.config import ConfigError, load_study
+from intruders.plan import plan
+from intruders.studies.products import write_slab_products
+
+WIDE = "slab_coarse_wide"
+
+
+def _kept_wide_runs(root: Path) -> list[Path]:
+    runs = sorted((root / "inputs/runs" / WIDE).glob("*/seed*.nc"))
+    assert len(runs) >= 4, "the repository keeps runs of the whole cell"
+    return runs
+
+
+def _key(path: Path) -> tuple[str, int]:
+    return path.parent.name, int(path.stem[4:])
+
+
+def test_a_dataset_and_run_files_combine_into_the_aggregate_of_every_file(root):
+    runs = _kept_wide_runs(root)
+    every = aggregate_runs(runs, WIDE)
+    first = [p for p in runs if _key(p)[1] == 1]
+    rest = [p for p in runs if _key(p)[1] != 1]
+    # a dataset holding every run gives only the runs listed beside it; the files give the rest
+    combined = combine_aggregates([(every, [_key(p) for p in first]),
+                                   (aggregate_runs(rest, WIDE), [_key(p) for p in rest])])
+    xr.testing.assert_identical(combined, every)
+    # a shorter part (fewer samples) is padded as a shorter run is: positions held, the rest NaN
+    short = aggregate_runs(first, WIDE)
+    assert short.sizes["time"] < every.sizes["time"]
+    combined = combine_aggregates([(short, [_key(p) for p in first]),
+                                   (aggregate_runs(rest, WIDE), [_key(p) for p in rest])])
+    xr.testing.assert_identical(combined, every)
+
+
+def test_a_run_is_given_by_one_dataset_only(root):
+    runs = _kept_wide_runs(root)
+    every = aggregate_runs(runs, WIDE)
+    with pytest.raises(ValueError, match="more than one dataset"):
+        combine_aggregates([(every, [_key(runs[0])]), (every, [_key(runs[0])])])
+
+
+def test_only_runs_of_the_current_model_stand_in(default_config):
+    study = load_study(default_config, check_engine=False)
+    path = study.committed_datasets["slab_coarse"]
+    asked = study.study_runs("slab_study")["slab_coarse"]
+    held = held_runs(path, study.models["slab_coarse"], study.scenes, asked)
+    assert held and set(held) < set(asked)
+    assert all(scene != "single_x0_11.25cm" for scene, _ in held)  # not a ladder scene
+    other = study.models["slab_coarse"]
+    other = dataclasses.replace(other, contact=dataclasses.replace(other.contact, friction=0.6))
+    assert held_runs(path, other, study.scenes, asked) == []
+
+
+def test_a_committed_dataset_of_no_model_stops_with_its_key(default_config):
+    default_config["committed_datasets"]["nope"] = "inputs/ladder/slab_coarse_dataset.nc"
+    with pytest.raises(ConfigError, match="committed_datasets.nope"):
+        load_study(default_config, check_engine=False)
+
+
+def test_the_slab_study_releases_what_no_committed_dataset_or_kept_run_holds(
+        root, default_config, snakemake_cmd, clean_env, tmp_path):
+    result = subprocess.run(snakemake_cmd + ["-n", "--cores", "2", "--config",
+                                             f"results_dir={tmp_path}", "--", "slab"],
+                            cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr
+    counts = job_stats(result.stdout)
+    expected = plan(default_config, ["slab_study"], tmp_path, root / "inputs/runs")
+    assert counts.get("release", 0) == len(expected.needed("slab_study"))
+    assert counts.get("restore_run", 0) == sum(
+        run in expected.kept for run in expected.wanted["slab_study"]
+        if run not in expected.stand_in.get("slab_study", set()))
+    assert "single_x0_11.25cm" in result.stdout
+    assert "slab_coarse/runs/twins/seed1.nc" not in result.stdout  # the committed one stands in
+
+
+def test_the_slab_study_from_a_committed_dataset_and_kept_runs_is_the_published_one(
+        root, default_config, tmp_path):
+    """The whole cell's seeds 1 and 3: the ladder scenes from its committed dataset, Single(11.25
+    cm) from the kept runs; every per-seed value is the published study's (the same runs)."""
+    default_config["slab_study"]["models"] = {WIDE: {"seeds": [1, 3]}}
+    study = load_study(default_config, check_engine=False)
+    section = study.section("slab_study")
+    asked = section.runs()[WIDE]
+    committed = str(root / study.committed_datasets[WIDE])
+    held = held_runs(committed, study.models[WIDE], study.scenes, asked)
+    files = []
+    for scene, seed in (run for run in asked if run not in held):
+        target = tmp_path / WIDE / "runs" / scene / f"seed{seed}.nc"
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(root / "inputs/runs" / WIDE / scene / f"seed{seed}.nc", target)
+        files.append(str(target))
+    assert held and files
+    out = SimpleNamespace(data=tmp_path / "slab.nc", png=tmp_path / "slab.png",
+                          pdf=tmp_path / "slab.pdf", summary=tmp_path / "slab.md",
+                          claims=tmp_path / "claims.md")
+    ds = write_slab_products(study, files, root / section.reference_dataset, out,
+                             {WIDE: (committed, [list(run) for run in held])})
+    with xr.open_dataset(root / "studies/slab/slab.nc") as published:
+        expected = published.value.sel(model=WIDE, seed=[1, 3], quantity=ds.quantity).load()
+    np.testing.assert_array_equal(ds.value.sel(model=WIDE, seed=[1, 3]).values, expected.values)
+    assert f"{WIDE} ({committed}: {len(held)} runs)" in out.summary.read_text()
