@@ -21,9 +21,10 @@ def test_every_run_finishes_ok_with_provenance(tiny_results):
         ds = xr.open_dataset(path)
         assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]
         for key in ("scene", "model", "seed", "lammps_version", "config_hash", "cpu_s", "steps",
-                    "git_revision", "contact_time_s"):
+                    "git_revision", "contact_time_s", "host_cpu"):
             assert key in ds.attrs
         assert ds.attrs["lammps_version"].startswith("20")
+        assert ds.attrs["host_cpu"] not in ("", "unknown")  # whose seconds cpu_s counts
         # the tiny model's cell is never cut: grains pressed into the right wall stay
         assert ds.attrs["grains_cut"] == 0 and ds.attrs["cell_width_m"] == 0.20
         assert ds.attrs["steps"] > 0 and ds.attrs["cpu_s"] > 0

@@ -21,7 +21,8 @@ from intruders.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
                      "config_hash", "surface_height_m", "cell_width_m", "step_verdict",
-                     "at_rest", "trailing_motion_m", "git_revision", "resumed_at_s")
+                     "at_rest", "trailing_motion_m", "git_revision", "resumed_at_s",
+                     "host_cpu")
 NUMERIC_RUN_ATTRS = ("cpu_s", "engine_cpu_s", "steps", "particles", "surface_height_m",
                      "cell_width_m", "at_rest", "trailing_motion_m")
 
@@ -179,6 +180,8 @@ def combine_aggregates(parts: Sequence[tuple[xr.Dataset, Collection[tuple[str, i
             for name, values in (*text.items(), *numeric.items()):
                 if name in ds:
                     values[i, j] = cell[name].values
+                elif name in text:  # a dataset made before the attribute: as a run file's
+                    values[i, j] = ""
             labels[i, :n] = ds["intruder_label"].sel(scene=scene).values
     dims = ("scene", "seed", "intruder", "time")
     out = xr.Dataset(

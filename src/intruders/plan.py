@@ -16,7 +16,8 @@ study's run by run), and the CPU the rest will take:
   mean of the model's measured beds (``poured.json``, ``bed_state.json``), else unmeasured.
 
 Measured CPU depends on what ran beside a job (two single-rank jobs on two cores are slower than
-one alone): an estimate to plan with, not a benchmark.
+one alone) and on the machine (a run records its ``host_cpu``; one machine here ran a core at half
+another's speed, docs/benchmarks.md): an estimate to plan with, not a benchmark.
 """
 
 from __future__ import annotations

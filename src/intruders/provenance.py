@@ -62,6 +62,22 @@ def clean_revision(where: str | Path = ".", package_dir: str | Path = PACKAGE_DI
     return revision
 
 
+@functools.cache
+def host_cpu() -> str:
+    """The processor a job ran on (``model name`` of /proc/cpuinfo, else the platform's word):
+    CPU seconds measured on one machine are not another's (docs/benchmarks.md: the same release
+    ran 2x slower per core on one machine of this workplace than on another)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    import platform  # noqa: PLC0415
+
+    return platform.processor() or platform.machine() or "unknown"
+
+
 def run_config_hash(model: Model, scene: Scene, seed: int) -> str:
     """The hash that names one run: the model's identity, the scene and the seed (what a kept run
     or a committed dataset is checked against, :mod:`intruders.committed`)."""
@@ -76,4 +92,5 @@ def run_provenance(model: Model, scene: Scene, seed: int,
         "model_config_hash": config_hash(model_identity(model)),
         "lammps_version": lammps_version(),
         "git_revision": code_revision(str(workflow_dir)),
+        "host_cpu": host_cpu(),
     }
