@@ -1,16 +1,19 @@
-"""Kept runs (intruders.committed): a finished run copied into the repository comes back into a
-fresh results folder instead of being released, only while it belongs to the current model."""
+"""Kept runs and beds (intruders.committed): a finished run copied into the repository comes back
+into a fresh results folder instead of being released, and a kept relaxed bed is released on
+instead of prepared again, only while they belong to the current model."""
 
 from __future__ import annotations
 
 import filecmp
+import json
 import shutil
 import subprocess
 
+import numpy as np
 import xarray as xr
 from conftest import TINY
 
-from intruders.committed import committed_runs, keep_runs
+from intruders.committed import committed_runs, keep_beds, keep_runs
 from intruders.config import load_study
 from intruders.files import write_netcdf
 
@@ -97,3 +100,45 @@ def test_a_damaged_or_misplaced_kept_run_is_refused_and_said(tiny_results, tmp_p
     assert f"{kept / 'tiny/twins/seed1.nc'} cannot be read" in text
     assert "tiny/twins/seed2.nc: it holds run ('tiny', 'single_x0_0cm', 1)" in text
     assert "tiny/single_x0_4cm/seed1.nc: its benchmark seed1.tsv is missing" in text
+
+
+def _with_beds(cmd, root, env, results, beds, *extra, run="tiny_ref/runs/twins/seed1.nc"):
+    return subprocess.run(
+        cmd + [*extra, "--configfile", TINY, "--config", f"results_dir={results}",
+               f"committed_beds={beds}", f"committed_runs={results}-no-kept-runs", "--",
+               f"{results}/{run}"],
+        cwd=root, capture_output=True, text=True, env=env, timeout=300)
+
+
+def test_a_kept_bed_is_released_on_instead_of_prepared_again(tiny_results, tmp_path, root,
+                                                               snakemake_cmd, clean_env):
+    """A relaxed bed kept in the repository: the release reads it, no bed job runs, and the run
+    is the one made on the bed where it was prepared."""
+    out, _ = tiny_results
+    beds = tmp_path / "beds"
+    written = keep_beds(out.parent, ["tiny"], beds)
+    assert beds / "tiny/seed1" in written and (beds / "tiny/seed1/relax_chunks").is_dir()
+    fresh = tmp_path / "fresh"
+    plan = _with_beds(snakemake_cmd, root, clean_env, fresh, beds, "-n")
+    assert plan.returncode == 0, plan.stderr[-3000:]
+    assert _jobs(plan) == {"release"}  # tiny_ref releases on tiny's beds: the kept one
+    made = _with_beds(snakemake_cmd, root, clean_env, fresh, beds, "--cores", "1")
+    assert made.returncode == 0, made.stderr[-3000:]
+    with xr.open_dataset(fresh / "tiny_ref/runs/twins/seed1.nc") as new, \
+            xr.open_dataset(out.parent / "tiny_ref/runs/twins/seed1.nc") as old:
+        for name in ("x_m", "z_m", "theta_rad"):
+            np.testing.assert_array_equal(new[name].values, old[name].values)
+
+
+def test_a_kept_bed_of_another_model_is_prepared_again_and_said(tiny_results, tmp_path, root,
+                                                                snakemake_cmd, clean_env):
+    out, _ = tiny_results
+    beds = tmp_path / "beds"
+    keep_beds(out.parent, ["tiny"], beds)
+    state_file = beds / "tiny/seed1/bed_state.json"
+    state = json.loads(state_file.read_text())
+    state_file.write_text(json.dumps({**state, "bed_hash": "0123456789abcdef"}))
+    plan = _with_beds(snakemake_cmd, root, clean_env, tmp_path / "fresh", beds, "-n")
+    assert plan.returncode == 0, plan.stderr[-3000:]
+    assert {"prepare_bed", "relax", "release"} <= _jobs(plan)
+    assert f"committed bed not used: {beds / 'tiny/seed1'} was made by another tiny" in plan.stderr

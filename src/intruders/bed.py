@@ -294,7 +294,8 @@ def prepare_bed(model: Model, seed: int, bed_path: str | Path, state_path: str |
 
 def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | Path,
               state_path: str | Path, chunk_dir: str | Path,
-              log_path: str | Path | None = None, restarts: bool = True) -> BedState:
+              log_path: str | Path | None = None, restarts: bool = True,
+              bed_hash: str = "") -> BedState:
     """Run chunks of ``relax.chunk_s`` until the rest criterion holds (or ``max_chunks``).
 
     Each chunk leaves ``chunk_NNN.json`` in ``chunk_dir``: the number of chunks depends on the bed,
@@ -373,7 +374,7 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
             **bed_statistics(particles, model),
             rms_speed_m_s=speed, time_s=sim.time_s,
             cpu_s=saved["engine_cpu_s"] + parallel.total(sim.engine_cpu_s), steps=sim.steps_run,
-            chunks=chunks, at_rest=at_rest, status=status,
+            chunks=chunks, at_rest=at_rest, status=status, bed_hash=bed_hash,
         )
     state.write(state_path)
     if store:

@@ -87,6 +87,9 @@ class BedState:
     #: lattice beds: top of the lattice before the fall (m), and the fall's own step (s)
     lattice_top_m: float | None = None
     fall_time_step_s: float | None = None
+    #: what made the bed (:func:`intruders.provenance.bed_hash`): a kept bed stands in while it
+    #: is the current model's (:mod:`intruders.committed`); "" for a bed made before it was recorded
+    bed_hash: str = ""
 
     def write(self, path: str | Path) -> None:
         write_text(path, json.dumps(asdict(self), indent=2) + "\n")

@@ -21,6 +21,7 @@ reads each run's bed packing, which an aggregated dataset does not keep) takes n
 from __future__ import annotations
 
 import functools
+import json
 import re
 from collections.abc import Iterable
 from pathlib import Path
@@ -28,7 +29,7 @@ from typing import Any
 
 from intruders.files import copy_file
 from intruders.models import Model
-from intruders.provenance import run_config_hash
+from intruders.provenance import bed_hash, run_config_hash
 
 
 @functools.cache
@@ -137,6 +138,72 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
     return usable, stale
 
 
+# --- kept beds --------------------------------------------------------------------------------
+# A 3D bed costs 400-9 000 CPU s too, and every run of a seed needs it.  A relaxed bed (its
+# ``relaxed.data``, ``bed_state.json`` and the relaxation's ``relax_chunks/`` records) is kept in
+# ``inputs/beds/<model>/seed<N>/``, and the releases, the bed history and the bed figure read it
+# there instead of the bed being prepared again, while the ``bed_hash`` its state records (written
+# by the relax job) is the current model's (:func:`intruders.provenance.bed_hash`).
+
+#: where kept beds live unless ``committed_beds`` says otherwise (relative to the repository)
+COMMITTED_BEDS_DIR = "inputs/beds"
+BED_FILES = ("relaxed.data", "bed_state.json", "relax_chunks")
+
+
+def committed_beds(directory: str | Path, models: dict[str, Model]
+                   ) -> tuple[dict[tuple[str, int], Path], list[str]]:
+    """The kept beds that stand in for preparing and relaxing one, by (model, seed): each one's
+    folder; and a line for each kept bed that does not (gone model, another model, not at rest)."""
+    usable: dict[tuple[str, int], Path] = {}
+    stale: list[str] = []
+    for folder in sorted(Path(directory).glob("*/seed*")):
+        model_name, seed_name = folder.parts[-2], folder.name
+        if not re.fullmatch(r"seed[0-9]+", seed_name) or not all(
+                (folder / name).exists() for name in BED_FILES):
+            stale.append(f"{folder}: not a kept bed (seed<N>/ with {' and '.join(BED_FILES)})")
+            continue
+        try:
+            state = json.loads((folder / "bed_state.json").read_text())
+        except (OSError, ValueError) as error:
+            stale.append(f"{folder}/bed_state.json cannot be read: {error}")
+            continue
+        if model_name not in models:
+            stale.append(f"{folder}: model {model_name} is not configured")
+        elif (state.get("model"), state.get("seed")) != (model_name, int(seed_name[4:])):
+            stale.append(f"{folder}: it holds the bed of {state.get('model')} seed "
+                         f"{state.get('seed')}, not the one its folder says")
+        elif state.get("status") != "ok":
+            stale.append(f"{folder}: the bed's status is {state.get('status')}, not ok")
+        elif state.get("bed_hash") != (expected := bed_hash(models[model_name])):
+            stale.append(f"{folder} was made by another {model_name} (bed hash "
+                         f"{state.get('bed_hash') or 'not recorded'}, the current {expected})")
+        else:
+            usable[(model_name, int(seed_name[4:]))] = folder
+    return usable, stale
+
+
+def keep_beds(results_dir: str | Path, models: Iterable[str],
+              directory: str | Path = COMMITTED_BEDS_DIR) -> list[Path]:
+    """Copy every relaxed bed of ``models`` that ended at rest and records its bed hash from
+    ``results_dir`` into the kept beds; returns the folders written."""
+    written = []
+    for model in models:
+        for folder in sorted(Path(results_dir, model, "beds").glob("seed*")):
+            state_file = folder / "bed_state.json"
+            if not all((folder / name).exists() for name in BED_FILES):
+                continue
+            state = json.loads(state_file.read_text())
+            if state.get("status") != "ok" or not state.get("bed_hash"):
+                continue
+            target = Path(directory, model, folder.name)
+            for name in ("relaxed.data", "bed_state.json"):
+                copy_file(folder / name, target / name)
+            for record in sorted((folder / "relax_chunks").glob("chunk_*.json")):
+                copy_file(record, target / "relax_chunks" / record.name)
+            written.append(target)
+    return written
+
+
 def keep_runs(results_dir: str | Path, models: Iterable[str],
               directory: str | Path = COMMITTED_RUNS_DIR) -> list[Path]:
     """Copy every finished run of ``models`` (its file and benchmark) from ``results_dir`` into
@@ -157,19 +224,27 @@ def keep_runs(results_dir: str | Path, models: Iterable[str],
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m intruders.committed [--results DIR] [--into DIR] MODEL...``: keep the finished
-    runs of the models in the repository (commit them afterwards)."""
+    """``python -m intruders.committed [--results DIR] [--into DIR] [--beds] MODEL...``: keep the
+    finished runs of the models (with ``--beds`` their relaxed beds too: megabytes each) in the
+    repository (commit them afterwards)."""
     import argparse  # noqa: PLC0415
 
     parser = argparse.ArgumentParser(prog="python -m intruders.committed", description=main.__doc__)
     parser.add_argument("models", nargs="+")
     parser.add_argument("--results", default="results")
     parser.add_argument("--into", default=COMMITTED_RUNS_DIR)
+    parser.add_argument("--beds", action="store_true", help="keep the relaxed beds too")
+    parser.add_argument("--beds-into", default=COMMITTED_BEDS_DIR)
     args = parser.parse_args(argv)
     written = keep_runs(args.results, args.models, args.into)
     for path in written:
         print(path)
     print(f"{len(written)} runs kept in {args.into}")
+    if args.beds:
+        beds = keep_beds(args.results, args.models, args.beds_into)
+        for path in beds:
+            print(path)
+        print(f"{len(beds)} beds kept in {args.beds_into}")
     return 0
 
 

@@ -179,7 +179,7 @@ def check_config_values(config: dict[str, Any]) -> None:
         for k, member in enumerate((spec or {}).get("intruders") or []):
             if isinstance(member, dict) and "label" in member:
                 check_name(f"scenes.{name}.intruders[{k}].label", member["label"], SCENE_NAME)
-    for key in ("results_dir", "committed_runs"):
+    for key in ("results_dir", "committed_runs", "committed_beds"):
         if key in config:
             why = path_problem(config[key])
             if why:

@@ -12,8 +12,9 @@ study's run by run), and the CPU the rest will take:
   the runs behind the committed datasets, which record theirs), else of the model's
   other scenes, else the particle-steps estimate of :mod:`intruders.cluster` (its engine rate,
   no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
-- a bed (prepare + relax, for each (bed model, seed) a run to make needs and results lacks): the
-  mean of the model's measured beds (``poured.json``, ``bed_state.json``), else unmeasured.
+- a bed (prepare + relax, for each (bed model, seed) a run to make needs and neither the results
+  nor the kept beds, ``committed_beds``, hold): the mean of the model's measured beds
+  (``poured.json``, ``bed_state.json``), else unmeasured.
 
 Measured CPU depends on what ran beside a job (two single-rank jobs on two cores are slower than
 one alone) and on the machine (a run records its ``host_cpu``; one machine here ran a core at half
@@ -32,8 +33,10 @@ from typing import Any
 
 from intruders.cluster import estimate_cpu_s
 from intruders.committed import (
+    COMMITTED_BEDS_DIR,
     COMMITTED_RUNS_DIR,
     STANDS_IN,
+    committed_beds,
     committed_runs,
     held_runs,
     mismatch,
@@ -192,10 +195,12 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
             out.release_cpu[run] = (estimate_cpu_s("release", study.models[model],
                                                    study.scenes[scene]),
                                     "estimate (to t_max at the cluster's rate: high)")
+    kept_beds, _ = committed_beds(config.get("committed_beds", COMMITTED_BEDS_DIR), study.models)
     for model, _, seed in out.to_make():
         owner = study.models[model].bed_model
         bed_dir = results / owner / "beds"
-        if (owner, seed) in out.beds or (bed_dir / f"seed{seed}" / "relaxed.data").exists():
+        if (owner, seed) in out.beds or (owner, seed) in kept_beds or (
+                bed_dir / f"seed{seed}" / "relaxed.data").exists():
             continue
         cpus = [c for d in sorted(bed_dir.glob("seed*")) if (c := _cpu_of_bed(d)) is not None]
         out.beds[(owner, seed)] = ((fmean(cpus), f"measured (mean of {len(cpus)})") if cpus

@@ -10,7 +10,7 @@ from typing import Any
 
 from intruders.config import config_hash
 from intruders.kernel.engine import lammps_version
-from intruders.models import Model, model_identity
+from intruders.models import Model, model_dict, model_identity
 from intruders.scenes import Scene
 
 
@@ -76,6 +76,17 @@ def host_cpu() -> str:
     import platform  # noqa: PLC0415
 
     return platform.processor() or platform.machine() or "unknown"
+
+
+#: the parts of a model that make its bed (a release's settings are not among them)
+BED_PARTS = ("dimension", "time_step_s", "container", "bed", "contact", "relax", "engine")
+
+
+def bed_hash(model: Model) -> str:
+    """The hash of what makes a model's bed: changing it re-makes the bed (the bed rules' params),
+    and a kept bed stands in only while it is the current one (:mod:`intruders.committed`)."""
+    parts = model_dict(model)
+    return config_hash({part: parts[part] for part in BED_PARTS})
 
 
 def run_config_hash(model: Model, scene: Scene, seed: int) -> str:

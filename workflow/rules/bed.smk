@@ -46,11 +46,9 @@ checkpoint relax:
 rule bed_history:
     input:
         chunks=relax_chunk_records,
-        states=lambda wc: expand(
-            res("{model}/beds/seed{seed}/bed_state.json"),
-            model=wc.model,
-            seed=STUDY.seeds_for_beds(wc.model),
-        ),
+        states=lambda wc: [
+            bed_file(wc.model, seed, "bed_state.json") for seed in STUDY.seeds_for_beds(wc.model)
+        ],
     output:
         res("{model}/bed_history.nc"),
     log:

@@ -16,8 +16,10 @@ from importlib.util import find_spec  # noqa: E402
 from intruders.cluster import Sizing  # noqa: E402
 
 from intruders.committed import (  # noqa: E402
+    COMMITTED_BEDS_DIR,
     COMMITTED_RUNS_DIR,
     STANDS_IN,
+    committed_beds,
     committed_runs,
     held_runs,
     mismatch,
@@ -25,6 +27,7 @@ from intruders.committed import (  # noqa: E402
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
+from intruders.provenance import bed_hash  # noqa: E402
 from intruders.studies import SECTIONS  # noqa: E402
 from intruders.studies.ladder.section import DEFAULT_TABLE  # noqa: E402
 
@@ -72,6 +75,15 @@ for _model in STUDY.models_in_use:
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
 
+# kept beds (intruders.committed) read instead of prepared again (by the releases, the bed history
+# and figure): each only while its bed hash is the current model's; the others are said once and
+# prepared
+COMMITTED_BEDS, STALE_BEDS = committed_beds(
+    config.get("committed_beds", COMMITTED_BEDS_DIR), STUDY.models
+)
+for _line in STALE_BEDS:
+    print(f"committed bed not used: {_line}", file=sys.stderr)
+
 
 def committed_run(wildcards, suffix):
     """The kept run's file (``.nc``) or benchmark (``.tsv``); for a run that is not kept, a
@@ -94,10 +106,15 @@ def runs_of(model):
     ]
 
 
+def bed_file(owner, seed, name):
+    """A file of a relaxed bed: the kept one (``COMMITTED_BEDS``) or the workflow's."""
+    kept = COMMITTED_BEDS.get((owner, int(seed)))
+    return str(kept / name) if kept else f"{RESULTS}/{owner}/beds/seed{seed}/{name}"
+
+
 def bed_of(wildcards, name):
     """A file of the relaxed bed a release uses: that of the model's bed model (``bed_from``)."""
-    owner = STUDY.models[wildcards.model].bed_model
-    return f"{RESULTS}/{owner}/beds/seed{wildcards.seed}/{name}"
+    return bed_file(STUDY.models[wildcards.model].bed_model, wildcards.seed, name)
 
 
 def beds_for(runs):
@@ -106,17 +123,14 @@ def beds_for(runs):
     beds = {
         (STUDY.models[model].bed_model, seed) for model, pairs in runs.items() for _, seed in pairs
     }
-    return [f"{RESULTS}/{owner}/beds/seed{seed}/relaxed.data" for owner, seed in sorted(beds)]
-
-
-BED_PARTS = ("dimension", "time_step_s", "container", "bed", "contact", "relax", "engine")
+    return [bed_file(owner, seed, "relaxed.data") for owner, seed in sorted(beds)]
 
 
 def model_hash(wildcards):
-    """Hash of what makes a model's bed: changing it re-runs the bed (params rerun trigger);
-    release settings are left out, so changing them re-runs the releases only."""
-    model = model_dict(STUDY.models[wildcards.model])
-    return config_hash({part: model[part] for part in BED_PARTS})
+    """Hash of what makes a model's bed (``intruders.provenance.bed_hash``): changing it re-runs
+    the bed (params rerun trigger); release settings are left out, so changing them re-runs the
+    releases only."""
+    return bed_hash(STUDY.models[wildcards.model])
 
 
 def run_hash(wildcards):
@@ -147,7 +161,12 @@ def relax_chunk_records(wildcards):
     """Every chunk record of every bed of the model: known only once each relax has run."""
     records = []
     for seed in STUDY.seeds_for_beds(wildcards.model):
-        chunk_dir = checkpoints.relax.get(model=wildcards.model, seed=seed).output.chunks
+        kept = COMMITTED_BEDS.get((wildcards.model, int(seed)))
+        chunk_dir = (
+            kept / "relax_chunks"
+            if kept
+            else checkpoints.relax.get(model=wildcards.model, seed=seed).output.chunks
+        )
         records += sorted(str(p) for p in Path(chunk_dir).glob("chunk_*.json"))
     return records
 

@@ -84,8 +84,7 @@ rule figure_snapshots:
 rule figure_bed:
     """Supplement: render of the relaxed bed of the first seed."""
     input:
-        lambda wc: f"{RESULTS}/{STUDY.models[wc.model].bed_model}/beds/"
-        f"seed{STUDY.seeds[0]}/relaxed.data",
+        lambda wc: bed_file(STUDY.models[wc.model].bed_model, STUDY.seeds[0], "relaxed.data"),
     output:
         png=report(
             res("{model}/figures/figS1_bed.png"),

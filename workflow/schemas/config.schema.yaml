@@ -19,6 +19,13 @@ properties:
       and its benchmark .tsv; `python -m intruders.committed MODEL...` keeps them): each is copied
       into the results instead of released while its hash is the current model's.
     type: string
+  committed_beds:
+    description: >-
+      Where relaxed beds are kept in the repository (default inputs/beds/, <model>/seed<N>/ with
+      relaxed.data and bed_state.json; `python -m intruders.committed --beds MODEL...` keeps
+      them): a release reads a kept bed instead of its bed being prepared again while the bed
+      hash its state records is the current model's (not for the default study's models).
+    type: string
   committed_datasets:
     description: >-
       Model -> a committed aggregated dataset of its runs (under inputs/; provenance in its

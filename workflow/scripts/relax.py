@@ -10,4 +10,5 @@ study = load_study(snakemake.config, check_engine=False)  # noqa: F821
 wc = snakemake.wildcards  # noqa: F821
 out = snakemake.output  # noqa: F821
 relax_bed(study.models[wc.model], int(wc.seed), snakemake.input.bed, out.bed, out.state,  # noqa: F821
-          out.chunks, log_path=snakemake.log[0])  # noqa: F821
+          out.chunks, log_path=snakemake.log[0],  # noqa: F821
+          bed_hash=snakemake.params.model_hash)  # noqa: F821
