@@ -174,9 +174,12 @@ def committed_beds(directory: str | Path, models: dict[str, Model]
                          f"{state.get('seed')}, not the one its folder says")
         elif state.get("status") != "ok":
             stale.append(f"{folder}: the bed's status is {state.get('status')}, not ok")
-        elif state.get("bed_hash") != (expected := bed_hash(models[model_name])):
+        elif not state.get("bed_hash"):
+            stale.append(f"{folder}: its state records no bed hash (a bed relaxed before they "
+                         "were recorded): what made it cannot be checked")
+        elif state["bed_hash"] != (expected := bed_hash(models[model_name])):
             stale.append(f"{folder} was made by another {model_name} (bed hash "
-                         f"{state.get('bed_hash') or 'not recorded'}, the current {expected})")
+                         f"{state['bed_hash']}, the current model's {expected})")
         else:
             usable[(model_name, int(seed_name[4:]))] = folder
     return usable, stale
