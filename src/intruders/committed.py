@@ -84,6 +84,26 @@ def held_runs(path: str | Path, model: Model, scenes: dict[str, Any],
 STANDS_IN = {"ladder": "whole", "slab_study": "runs"}
 
 
+def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]]]]:
+    """The runs of study ``key`` the committed datasets (``study.committed_datasets``) stand in
+    for, by model: (dataset, its runs), as :data:`STANDS_IN` says the study takes them; the one
+    answer the rules and :mod:`intruders.plan` share."""
+    mode = STANDS_IN.get(key)
+    runs = study.study_runs(key) if mode else {}
+    out: dict[str, tuple[str, list[tuple[str, int]]]] = {}
+    for model, path in study.committed_datasets.items():
+        asked = list(runs.get(model, []))
+        if not asked or not Path(path).exists():
+            continue
+        if mode == "whole":
+            held = asked if mismatch(path, study.models[model], study.scenes, asked) is None else []
+        else:
+            held = held_runs(path, study.models[model], study.scenes, asked)
+        if held:
+            out[model] = (str(path), held)
+    return out
+
+
 # --- committed runs --------------------------------------------------------------------------
 # The results folder is not kept between sessions on every machine (a machine handed back takes
 # it along), and a 3D release costs 400-9 000 CPU s.  A finished run's file is therefore kept in

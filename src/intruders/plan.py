@@ -35,12 +35,10 @@ from intruders.cluster import estimate_cpu_s
 from intruders.committed import (
     COMMITTED_BEDS_DIR,
     COMMITTED_RUNS_DIR,
-    STANDS_IN,
     committed_beds,
     committed_runs,
-    held_runs,
-    mismatch,
     run_attrs,
+    stand_ins,
 )
 from intruders.config import load_study, read_study_config
 from intruders.kernel.restart import restart_root
@@ -156,18 +154,8 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         else:
             raise SystemExit(f"no study {key!r} configured (study, {', '.join(study.sections)})")
         out.wanted[key] = [(m, scene, seed) for m, pairs in runs.items() for scene, seed in pairs]
-        for model, path in study.committed_datasets.items():
-            asked = runs.get(model, [])
-            if not (asked and Path(path).exists()):
-                continue
-            if STANDS_IN.get(key) == "whole":
-                held = asked if mismatch(path, study.models[model], study.scenes,
-                                         asked) is None else []
-            elif STANDS_IN.get(key) == "runs":
-                held = held_runs(path, study.models[model], study.scenes, asked)
-            else:
-                held = []
-            out.stand_in.setdefault(key, set()).update((model, s, n) for s, n in held)
+        out.stand_in[key] = {(model, scene, seed) for model, (_, held)
+                             in stand_ins(study, key).items() for scene, seed in held}
     every = {run for runs in out.wanted.values() for run in runs}
     for run in every:
         path = results / run[0] / "runs" / run[1] / f"seed{run[2]}.nc"

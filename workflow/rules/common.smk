@@ -21,8 +21,8 @@ from intruders.committed import (  # noqa: E402
     STANDS_IN,
     committed_beds,
     committed_runs,
-    held_runs,
     mismatch,
+    stand_ins,
 )
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError  # noqa: E402
@@ -171,23 +171,14 @@ def relax_chunk_records(wildcards):
     return records
 
 
-def stand_ins(name):
-    """{model: (dataset, [[scene, seed], ...])}: the runs of a study that takes committed
-    datasets run by run (``STANDS_IN``) which a committed dataset holds as the current model
-    makes them: they are not released."""
-    out = {}
-    if STANDS_IN.get(name) != "runs":
-        return out
-    for model, runs in STUDY.study_runs(name).items():
-        path = STUDY.committed_datasets.get(model)
-        if path and Path(path).exists():
-            held = held_runs(path, STUDY.models[model], STUDY.scenes, runs)
-            if held:
-                out[model] = (path, [[scene, seed] for scene, seed in held])
-    return out
-
-
-STAND_INS = {name: stand_ins(name) for name in STANDS_IN}
+# {study: {model: (dataset, [[scene, seed], ...])}}: the runs of each study that takes committed
+# datasets run by run (intruders.committed.stand_ins) which a dataset holds as the current model
+# makes them: they are not released (the ladder takes whole datasets: ladder_dataset)
+STAND_INS = {
+    name: {m: (p, [list(run) for run in held]) for m, (p, held) in stand_ins(STUDY, name).items()}
+    for name, mode in STANDS_IN.items()
+    if mode == "runs"
+}
 
 
 def study_runs(name, model=None):
