@@ -31,19 +31,73 @@ def surface_profile(x: np.ndarray, tops: np.ndarray, width_m: float,
     edges = np.arange(0.0, width_m + bin_m / 2, bin_m)
     centres = 0.5 * (edges[1:] + edges[:-1])
     heights = np.full(len(centres), np.nan)
-    index = np.clip(np.digitize(x, edges) - 1, 0, len(centres) - 1)
-    np.fmax.at(heights, index, tops)
+    np.fmax.at(heights, _bin_index(x, edges), tops)
     return centres, heights
+
+
+def _bin_index(x: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    return np.clip(np.digitize(x, edges) - 1, 0, len(edges) - 2)
+
+
+#: a grain on top of a surface bin whose surface is farther than this fraction of its radius from
+#: the floor and from every grain under its centre rests on nothing: it was in flight when the bed
+#: came to rest (a jolted grain thrown up; the relaxation then zeroes every velocity and leaves it
+#: hanging).
+#: It is not the free surface: on seed 2 of the full slab one such grain, 19 cm above the bed
+#: beside the left wall, lifted the surface under Single(0) by 2.7 cm: the intruder would have been
+#: dropped onto the bed from that height.
+SUPPORT_GAP_FRACTION = 0.1
+
+
+def _supported(positions: np.ndarray, radii: np.ndarray, axis: int, grains: np.ndarray,
+               i: int) -> bool:
+    gap = SUPPORT_GAP_FRACTION * radii[i]
+    if positions[i, axis] - radii[i] <= gap:
+        return True
+    below = grains[(grains != i) & (positions[grains, axis] < positions[i, axis])]
+    distance = np.linalg.norm(positions[below] - positions[i], axis=1)
+    return bool(np.any(distance - radii[below] - radii[i] <= gap))
+
+
+def surface_grains(particles: Particles, model: Model) -> tuple[np.ndarray, int]:
+    """The grains the free surface is made of (a mask), and how many grains are in the air above it.
+
+    Each surface bin's highest grain is checked for support: the floor, or a grain whose centre
+    is lower, within :data:`SUPPORT_GAP_FRACTION` of its radius.  One that rests on nothing is
+    left out and the bin's next highest is checked, until every bin's top grain rests on
+    something.  The check is one grain deep: two grains in the air one on the other would count
+    (not seen in any bed here).
+    """
+    grains = np.flatnonzero(grain_mask(particles))
+    positions, radii, axis = particles.positions, particles.radii, model.vertical_axis
+    edges = np.arange(0.0, model.container.width_m + SURFACE_BIN_M / 2, SURFACE_BIN_M)
+    counted = grain_mask(particles).copy()
+    checked: set[int] = set()
+    while True:
+        index = np.flatnonzero(counted)
+        bins = _bin_index(positions[index, 0], edges)
+        order = np.lexsort((positions[index, axis] + radii[index], bins))
+        last = np.r_[bins[order][1:] != bins[order][:-1], True]
+        tops = [int(i) for i in index[order][last] if int(i) not in checked]
+        airborne = [i for i in tops if not _supported(positions, radii, axis, grains, i)]
+        checked.update(tops)
+        if not airborne:
+            return counted, int(grain_mask(particles).sum() - counted.sum())
+        counted[airborne] = False
+
+
+def _profile(particles: Particles, model: Model) -> tuple[np.ndarray, np.ndarray, int]:
+    counted, airborne = surface_grains(particles, model)
+    x = particles.positions[counted, 0]
+    tops = particles.positions[counted, model.vertical_axis] + particles.radii[counted]
+    return *surface_profile(x, tops, model.container.width_m), airborne
 
 
 def surface_height_m(particles: Particles, model: Model,
                      x_span: tuple[float, float] | None = None) -> float:
-    """Mean free-surface height over ``x_span`` (or the whole width), from the bin profile."""
-    grains = grain_mask(particles)
-    axis = model.vertical_axis
-    x = particles.positions[grains, 0]
-    tops = particles.positions[grains, axis] + particles.radii[grains]
-    centres, heights = surface_profile(x, tops, model.container.width_m)
+    """Mean free-surface height over ``x_span`` (or the whole width), from the bin profile of the
+    grains that rest on something (:func:`surface_grains`)."""
+    centres, heights, _ = _profile(particles, model)
     if x_span is not None:
         inside = (centres >= x_span[0]) & (centres <= x_span[1])
         if inside.any():
@@ -90,6 +144,9 @@ class BedState:
     #: what made the bed (:func:`intruders.provenance.bed_hash`): a kept bed stands in while it
     #: is the current model's (:mod:`intruders.committed`); "" for a bed made before it was recorded
     bed_hash: str = ""
+    #: grains in the air above the surface, left out of it (:func:`surface_grains`); None: a bed
+    #: whose state was written before they were counted
+    airborne_grains: int | None = None
 
     def write(self, path: str | Path) -> None:
         write_text(path, json.dumps(asdict(self), indent=2) + "\n")
@@ -118,20 +175,20 @@ def packing_fraction(particles: Particles, model: Model, surface_m: float) -> fl
 def bed_statistics(particles: Particles, model: Model) -> dict[str, float]:
     """The bed's surface profile, packing fraction and radius distribution (SI), for BedState.
 
-    The surface is the profile of :func:`surface_profile` (1 cm bins across the width); its mean
-    is :func:`surface_height_m`, its spread the standard deviation of the bins' heights.
+    The surface is the profile of :func:`surface_profile` (1 cm bins across the width) of the
+    grains that rest on something; its mean is :func:`surface_height_m`, its spread the standard
+    deviation of the bins' heights; ``airborne_grains`` counts the grains above it in the air.
     """
     grains = grain_mask(particles)
-    x = particles.positions[grains, 0]
     r = particles.radii[grains]
-    tops = particles.positions[grains, model.vertical_axis] + r
-    _, heights = surface_profile(x, tops, model.container.width_m)
-    surface = surface_height_m(particles, model)
+    _, heights, airborne = _profile(particles, model)
+    surface = float(np.nanmean(heights))
     stats = {"surface_height_m": surface,
              "packing_fraction": packing_fraction(particles, model, surface),
              "surface_height_std_m": float(np.nanstd(heights)),
              "surface_height_min_m": float(np.nanmin(heights)),
-             "surface_height_max_m": float(np.nanmax(heights))}
+             "surface_height_max_m": float(np.nanmax(heights)),
+             "airborne_grains": airborne}
     if r.size:
         quantiles = np.quantile(r, [0.0, 0.1, 0.5, 0.9, 1.0])
         stats.update(radius_mean_m=float(r.mean()), radius_std_m=float(r.std()))
