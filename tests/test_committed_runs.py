@@ -118,6 +118,7 @@ def test_a_kept_bed_is_released_on_instead_of_prepared_again(tiny_results, tmp_p
     beds = tmp_path / "beds"
     written = keep_beds(out.parent, ["tiny"], beds)
     assert beds / "tiny/seed1" in written and (beds / "tiny/seed1/relax_chunks").is_dir()
+    assert (beds / "tiny/seed1/poured.json").is_file()  # what preparing it cost
     fresh = tmp_path / "fresh"
     plan = _with_beds(snakemake_cmd, root, clean_env, fresh, beds, "-n")
     assert plan.returncode == 0, plan.stderr[-3000:]

@@ -9,7 +9,7 @@ import xarray as xr
 
 from intruders.config import load_study, read_study_config
 from intruders.plan import plan
-from intruders.provenance import run_config_hash
+from intruders.provenance import bed_hash, run_config_hash
 
 
 @pytest.fixture()
@@ -62,6 +62,19 @@ def test_made_and_kept_runs_are_not_made_again_and_price_the_rest(smoke, tmp_pat
     row = next(line for line in out.markdown().splitlines() if line.startswith("| study | tiny"))
     assert row.split(" | ")[2:7] == ["10", "1", "1", "8", "1"]
     assert "1 of them resume from a restart (at 0.004 s simulated)" in out.markdown()
+
+
+def test_a_kept_bed_is_not_made_again_and_prices_the_beds_to_make(smoke, tmp_path):
+    kept_bed = tmp_path / "beds/tiny/seed1"
+    (kept_bed / "relax_chunks").mkdir(parents=True)
+    (kept_bed / "relaxed.data").write_text("")
+    (kept_bed / "poured.json").write_text(json.dumps({"cpu_s": 12.0}))
+    model = load_study(smoke, check_engine=False).models["tiny"]
+    (kept_bed / "bed_state.json").write_text(json.dumps(
+        {"model": "tiny", "seed": 1, "status": "ok", "bed_hash": bed_hash(model), "cpu_s": 6.0}))
+    out = plan({**smoke, "committed_beds": str(tmp_path / "beds")}, ["study"],
+               tmp_path / "results", tmp_path / "kept")
+    assert out.beds == {("tiny", 2): (18.0, "measured (mean of 1)")}
 
 
 def test_a_study_the_config_lacks_is_named(smoke, tmp_path):

@@ -160,7 +160,8 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
 
 # --- kept beds --------------------------------------------------------------------------------
 # A 3D bed costs 400-9 000 CPU s too, and every run of a seed needs it.  A relaxed bed (its
-# ``relaxed.data``, ``bed_state.json`` and the relaxation's ``relax_chunks/`` records) is kept in
+# ``relaxed.data``, ``bed_state.json``, the relaxation's ``relax_chunks/`` records and the
+# preparation's ``poured.json``, what it cost) is kept in
 # ``inputs/beds/<model>/seed<N>/``, and the releases, the bed history and the bed figure read it
 # there instead of the bed being prepared again, while the ``bed_hash`` its state records (written
 # by the relax job) is the current model's (:func:`intruders.provenance.bed_hash`).
@@ -219,8 +220,9 @@ def keep_beds(results_dir: str | Path, models: Iterable[str],
             if state.get("status") != "ok" or not state.get("bed_hash"):
                 continue
             target = Path(directory, model, folder.name)
-            for name in ("relaxed.data", "bed_state.json"):
-                copy_file(folder / name, target / name)
+            for name in ("relaxed.data", "bed_state.json", "poured.json"):
+                if (folder / name).exists():  # poured.json: what preparing it cost (the planner)
+                    copy_file(folder / name, target / name)
             for record in sorted((folder / "relax_chunks").glob("chunk_*.json")):
                 copy_file(record, target / "relax_chunks" / record.name)
             written.append(target)

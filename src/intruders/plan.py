@@ -13,8 +13,8 @@ study's run by run), and the CPU the rest will take:
   other scenes, else the particle-steps estimate of :mod:`intruders.cluster` (its engine rate,
   no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
 - a bed (prepare + relax, for each (bed model, seed) a run to make needs and neither the results
-  nor the kept beds, ``committed_beds``, hold): the mean of the model's measured beds
-  (``poured.json``, ``bed_state.json``), else unmeasured.
+  nor the kept beds, ``committed_beds``, hold): the mean of the model's measured beds, made or
+  kept (``poured.json``, ``bed_state.json``), else unmeasured.
 
 Measured CPU depends on what ran beside a job (two single-rank jobs on two cores are slower than
 one alone) and on the machine (a run records its ``host_cpu``; one machine here ran a core at half
@@ -190,7 +190,9 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         if (owner, seed) in out.beds or (owner, seed) in kept_beds or (
                 bed_dir / f"seed{seed}" / "relaxed.data").exists():
             continue
-        cpus = [c for d in sorted(bed_dir.glob("seed*")) if (c := _cpu_of_bed(d)) is not None]
+        made = [*sorted(bed_dir.glob("seed*")),
+                *(folder for (m, _), folder in sorted(kept_beds.items()) if m == owner)]
+        cpus = [c for d in made if (c := _cpu_of_bed(d)) is not None]
         out.beds[(owner, seed)] = ((fmean(cpus), f"measured (mean of {len(cpus)})") if cpus
                                    else (None, "unmeasured"))
     return out
