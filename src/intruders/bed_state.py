@@ -68,10 +68,11 @@ def surface_grains(particles: Particles, model: Model) -> tuple[np.ndarray, int]
     something.  The check is one grain deep: two grains in the air one on the other would count
     (not seen in any bed here).
     """
-    grains = np.flatnonzero(grain_mask(particles))
+    is_grain = grain_mask(particles)
+    grains = np.flatnonzero(is_grain)
     positions, radii, axis = particles.positions, particles.radii, model.vertical_axis
     edges = np.arange(0.0, model.container.width_m + SURFACE_BIN_M / 2, SURFACE_BIN_M)
-    counted = grain_mask(particles).copy()
+    counted = is_grain.copy()
     checked: set[int] = set()
     while True:
         index = np.flatnonzero(counted)
@@ -82,7 +83,7 @@ def surface_grains(particles: Particles, model: Model) -> tuple[np.ndarray, int]
         airborne = [i for i in tops if not _supported(positions, radii, axis, grains, i)]
         checked.update(tops)
         if not airborne:
-            return counted, int(grain_mask(particles).sum() - counted.sum())
+            return counted, int(is_grain.sum() - counted.sum())
         counted[airborne] = False
 
 
