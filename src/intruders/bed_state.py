@@ -28,11 +28,15 @@ def grain_mask(particles: Particles) -> np.ndarray:
 def surface_profile(x: np.ndarray, tops: np.ndarray, width_m: float,
                     bin_m: float = SURFACE_BIN_M) -> tuple[np.ndarray, np.ndarray]:
     """Free-surface height per horizontal bin: the highest grain top (centre + radius) in it."""
-    edges = np.arange(0.0, width_m + bin_m / 2, bin_m)
+    edges = _bin_edges(width_m, bin_m)
     centres = 0.5 * (edges[1:] + edges[:-1])
     heights = np.full(len(centres), np.nan)
     np.fmax.at(heights, _bin_index(x, edges), tops)
     return centres, heights
+
+
+def _bin_edges(width_m: float, bin_m: float = SURFACE_BIN_M) -> np.ndarray:
+    return np.arange(0.0, width_m + bin_m / 2, bin_m)
 
 
 def _bin_index(x: np.ndarray, edges: np.ndarray) -> np.ndarray:
@@ -71,7 +75,7 @@ def surface_grains(particles: Particles, model: Model) -> tuple[np.ndarray, int]
     is_grain = grain_mask(particles)
     grains = np.flatnonzero(is_grain)
     positions, radii, axis = particles.positions, particles.radii, model.vertical_axis
-    edges = np.arange(0.0, model.container.width_m + SURFACE_BIN_M / 2, SURFACE_BIN_M)
+    edges = _bin_edges(model.container.width_m)
     counted = is_grain.copy()
     checked: set[int] = set()
     while True:
