@@ -11,7 +11,8 @@ the same relaxation at the model's own contacts.  A pour settles the whole bed o
 the lattice bed falls once.
 
 Rest criterion (relaxation): the root-mean-square grain speed ``sqrt(2 KE / M)`` falls below
-``relax.rest_rms_speed_m_s``; checked after every chunk of ``relax.chunk_s``.
+``relax.rest_rms_speed_m_s`` (less the fastest ``relax.rest_leave_out_fastest_fraction`` of the
+grains); checked after every chunk of ``relax.chunk_s``.
 
 Relaxation writes restarts (:mod:`intruders.kernel.restart`) every ``restart.interval_s`` of
 simulated time, at a chunk's end, and a rerun of a killed job resumes from the newest.  Pouring does
@@ -32,6 +33,7 @@ from intruders.bed_state import (
     BedState,
     bed_statistics,
     rms_speed_m_s,
+    rms_speeds_leaving_out,
 )
 from intruders.files import check_data_file, replacing, write_text
 from intruders.kernel import parallel
@@ -335,20 +337,28 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
         restart_every = model.steps(model.restart.interval_s) if store else 0
         last_restart = chunks * chunk_steps
         at_rest = False
-        speed = float("nan")
+        speed = rest_speed = float("nan")
         while chunks < r.max_chunks:
             sim.run(chunk_steps)
             chunks += 1
             particles = sim.particles()
             speed = rms_speed_m_s(particles)
+            rest_speed = rms_speed_m_s(particles, r.rest_leave_out_fastest_fraction)
+            # what another rest criterion would read here, and the bed it would have stopped on
+            stats = bed_statistics(particles, model)
             record = {"chunk": chunks, "time_s": sim.time_s, "rms_speed_m_s": speed,
+                      "rest_speed_m_s": rest_speed,
+                      "rms_speed_without_fastest_m_s": rms_speeds_leaving_out(particles),
+                      "packing_fraction": stats["packing_fraction"],
+                      "surface_height_m": stats["surface_height_m"],
+                      "airborne_grains": stats["airborne_grains"],
                       "kinetic_energy_J": sim.kinetic_energy_J(), "grain_count": sim.natoms}
             records.append(record)
             _write_record(chunk_dir, record)
             progress.update(chunks * r.chunk_s, sim.steps_run)
             if not np.isfinite(speed) or sim.natoms < start_atoms:
                 break
-            if speed < r.rest_rms_speed_m_s:
+            if rest_speed < r.rest_rms_speed_m_s:
                 at_rest = True
                 break
             if store and chunks < r.max_chunks and chunks * chunk_steps - last_restart >= \
@@ -372,7 +382,7 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
         state = BedState(
             model=model.name, seed=seed, grain_count=sim.natoms, method=model.bed.method,
             **bed_statistics(particles, model),
-            rms_speed_m_s=speed, time_s=sim.time_s,
+            rms_speed_m_s=speed, rest_speed_m_s=rest_speed, time_s=sim.time_s,
             cpu_s=saved["engine_cpu_s"] + parallel.total(sim.engine_cpu_s), steps=sim.steps_run,
             chunks=chunks, at_rest=at_rest, status=status, bed_hash=bed_hash,
         )

@@ -152,6 +152,9 @@ class BedState:
     #: grains in the air above the surface, left out of it (:func:`surface_grains`); None: a bed
     #: whose state was written before they were counted
     airborne_grains: int | None = None
+    #: the rms speed the rest criterion read (``rms_speed_m_s`` less the fastest
+    #: ``relax.rest_leave_out_fastest_fraction`` of the grains); None: written before it was kept
+    rest_speed_m_s: float | None = None
 
     def write(self, path: str | Path) -> None:
         write_text(path, json.dumps(asdict(self), indent=2) + "\n")
@@ -202,12 +205,31 @@ def bed_statistics(particles: Particles, model: Model) -> dict[str, float]:
     return stats
 
 
-def rms_speed_m_s(particles: Particles) -> float:
-    """Mass-weighted root-mean-square grain speed."""
+#: the fractions of grains, fastest first, that a relaxation's chunk records also leave out of
+#: the rms speed: what a rest criterion on the packing without its few flyers would read
+#: (``relax.rest_leave_out_fastest_fraction``; docs/physics.md, rest criteria)
+LEAVE_OUT_FRACTIONS = (1.0e-4, 1.0e-3, 1.0e-2)
+
+
+def rms_speed_m_s(particles: Particles, leave_out_fastest_fraction: float = 0.0) -> float:
+    """Mass-weighted root-mean-square grain speed, less the fastest ``ceil(fraction x grains)``
+    grains.  Why leave any out: a 3D relaxation's jolt throws a few small grains into the air,
+    and those few carry most of the kinetic energy (measured: 5 of 51 883 carried 82 %) while the
+    packing itself is at rest."""
     grains = grain_mask(particles)
     v2 = np.sum(particles.velocities[grains] ** 2, axis=1)
     m = particles.masses[grains]
+    left_out = math.ceil(leave_out_fastest_fraction * m.size)
+    if left_out:
+        kept = np.argsort(v2, kind="stable")[:m.size - left_out]
+        v2, m = v2[kept], m[kept]
     return float(np.sqrt(np.sum(m * v2) / np.sum(m))) if m.size else 0.0
+
+
+def rms_speeds_leaving_out(particles: Particles) -> dict[str, float]:
+    """The rms speed less the fastest grains, per fraction of :data:`LEAVE_OUT_FRACTIONS`."""
+    return {f"{fraction:.0e}": rms_speed_m_s(particles, fraction)
+            for fraction in LEAVE_OUT_FRACTIONS}
 
 
 def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa: ANN201

@@ -13,7 +13,14 @@ from typing import Any
 
 from intruders.kernel.clumps import largest_shell_spacing_m
 from intruders.kernel.lammps_input import required_styles
-from intruders.models import BED_METHODS, DAMPING_MODELS, NORMAL_MODELS, PAIR_STYLES, Model
+from intruders.models import (
+    BED_METHODS,
+    DAMPING_MODELS,
+    MAX_REST_LEAVE_OUT_FRACTION,
+    NORMAL_MODELS,
+    PAIR_STYLES,
+    Model,
+)
 from intruders.safety import ENGINE_SUFFIXES, MODEL_NAME, SCENE_NAME, name_problem, path_problem
 from intruders.scenes import Scene, overlapping_pairs
 from intruders.stability import StepRefused, check_time_step
@@ -82,6 +89,12 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
             or not 0.0 <= b.fall_friction < math.inf):
         raise ConfigError(f"{key}.bed.fall_friction", b.fall_friction,
                           "must be a non-negative number, or null for contact.friction")
+    leave_out = model.relax.rest_leave_out_fastest_fraction
+    if not isinstance(leave_out, (int, float)) or isinstance(leave_out, bool) or \
+            not 0.0 <= leave_out <= MAX_REST_LEAVE_OUT_FRACTION:
+        raise ConfigError(f"{key}.relax.rest_leave_out_fastest_fraction", leave_out,
+                          f"must lie in [0, {MAX_REST_LEAVE_OUT_FRACTION}]: beyond a few flyers it "
+                          "would hide a packing still on the move")
     if not 0.0 < model.contact.restitution <= 1.0:
         raise ConfigError(f"{key}.contact.restitution", model.contact.restitution,
                           "must lie in (0, 1]")

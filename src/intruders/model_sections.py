@@ -26,6 +26,12 @@ PAIR_STYLES = ("granular", "hertz/history")
 
 BED_METHODS = ("pour", "lattice")
 
+#: the most of a bed's grains a rest criterion may leave out (``relax.rest_leave_out_fastest_
+#: fraction``): a few flyers, never a surface layer still on the move (1 % of a 2D bed's ~1 000
+#: grains is 10, of the full slab's 52 000 is 520: more than the 20 that carried 98 % of the
+#: kinetic energy in the relaxation measured, docs/physics.md)
+MAX_REST_LEAVE_OUT_FRACTION = 0.01
+
 
 @dataclass(frozen=True)
 class Contact:
@@ -183,6 +189,9 @@ class Relax:
     chunk_s: float = 0.05
     #: the bed is at rest when its mass-weighted rms grain speed is below this
     rest_rms_speed_m_s: float = 2.0e-3
+    #: the rest criterion's rms leaves out this fraction of the grains, fastest first (the few
+    #: thrown into the air that would hold a 3D relaxation back; docs/physics.md); 0: every grain
+    rest_leave_out_fastest_fraction: float = 0.0
     #: give up (status timeout) after this many chunks
     max_chunks: int = 40
 

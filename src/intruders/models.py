@@ -32,6 +32,7 @@ from typing import Any
 from intruders.model_sections import (  # noqa: F401  (re-exported: a model and its sections)
     BED_METHODS,
     DAMPING_MODELS,
+    MAX_REST_LEAVE_OUT_FRACTION,
     NORMAL_MODELS,
     PAIR_STYLES,
     Bed,
@@ -173,12 +174,14 @@ def model_dict(model: Model) -> dict[str, Any]:
     """The model as a dict, less the bed keys its preparation method does not read."""
     data = asdict(model)
     contact = data["contact"]
-    # contact keys added after models were run: left out at their defaults (identities kept)
+    # keys added after models were run: left out at their defaults (identities kept)
     if contact["damping"] == "tsuji":
         contact.pop("damping")
     if contact["pair_style"] == "granular":
         contact.pop("pair_style")
         contact.pop("damping_match_speed_m_s")
+    if data["relax"]["rest_leave_out_fastest_fraction"] == 0.0:
+        data["relax"].pop("rest_leave_out_fastest_fraction")
     if model.bed.method == "pour":
         for key in LATTICE_KEYS:
             data["bed"].pop(key, None)

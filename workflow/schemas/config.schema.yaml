@@ -264,6 +264,7 @@ properties:
           properties:
             chunk_s: {$ref: "#/definitions/positive"}
             rest_rms_speed_m_s: {$ref: "#/definitions/positive"}
+            rest_leave_out_fastest_fraction: {type: number, minimum: 0}
             max_chunks: {type: integer, minimum: 1}
         release:
           type: object
