@@ -42,6 +42,16 @@ class ConfigFileError(ConfigError):
         ValueError.__init__(self, f"config error: {path}{', ' + where if where else ''}: {reason}")
 
 
+def number_in_range(key: str, value: Any, low: float, high: float, reason: str, *,
+                    low_open: bool = False, high_open: bool = False) -> None:
+    """A real number, not a bool (YAML's ``yes``), between ``low`` and ``high``; NaN fails."""
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and \
+        (low < value if low_open else low <= value) and \
+        (value < high if high_open else value <= high)
+    if not ok:
+        raise ConfigError(key, value, reason)
+
+
 def positive(key: str, value: Any) -> None:
     if not isinstance(value, (int, float)) or isinstance(value, bool) or not value > 0:
         raise ConfigError(key, value, "must be a positive number")
@@ -80,21 +90,16 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
                           f"must be below container.height_m = {c.height_m}")
     if b.method not in BED_METHODS:
         raise ConfigError(f"{key}.bed.method", b.method, f"unknown method (known: {BED_METHODS})")
-    if not isinstance(b.lattice_gap_m, (int, float)) or isinstance(b.lattice_gap_m, bool) or \
-            not 0.0 <= b.lattice_gap_m < math.inf:
-        raise ConfigError(f"{key}.bed.lattice_gap_m", b.lattice_gap_m,
-                          "must be a non-negative number")
-    if b.fall_friction is not None and (
-            not isinstance(b.fall_friction, (int, float)) or isinstance(b.fall_friction, bool)
-            or not 0.0 <= b.fall_friction < math.inf):
-        raise ConfigError(f"{key}.bed.fall_friction", b.fall_friction,
-                          "must be a non-negative number, or null for contact.friction")
-    leave_out = model.relax.rest_leave_out_fastest_fraction
-    if not isinstance(leave_out, (int, float)) or isinstance(leave_out, bool) or \
-            not 0.0 <= leave_out <= MAX_REST_LEAVE_OUT_FRACTION:
-        raise ConfigError(f"{key}.relax.rest_leave_out_fastest_fraction", leave_out,
-                          f"must lie in [0, {MAX_REST_LEAVE_OUT_FRACTION}]: beyond a few flyers it "
-                          "would hide a packing still on the move")
+    number_in_range(f"{key}.bed.lattice_gap_m", b.lattice_gap_m, 0.0, math.inf,
+                    "must be a non-negative number", high_open=True)
+    if b.fall_friction is not None:
+        number_in_range(f"{key}.bed.fall_friction", b.fall_friction, 0.0, math.inf,
+                        "must be a non-negative number, or null for contact.friction",
+                        high_open=True)
+    number_in_range(f"{key}.relax.rest_leave_out_fastest_fraction",
+                    model.relax.rest_leave_out_fastest_fraction, 0.0, MAX_REST_LEAVE_OUT_FRACTION,
+                    f"must lie in [0, {MAX_REST_LEAVE_OUT_FRACTION}]: beyond a few flyers it "
+                    "would hide a packing still on the move")
     if not 0.0 < model.contact.restitution <= 1.0:
         raise ConfigError(f"{key}.contact.restitution", model.contact.restitution,
                           "must lie in (0, 1]")
@@ -273,11 +278,10 @@ def _check_contact_form(key: str, model: Model) -> None:
     if c.pair_style not in PAIR_STYLES:
         raise ConfigError(f"{key}.contact.pair_style", c.pair_style,
                           f"must be one of {PAIR_STYLES}")
-    speed = c.damping_match_speed_m_s
-    if speed is not None and (isinstance(speed, bool) or not isinstance(speed, (int, float))
-                              or not 0.0 < speed < math.inf):
-        raise ConfigError(f"{key}.contact.damping_match_speed_m_s", speed,
-                          "must be a positive speed (m/s), or null")
+    if c.damping_match_speed_m_s is not None:
+        number_in_range(f"{key}.contact.damping_match_speed_m_s", c.damping_match_speed_m_s,
+                        0.0, math.inf, "must be a positive speed (m/s), or null",
+                        low_open=True, high_open=True)
     if c.pair_style != "hertz/history":
         return
     why = "gran/hertz/history cannot express it"
