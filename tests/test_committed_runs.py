@@ -131,6 +131,19 @@ def test_a_kept_bed_is_released_on_instead_of_prepared_again(tiny_results, tmp_p
             np.testing.assert_array_equal(new[name].values, old[name].values)
 
 
+def test_a_bed_kept_again_holds_only_its_own_relaxation_records(tiny_results, tmp_path):
+    """Keeping a bed over an earlier one of the same seed (one made again) leaves no chunk
+    record of the earlier bed behind."""
+    out, _ = tiny_results
+    beds = tmp_path / "beds"
+    keep_beds(out.parent, ["tiny"], beds)
+    chunks = beds / "tiny/seed1/relax_chunks"
+    made = sorted(p.name for p in chunks.glob("chunk_*.json"))
+    (chunks / "chunk_999.json").write_text("{}")  # a record of a longer, earlier relaxation
+    keep_beds(out.parent, ["tiny"], beds)
+    assert sorted(p.name for p in chunks.glob("chunk_*.json")) == made
+
+
 def test_a_kept_bed_of_another_model_is_prepared_again_and_said(tiny_results, tmp_path, root,
                                                                 snakemake_cmd, clean_env):
     out, _ = tiny_results

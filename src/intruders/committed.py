@@ -223,7 +223,13 @@ def keep_beds(results_dir: str | Path, models: Iterable[str],
             for name in ("relaxed.data", "bed_state.json", "poured.json"):
                 if (folder / name).exists():  # poured.json: what preparing it cost (the planner)
                     copy_file(folder / name, target / name)
-            for record in sorted((folder / "relax_chunks").glob("chunk_*.json")):
+            records = sorted((folder / "relax_chunks").glob("chunk_*.json"))
+            # a bed kept again replaces the last one: its records only, not a mix of two beds
+            names = {record.name for record in records}
+            for stale in (target / "relax_chunks").glob("chunk_*.json"):
+                if stale.name not in names:
+                    stale.unlink()
+            for record in records:
                 copy_file(record, target / "relax_chunks" / record.name)
             written.append(target)
     return written
