@@ -95,15 +95,15 @@ calibration:
 slab_study:
   scenes: [twins, single_x0_4cm, single_x0_0cm, single_x0_11.25cm]
   models: {slab_coarse: 6,
-           slab_coarse_e01: {seeds: 6, scenes: [twins, single_x0_4cm]},
-           slab_coarse_e01_hh: {seeds: 2, scenes: [twins], against: slab_coarse_e01},
            # the slab's own checks: the whole cell (its own beds: unpaired), half the step, 10x E
            slab_coarse_wide: {seeds: 6, against: slab_coarse},
+           # grain friction 0.8 in the whole cell, on its beds (paired)
+           slab_coarse_wide_mu0p8: {seeds: [1, 3], against: slab_coarse_wide},
            slab_coarse_step24: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            slab_coarse_E500M: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            # a 4x coarser clump (the intruder's surface; a speed lever)
            slab_coarse_shell6: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            # the paper's grains (radius 1-3.25 mm): does the coarse slab's depth come from its grains?
-           slab: {seeds: [1], scenes: [single_x0_0cm], against: slab_coarse}}
+           slab: {seeds: [1, 2], scenes: [single_x0_0cm], against: slab_coarse}}
   # the 2D side: the main job's model, from its published study (clean, 3 seeds, every scene)
   reference_2d: {model: 2d_stiff_deep, dataset: studies/default/2d_stiff_deep/dataset.nc}
