@@ -102,3 +102,40 @@ slab_coarse_wide_mu0p8:
   extends: slab_coarse_wide
   bed_from: slab_coarse_wide
   contact: {friction: 0.8}
+
+# The whole-cell ladder (studies/ladder): slab_coarse_wide's numerics made cheaper, one lever at a
+# time and combined, each on the reference's own beds (paired per seed).  The levers are the step
+# (steps per Hertz contact of the smallest grains: the 3D stability map held at 8 and lost atoms at
+# 5) and the contacts' stiffness (the contact time scales as E^(-2/5); expanded polystyrene's own
+# Young's modulus is a few MPa).  The beds were relaxed at 50 MPa: at a softer modulus they settle
+# by a fraction of a millimetre in the first steps.
+slab_coarse_wide_s8:
+  description: "slab_coarse_wide at 8 steps per Hertz contact, on its beds"
+  extends: slab_coarse_wide
+  bed_from: slab_coarse_wide
+  steps_per_contact: 8
+
+slab_coarse_wide_E20M:
+  description: "slab_coarse_wide at E = 20 MPa (12 steps per contact), on its beds"
+  extends: slab_coarse_wide
+  bed_from: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 2.0e+7}
+
+slab_coarse_wide_E10M:
+  description: "slab_coarse_wide at E = 10 MPa (12 steps per contact), on its beds"
+  extends: slab_coarse_wide
+  bed_from: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 1.0e+7}
+
+slab_coarse_wide_E5M:
+  description: "slab_coarse_wide at E = 5 MPa (12 steps per contact), on its beds"
+  extends: slab_coarse_wide
+  bed_from: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 5.0e+6}
+
+slab_coarse_wide_E5M_s8:
+  description: "slab_coarse_wide at E = 5 MPa and 8 steps per contact, on its beds"
+  extends: slab_coarse_wide
+  bed_from: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 5.0e+6}
+  steps_per_contact: 8
