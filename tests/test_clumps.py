@@ -72,3 +72,44 @@ def test_the_widest_shell_spacing_is_where_the_smallest_grain_fits_a_square_hole
     gap = np.linalg.norm(corners - spacing / 2, axis=1) - spacing / 2
     assert gap == pytest.approx(np.full(4, r_min))
     assert 2 * r_min < spacing < 5 * r_min
+
+
+@pytest.mark.parametrize("spacing", [0.003, 0.005, 0.006])
+def test_markers_are_mirror_images_on_the_rim_nearest_the_mid_plane(spacing):
+    """The pair whose midpoint reads a clump's rotation: on the rim, across the mid-plane."""
+    from dataclasses import replace
+
+    from intruders.config import load_study, read_study_config
+    from intruders.kernel.lammps_input import intruder_atom_offsets, marker_atom_ids
+
+    study = load_study(read_study_config("config.yaml"), check_engine=False)
+    model = study.models["slab_coarse_wide"]
+    model = replace(model, shell=replace(model.shell, lattice_spacing_m=spacing))
+    offsets, _ = intruder_atom_offsets(model, R, L)
+    first = 1000
+    (a, b), (c, d) = marker_atom_ids(model, first, [R, R], [L, L])
+    pa, pb = offsets[a - first], offsets[b - first]
+    rim = np.hypot(offsets[:, 0], offsets[:, 2]).max()
+    assert np.hypot(pa[0], pa[2]) == pytest.approx(rim)
+    assert pa[[0, 2]] == pytest.approx(pb[[0, 2]])
+    assert pa[1] == pytest.approx(-pb[1], abs=1e-12)
+    on_rim = np.isclose(np.hypot(offsets[:, 0], offsets[:, 2]), rim)
+    assert abs(pa[1]) == pytest.approx(np.abs(offsets[on_rim, 1]).min())
+    assert (c - a, d - b) == (len(offsets), len(offsets))  # the second clump's, in id order
+    assert marker_atom_ids(study.models["2d_stiff_deep"], first, [R], [L]) == []
+
+
+def test_marker_theta_unwraps_through_half_turns_clockwise_positive():
+    from intruders.release import Placement, ReleaseState
+
+    state = ReleaseState(Placement(0.3, [(0.0, 0.0)], [R], 0, 1), 10, 1.0, [])
+    # a marker turning from +x towards -z (x right, z up): clockwise as seen with the wall left
+    angles = -np.linspace(0.0, 3 * np.pi, 31)
+    wrapped = np.arctan2(np.sin(angles), np.cos(angles))
+    theta = [state.marker_theta(1.0, np.array([a]))[0] for a in wrapped]
+    assert theta == pytest.approx(-angles)
+    # saved and read back (a restart), the unwrapping goes on from the last sample
+    again = ReleaseState.from_json(state.to_json())
+    later = -3.1 * np.pi
+    assert again.marker_theta(1.0, np.array([np.arctan2(np.sin(later), np.cos(later))]))[0] == \
+        pytest.approx(3.1 * np.pi)

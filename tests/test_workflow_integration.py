@@ -256,6 +256,44 @@ def test_slab_twins_are_rigid_clumps_that_sink_and_turn(slab_results):
     assert np.allclose(ds.theta_rad.values, trapezoid, atol=0.1 * np.abs(trapezoid).max())
 
 
+class _Crash(Exception):
+    """Stands for a kill right after the first restart was written."""
+
+
+def test_slab_release_resumed_from_a_restart_continues_theta(slab_results, tmp_path,
+                                                             monkeypatch):
+    """3D theta comes from marker atoms and the unwrapped angle saved with each restart: a run
+    stopped after its first restart and run again resumes the angle where it stood."""
+    from intruders.config import load_study, read_study_config
+    from intruders.kernel.restart import RestartStore
+    from intruders.release import release_run
+
+    study = load_study(read_study_config(TINY), check_engine=False)
+    model, scene = study.models["tiny_slab"], study.scenes["twins"]
+    bed = slab_results / "tiny_slab/beds/seed1/relaxed.data"
+    release_run(model, scene, 1, bed, tmp_path / "whole.nc", restarts=False)
+    saved = RestartStore.save
+
+    def save_then_crash(self, *args, **kwargs):
+        saved(self, *args, **kwargs)
+        raise _Crash
+
+    monkeypatch.setattr(RestartStore, "save", save_then_crash)
+    with pytest.raises(_Crash):
+        release_run(model, scene, 1, bed, tmp_path / "resumed.nc")
+    monkeypatch.setattr(RestartStore, "save", saved)
+    attrs = release_run(model, scene, 1, bed, tmp_path / "resumed.nc")
+    assert attrs["resumed_at_s"], "the second call did not resume"
+    whole, resumed = (xr.open_dataset(tmp_path / f"{n}.nc") for n in ("whole", "resumed"))
+    at = int(np.searchsorted(whole.time.values, float(attrs["resumed_at_s"].split()[0]) - 1e-9))
+    assert np.array_equal(whole.theta_rad[:, :at + 1], resumed.theta_rad[:, :at + 1])
+    # the sample after the restart: no jump.  A lost angle would jump by theta itself or a whole
+    # turn; the resumed trajectory drifts by chaos from the restart on (setup re-sorts atoms:
+    # measured 1.3e-7 m in x and 4.5e-6 rad at this sample, 2 ms on), so the bound is 1e-4 rad
+    assert np.allclose(whole.theta_rad[:, at + 1], resumed.theta_rad[:, at + 1], atol=1e-4)
+    assert np.abs(whole.theta_rad.values).max() > 0.01
+
+
 def test_slab_rigid_twin_keeps_its_shape_and_turns_as_one(slab_results):
     ds = xr.open_dataset(slab_results / "tiny_slab/runs/rigid_twin/seed1.nc")
     assert ds.attrs["status"] == "ok", ds.attrs["status_detail"]

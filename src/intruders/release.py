@@ -7,7 +7,7 @@ rest or ``release.t_max_s``; write one netCDF.  Every run ends with a classified
 
 Restarts (:mod:`intruders.kernel.restart`): every ``restart.interval_s`` of simulated time, at a
 sample, the run saves a LAMMPS restart and its Python state (samples so far, rest detection, overlap
-record, pending snapshots, the spin integral behind theta); a rerun of a killed job resumes from
+record, pending snapshots, what theta is read from); a rerun of a killed job resumes from
 the newest.  What a resumed run reproduces, and why not bit for bit: ``docs/restarts.md``.
 """
 
@@ -36,6 +36,7 @@ from intruders.kernel.lammps_input import (
     interaction_commands,
     intruder_commands,
     intruder_observer_commands,
+    marker_atom_ids,
     read_bed_commands,
     read_restart_commands,
     rigid_bodies,
@@ -112,6 +113,9 @@ class Placement:
     removed: int
     first_id: int
     cut: int = 0
+    #: per intruder, the two clump atoms whose midpoint's angle about the centre of mass is its
+    #: rotation (3D; :func:`intruders.kernel.lammps_input.marker_atom_ids`)
+    marker_ids: list[list[int]] = field(default_factory=list)
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> Placement:
@@ -148,7 +152,8 @@ def place_intruders(sim: Simulation, model: Model, scene: Scene, rigid_file: Pat
                                                     lengths))
         sim.commands(rigid_body_commands(model, str(rigid_file), bodies))
     sim.commands(guard_commands(model, radii, width_m))
-    return Placement(surface, centers, radii, len(doomed), first_id, len(cut))
+    return Placement(surface, centers, radii, len(doomed), first_id, len(cut),
+                     marker_atom_ids(model, first_id, radii, lengths))
 
 
 @dataclass
@@ -170,6 +175,10 @@ class ReleaseState:
     #: counting from step 0
     spin_offset: list[float] | None = None
     spin_from: int = 0
+    #: 3D: each marker's angle atan2(dz, dx) about its intruder's centre (rad, LAMMPS x-z), at
+    #: the release and, unwrapped, at the last sample
+    marker_start_rad: list[float] | None = None
+    marker_turn_rad: list[float] | None = None
     steps_run: int = 0  # by earlier processes of this run (a resumed one)
     #: simulated times (s since release) at which this run resumed from a restart: a resumed
     #: run is another realisation of its seed, not its trajectory (docs/restarts.md)
@@ -196,6 +205,20 @@ class ReleaseState:
             return sign * mean_spin * (self.steps + 1) * dt_s
         return sign * self.spin_sum(mean_spin) * dt_s
 
+    def marker_theta(self, sign: float, angle_rad: np.ndarray) -> np.ndarray:
+        """Rotation since release from the markers' angles now (3D).
+
+        Each angle is unwrapped against the last sample's: a clump turns far less than half a
+        turn between samples (tens of rad/s at most over 1 ms).  A positive spin about LAMMPS's
+        +y (``sign`` +1 in 3D) turns the x-z angle the other way, hence the minus."""
+        if self.marker_turn_rad is None:
+            self.marker_start_rad = angle_rad.tolist()
+            self.marker_turn_rad = angle_rad.tolist()
+        last = np.array(self.marker_turn_rad)
+        turn = last + (angle_rad - last + np.pi) % (2 * np.pi) - np.pi
+        self.marker_turn_rad = turn.tolist()
+        return -sign * (turn - np.array(self.marker_start_rad))
+
     def spin_sum(self, mean_spin: np.ndarray) -> np.ndarray:
         """The per-step spin sum since the release, from the running mean read now."""
         if self.spin_offset is None:
@@ -217,9 +240,11 @@ def _resume(sim: Simulation, model: Model, scene: Scene, width: float,
         sim.commands(rigid_body_commands(model, str(checkpoint.rigid_file), bodies))
     sim.commands(guard_commands(model, state.placed.radii, width))
     sim.setup_from_restart(checkpoint.forces(), disc=model.dimension == 2)
-    # the new mean_spin has counted the restart step at setup, which the saved sum has already
-    state.spin_offset = (np.array(state.spin_offset) - sim.fix_values("mean_spin", n)).tolist()
-    state.spin_from = state.steps
+    if not state.placed.marker_ids:
+        # the new mean_spin has counted the restart step at setup, which the saved sum has
+        state.spin_offset = (np.array(state.spin_offset)
+                             - sim.fix_values("mean_spin", n)).tolist()
+        state.spin_from = state.steps
     sim.steps_run = state.steps_run
     state.resumed_at_s.append(state.steps * model.time_step_s)
     return state
@@ -347,8 +372,10 @@ def _saved(state: ReleaseState, sim: Simulation, cpu_start: float) -> dict[str, 
     """The state to save with a restart, with the counters of this process folded in and the
     spin integral taken from the running mean now."""
     data = state.to_json()
-    total = state.spin_sum(sim.fix_values("mean_spin", len(state.placed.centers)))
-    data.update(spin_offset=total.tolist(), spin_from=state.steps, steps_run=sim.steps_run,
+    if not state.placed.marker_ids:
+        total = state.spin_sum(sim.fix_values("mean_spin", len(state.placed.centers)))
+        data.update(spin_offset=total.tolist(), spin_from=state.steps)
+    data.update(steps_run=sim.steps_run,
                 engine_cpu_s=state.engine_cpu_s + parallel.total(sim.engine_cpu_s),
                 cpu_s=state.cpu_s + parallel.total(time.process_time() - cpu_start))
     return data
@@ -383,7 +410,15 @@ def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str,
     pos = np.column_stack([sim.variables(names["ix"]), sim.variables(names["iz"])])
     vel = np.column_stack([sim.variables(names["ivx"]), sim.variables(names["ivz"])])
     omega_cw = sign * sim.variables(names["iw"])
-    theta_cw = state.theta(sign, sim.fix_values("mean_spin", len(radii)), model.time_step_s)
+    markers = state.placed.marker_ids
+    if markers:
+        pairs = np.searchsorted(p.ids, markers)  # (intruder, 2): rows of p
+        at = 0.5 * (p.positions[pairs[:, 0]] + p.positions[pairs[:, 1]])
+        theta_cw = state.marker_theta(sign, np.arctan2(at[:, axis] - pos[:, 1],
+                                                       at[:, 0] - pos[:, 0]))
+    else:
+        theta_cw = state.theta(sign, sim.fix_values("mean_spin", len(radii)),
+                               model.time_step_s)
     pending = state.pending_snapshots
     while pending and t >= pending[0] - rel.sample_interval_s / 2:
         sim.commands(snapshot_commands(str(snapshots_to / f"t{pending.pop(0):.3f}s.dump")))

@@ -311,9 +311,10 @@ def intruder_commands(
     In 2D an intruder is a single disk atom (inertia 1/2 m R^2, that of the cylinder about its
     axis); in 3D a clump of spheres made rigid by :func:`rigid_body_commands`.  Per intruder k the
     equal-style variables ``ix_k``, ``iz_k`` (centre of mass, m), ``ivx_k``, ``ivz_k`` (m/s) and
-    ``iw_k`` (spin about its axis, rad/s, LAMMPS sign) are read at each sample.  The rotation angle
-    is not stored by LAMMPS for spheres, so it is integrated exactly: ``fix ave/time ... ave
-    running`` over every step gives the mean spin since the release (theta = mean * t, with
+    ``iw_k`` (spin about its axis, rad/s, LAMMPS sign) are read at each sample.  The rotation
+    angle: in 3D from a marker atom of the rigid clump (:func:`marker_atom_ids`), read at the
+    samples; in 2D, where a disk is one atom with no orientation, integrated exactly by
+    ``fix ave/time ... ave running`` over every step (theta = mean spin * t, with
     :func:`clockwise_sign`).
     """
     commands = []
@@ -338,12 +339,43 @@ def intruder_commands(
     return commands + intruder_observer_commands(model, len(centers))
 
 
+def marker_atom_ids(model: Model, first_id: int, radii: Sequence[float],
+                    lengths: Sequence[float]) -> list[list[int]]:
+    """Per intruder, the ids of two clump atoms mirror images across its mid-plane (y = 0 of the
+    clump), as far from its axis in the x-z plane as the clump has and as near that plane;
+    none in 2D.
+
+    A clump is rigid, so the vector from its centre of mass to the pair's midpoint turns with the
+    body: its angle in the x-z plane, read at the samples, is the intruder's rotation.  The
+    midpoint lies in the mid-plane, so a tilt out of the x-z plane (the cylinder is 5.2 cm long
+    between plates 5.3 cm apart) moves it only to second order; one atom near a face would
+    read a tilt of 0.02 rad as a turn of ~0.03 rad.  The angle replaces a per-step spin
+    integral, whose ``fix ave/time 1 1 1`` made LAMMPS compute the virial on every step
+    (docs/benchmarks.md has the gain)."""
+    if model.dimension == 2:
+        return []
+    ids, atom_id = [], first_id
+    for radius, length in zip(radii, lengths, strict=True):
+        offsets, atom_radius = intruder_atom_offsets(model, radius, length)
+        rim = np.hypot(offsets[:, 0], offsets[:, 2])
+        tolerance = 1e-3 * atom_radius
+        candidates = np.flatnonzero(rim > rim.max() - tolerance)
+        near = candidates[np.argmin(np.abs(offsets[candidates, 1]))]
+        mirror = offsets[near] * np.array([1.0, -1.0, 1.0])
+        twin = int(np.argmin(np.linalg.norm(offsets - mirror, axis=1)))
+        if np.linalg.norm(offsets[twin] - mirror) > tolerance:
+            twin = int(near)  # no mirror image on this lattice: the atom nearest the plane alone
+        ids.append([atom_id + int(near), atom_id + twin])
+        atom_id += len(offsets)
+    return ids
+
+
 def intruder_observer_commands(model: Model, count: int) -> list[str]:
     """What the sampling reads of ``count`` intruders (see :func:`intruder_commands`).
 
     A resumed run re-creates these after ``read_restart`` (which keeps atoms and groups, not
-    computes, variables or fixes); its running spin mean then counts from the restart step on,
-    and the release adds the integral saved with the restart.
+    computes, variables or fixes); in 2D its running spin mean then counts from the restart
+    step on, and the release adds the integral saved with the restart.
     """
     up = "y" if model.dimension == 2 else "z"
     commands = ["compute spin all property/atom omegax omegay omegaz"]
@@ -360,7 +392,8 @@ def intruder_observer_commands(model: Model, count: int) -> list[str]:
             f"variable iw_{k} equal c_spin_{k}",
         ]
         names.append(f"c_spin_{k}")
-    commands.append(f"fix mean_spin all ave/time 1 1 1 {' '.join(names)} ave running")
+    if model.dimension == 2:
+        commands.append(f"fix mean_spin all ave/time 1 1 1 {' '.join(names)} ave running")
     return commands
 
 

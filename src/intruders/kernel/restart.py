@@ -28,7 +28,7 @@ from intruders.files import CorruptInputError, read_json, write_json
 from intruders.kernel import parallel
 
 #: bump when the saved Python state changes meaning, so old restarts are never misread
-RESTART_FORMAT = 1
+RESTART_FORMAT = 2
 
 
 def restart_root(product: str | Path) -> Path:
