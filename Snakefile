@@ -10,6 +10,15 @@ min_version("9.0")
 sys.path.insert(0, f"{workflow.basedir}/src")
 from intruders.config import ConfigError, merge_model_files, read_config_file  # noqa: E402
 
+# Every config file through the project's own loader first: a YAML alias (a "billion laughs"
+# would hang the schema's message), a duplicate key, a file that is not text, each named with its
+# file and line.  (A file Snakemake itself cannot parse stops before this Snakefile runs.)
+for _path in workflow.overwrite_configfiles or []:
+    try:
+        read_config_file(_path)
+    except ConfigError as error:
+        raise SystemExit(f"\n{error}\n")
+
 # A config given with --configfile stands alone (test configs are not overlays of config.yaml).
 if not workflow.overwrite_configfiles:
     try:  # a YAML error or an empty file, named with its file and line (Snakemake's says neither)

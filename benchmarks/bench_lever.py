@@ -44,6 +44,16 @@ def _with_spin_integral(model: Any, count: int) -> list[str]:
     return commands + [f"fix mean_spin all ave/time 1 1 1 {names} ave running"]
 
 
+def _value(text: str) -> Any:
+    """A ``--set`` value: a number where it reads as one (YAML takes ``5e6`` for a string)."""
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return yaml.safe_load(text)
+
+
 def _model(config: dict[str, Any], name: str, changes: list[str], duration_s: float) -> Any:
     config = copy.deepcopy(config)
     entry = config["models"][name]
@@ -53,7 +63,7 @@ def _model(config: dict[str, Any], name: str, changes: list[str], duration_s: fl
         section = entry
         for part in path:
             section = section.setdefault(part, {})
-        section[leaf] = yaml.safe_load(value)
+        section[leaf] = _value(value)
     entry.setdefault("release", {}).update(t_max_s=duration_s, stop_at_rest=False)
     entry["restart"] = {"interval_s": None}
     return load_study(config, check_engine=False), name

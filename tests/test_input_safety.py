@@ -258,3 +258,95 @@ def test_the_guard_stops_at_the_floor_between_samples(tiny_results, tmp_path):
     off_grid = t_end - 0.1 * round(t_end / 0.1)
     assert abs(off_grid) > 1e-4, t_end  # stopped between samples (without a guard: at one)
     assert 0.01 - 0.002 < lowest < 0.01  # within 2 mm of the gap, not deeper
+
+
+#: nine levels of nine aliases: 9^9 values once expanded ("billion laughs")
+ALIAS_BOMB = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1]\n" + "".join(
+    f"a{k}: &a{k} [{', '.join([f'*a{k - 1}'] * 9)}]\n" for k in range(1, 9))
+
+
+@pytest.mark.parametrize("text, line, words", [
+    (ALIAS_BOMB, "line 2", "alias (*a0)"),
+    ("seeds: 1\nstudy: {models: [2d]}\nseeds: 2\n", "line 3", "duplicate key 'seeds'"),
+    ("scenes:\n  twins: {kind: row, kind: single}\n", "line 2", "duplicate key 'kind'"),
+])
+def test_aliases_and_duplicate_keys_are_refused_at_their_line(tmp_path, text, line, words):
+    path = tmp_path / "config.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigFileError) as info:
+        read_config_file(path)
+    assert str(path) in str(info.value) and line in str(info.value)
+    assert words in str(info.value)
+
+
+@pytest.mark.parametrize("text, words", [(ALIAS_BOMB, "alias (*a0)"),
+                                         ("seeds: 1\nseeds: 2\n", "duplicate key 'seeds'")])
+def test_a_configfile_with_an_alias_bomb_or_a_duplicate_stops_the_dry_run_at_once(
+        root, tmp_path, snakemake_cmd, clean_env, text, words):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text)
+    result = subprocess.run(snakemake_cmd + ["-n", "--configfile", str(bad), "--config",
+                                             f"results_dir={tmp_path}/r"], cwd=root,
+                            capture_output=True, text=True, env=clean_env, timeout=60)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert f"{bad}, line " in output and words in output
+    assert "Traceback" not in output and not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize("length", [65, 300, 10_000])
+def test_names_are_bounded_in_length_naming_the_key(default_config, length):
+    name = "x" * length
+    default_config["scenes"][name] = copy.deepcopy(default_config["scenes"]["twins"])
+    err = error_of(default_config)
+    assert err.key == f"scenes.{name}" and f"{length} characters long" in str(err)
+    assert len(str(err)) < 400  # the message shows the start of the name, not all of it
+    default_config["scenes"].pop(name)
+    default_config["models"][name] = copy.deepcopy(default_config["models"]["2d"])
+    assert error_of(default_config).key == f"models.{name}"
+    default_config["models"].pop(name)
+    default_config["scenes"]["twins"]["labels"] = ["Near", name]
+    assert error_of(default_config).key == "scenes.twins.labels"
+
+
+def test_an_intruder_too_large_for_the_cell_is_blamed_on_its_radius(default_config):
+    default_config["scenes"]["twins"].setdefault("intruder", {})["radius_m"] = 0.3
+    err = error_of(default_config)
+    assert err.key == "scenes.twins.intruder.radius_m" and err.value == 0.3
+
+
+def test_a_sweep_shorter_than_a_sample_names_the_keys_written(default_config):
+    base = default_config["stability"]["base_model"]
+    default_config["models"][base].setdefault("release", {})["sample_interval_s"] = 0.2
+    err = error_of(default_config)
+    assert err.key == "stability.t_max_s"
+    assert f"models.{base}.release.sample_interval_s = 0.2" in str(err)
+
+
+def test_a_results_dir_that_is_a_file_stops_with_one_line(root, tmp_path, default_config,
+                                                          snakemake_cmd, clean_env):
+    a_file = tmp_path / "results"
+    a_file.write_text("not a folder")
+    default_config["results_dir"] = str(a_file)
+    output = dry_run(root, default_config, tmp_path, snakemake_cmd, clean_env)
+    assert f"config error: results_dir = '{a_file}': names a file" in output
+    assert "Traceback" not in output and "NotADirectoryError" not in output
+
+
+def test_a_truncated_run_file_is_named_with_what_remakes_it(root, tmp_path, snakemake_cmd,
+                                                           clean_env):
+    import numpy as np
+    import xarray as xr
+
+    run = tmp_path / "r/tiny/runs/twins/seed1.nc"
+    run.parent.mkdir(parents=True)
+    xr.Dataset({"x_m": ("time", np.arange(1000.0))}).to_netcdf(run)
+    whole = run.read_bytes()
+    run.write_bytes(whole[: len(whole) // 2])
+    result = subprocess.run(snakemake_cmd + ["-n", "--configfile", TINY, "--config",
+                                             f"results_dir={tmp_path}/r"], cwd=root,
+                            capture_output=True, text=True, env=clean_env, timeout=120)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert f"{run}: not a readable netCDF file" in output and f"rm {run}" in output
+    assert "Job stats" not in output and run.stat().st_size == len(whole) // 2

@@ -114,23 +114,68 @@ class Study:
         return sorted(seeds)
 
 
+def _strict_loader() -> type:
+    """A YAML SafeLoader that refuses aliases and duplicate keys, each at its line.
+
+    Aliases: nine levels of nine aliases ("billion laughs") load as shared references but
+    expand to 9^9 values wherever the config is walked or printed (jsonschema's message does);
+    a config has no need of them (a model reuses another with ``extends:``).  Duplicate keys:
+    YAML keeps the last silently, so ``seeds: 1`` then ``seeds: 2`` would run seed 2 alone."""
+    import yaml  # noqa: PLC0415
+
+    class StrictLoader(yaml.SafeLoader):
+        def compose_node(self, parent: Any, index: Any) -> Any:
+            if self.check_event(yaml.AliasEvent):
+                event = self.peek_event()
+                error = yaml.composer.ComposerError(
+                    None, None, f"an alias (*{event.anchor}): a config takes no YAML aliases "
+                    "(write the value out, or let a model `extends:` another)", event.start_mark)
+                error.refused = True
+                raise error
+            return super().compose_node(parent, index)
+
+        def construct_mapping(self, node: Any, deep: bool = False) -> Any:
+            first: dict[Any, Any] = {}
+            for key_node, _ in node.value:
+                key = self.construct_object(key_node, deep=True)
+                try:
+                    seen = first.get(key)
+                except TypeError:  # an unhashable key: SafeLoader's own error names it
+                    break
+                if seen is not None:
+                    error = yaml.constructor.ConstructorError(
+                        None, None, f"duplicate key {key!r} (first at line {seen.line + 1}): "
+                        "YAML would keep the last one silently", key_node.start_mark)
+                    error.refused = True
+                    raise error
+                first[key] = key_node.start_mark
+            return super().construct_mapping(node, deep)
+
+    return StrictLoader
+
+
 def read_config_file(path: str | Path) -> dict[str, Any]:
     """A YAML config file as a dict, or :class:`ConfigError` naming the file and the line.
 
-    Snakemake's own loader says only "not valid JSON or YAML"; the Snakefile reads its
-    ``config.yaml`` through this first, so that a syntax error or an empty file is found with
-    where it is.
+    Snakemake's own loader says only "not valid JSON or YAML", and takes aliases and duplicate
+    keys; the Snakefile reads ``config.yaml`` and every ``--configfile`` through this first
+    (:func:`_strict_loader`), so that a fault is found with where it is.
     """
     import yaml  # noqa: PLC0415  (the package's simulation side does not need it)
 
-    text = Path(path).read_text(encoding="utf-8")
     try:
-        data = yaml.safe_load(text)
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ConfigFileError(path, "", f"cannot be read as a text file ({error.__class__.__name__}"
+                              f": {getattr(error, 'strerror', None) or error})") from None
+    try:
+        data = yaml.load(text, Loader=_strict_loader())  # noqa: S506  (a SafeLoader)
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "somewhere"
         problem = getattr(error, "problem", None) or str(error)
-        raise ConfigFileError(path, where, f"YAML syntax error: {problem}") from None
+        kind = "refused" if getattr(error, "refused", False) else "YAML syntax error"
+        raise ConfigFileError(path, where, f"{kind}: {problem}") from None
     if data is None:
         raise ConfigFileError(path, "", "the file is empty (a config maps keys to values)")
     if not isinstance(data, dict):

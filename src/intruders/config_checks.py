@@ -26,12 +26,17 @@ from intruders.scenes import Scene, overlapping_pairs
 from intruders.stability import StepRefused, check_time_step
 
 
+def _short(text: str, limit: int = 120) -> str:
+    """A key or value as a message shows it: a 10 000-character name would bury the reason."""
+    return text if len(text) <= limit else f"{text[:limit // 2]}...({len(text)} characters)"
+
+
 class ConfigError(ValueError):
     """A bad configuration value: the message names the key and the value."""
 
     def __init__(self, key: str, value: Any, reason: str) -> None:
         self.key, self.value, self.reason = key, value, reason
-        super().__init__(f"config error: {key} = {value!r}: {reason}")
+        super().__init__(f"config error: {_short(key)} = {_short(repr(value))}: {reason}")
 
 
 class ConfigFileError(ConfigError):
@@ -246,6 +251,11 @@ def check_scene(scene: Scene, model: Model) -> None:
             raise ConfigError(f"{key}.height_m", member.height_m,
                               f"intruder {member.label} would start inside the bed")
         far_edge = member.x0_m + 2 * member.radius_m
+        if 2 * member.radius_m > model.container.width_m:  # too big anywhere: not where it is
+            raise ConfigError(f"{key}.intruder.radius_m", member.radius_m,
+                              f"intruder {member.label} is {2 * member.radius_m:.4g} m across, "
+                              f"wider than model {model.name}'s container "
+                              f"(width {model.container.width_m} m)")
         if far_edge > model.container.width_m:
             raise ConfigError(f"{key}.x0_m", member.x0_m,
                               f"intruder {member.label} reaches x = {far_edge:.4g} m, outside "

@@ -122,6 +122,19 @@ def load_dataset(path: str | Path) -> xr.Dataset:
         raise CorruptInputError(path, f"not a readable netCDF file ({error})") from None
 
 
+def netcdf_problem(path: str | Path) -> str | None:
+    """Why a netCDF file cannot be opened (None when it can), in a few milliseconds: a file cut
+    short (a full disk, an interrupted copy) fails here, where Snakemake would take it for done
+    because it exists."""
+    import netCDF4  # noqa: PLC0415
+
+    try:
+        with netCDF4.Dataset(path):
+            return None
+    except OSError as error:
+        return f"not a readable netCDF file ({error.strerror or error})"
+
+
 def read_json(path: str | Path) -> Any:
     path = Path(path)
     try:

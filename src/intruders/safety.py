@@ -18,6 +18,9 @@ from pathlib import PurePosixPath
 MODEL_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
 #: a scene or intruder label (a dot is allowed: ``single_x0_11.25cm``); never ``.`` or ``..``
 SCENE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
+#: the longest model, scene or label name: a run's path holds two names, a seed and suffixes,
+#: under a file-name limit of 255 bytes per component on the usual file systems
+NAME_MAX_CHARS = 64
 #: a path that LAMMPS reads as one word: no whitespace, control characters, ``$ # ' " ; & |``
 PATH = re.compile(r"[A-Za-z0-9_./+=:,@%~-]+")
 #: accelerator suffixes LAMMPS knows (``suffix`` command); anything else is refused
@@ -32,6 +35,9 @@ def name_problem(value: object, pattern: re.Pattern[str] = SCENE_NAME) -> str | 
     """Why ``value`` is not a name of ``pattern`` (None when it is)."""
     if not isinstance(value, str):
         return "must be a string"
+    if len(value) > NAME_MAX_CHARS:
+        return (f"is {len(value)} characters long: at most {NAME_MAX_CHARS} (a name becomes "
+                "folder and file names, whose length the file system bounds)")
     if not pattern.fullmatch(value):
         return (f"must match {pattern.pattern} (letters, digits, '_', '-'"
                 f"{', ' + repr('.') if '.' in pattern.pattern else ''}; starting with a letter "

@@ -15,7 +15,10 @@
 The step must resolve the shortest contact.  We call the step *safe* below ``t_c / 20`` (soft
 bound: a warning is recorded above it, as the integration error grows) and refuse it above
 ``t_c / 5`` (hard bound: velocity-Verlet with so few steps per contact gains energy and loses
-grains).  A contact with the intruder is no shorter than a grain-grain one (the grain's mass
+grains).  Measured between the two (``studies/stability``): the 3D slab (``slab_coarse``, E =
+50 MPa, the twins for 0.15 s) held at 12 and at 8 steps per contact and lost atoms at 5, 3.5 and
+2; 8 is the fewest a 3D model here runs at (``slab_coarse_wide_s8``, ``_E5M_s8``), 12 the
+default.  A contact with the intruder is no shorter than a grain-grain one (the grain's mass
 dominates m*), and a wall contact (R* = r, m* = m) is longer, so the smallest pair of grains sets
 the bound.  The impact speed is that of a grain falling ``impact_height_m`` (pouring) or the
 intruder's free-fall speed over one diameter, whichever is larger.

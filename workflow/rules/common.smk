@@ -25,7 +25,7 @@ from intruders.committed import (  # noqa: E402
     stand_ins,
 )
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
-from intruders.files import CorruptInputError  # noqa: E402
+from intruders.files import CorruptInputError, netcdf_problem  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
 from intruders.provenance import bed_hash  # noqa: E402
 from intruders.studies import SECTIONS  # noqa: E402
@@ -39,6 +39,20 @@ except (ConfigError, CorruptInputError) as error:
     raise SystemExit(f"\n{error}\n")
 
 RESULTS = config.get("results_dir", "results")
+if Path(RESULTS).exists() and not Path(RESULTS).is_dir():
+    raise SystemExit(
+        f"\n{ConfigError('results_dir', RESULTS, 'names a file: it must be a folder')}\n"
+    )
+# a run file or dataset that exists but cannot be read would be taken for done: found here,
+# before any job, each named with what remakes it
+_UNREADABLE = [
+    f"{path}: {why}: remove it (rm {path}) and run again, Snakemake remakes it"
+    for pattern in ("*/runs/*/seed*.nc", "*/dataset.nc", "ladder/*/dataset.nc")
+    for path in sorted(Path(RESULTS).glob(pattern))
+    if (why := netcdf_problem(path))
+]
+if _UNREADABLE:
+    raise SystemExit("\n" + "\n".join(_UNREADABLE) + "\n")
 SIZING = Sizing.from_config(STUDY, config)
 LADDER = STUDY.section("ladder")
 PUBLISH_HASH = config_hash(

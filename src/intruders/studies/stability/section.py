@@ -50,6 +50,11 @@ class StabilitySection:
             sweeps.append((key, other, more))
         for key, model_base, values in sweeps:
             context.check_scene(scene, model_base)
+            sample = model_base.release.sample_interval_s
+            if sample > t_max_s:  # checked here, on the keys the user wrote, not a point's
+                raise context.error("stability.t_max_s", t_max_s, f"shorter than models."
+                                    f"{model_base.name}.release.sample_interval_s = {sample}: "
+                                    "the sweep's runs would end before their first sample")
             for e in values.get("youngs_modulus_Pa", []):
                 for k in values.get("steps_per_contact", []):
                     model = sweep_model(model_base, float(e), float(k), t_max_s)
