@@ -81,9 +81,16 @@ def test_fig4_carries_the_papers_numbers_from_the_paper_module(study, tmp_path):
     legend = " ".join(_legend_texts(fig))
     single = paper.number("single_x0_0cm_dx")
     assert f"paper: {single.description}, {single.text()}" in legend
-    assert "CMTwin ≈ 6 × our Single x0=4cm" in legend
     markers = [line for line in fig.axes[1].lines if line.get_marker() == "D"]
     assert any(np.isclose(m.get_ydata()[0], single.value * 100) for m in markers)
+    # CMTwin's and Single(4 cm)'s numbers are the paper's words combined (6 cm, 1 cm): drawn as
+    # such, squares labelled derived, never as 6 times the model's own Single(4 cm)
+    derived = [line for line in fig.axes[1].lines if line.get_marker() == "s"]
+    for name in ("cmtwin_dx", "single_x0_4cm_dx"):
+        number = paper.number(name)
+        assert f"paper (derived): {number.description}" in legend
+        assert any(np.isclose(m.get_ydata()[0], number.value * 100) for m in derived)
+    assert "our Single" not in legend
     caption = " ".join(t.get_text() for t in fig.texts)
     assert single.where[:30] in caption.replace("\n", " ")
     # every curve says how many runs it averages, and CMTwin is not Single(0)'s colour
@@ -107,6 +114,13 @@ def test_x0_sweep_marks_the_paper_and_names_each_points_cell(study, tmp_path):
     far = paper.number("single_x0_11.25cm_dz")
     markers = [line for line in ax_z.lines if line.get_marker() == "D"]
     assert any(np.isclose(m.get_ydata()[0], far.value * 100) for m in markers)
+    # the paper's 1 cm at x0 = 4 cm (derived from its words) is there, as a square
+    near = paper.number("single_x0_4cm_dx")
+    squares = [line for line in ax_x.lines if line.get_marker() == "s"]
+    assert any(np.isclose(m.get_ydata()[0], near.value * 100) for m in squares)
+    # each x0 is its own ensemble: points, no line joining them
+    assert all(line.get_linestyle() in ("None", "") for line in ax_x.lines
+               if line.get_marker() == "o")
 
 
 def test_held_stretch_is_dashed_and_nothing_is_drawn_after_the_last_run():

@@ -44,7 +44,7 @@ def test_the_table_pairs_the_ratio_and_judges_only_the_slab(tmp_path):
     assert "agrees" not in cells[2] and "disagrees" not in cells[2]  # the reference: unjudged
     assert cells[3].endswith("**agrees**")  # 6.0 [..] inside 6 ± 30 %
     rotation = next(line for line in text.splitlines() if line.startswith("| FarTwin dtheta"))
-    assert rotation.rstrip(" |").endswith("**agrees**")  # clockwise in every seed
+    assert rotation.rstrip(" |").endswith("**> 0: agrees**")  # clockwise in every seed: a sign
     slab_study.figure(ds, tmp_path / "slab.png")
     assert (tmp_path / "slab.png").stat().st_size > 10_000 and (tmp_path / "slab.pdf").exists()
 

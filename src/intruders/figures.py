@@ -10,9 +10,11 @@ A curve is solid while every run it averages was still running, dashed from the 
 to the last one's (some of its runs held), and not drawn after the last run's end (all held).
 
 The paper's stated numbers (:mod:`intruders.paper`, nowhere else) are open diamonds with the
-paper's band as a bar; the figure's foot says where the paper states each.  Derived numbers
-(the paper's words combined by us) are not drawn.  Particle figures: :mod:`particle_figures`;
-the ladder's and the stability sweep's charts: :mod:`chart_figures`.
+paper's band as a bar; the figure's foot says where the paper states each.  Numbers derived from
+the paper's words (CMTwin ≈ 6 cm and Single(4 cm) ≈ 1 cm, from "6 times" and "a difference of
+nearly 5 cm") are open squares, labelled derived, in the figures whose claim uses them; a
+number is never drawn as a multiple of the model's own value.  Particle figures:
+:mod:`particle_figures`; the ladder's and the stability sweep's charts: :mod:`chart_figures`.
 """
 
 from __future__ import annotations
@@ -92,17 +94,34 @@ def _has(ds: xr.Dataset, scene: str) -> bool:
     return scene in ds.scene.values
 
 
-def stated(name: str) -> paper.Stated | None:
-    """The paper's number ``name`` if the paper states it (not derived by us), else None."""
+def is_derived(number: paper.Stated) -> bool:
+    """Whether the number is the paper's words combined by us, not a number it states."""
+    return number.where.startswith("derived")
+
+
+def stated(name: str, derived: bool = False) -> paper.Stated | None:
+    """The paper's number ``name`` if the paper states it (or, with ``derived``, if it is
+    derived from the paper's words), else None."""
     number = paper.BY_NAME.get(name)
-    return None if number is None or number.where.startswith("derived") else number
+    return None if number is None or (is_derived(number) and not derived) else number
 
 
 def paper_marker(ax: plt.Axes, x: float, value: float, half_width: float, scale: float,
-                 color: str, label: str) -> None:
-    """The paper's number as an open diamond with its band as a bar."""
-    ax.errorbar([x], [value * scale], yerr=[half_width * scale], fmt="D", ms=7, mfc="white",
-                mec=color, mew=1.5, color=color, capsize=4, lw=1.2, label=label, zorder=5)
+                 color: str, label: str, derived: bool = False) -> None:
+    """The paper's number as an open diamond (a square when derived) with its band as a bar."""
+    ax.errorbar([x], [value * scale], yerr=[half_width * scale], fmt="s" if derived else "D",
+                ms=7, mfc="white", mec=color, mew=1.5, color=color, capsize=4, lw=1.2,
+                label=label, zorder=5)
+
+
+def paper_number(ax: plt.Axes, x: float, number: paper.Stated, scale: float,
+                 color: str) -> str:
+    """Draw ``number`` (:func:`paper_marker`); return its source line for the figure's foot."""
+    derived = is_derived(number)
+    paper_marker(ax, x, number.value, number.allowed, scale, color,
+                 f"paper{' (derived)' if derived else ''}: {number.description}, "
+                 f"{number.text()}", derived)
+    return f"{number.description}: {number.source}, {number.where}"
 
 
 def foot(fig: plt.Figure, lines: Sequence[str]) -> None:
@@ -153,24 +172,15 @@ def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path, twins
               sub[f"{name}_std"].isel(intruder=0).values,
               f"Single x0={gap_cm} (n = {ok_runs(ds, single)})", color, scale,
               run_ends(ds, single), style)
-        number = stated(f"{single}_{quantity}")
+        number = stated(f"{single}_{quantity}", derived=True)
         if number is not None:
-            paper_marker(ax_b, last * 1.03, number.value, number.allowed, scale, color,
-                         f"paper: {number.description}, {number.text()}")
-            sources.append(f"{number.description}: {number.source}, {number.where}")
-    ratio = stated("twin_single_dx_ratio")
-    if quantity == "dx" and ratio is not None and _has(ds, "single_x0_4cm"):
-        single_final = float(ds.sel(scene="single_x0_4cm")[f"{name}_mean"].isel(intruder=0)
-                             .sel(time=run_ends(ds, "single_x0_4cm")[1], method="nearest"))
-        if np.isfinite(single_final):
-            paper_marker(ax_b, last * 1.06, ratio.value * single_final,
-                         ratio.allowed * abs(single_final), scale, CM_STYLE[0],
-                         f"paper: CMTwin ≈ {ratio.value:g} × our Single x0=4cm "
-                         f"({ratio.band_text}, {ratio.source})")
-            sources.append(f"{ratio.description}: {ratio.source}, {ratio.where}; drawn at "
-                           "that ratio times our Single(4 cm)'s final mean")
+            sources.append(paper_number(ax_b, last * 1.03, number, scale, color))
+    cm_number = stated(f"cmtwin_{quantity}", derived=True)
+    if cm_number is not None:
+        sources.append(paper_number(ax_b, last * 1.06, cm_number, scale, CM_STYLE[0]))
     _finish(fig, (ax_a, ax_b), ds, ylabel)
-    notes = ["Paper's numbers (open diamonds; bar: the band that counts as agreeing), from "
+    notes = ["Paper's numbers (open diamonds; squares: derived from its words; bar: the band "
+             "that counts as agreeing), from "
              "intruders.paper: " + "; ".join(sources) + "." if sources else
              "The paper states no number for this figure."]
     foot(fig, [*notes, HELD_NOTE])
@@ -248,8 +258,15 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
             warnings.simplefilter("ignore", RuntimeWarning)  # a point with no final run: NaN
             mean = np.nanmean(values, axis=1) * scale
             std = np.nanstd(values, axis=1, ddof=1) * scale
-        ax.errorbar(x0[order], mean[order], yerr=np.nan_to_num(std[order]), fmt="o-",
-                    color="black", capsize=3, label="this model, final (at rest): mean ± seed std")
+        # points, not a line: each x0 is its own ensemble; one run has no spread (hollow)
+        several = order[counts[order] >= 2]
+        single_run = order[counts[order] == 1]
+        if several.size:
+            ax.errorbar(x0[several], mean[several], yerr=std[several], fmt="o", color="black",
+                        capsize=3, label="this model, final (at rest): mean ± seed std")
+        if single_run.size:
+            ax.plot(x0[single_run], mean[single_run], "o", color="black", mfc="white",
+                    label="this model, final: one run (no spread)")
         frame = paper.SNAPSHOT_TIMES_S[-1]
         if ds.sizes["time"] and float(ds.time[-1]) >= frame - 1e-6:
             then = np.array([ds.sel(scene=s)[var].isel(intruder=0).sel(time=frame, method="nearest")
@@ -259,7 +276,7 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
                 then_mean = np.nanmean(then, axis=1) * scale
                 then_std = np.nanstd(then, axis=1, ddof=1) * scale
             ax.errorbar(x0[order] - 0.3, then_mean[order], yerr=np.nan_to_num(then_std[order]),
-                        fmt="o:", color="0.5", mfc="white", capsize=3,
+                        fmt="o", color="0.5", mfc="white", capsize=3,
                         label=f"this model at {frame:g} s, every ok run (moving or not)")
         ticks = []
         for i in order:
@@ -269,14 +286,17 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
             cell = "/".join(f"{w:g}" for w in width) if width.size else "?"
             ticks.append(f"{x0[i]:g}\nn={counts[i]}\n{cell} cm")
         ax.set_xticks(x0[order], ticks, fontsize=7)
-        labelled = False
+        labelled = {False: False, True: False}
         for i, scene in enumerate(scenes):
-            number = stated(f"{scene}_{quantity}")
+            number = stated(f"{scene}_{quantity}", derived=True)
             if number is None:
                 continue
+            derived = is_derived(number)
             paper_marker(ax, x0[i] + 0.3, number.value, number.allowed, scale, "tab:red",
-                         None if labelled else "paper's number (bar: its band)")
-            labelled = True
+                         None if labelled[derived] else
+                         "paper's number, derived from its words (bar: its band)" if derived
+                         else "paper's number (bar: its band)", derived)
+            labelled[derived] = True
             sources.append(f"{number.description}: {number.source}, {number.where}")
         ax.set_xlabel("x0 (cm); below it: final runs n, cell width")
         ax.set_ylabel(label)
@@ -285,7 +305,8 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
     fig.suptitle(f"single intruder x0 sweep, model {ds.attrs.get('model', '')} "
                  f"({_seeds(ds)}; n: runs ending at rest or at the bottom; cell: "
                  "the cell width of the point's runs)", fontsize=9)
-    foot(fig, ["Paper's numbers (red open diamonds beside their x0; bar: the band that counts "
-               "as agreeing), from intruders.paper: " + "; ".join(sources) + "."])
+    foot(fig, ["Paper's numbers (red open diamonds beside their x0, squares where derived from "
+               "its words; bar: the band that counts as agreeing), from intruders.paper: "
+               + "; ".join(sources) + "."])
     save(fig, path_png)
     return fig

@@ -184,7 +184,8 @@ def summary_markdown(ds: xr.Dataset) -> str:
         paper: Stated | None = BY_NAME.get(PAPER_OF.get(name, ""))
         stated = {"NearTwin_minus_FarTwin_dz": "NearTwin ends deeper (< 0; main text)"}
         row = [name.replace("_", " "), paper.text() if paper else
-               ("clockwise (> 0)" if name in CLOCKWISE else stated.get(name, ""))]
+               ("clockwise (> 0)" if name in CLOCKWISE else stated.get(name, "")
+                or ("no number: the sign only (sinks, < 0)" if name.endswith("_dz") else ""))]
         for model in [ref, *slab]:  # the header's order
             values = ds.value.sel(model=model, quantity=name).values
             est = (paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
@@ -193,7 +194,9 @@ def summary_markdown(ds: xr.Dataset) -> str:
             cell = shown(name, est)
             if model != ref and est.n:
                 judged = _judge(name, est)
-                cell += f" **{judged}**" if judged else ""
+                # a sign check reads as one: "< 0: agrees" is not a number met
+                sign = "" if name in PAPER_OF else "> 0: " if name in CLOCKWISE else "< 0: "
+                cell += f" **{sign}{judged}**" if judged else ""
             row.append(cell)
         lines.append("| " + " | ".join(row) + " |")
     lines += ["", "Cell width (m): " + ", ".join(
