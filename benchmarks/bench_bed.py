@@ -1,8 +1,8 @@
 """Benchmark (on demand, not a test): prepare and relax one bed of a model, with its statistics.
 
-Runs the workflow's own code (:func:`intruders.bed.prepare_bed`, then
-:func:`intruders.bed.relax_bed`) on one MPI rank, in-process, and reports the CPU seconds of each
-stage (LAMMPS's and the whole process's), the grain count, the packing fraction, the free
+Runs the workflow's own code (:func:`intruders.simulate.bed.prepare_bed`, then
+:func:`intruders.simulate.bed.relax_bed`) on one MPI rank, in-process, and reports the CPU seconds
+of each stage (LAMMPS's and the whole process's), the grain count, the packing fraction, the free
 surface's mean height and spread across the width, and the radius distribution.  The bed is
 written where the workflow keeps it (``results/<model>/beds/seed<seed>/``, or ``--out``), so it
 can be released on.
@@ -20,8 +20,8 @@ from pathlib import Path
 
 import yaml
 
-from intruders.bed import prepare_bed, relax_bed
 from intruders.config import load_study, read_study_config
+from intruders.simulate.bed import prepare_bed, relax_bed
 
 ROOT = Path(__file__).resolve().parents[1]
 

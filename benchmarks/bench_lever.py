@@ -30,9 +30,9 @@ from typing import Any
 
 import yaml
 
-from intruders import release
 from intruders.config import load_study, read_study_config
 from intruders.kernel import lammps_input
+from intruders.simulate import release
 
 ROOT = Path(__file__).resolve().parents[1]
 

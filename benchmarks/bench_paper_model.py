@@ -18,14 +18,14 @@ import tempfile
 import time
 from pathlib import Path
 
-from intruders.bed import pour_bed
 from intruders.kernel.clumps import cylinder_clump
 from intruders.kernel.lammps_input import interaction_commands, read_bed_commands
 from intruders.kernel.simulation import Simulation
+from intruders.kernel.step_bounds import step_bounds
 from intruders.models import model_from_dict
-from intruders.release import release_run
 from intruders.scenes import expand_scenes
-from intruders.stability import step_bounds
+from intruders.simulate.bed import pour_bed
+from intruders.simulate.release import release_run
 
 PAPER = {"dimension": 3, "time_step_s": 5.6e-7,
          "contact": {"youngs_modulus_Pa": 5.0e9, "restitution": 0.1,

@@ -31,7 +31,7 @@ from pathlib import Path
 from intruders.config import load_study, read_study_config
 from intruders.kernel import parallel, simulation
 from intruders.kernel.simulation import Simulation
-from intruders.release import release_run
+from intruders.simulate.release import release_run
 
 #: a row of LAMMPS's timer breakdown: section, min, avg, max, %varavg, %total
 TIMER_ROW = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|\s*(\S*)\s*\|\s*(\S+)")

@@ -21,7 +21,7 @@
             friction: 0.5, wall_friction: 0.5, rolling_friction: 1.0,
             rolling_stiffness_N_m: 1.0e+4, rolling_damping_N_s_m: 0.0}
   relax: {chunk_s: 0.05, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
-  # at rest (after 0.2 s; intruders.rest) or at 0.625 s (the paper's last snapshot is 0.620 s);
+  # at rest (after 0.2 s; intruders.simulate.rest) or at 0.625 s (the paper's last snapshot is 0.620 s);
   # the cell cut 17.5 cm beyond the scene's farthest intruder; the bottom reached within one
   # largest grain diameter (6.5 mm) of the floor (the 4x drop does, as in the paper)
   release: {t_max_s: 0.625, sample_interval_s: 1.0e-3, stop_at_rest: true, t_min_s: 0.2,

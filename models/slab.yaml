@@ -15,7 +15,7 @@ slab:
   contact: {youngs_modulus_Pa: 5.0e+7, poisson_ratio: 0.2857142857, restitution: 0.1,
             friction: 0.5, wall_friction: 0.5}
   relax: {chunk_s: 0.02, rest_rms_speed_m_s: 2.0e-3, max_chunks: 40}
-  # until rest (intruders.rest), capped at 1 s; the bottom: one largest grain diameter
+  # until rest (intruders.simulate.rest), capped at 1 s; the bottom: one largest grain diameter
   release: {t_max_s: 1.0, sample_interval_s: 1.0e-3, stop_at_rest: true, t_min_s: 0.2,
             bottom_gap_m: 0.0065}
   shell: {lattice_spacing_m: 0.0015}

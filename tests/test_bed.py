@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from intruders.bed import pour_bed
 from intruders.models import Bed, Contact, Container, Model
+from intruders.simulate.bed import pour_bed
 
 
 def test_a_bed_that_overflows_the_container_stops_with_a_clear_error(tmp_path):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from intruders.claims import (
+from intruders.analysis.claims import (
     claim_1,
     claim_6,
     claim_8,
@@ -14,7 +14,7 @@ from intruders.claims import (
     evaluate,
     last_frame_claims,
 )
-from intruders.claims_report import report_markdown
+from intruders.studies.report import report_markdown
 
 
 def scenes_dataset(finals: dict[str, dict[str, list]], width_m: dict[str, float]) -> xr.Dataset:
@@ -146,8 +146,8 @@ def test_one_seed_decides_nothing():
 
 
 def test_fidelity_note_cites_the_calibration_and_the_ladder():
-    from intruders.claims_report import fidelity_note
     from intruders.studies.calibration.analysis import TARGETS
+    from intruders.studies.report import fidelity_note
 
     names = [t.name for t in TARGETS]
     values = np.array([[[t.value, t.value] for t in TARGETS],

@@ -1,6 +1,6 @@
-"""Committed datasets (``committed_datasets``, intruders.committed) that stand in for a study's
-runs one by one: combined with new run files they give what aggregating every file gives, only
-runs of the current model stand in, and the slab study's DAG releases exactly the rest."""
+"""Committed datasets (``committed_datasets``, intruders.store.committed) that stand in for a
+study's runs one by one: combined with new run files they give what aggregating every file gives,
+only runs of the current model stand in, and the slab study's DAG releases exactly the rest."""
 
 from __future__ import annotations
 
@@ -15,10 +15,10 @@ import pytest
 import xarray as xr
 from test_dag import job_stats
 
-from intruders.aggregate import aggregate_runs, combine_aggregates
-from intruders.committed import held_runs
+from intruders.analysis.aggregate import aggregate_runs, combine_aggregates
 from intruders.config import ConfigError, load_study
-from intruders.plan import plan
+from intruders.schedule.plan import plan
+from intruders.store.committed import held_runs
 from intruders.studies.products import write_slab_products
 
 WIDE = "slab_coarse_wide"

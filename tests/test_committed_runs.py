@@ -1,5 +1,5 @@
-"""Kept runs and beds (intruders.committed): a finished run copied into the repository comes back
-into a fresh results folder instead of being released, and a kept relaxed bed is released on
+"""Kept runs and beds (intruders.store.committed): a finished run copied into the repository comes
+back into a fresh results folder instead of being released, and a kept relaxed bed is released on
 instead of prepared again, only while they belong to the current model."""
 
 from __future__ import annotations
@@ -13,9 +13,9 @@ import numpy as np
 import xarray as xr
 from conftest import TINY
 
-from intruders.committed import committed_runs, keep_beds, keep_runs
 from intruders.config import load_study
 from intruders.files import write_netcdf
+from intruders.store.committed import committed_runs, keep_beds, keep_runs
 
 RUN = "tiny/runs/single_x0_0cm/seed1.nc"
 

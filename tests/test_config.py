@@ -226,11 +226,11 @@ def test_a_test_config_stands_alone(root, snakemake_cmd, clean_env, tmp_path):
 
 
 def test_the_configuration_reference_is_current_and_says_what_every_key_means():
-    from intruders import config_reference
+    from intruders.config import reference as config_reference
 
     text = config_reference.render()
     assert config_reference.PAGE.read_text() == text, \
-        "docs/configuration.md is stale: run python -m intruders.config_reference"
+        "docs/configuration.md is stale: run python -m intruders.config.reference"
     assert config_reference.main(["--check"]) == 0
     rows = [line for line in text.splitlines() if line.startswith("| `") and line.count("|") == 5]
     assert rows and all(line.rstrip(" |").split("|")[-1].strip() for line in rows), \

@@ -10,7 +10,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from intruders.config_checks import ConfigError, check_model
+from intruders.config.checks import ConfigError, check_model
 from intruders.kernel.contact_law import (
     hertz_history,
     hertz_history_restitution,

@@ -7,7 +7,7 @@ import subprocess
 
 import numpy as np
 
-from intruders.aggregate import aggregate_runs
+from intruders.analysis.aggregate import aggregate_runs
 from intruders.files import load_dataset, read_json
 
 TINY = "configs/smoke.yaml"

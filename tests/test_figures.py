@@ -13,10 +13,10 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
 from intruders import paper
-from intruders.chart_figures import place_labels, speed_accuracy_chart, stability_map
-from intruders.figures import _band, plt, twins_time_series, x0_sweep
+from intruders.figures.charts import place_labels, speed_accuracy_chart, stability_map
+from intruders.figures.paper_figures import _band, plt, twins_time_series, x0_sweep
+from intruders.figures.particles import bed_render, cm_axes
 from intruders.files import load_dataset
-from intruders.particle_figures import bed_render, cm_axes
 
 
 def _legend_texts(fig: plt.Figure) -> list[str]:

@@ -19,7 +19,7 @@ from intruders.files import (
     write_netcdf,
 )
 from intruders.kernel.restart import RestartStore, restart_root
-from intruders.progress import Progress
+from intruders.simulate.progress import Progress
 
 DATA = """LAMMPS data file via write_data
 
@@ -130,7 +130,7 @@ def _committed_repo(path, text):
 
 
 def test_publishing_refuses_a_dirty_checkout(tmp_path):
-    from intruders.provenance import DirtyTreeError, clean_revision, git_revision
+    from intruders.store.provenance import DirtyTreeError, clean_revision, git_revision
 
     _committed_repo(tmp_path, "one\n")
     assert clean_revision(tmp_path, package_dir=tmp_path) == git_revision(str(tmp_path))
@@ -142,7 +142,12 @@ def test_publishing_refuses_a_dirty_checkout(tmp_path):
 
 
 def test_a_package_imported_from_another_checkout_is_named_and_refused(tmp_path):
-    from intruders.provenance import DirtyTreeError, clean_revision, code_revision, git_revision
+    from intruders.store.provenance import (
+        DirtyTreeError,
+        clean_revision,
+        code_revision,
+        git_revision,
+    )
 
     workflow = _committed_repo(tmp_path / "worktree", "rules\n")
     package = _committed_repo(tmp_path / "main", "package\n")

@@ -27,9 +27,9 @@ from intruders.config import (
 )
 from intruders.kernel import lammps_input as li
 from intruders.kernel.simulation import Simulation
-from intruders.release import release_run, scene_cell_width_m
 from intruders.safety import UnsafeTextError, check_command, lammps_path
 from intruders.scenes import expand_scenes
+from intruders.simulate.release import release_run, scene_cell_width_m
 
 
 def error_of(config: dict) -> ConfigError:

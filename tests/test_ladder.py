@@ -108,7 +108,7 @@ def test_model_auto_without_a_ladder_table_is_a_clear_error(default_config, tmp_
 
 
 def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
-    from intruders.chart_figures import reference_comparison
+    from intruders.figures.charts import reference_comparison
 
     reference_comparison(fake_dataset(0.5, 10.0), fake_dataset(1.0, 1000.0, noise=0.001),
                          table, "cheap_bad", tmp_path / "compare.png")
@@ -174,9 +174,9 @@ def test_a_committed_dataset_stands_in_only_for_the_model_that_made_it(tmp_path,
     import numpy as np
     import xarray as xr
 
-    from intruders.committed import mismatch
     from intruders.config import config_hash, load_study
     from intruders.models import model_identity
+    from intruders.store.committed import mismatch
 
     study = load_study(default_config, check_engine=False)
     model, scenes = study.models["2dn"], ["twins", "single_x0_0cm"]
@@ -214,7 +214,7 @@ def test_a_rung_may_release_at_its_own_seeds(default_config):
 
 def test_each_rung_carries_an_interval_on_its_worst_error_and_the_chart_draws_it(table,
                                                                                   tmp_path):
-    from intruders.chart_figures import speed_accuracy_chart
+    from intruders.figures.charts import speed_accuracy_chart
 
     rungs = table.drop_sel(model="ref")
     assert np.isfinite(rungs.error_low).all() and np.isfinite(rungs.error_high).all()

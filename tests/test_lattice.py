@@ -9,10 +9,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from intruders.bed import lattice_bed, plan_lattice
-from intruders.bed_state import bed_history_dataset
+from intruders.kernel.step_bounds import fall_model, step_bounds
 from intruders.models import Bed, Contact, Container, Model
-from intruders.stability import fall_model, step_bounds
+from intruders.simulate.bed import lattice_bed, plan_lattice
+from intruders.simulate.bed_state import bed_history_dataset
 
 SLAB_GRAINS = Bed(fill_height_m=0.31, radius_min_m=0.001, radius_max_m=0.00325,
                   density_kg_m3=14.0, method="lattice")

@@ -1,4 +1,4 @@
-"""The study planner (intruders.plan): what is made, kept or still to make, and its CPU."""
+"""The study planner (intruders.schedule.plan): what is made, kept or still to make, and its CPU."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import pytest
 import xarray as xr
 
 from intruders.config import load_study, read_study_config
-from intruders.plan import plan
-from intruders.provenance import bed_hash, run_config_hash
+from intruders.schedule.plan import plan
+from intruders.store.provenance import bed_hash, run_config_hash
 
 
 @pytest.fixture()

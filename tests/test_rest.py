@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from intruders.aggregate import aggregate_runs
-from intruders.rest import at_rest, trailing_motion_m
-from intruders.trajectory import VARIABLES, run_dataset, write_atomic
+from intruders.analysis.aggregate import aggregate_runs
+from intruders.simulate.rest import at_rest, trailing_motion_m
+from intruders.simulate.trajectory import VARIABLES, run_dataset, write_atomic
 
 RADIUS_M = 0.0375
 HOLD_S = 0.1

@@ -9,15 +9,15 @@ import dataclasses
 import numpy as np
 import pytest
 
-from intruders.bed import lattice_bed, relax_bed
-from intruders.bed_state import LEAVE_OUT_FRACTIONS, rms_speed_m_s, rms_speeds_leaving_out
 from intruders.config import load_study
-from intruders.config_checks import ConfigError
+from intruders.config.checks import ConfigError
 from intruders.files import read_json
 from intruders.kernel.lammps_input import GRAIN_TYPE
 from intruders.kernel.simulation import Particles
 from intruders.models import MAX_REST_LEAVE_OUT_FRACTION, Bed, Contact, Container, Model, Relax
-from intruders.provenance import bed_hash
+from intruders.simulate.bed import lattice_bed, relax_bed
+from intruders.simulate.bed_state import LEAVE_OUT_FRACTIONS, rms_speed_m_s, rms_speeds_leaving_out
+from intruders.store.provenance import bed_hash
 
 SLOW_M_S = 1.0e-6
 FLYER_M_S = 1.0

@@ -7,9 +7,6 @@ import math
 import numpy as np
 import pytest
 
-from intruders.bed import plan_batch
-from intruders.bed_state import surface_profile
-from intruders.release import overlapping_grains
 from intruders.scenes import (
     PAPER_INTRUDER,
     centre_of_mass_x0_m,
@@ -17,6 +14,9 @@ from intruders.scenes import (
     overlapping_pairs,
     touching_pairs,
 )
+from intruders.simulate.bed import plan_batch
+from intruders.simulate.bed_state import surface_profile
+from intruders.simulate.release import overlapping_grains
 
 R = PAPER_INTRUDER["radius_m"]
 
@@ -110,7 +110,7 @@ def test_cut_cell_keeps_the_region_beyond_the_farthest_intruder_only():
     from dataclasses import replace
 
     from intruders.models import Model, Release
-    from intruders.release import grains_beyond, scene_cell_width_m
+    from intruders.simulate.release import grains_beyond, scene_cell_width_m
 
     model = replace(Model(name="m"), release=Release(cut_beyond_m=0.175))
     single = expand_scenes("s", {"kind": "single", "x0_m": 0.0})[0]

@@ -10,9 +10,9 @@ import xarray as xr
 
 from intruders.config import ConfigError, load_study
 from intruders.kernel.lammps_input import interaction_commands
+from intruders.kernel.step_bounds import step_bounds
 from intruders.models import Bed
 from intruders.paper import number
-from intruders.stability import step_bounds
 from intruders.studies.sensitivity.analysis import (
     base_value,
     effects,

@@ -14,9 +14,9 @@ import pytest
 import xarray as xr
 import yaml
 
-from intruders.cluster import MEASURED_MARGIN, Sizing, job_size
 from intruders.config import load_study
 from intruders.kernel import parallel
+from intruders.schedule.cluster import MEASURED_MARGIN, Sizing, job_size
 
 
 @pytest.fixture()
@@ -154,7 +154,7 @@ def test_a_release_on_two_ranks_writes_once_from_rank_0(tiny_results, tmp_path, 
     code = f"""
 import dataclasses, yaml
 from intruders.config import load_study
-from intruders.release import release_run
+from intruders.simulate.release import release_run
 study = load_study(yaml.safe_load(open({str(config_file)!r})), check_engine=False)
 model = study.models["tiny"]
 model = dataclasses.replace(model, release=dataclasses.replace(model.release, t_max_s=0.02))

@@ -6,15 +6,15 @@ import dataclasses
 
 import pytest
 
-from intruders.models import Model, model_from_dict
-from intruders.safety import MODEL_NAME
-from intruders.stability import (
+from intruders.kernel.step_bounds import (
     StepRefused,
     check_time_step,
     hertz_contact_time_s,
     rayleigh_time_s,
     step_bounds,
 )
+from intruders.models import Model, model_from_dict
+from intruders.safety import MODEL_NAME
 
 
 def test_hertz_contact_time_scaling_laws():
@@ -65,7 +65,7 @@ def test_default_2d_step_lies_in_the_measured_stable_region(default_config):
 
 def test_release_refuses_a_too_large_step_before_touching_the_bed(tmp_path, default_config):
     from intruders.config import load_study
-    from intruders.release import release_run
+    from intruders.simulate.release import release_run
 
     study = load_study(default_config, check_engine=False)
     model = dataclasses.replace(study.models["2d"], time_step_s=1e-3)

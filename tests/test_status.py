@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from intruders.status import classify_sample, deepest_overlap_fraction
+from intruders.simulate.status import classify_sample, deepest_overlap_fraction
 
 
 def sample(**overrides):

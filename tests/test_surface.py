@@ -7,10 +7,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from intruders.bed_state import bed_statistics, surface_grains, surface_height_m
 from intruders.kernel.lammps_input import GRAIN_TYPE
 from intruders.kernel.simulation import Particles
 from intruders.models import Bed, Contact, Container, Model
+from intruders.simulate.bed_state import bed_statistics, surface_grains, surface_height_m
 
 RADIUS_M = 0.002
 

@@ -130,7 +130,7 @@ def test_bed_data_file_keeps_the_2d_mass_convention(tiny_results, root):
 
 def test_a_run_that_blows_up_on_purpose_is_classified(tiny_results, tmp_path):
     from intruders.config import load_study
-    from intruders.release import release_run
+    from intruders.simulate.release import release_run
     from intruders.studies.stability.analysis import sweep_model
 
     out, config = tiny_results
@@ -266,7 +266,7 @@ def test_slab_release_resumed_from_a_restart_continues_theta(slab_results, tmp_p
     stopped after its first restart and run again resumes the angle where it stood."""
     from intruders.config import load_study, read_study_config
     from intruders.kernel.restart import RestartStore
-    from intruders.release import release_run
+    from intruders.simulate.release import release_run
 
     study = load_study(read_study_config(TINY), check_engine=False)
     model, scene = study.models["tiny_slab"], study.scenes["twins"]

@@ -1,6 +1,6 @@
 # snakemake --profile profiles/slurm : every job but the local rules (Snakefile) becomes a SLURM
 # job through snakemake-executor-plugin-slurm (the `cluster` extra installs it).  What each job
-# asks for (tasks, mpi, runtime, mem_mb) comes from the rules: intruders.cluster sizes the LAMMPS
+# asks for (tasks, mpi, runtime, mem_mb) comes from the rules: intruders.schedule.cluster sizes the LAMMPS
 # jobs per model from measured benchmarks or estimates; the light jobs take default-resources.
 # Tested for real against a single-node SLURM 22.05 (tests/test_slurm.py).
 executor: slurm

@@ -19,7 +19,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from intruders.kernel import parallel
+from intruders import world
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -42,10 +42,10 @@ def replacing(path: str | Path) -> Iterator[Path]:
     with a dot; on failure it is removed, so readers only ever see a complete file or none.
     """
     path = Path(path)
-    if not parallel.is_root():
+    if not world.is_root():
         # another MPI rank of the same job: rank 0 writes the product (LAMMPS itself writes from
         # rank 0 only); what this rank writes goes to a scratch folder and is dropped
-        scratch = Path(tempfile.mkdtemp(prefix=f"intruders-rank{parallel.rank()}-"))
+        scratch = Path(tempfile.mkdtemp(prefix=f"intruders-rank{world.rank()}-"))
         try:
             yield scratch / path.name
         finally:

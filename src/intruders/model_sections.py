@@ -92,9 +92,9 @@ class Bed:
     ``packing_fraction_2d/3d`` (the paper's 1e5 grains fill 31 cm of its cell at 0.65).  The bed's
     real height follows from the packing the preparation reaches, and is measured.
 
-    ``lattice`` (:func:`intruders.bed.lattice_bed`): all grains at once, in their drawn order, on
-    a horizontal lattice of columns (pitch just above the largest grain diameter), each grain
-    jittered inside its column's cell and stacked on the grains below it in the column with a
+    ``lattice`` (:func:`intruders.simulate.bed.lattice_bed`): all grains at once, in their drawn
+    order, on a horizontal lattice of columns (pitch just above the largest grain diameter), each
+    grain jittered inside its column's cell and stacked on the grains below it in the column with a
     clearance of ``lattice_gap_m``; then one fall under gravity with soft contacts (Young's
     modulus ``fall_youngs_modulus_Pa``, friction ``fall_friction``, optional viscous damping of
     time ``fall_damping_time_s``) at a step as many times the soft Hertz contact time as the
@@ -206,9 +206,9 @@ class Release:
     sample_interval_s: float = 1.0e-3
     #: stop once the intruders are at rest (after ``t_min_s``): every intruder's centre and rim
     #: stayed within ``rest_displacement_m`` of where they are now over the trailing
-    #: ``rest_hold_s`` (:mod:`intruders.rest`).  0.5 mm over 0.1 s is a mean drift below 5 mm/s,
-    #: half the smallest grain radius of the paper's beds; resting intruders jitter by far less.
-    #: A run capped at ``t_max_s`` records whether it was at rest then (``at_rest``).
+    #: ``rest_hold_s`` (:mod:`intruders.simulate.rest`).  0.5 mm over 0.1 s is a mean drift below 5
+    #: mm/s, half the smallest grain radius of the paper's beds; resting intruders jitter by far
+    #: less. A run capped at ``t_max_s`` records whether it was at rest then (``at_rest``).
     stop_at_rest: bool = True
     rest_displacement_m: float = 5.0e-4
     rest_hold_s: float = 0.1

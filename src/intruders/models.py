@@ -57,8 +57,8 @@ class Model:
     time_step_s: float = 2.0e-6
     #: name of the model whose relaxed beds this one releases on (same grains and container)
     bed_from: str | None = None
-    #: refuse to run beyond the analytic hard bound on the step (``intruders.stability``); the
-    #: paper's model sets it false to run as written, and records its verdict
+    #: refuse to run beyond the analytic hard bound on the step (``intruders.kernel.step_bounds``);
+    #: the paper's model sets it false to run as written, and records its verdict
     enforce_step_bound: bool = True
     container: Container = field(default_factory=Container)
     bed: Bed = field(default_factory=Bed)
@@ -109,7 +109,8 @@ class Model:
         """Columns of a lattice bed along the width (x) and the thickness (y).
 
         The pitch is at least the largest grain diameter plus ``bed.lattice_gap_m``, so grains in
-        different columns cannot touch whatever their jitter (:func:`intruders.bed.plan_lattice`).
+        different columns cannot touch whatever their jitter
+        (:func:`intruders.simulate.bed.plan_lattice`).
         """
         b, c = self.bed, self.container
         cell = 2 * b.radius_max_m + b.lattice_gap_m

@@ -13,9 +13,9 @@ os.environ.update(PYTHONPATH=os.pathsep.join(filter(None, [SRC, os.getenv("PYTHO
 from dataclasses import asdict  # noqa: E402
 from importlib.util import find_spec  # noqa: E402
 
-from intruders.cluster import Sizing  # noqa: E402
+from intruders.schedule.cluster import Sizing  # noqa: E402
 
-from intruders.committed import (  # noqa: E402
+from intruders.store.committed import (  # noqa: E402
     COMMITTED_BEDS_DIR,
     COMMITTED_RUNS_DIR,
     STANDS_IN,
@@ -27,7 +27,7 @@ from intruders.committed import (  # noqa: E402
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError, netcdf_problem  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
-from intruders.provenance import bed_hash  # noqa: E402
+from intruders.store.provenance import bed_hash  # noqa: E402
 from intruders.studies import SECTIONS  # noqa: E402
 from intruders.studies.ladder.section import DEFAULT_TABLE  # noqa: E402
 
@@ -75,7 +75,7 @@ def study_scenes_of(model):
     return {scene for scene, _ in STUDY.runs_for(model) if scene in STUDY.study_scenes}
 
 
-# kept runs (intruders.committed) copied back instead of released: each only while its hash is
+# kept runs (intruders.store.committed) copied back instead of released: each only while its hash is
 # the current model's, and not where the default study draws its particles (a kept run has no
 # snapshots); the others are said once and released
 COMMITTED_RUNS, STALE_RUNS = committed_runs(
@@ -89,7 +89,7 @@ for _model in STUDY.models_in_use:
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
 
-# kept beds (intruders.committed) read instead of prepared again (by the releases, the bed history
+# kept beds (intruders.store.committed) read instead of prepared again (by the releases, the bed history
 # and figure): each only while its bed hash is the current model's; the others are said once and
 # prepared
 COMMITTED_BEDS, STALE_BEDS = committed_beds(
@@ -141,7 +141,7 @@ def beds_for(runs):
 
 
 def model_hash(wildcards):
-    """Hash of what makes a model's bed (``intruders.provenance.bed_hash``): changing it re-runs
+    """Hash of what makes a model's bed (``intruders.store.provenance.bed_hash``): changing it re-runs
     the bed (params rerun trigger); release settings are left out, so changing them re-runs the
     releases only."""
     return bed_hash(STUDY.models[wildcards.model])
@@ -186,7 +186,7 @@ def relax_chunk_records(wildcards):
 
 
 # {study: {model: (dataset, [[scene, seed], ...])}}: the runs of each study that takes committed
-# datasets run by run (intruders.committed.stand_ins) which a dataset holds as the current model
+# datasets run by run (intruders.store.committed.stand_ins) which a dataset holds as the current model
 # makes them: they are not released (the ladder takes whole datasets: ladder_dataset)
 STAND_INS = {
     name: {m: (p, [list(run) for run in held]) for m, (p, held) in stand_ins(STUDY, name).items()}
@@ -262,7 +262,7 @@ PUBLICATIONS = publications()
 
 
 def lammps_resources(rule_name):
-    """Resources of a LAMMPS job (``intruders.cluster``): MPI ranks ``tasks`` and launcher
+    """Resources of a LAMMPS job (``intruders.schedule.cluster``): MPI ranks ``tasks`` and launcher
     ``mpi`` (``srun`` when more than one rank), ``runtime`` (min) and ``mem_mb``, measured or
     estimated per model (and scene), growing with each retry's ``attempt``."""
 

@@ -1,5 +1,5 @@
 # Release: one run per (model, scene, seed), on the relaxed bed of (model, seed); a run kept in
-# the repository (`committed_runs`, intruders.committed) is copied back instead, while its hash
+# the repository (`committed_runs`, intruders.store.committed) is copied back instead, while its hash
 # is the current model's.
 
 

@@ -16,13 +16,13 @@ properties:
   committed_runs:
     description: >-
       Where finished runs are kept in the repository (default inputs/runs/, <model>/<scene>/seed<N>.nc
-      and its benchmark .tsv; `python -m intruders.committed MODEL...` keeps them): each is copied
+      and its benchmark .tsv; `python -m intruders.store.committed MODEL...` keeps them): each is copied
       into the results instead of released while its hash is the current model's.
     type: string
   committed_beds:
     description: >-
       Where relaxed beds are kept in the repository (default inputs/beds/, <model>/seed<N>/ with
-      relaxed.data and bed_state.json; `python -m intruders.committed --beds MODEL...` keeps
+      relaxed.data and bed_state.json; `python -m intruders.store.committed --beds MODEL...` keeps
       them): a release reads a kept bed instead of its bed being prepared again while the bed
       hash its state records is the current model's (not for the default study's models).
     type: string
@@ -47,7 +47,7 @@ properties:
       - {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true}
   cluster:
     description: >-
-      MPI ranks of the LAMMPS jobs on a cluster (intruders.cluster): 2D models one, 3D models one
+      MPI ranks of the LAMMPS jobs on a cluster (intruders.schedule.cluster): 2D models one, 3D models one
       per particles_per_task particles, at most max_tasks; tasks names a model's count outright.
     type: object
     additionalProperties: false

@@ -1,7 +1,7 @@
 """Snakemake script: all runs of {model} into one dataset."""
 
-from intruders.aggregate import aggregate_runs
-from intruders.trajectory import write_atomic
+from intruders.analysis.aggregate import aggregate_runs
+from intruders.simulate.trajectory import write_atomic
 
-ds = aggregate_runs(snakemake.input.runs, snakemake.wildcards.model)  # noqa: F821
-write_atomic(ds, snakemake.output[0])  # noqa: F821
+ds = aggregate_runs(snakemake.input.runs, snakemake.wildcards.model)
+write_atomic(ds, snakemake.output[0])

@@ -1,5 +1,5 @@
 """Snakemake script: render of a relaxed bed of {model}."""
 
-from intruders.particle_figures import bed_render
+from intruders.figures.particles import bed_render
 
-bed_render(snakemake.input[0], snakemake.output.png, snakemake.params.width_m)  # noqa: F821
+bed_render(snakemake.input[0], snakemake.output.png, snakemake.params.width_m)

@@ -1,6 +1,6 @@
 """Snakemake script: final displacement against x0 for {model}."""
 
-from intruders.figures import x0_sweep
+from intruders.figures.paper_figures import x0_sweep
 from intruders.files import load_dataset
 
-x0_sweep(load_dataset(snakemake.input[0]), snakemake.output.png)  # noqa: F821
+x0_sweep(load_dataset(snakemake.input[0]), snakemake.output.png)

@@ -3,18 +3,18 @@
 from pathlib import Path
 
 from intruders.files import copy_file, load_dataset, prune, write_text
-from intruders.provenance import clean_revision
-from intruders.trajectory import write_atomic
+from intruders.simulate.trajectory import write_atomic
+from intruders.store.provenance import clean_revision
 
-inp, params = snakemake.input, snakemake.params  # noqa: F821
+inp, params = snakemake.input, snakemake.params
 provenance = {"produced_by": "intruders workflow (snakemake publish)",
               "publish_config_hash": params.config_hash,
               # a dirty checkout is refused: the record must say exactly what produced it
-              "publish_git_revision": clean_revision(snakemake.scriptdir + "/../..")}  # noqa: F821
+              "publish_git_revision": clean_revision(snakemake.scriptdir + "/../..")}
 target = Path(params.target)
 # mirror: keep the layout under results_dir (the study); else flat
 mirror = getattr(params, "mirror", False)
-results = snakemake.config.get("results_dir", "results") if mirror else None  # noqa: F821
+results = snakemake.config.get("results_dir", "results") if mirror else None
 
 
 def destination(source: str) -> Path:
@@ -45,4 +45,4 @@ for source in inp.files:
         written.append(path.with_suffix(".pdf"))
 if not mirror:  # a flat publication owns its folder's files: drop what it no longer makes
     prune(target, written)
-write_text(snakemake.output[0], "\n".join(str(p) for p in written) + "\n")  # noqa: F821
+write_text(snakemake.output[0], "\n".join(str(p) for p in written) + "\n")

@@ -4,18 +4,18 @@ import json
 
 from intruders.config import load_study
 from intruders.kernel.parallel import relaunch_under_mpi
-from intruders.provenance import run_provenance
-from intruders.release import release_run
+from intruders.simulate.release import release_run
+from intruders.store.provenance import run_provenance
 
-relaunch_under_mpi(snakemake)  # noqa: F821  (tasks > 1: on every MPI rank, then exit)
+relaunch_under_mpi(snakemake)  # (tasks > 1: on every MPI rank, then exit)
 
-study = load_study(snakemake.config, check_engine=False)  # noqa: F821
-wc = snakemake.wildcards  # noqa: F821
+study = load_study(snakemake.config, check_engine=False)
+wc = snakemake.wildcards
 model, scene, seed = study.models[wc.model], study.scenes[wc.scene], int(wc.seed)
-bed = json.loads(open(snakemake.input.bed_state).read())  # noqa: F821
-attrs = run_provenance(model, scene, seed, snakemake.scriptdir + "/../..")  # noqa: F821
+bed = json.loads(open(snakemake.input.bed_state).read())
+attrs = run_provenance(model, scene, seed, snakemake.scriptdir + "/../..")
 attrs.update(bed_status=bed["status"], bed_grain_count=bed["grain_count"],
              bed_packing_fraction=bed["packing_fraction"])
-out = snakemake.output  # noqa: F821
-release_run(model, scene, seed, snakemake.input.bed, out.run, log_path=snakemake.log[0],  # noqa: F821
+out = snakemake.output
+release_run(model, scene, seed, snakemake.input.bed, out.run, log_path=snakemake.log[0],
             snapshot_dir=out.snapshots, extra_attrs=attrs)

@@ -2,6 +2,6 @@
 
 from intruders.files import copy_file, write_text
 
-copy_file(snakemake.input.run, snakemake.output.run)  # noqa: F821
-copy_file(snakemake.input.benchmark, snakemake.output.benchmark)  # noqa: F821
-write_text(snakemake.log[0], f"restored from {snakemake.input.run}\n")  # noqa: F821
+copy_file(snakemake.input.run, snakemake.output.run)
+copy_file(snakemake.input.benchmark, snakemake.output.benchmark)
+write_text(snakemake.log[0], f"restored from {snakemake.input.run}\n")

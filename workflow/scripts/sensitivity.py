@@ -3,5 +3,5 @@
 from intruders.config import load_study
 from intruders.studies.products import write_sensitivity_products
 
-study = load_study(snakemake.config, check_engine=False)  # noqa: F821
-write_sensitivity_products(study, snakemake.input.runs, snakemake.output)  # noqa: F821
+study = load_study(snakemake.config, check_engine=False)
+write_sensitivity_products(study, snakemake.input.runs, snakemake.output)

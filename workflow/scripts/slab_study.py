@@ -3,6 +3,6 @@
 from intruders.config import load_study
 from intruders.studies.products import write_slab_products
 
-study = load_study(snakemake.config, check_engine=False)  # noqa: F821
-write_slab_products(study, snakemake.input.runs, snakemake.input.reference,  # noqa: F821
-                    snakemake.output, snakemake.params.stand_ins)  # noqa: F821
+study = load_study(snakemake.config, check_engine=False)
+write_slab_products(study, snakemake.input.runs, snakemake.input.reference,
+                    snakemake.output, snakemake.params.stand_ins)

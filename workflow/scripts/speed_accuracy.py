@@ -3,9 +3,9 @@
 from intruders.files import load_dataset
 from intruders.studies.ladder.analysis import write_ladder_products
 
-params = snakemake.params  # noqa: F821
-paths = snakemake.input.datasets  # noqa: F821
+params = snakemake.params
+paths = snakemake.input.datasets
 datasets = {m: load_dataset(p) for m, p in zip(params.models, paths, strict=True)}
 write_ladder_products(datasets, params.reference, params.scenes, params.tolerance,
-                      snakemake.output, params.descriptions, params.beds,  # noqa: F821
+                      snakemake.output, params.descriptions, params.beds,
                       params.convergence)

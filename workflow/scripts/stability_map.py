@@ -3,6 +3,6 @@
 from intruders.config import load_study
 from intruders.studies.stability.analysis import map_products
 
-study = load_study(snakemake.config, check_engine=False)  # noqa: F821
-sweep, base = study.section("stability"), snakemake.wildcards.base  # noqa: F821
-map_products(snakemake.input, sweep, base, study, snakemake.output)  # noqa: F821
+study = load_study(snakemake.config, check_engine=False)
+sweep, base = study.section("stability"), snakemake.wildcards.base
+map_products(snakemake.input, sweep, base, study, snakemake.output)

@@ -2,8 +2,7 @@
 
 The PyPI wheel's ``liblammps.so`` links against ``libmpi.so.12``, which the ``mpich`` wheel puts in
 ``<prefix>/lib``; the dynamic loader does not look there.  Loading that library first with
-``RTLD_GLOBAL`` satisfies the dependency without touching ``LD_LIBRARY_PATH``.  For the ``lmp``
-executable (run as a subprocess), :func:`subprocess_env` returns an environment that finds it.
+``RTLD_GLOBAL`` satisfies the dependency without touching ``LD_LIBRARY_PATH``.
 """
 
 from __future__ import annotations
@@ -15,6 +14,8 @@ import os
 import sys
 from pathlib import Path
 from typing import Any
+
+from intruders import world
 
 MPI_LIBRARY = "libmpi.so.12"
 
@@ -35,33 +36,15 @@ def preload_mpi() -> str | None:
     return None
 
 
-def subprocess_env() -> dict[str, str]:
-    """Environment for running the wheel's ``lmp`` executable as a subprocess."""
-    env = dict(os.environ)
-    dirs = [str(d) for d in _prefix_lib_dirs()]
-    if dirs:
-        env["LD_LIBRARY_PATH"] = os.pathsep.join(dirs + [env.get("LD_LIBRARY_PATH", "")]).rstrip(
-            os.pathsep
-        )
-    return env
-
-
-def lmp_executable() -> str:
-    """Path of the ``lmp`` executable installed with the wheel."""
-    return str(Path(sys.prefix) / "bin" / "lmp")
-
-
 def open_lammps(log_path: str | os.PathLike[str] | None = None) -> Any:
     """Start an in-process LAMMPS instance writing its log to ``log_path`` (or nowhere)."""
     preload_mpi()
     import lammps  # noqa: PLC0415  (import only after libmpi is loaded)
 
-    from intruders.kernel.parallel import record_world  # noqa: PLC0415  (parallel imports engine)
-
     log = str(log_path) if log_path is not None else "none"
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", log, "-nocite"])
     # several ranks when launched by srun/mpiexec (intruders.kernel.parallel): which one is this
-    record_world(lmp.extract_setting("world_rank"), lmp.extract_setting("world_size"))
+    world.record_world(lmp.extract_setting("world_rank"), lmp.extract_setting("world_size"))
     _finalize_mpi_at_exit(lmp.lib)
     return lmp
 

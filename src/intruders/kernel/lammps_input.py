@@ -160,7 +160,7 @@ def grain_data_text(model: Model, rows: np.ndarray) -> str:
     """
     if model.dimension != 3:
         raise ValueError("grain_data_text writes 3D grains only")
-    lines = ["LAMMPS data file: grains placed by intruders.bed (SI units)", "",
+    lines = ["LAMMPS data file: grains placed by intruders.simulate.bed (SI units)", "",
              f"{len(rows)} atoms", "2 atom types", ""]
     for (lo, hi), axis in zip(box_bounds(model), "xyz", strict=True):
         lines.append(f"{lo:.8g} {hi:.8g} {axis}lo {axis}hi")
@@ -406,7 +406,8 @@ def guard_commands(model: Model, radii: Sequence[float], width_m: float) -> list
     """Stop the run (``fix halt ... error continue``) as soon as an intruder's lowest point is
     within ``release.bottom_gap_m`` of the floor or its centre leaves the cell [0, ``width_m``].
 
-    The same quantities the sampling checks (:mod:`intruders.release`), from the same variables
+    The same quantities the sampling checks (:mod:`intruders.simulate.release`), from the same
+    variables
     ``ix_k``, ``iz_k``, but looked at every :data:`GUARD_EVERY_STEPS` steps instead of only at
     samples: a run cannot report ``ok`` after driving an intruder into the floor between two
     samples.  The next sample is taken where the guard stopped, and classifies the run.

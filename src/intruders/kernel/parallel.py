@@ -21,30 +21,16 @@ import subprocess
 import sys
 from typing import Any
 
+from intruders.kernel.engine import preload_mpi
+from intruders.world import is_root, rank, size
+
+__all__ = ["any_rank", "is_root", "launch_command", "rank", "relaunch_under_mpi", "size", "total"]
+
 CHILD_ENV = "INTRUDERS_MPI_RANK"  # set in the ranks a job re-launched itself as
-_world = {"rank": 0, "size": 1}
 
 # MPICH ABI handles (libmpi.so.12: MPICH, Intel MPI, Cray MPICH), from mpich's mpi.h
 _MPICH = {"MPI_COMM_WORLD": 0x44000000, "MPI_DOUBLE": 0x4C00080B, "MPI_SUM": 0x58000003,
           "MPI_MAX": 0x58000001}
-
-
-def record_world(rank: int, size: int) -> None:
-    """Called by the engine when LAMMPS opens: this process's place in its communicator."""
-    _world.update(rank=int(rank), size=int(size))
-
-
-def rank() -> int:
-    return _world["rank"]
-
-
-def size() -> int:
-    return _world["size"]
-
-
-def is_root() -> bool:
-    """True on rank 0 (and in every serial run): the one rank that writes files."""
-    return _world["rank"] == 0
 
 
 def _allreduce(value: float, op: str) -> float:
@@ -55,8 +41,6 @@ def _allreduce(value: float, op: str) -> float:
         return float(MPI.COMM_WORLD.allreduce(value, op=getattr(MPI, op)))
     except ImportError:
         pass
-    from intruders.kernel.engine import preload_mpi  # noqa: PLC0415  (engine imports parallel)
-
     path = preload_mpi()
     if path is None:
         raise RuntimeError("several MPI ranks but neither mpi4py nor libmpi.so.12 is available")

@@ -23,8 +23,8 @@ from typing import Any
 
 import numpy as np
 
-from intruders.config import config_hash
 from intruders.files import CorruptInputError, read_json, write_json
+from intruders.hashing import config_hash
 from intruders.kernel import parallel
 
 #: bump when the saved Python state changes meaning, so old restarts are never misread

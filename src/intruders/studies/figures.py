@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from intruders.figures import COLORS, plt, save
+from intruders.figures.paper_figures import COLORS, plt, save
 from intruders.paper import RELATIVE_BAND
 from intruders.studies.calibration.analysis import TARGETS
 from intruders.studies.sensitivity.analysis import PAPER_TARGETS, VARIABLE, base_point

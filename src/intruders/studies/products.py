@@ -11,10 +11,12 @@ from typing import Any
 
 import xarray as xr
 
-from intruders import claims, claims_report
-from intruders.aggregate import aggregate_runs, combine_aggregates
+from intruders.analysis import claims
+from intruders.analysis.aggregate import aggregate_runs, combine_aggregates
 from intruders.files import load_dataset, write_text
 from intruders.models import describe
+from intruders.simulate.trajectory import write_atomic
+from intruders.studies import report as claims_report
 from intruders.studies.calibration import analysis as calibration
 from intruders.studies.calibration.section import CalibrationSection
 from intruders.studies.figures import calibration_figure, sensitivity_figure
@@ -25,7 +27,6 @@ from intruders.studies.slab import decision as slab_decision
 from intruders.studies.slab.comparison import compared_pairs
 from intruders.studies.slab.section import SlabSection
 from intruders.studies.slab.stiffness import differs_only_in_stiffness
-from intruders.trajectory import write_atomic
 
 
 def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out: Any) -> xr.Dataset:
@@ -77,13 +78,13 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
                         out: Any, stand_ins: Mapping[str, Any] | None = None) -> xr.Dataset:
     """The slab study's dataset (netCDF), figure (PNG/PDF), side-by-side table, and the paper's
     claims checked on the project's reference (``out.claims``: the claims report of
-    :mod:`intruders.claims`, on the scenes the slab runs; :func:`claims_subject`).
+    :mod:`intruders.analysis.claims`, on the scenes the slab runs; :func:`claims_subject`).
 
     ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc`` of the slab rungs: each
-    model's runs are aggregated (:func:`intruders.aggregate.aggregate_runs`); the 2D reference
-    is its committed aggregated dataset.  ``stand_ins`` maps a rung to a committed dataset and
-    the [scene, seed] runs it stands in for (the workflow checked their hashes,
-    :func:`intruders.committed.held_runs`): they join the rung's run files.
+    model's runs are aggregated (:func:`intruders.analysis.aggregate.aggregate_runs`); the 2D
+    reference is its committed aggregated dataset.  ``stand_ins`` maps a rung to a committed
+    dataset and the [scene, seed] runs it stands in for (the workflow checked their hashes,
+    :func:`intruders.store.committed.held_runs`): they join the rung's run files.
     """
     section: SlabSection = study.section("slab_study")
     stand_ins = dict(stand_ins or {})

@@ -22,20 +22,19 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from intruders.analysis.claims import rotation_parts
 from intruders.files import load_dataset
 from intruders.paper import NEAR_TWIN_OVER_SINGLE_ROTATION, RELATIVE_BAND, Stated, number
+from intruders.simulate.trajectory import final_values, is_final, settle_time_of
 from intruders.statistics import (
     AGREES,
     DISAGREES,
     INCONCLUSIVE,
     NOT_MEASURED,
-    POSITIVE,
     combine,
-    paired_difference,
     seed_estimate,
     verdict,
 )
-from intruders.trajectory import final_values, is_final, settle_time_of
 
 #: the paper's numbers the calibration judges, and the scenes each needs
 TARGET_SCENES: dict[str, tuple[str, ...]] = {
@@ -74,7 +73,8 @@ def packing_3d_equivalent(run: xr.Dataset, model: Any) -> float:
 
 
 def _ok(run: xr.Dataset | None) -> bool:
-    """A run with final values: ended ok and at rest (:func:`intruders.trajectory.is_final`)."""
+    """A run with final values: ended ok and at rest
+    (:func:`intruders.simulate.trajectory.is_final`)."""
     return run is not None and is_final(run)
 
 
@@ -182,15 +182,6 @@ def verdicts(ds: xr.Dataset, candidate: str) -> dict[str, str]:
     """Each target's verdict for a candidate: its seeds' interval against the paper's band."""
     return {t.name: verdict(seed_estimate(_seeds(ds, candidate, t.name)), t.band)
             for t in TARGETS}
-
-
-def rotation_parts(near: np.ndarray, far: np.ndarray, single: np.ndarray) -> list[str]:
-    """"Both twins clockwise, FarTwin > NearTwin > Single(0)", per seed (one bed per seed):
-    verdicts of NearTwin's Δθ above 0, of the paired Far − Near above 0 and of the paired
-    Near − Single(0) above 0."""
-    return [verdict(seed_estimate(near), POSITIVE),
-            verdict(paired_difference(far, near), POSITIVE),
-            verdict(paired_difference(near, single), POSITIVE)]
 
 
 def rotation_verdict(ds: xr.Dataset, candidate: str) -> str:

@@ -19,8 +19,8 @@ import numpy as np
 import xarray as xr
 
 from intruders.files import write_text
+from intruders.simulate.trajectory import write_atomic
 from intruders.statistics import hold_interp, nrmse, nrmse_interval
-from intruders.trajectory import write_atomic
 
 QUANTITIES = ("dx", "dz", "dtheta")
 VARIABLE = {"dx": "dx_m", "dz": "dz_m", "dtheta": "dtheta_rad"}
@@ -307,7 +307,7 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice;
     ``descriptions`` (model -> physics and numerics in one line) label the rungs; ``beds`` as in
     :func:`speed_accuracy_table`; ``convergence`` names the rungs of the convergence table."""
-    from intruders.chart_figures import speed_accuracy_chart  # noqa: PLC0415  (matplotlib)
+    from intruders.figures.charts import speed_accuracy_chart  # noqa: PLC0415  (matplotlib)
 
     table = speed_accuracy_table(datasets, reference, scenes, beds)
     # models with failed runs are not candidates: their error is that of the survivors only

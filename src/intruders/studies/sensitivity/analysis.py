@@ -2,12 +2,12 @@
 
 Each point is the base model with one model parameter changed (a dotted key of the model config,
 e.g. ``contact.rolling_friction``).  Its step keeps the base's number of steps per Hertz contact
-(``dt = t_c / k``, :mod:`intruders.stability`), so that a stiffer point is resolved as finely as
-the base, and a knob that leaves the contact time alone keeps the base's step exactly.  Points
-release on the base model's relaxed beds; a ``bed.*`` knob pours beds of its own.  What is
+(``dt = t_c / k``, :mod:`intruders.kernel.step_bounds`), so that a stiffer point is resolved as
+finely as the base, and a knob that leaves the contact time alone keeps the base's step exactly.
+Points release on the base model's relaxed beds; a ``bed.*`` knob pours beds of its own.  What is
 compared is each run's final Δx, Δz and Δθ (m and rad): its last sample where the run came to rest
-or reached the floor (:func:`intruders.trajectory.is_final`); a run capped while moving has none.
-Each point gets its seed mean with interval against the paper's single-intruder numbers
+or reached the floor (:func:`intruders.simulate.trajectory.is_final`); a run capped while moving
+has none. Each point gets its seed mean with interval against the paper's single-intruder numbers
 (:data:`PAPER_TARGETS`, from :mod:`intruders.paper`; :func:`intruders.statistics.verdict`), and
 its effect as the paired per-seed difference from the base on the shared beds, judged against the
 base's own seed spread, the band fixed before any data (:func:`effects`).
@@ -25,6 +25,7 @@ import xarray as xr
 
 from intruders.files import load_dataset
 from intruders.paper import BY_NAME, Stated
+from intruders.simulate.trajectory import final_values, is_final
 from intruders.statistics import (
     AGREES,
     DISAGREES,
@@ -34,7 +35,6 @@ from intruders.statistics import (
     seed_estimate,
     verdict,
 )
-from intruders.trajectory import final_values, is_final
 
 #: The paper's single-intruder numbers by (scene, quantity): those of intruders.paper whose name
 #: is "<scene>_<dx|dz>" of a single scene ("barely any Δx" keeps its ±1 cm band there).

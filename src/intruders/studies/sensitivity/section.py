@@ -8,8 +8,8 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any, ClassVar
 
+from intruders.kernel.step_bounds import step_bounds
 from intruders.models import _SECTIONS, Model, deep_merge, model_from_dict
-from intruders.stability import step_bounds
 from intruders.studies.base import Context, Publication, Runs
 from intruders.studies.sensitivity.analysis import check_knob, knob_points
 

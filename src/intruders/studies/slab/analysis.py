@@ -7,10 +7,10 @@ is ~6x that single's?  Config section ``slab_study``: ``models`` (each with its 
 dataset of the 2D reference whose runs are not repeated here.
 
 Per model and seed: every intruder's final Δx, Δz, Δθ (final means at rest,
-:func:`intruders.trajectory.final_mask`), CMTwin's, the ratio CMTwin / Single(4 cm) paired per seed
-(the scenes of one seed share its bed), and when the twins stop sinking.  Each seed mean carries
-its 90 % t interval and the paper's numbers their verdict (:mod:`intruders.statistics`).  A run
-capped while moving has no final value; the 2D reference's runs end at their cap (its dataset's
+:func:`intruders.simulate.trajectory.final_mask`), CMTwin's, the ratio CMTwin / Single(4 cm) paired
+per seed (the scenes of one seed share its bed), and when the twins stop sinking.  Each seed mean
+carries its 90 % t interval and the paper's numbers their verdict (:mod:`intruders.statistics`).  A
+run capped while moving has no final value; the 2D reference's runs end at their cap (its dataset's
 last time), most still moving, so its column shows its values at the end, marked, and is never
 judged.
 """
@@ -25,6 +25,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.paper import BY_NAME, Stated
+from intruders.simulate.trajectory import final_mask, settle_time_of
 from intruders.statistics import (
     NEGATIVE,
     POSITIVE,
@@ -44,7 +45,6 @@ from intruders.studies.slab.quantities import (
     shown,
 )
 from intruders.studies.slab.stiffness import stiffness_markdown
-from intruders.trajectory import final_mask, settle_time_of
 
 
 def _values(ds: xr.Dataset, scene: str, var: str, index: int | None,
@@ -77,13 +77,6 @@ def seed_table(ds: xr.Dataset, final_only: bool = True) -> dict[str, np.ndarray]
     # the paper: NearTwin ends deeper than FarTwin (paired per seed: below zero)
     table["NearTwin_minus_FarTwin_dz"] = table["NearTwin_dz"] - table["FarTwin_dz"]
     return table
-
-
-def estimates(table: Mapping[str, np.ndarray]) -> dict[str, Estimate]:
-    """Seed means with intervals; the ratio as the mean of per-seed ratios (paired)."""
-    out = {name: seed_estimate(values) for name, values in table.items()}
-    out["twin_single_dx_ratio"] = paired_ratio(table["CMTwin_dx"], table["single_x0_4cm_dx"])
-    return out
 
 
 def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, xr.Dataset]

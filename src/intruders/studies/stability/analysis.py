@@ -1,14 +1,14 @@
 """The stability study: push the time step (and stiffness) past where integration fails.
 
 Each sweep point is the base model with another Young's modulus E and a time step set as a number of
-steps per Hertz contact time, k = t_c / dt (:mod:`intruders.stability`), so that every stiffness is
-pushed to the same relative edge.  Each point is an ordinary model, derived at config load
-(:mod:`intruders.studies.stability.section`) and released by the ordinary ``release`` rule; it opts
-out of the step bound (``enforce_step_bound: false``), so that it runs and records how it fails.  It
-releases the sweep's scene on the base model's relaxed beds (a bed relaxed at one E re-settles
-within a few contact times at another: overlaps under the bed's own weight are far below a percent
-of a radius), and is classified like any run. The bias before outright failure is the normalised
-RMSE of the ensemble-mean trajectory against the finest step of the same stiffness.
+steps per Hertz contact time, k = t_c / dt (:mod:`intruders.kernel.step_bounds`), so that every
+stiffness is pushed to the same relative edge.  Each point is an ordinary model, derived at config
+load (:mod:`intruders.studies.stability.section`) and released by the ordinary ``release`` rule; it
+opts out of the step bound (``enforce_step_bound: false``), so that it runs and records how it
+fails.  It releases the sweep's scene on the base model's relaxed beds (a bed relaxed at one E
+re-settles within a few contact times at another: overlaps under the bed's own weight are far below
+a percent of a radius), and is classified like any run.  The bias before outright failure is the
+normalised RMSE of the ensemble-mean trajectory against the finest step of the same stiffness.
 """
 
 from __future__ import annotations
@@ -22,9 +22,9 @@ import numpy as np
 import xarray as xr
 
 from intruders.files import load_dataset, write_text
+from intruders.kernel.step_bounds import step_bounds
 from intruders.models import Model, model_from_dict
-from intruders.stability import step_bounds
-from intruders.trajectory import write_atomic
+from intruders.simulate.trajectory import write_atomic
 
 
 def point_name(youngs_modulus_Pa: float, steps_per_contact: float) -> str:
@@ -152,7 +152,7 @@ def map_products(run_paths: list[str], sweep: Any, base_model: str, study: Any,
     """Write one base model's sweep dataset (netCDF), map (PNG/PDF) and markdown summary.
 
     ``sweep`` is the study's :class:`intruders.studies.stability.section.StabilitySection`."""
-    from intruders.chart_figures import stability_map  # noqa: PLC0415  (matplotlib: the map only)
+    from intruders.figures.charts import stability_map  # noqa: PLC0415  (matplotlib: the map only)
 
     base = study.models[base_model]
     ds = sweep_dataset(run_paths, sweep.points_of(base_model), base_model)

@@ -3,14 +3,14 @@ current model.
 
 A committed aggregated dataset (``committed_datasets``: model -> a file under ``inputs/``) records,
 per (scene, seed), the ``config_hash`` of the run that made it: the hash of the model's identity,
-the scene and the seed (:func:`intruders.provenance.run_provenance`).  Studies take it in one of
-two ways (:data:`STANDS_IN`):
+the scene and the seed (:func:`intruders.store.provenance.run_provenance`).  Studies take it in one
+of two ways (:data:`STANDS_IN`):
 
 - **whole** (the ladder, :func:`mismatch`): only when every one of its runs has the hash the
   current model would give that run and it holds every run the study asks of the model (a rung
   asked for more seeds than were committed is re-run, not padded with fewer);
 - **run by run** (the slab study, :func:`held_runs`): each run the study asks that the dataset
-  holds with the current hash stands in for that run (:func:`intruders.aggregate.
+  holds with the current hash stands in for that run (:func:`intruders.analysis.aggregate.
   combine_aggregates`), and the others are released.
 
 Otherwise the model has changed since (a physics key, a rest rule, a step) or the study has grown,
@@ -29,7 +29,7 @@ from typing import Any
 
 from intruders.files import copy_file
 from intruders.models import Model
-from intruders.provenance import bed_hash, run_config_hash
+from intruders.store.provenance import bed_hash, run_config_hash
 
 
 @functools.cache
@@ -87,7 +87,7 @@ STANDS_IN = {"ladder": "whole", "slab_study": "runs"}
 def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]]]]:
     """The runs of study ``key`` the committed datasets (``study.committed_datasets``) stand in
     for, by model: (dataset, its runs), as :data:`STANDS_IN` says the study takes them; the one
-    answer the rules and :mod:`intruders.plan` share."""
+    answer the rules and :mod:`intruders.schedule.plan` share."""
     mode = STANDS_IN.get(key)
     runs = study.study_runs(key) if mode else {}
     out: dict[str, tuple[str, list[tuple[str, int]]]] = {}
@@ -110,7 +110,8 @@ def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]
 # the repository (``committed_runs``, default ``inputs/runs``: ``<model>/<scene>/seed<seed>.nc``
 # and its Snakemake benchmark ``.tsv``) and copied back into results/ instead of re-running it,
 # but only while its ``config_hash`` is the one the current model, scene and seed give
-# (:func:`intruders.provenance.run_provenance`): the file is then what the release would write.
+# (:func:`intruders.store.provenance.run_provenance`): the file is then what the release would
+# write.
 
 #: where kept runs live unless ``committed_runs`` says otherwise (relative to the repository)
 COMMITTED_RUNS_DIR = "inputs/runs"
@@ -164,7 +165,7 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
 # preparation's ``poured.json``, what it cost) is kept in
 # ``inputs/beds/<model>/seed<N>/``, and the releases, the bed history and the bed figure read it
 # there instead of the bed being prepared again, while the ``bed_hash`` its state records (written
-# by the relax job) is the current model's (:func:`intruders.provenance.bed_hash`).
+# by the relax job) is the current model's (:func:`intruders.store.provenance.bed_hash`).
 
 #: where kept beds live unless ``committed_beds`` says otherwise (relative to the repository)
 COMMITTED_BEDS_DIR = "inputs/beds"
@@ -255,12 +256,13 @@ def keep_runs(results_dir: str | Path, models: Iterable[str],
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m intruders.committed [--results DIR] [--into DIR] [--beds] MODEL...``: keep the
-    finished runs of the models (with ``--beds`` their relaxed beds too: megabytes each) in the
+    """``python -m intruders.store.committed [--results DIR] [--into DIR] [--beds] MODEL...``: keep
+    the finished runs of the models (with ``--beds`` their relaxed beds too: megabytes each) in the
     repository (commit them afterwards)."""
     import argparse  # noqa: PLC0415
 
-    parser = argparse.ArgumentParser(prog="python -m intruders.committed", description=main.__doc__)
+    parser = argparse.ArgumentParser(prog="python -m intruders.store.committed",
+                                     description=main.__doc__)
     parser.add_argument("models", nargs="+")
     parser.add_argument("--results", default="results")
     parser.add_argument("--into", default=COMMITTED_RUNS_DIR)

@@ -13,9 +13,9 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from intruders import rest
 from intruders.files import write_netcdf
 from intruders.models import Release
+from intruders.simulate import rest
 
 VARIABLES: dict[str, tuple[str, str]] = {
     "x_m": ("m", "horizontal position of the intruder centre, from the near wall"),
@@ -71,8 +71,8 @@ PAPER_RADIUS_M = 0.0375
 
 def ended_at_rest(time_s: np.ndarray, x_m: np.ndarray, z_m: np.ndarray, theta_rad: np.ndarray,
                   radius_m: np.ndarray) -> bool:
-    """The release's rest rule (:mod:`intruders.rest`, the default window and distance) applied
-    to a record's end: for runs written before they recorded ``at_rest`` themselves."""
+    """The release's rest rule (:mod:`intruders.simulate.rest`, the default window and distance)
+    applied to a record's end: for runs written before they recorded ``at_rest`` themselves."""
     rule = Release()
     motion = rest.trailing_motion_m(time_s, x_m, z_m, theta_rad, radius_m, rule.rest_hold_s)
     return rest.at_rest(motion, rule.rest_displacement_m)

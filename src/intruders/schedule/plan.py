@@ -2,16 +2,16 @@
 the kept runs hold, and their CPU seconds, before any job starts.
 
 The results folder may not outlive a session (docs/restarts.md), and a 3D release costs
-400-9 000 CPU s, so a study is planned like money: ``python -m intruders.plan slab_study
+400-9 000 CPU s, so a study is planned like money: ``python -m intruders.schedule.plan slab_study
 calibration`` lists, per model, the runs each study asks for, how many are already made (in
-``results_dir``) or kept (``committed_runs``, :mod:`intruders.committed`; for the ladder and
+``results_dir``) or kept (``committed_runs``, :mod:`intruders.store.committed`; for the ladder and
 the slab study also the committed datasets, ``committed_datasets``: the ladder's whole, the slab
 study's run by run), and the CPU the rest will take:
 
 - a release: the mean ``cpu_s`` of the made or kept runs of the same model and scene (and of
   the runs behind the committed datasets, which record theirs), else of the model's
-  other scenes, else the particle-steps estimate of :mod:`intruders.cluster` (its engine rate,
-  no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
+  other scenes, else the particle-steps estimate of :mod:`intruders.schedule.cluster` (its engine
+  rate, no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
 - a bed (prepare + relax, for each (bed model, seed) a run to make needs and neither the results
   nor the kept beds, ``committed_beds``, hold): the mean of the model's measured beds, made or
   kept (``poured.json``, ``bed_state.json``), else unmeasured.
@@ -31,8 +31,10 @@ from pathlib import Path
 from statistics import fmean
 from typing import Any
 
-from intruders.cluster import estimate_cpu_s
-from intruders.committed import (
+from intruders.config import load_study, read_study_config
+from intruders.kernel.restart import restart_root
+from intruders.schedule.cluster import estimate_cpu_s
+from intruders.store.committed import (
     COMMITTED_BEDS_DIR,
     COMMITTED_RUNS_DIR,
     committed_beds,
@@ -40,8 +42,6 @@ from intruders.committed import (
     run_attrs,
     stand_ins,
 )
-from intruders.config import load_study, read_study_config
-from intruders.kernel.restart import restart_root
 
 Run = tuple[str, str, int]  # (model, scene, seed)
 

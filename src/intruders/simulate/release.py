@@ -3,7 +3,7 @@
 Steps: read the relaxed bed; find the free surface under the scene's footprint; remove grains the
 intruders would overlap; create the intruders at rest; run in sampling chunks until the intruders
 rest or ``release.t_max_s``; write one netCDF.  Every run ends with a classified status
-(:mod:`intruders.status`) instead of a crash or silent NaNs.
+(:mod:`intruders.simulate.status`) instead of a crash or silent NaNs.
 
 Restarts (:mod:`intruders.kernel.restart`): every ``restart.interval_s`` of simulated time, at a
 sample, the run saves a LAMMPS restart and its Python state (samples so far, rest detection, overlap
@@ -22,9 +22,6 @@ from typing import Any
 
 import numpy as np
 
-from intruders import rest
-from intruders import status as run_status
-from intruders.bed_state import surface_height_m
 from intruders.files import check_data_file
 from intruders.kernel import parallel
 from intruders.kernel.lammps_input import (
@@ -46,11 +43,14 @@ from intruders.kernel.lammps_input import (
 )
 from intruders.kernel.restart import Checkpoint, RestartStore, file_digest
 from intruders.kernel.simulation import Simulation
+from intruders.kernel.step_bounds import check_time_step, step_bounds
 from intruders.models import GRAVITY_M_S2, Model, model_identity
-from intruders.progress import Progress
 from intruders.scenes import Scene
-from intruders.stability import check_time_step, step_bounds
-from intruders.trajectory import VARIABLES, run_dataset, write_atomic
+from intruders.simulate import rest
+from intruders.simulate import status as run_status
+from intruders.simulate.bed_state import surface_height_m
+from intruders.simulate.progress import Progress
+from intruders.simulate.trajectory import VARIABLES, run_dataset, write_atomic
 
 
 def overlapping_grains(positions: np.ndarray, radii: np.ndarray,
@@ -382,7 +382,8 @@ def _saved(state: ReleaseState, sim: Simulation, cpu_start: float) -> dict[str, 
 
 
 def _trailing_motion(state: ReleaseState, hold_s: float) -> float:
-    """The intruders' largest excursion over the trailing window (:mod:`intruders.rest`)."""
+    """The intruders' largest excursion over the trailing window
+    (:mod:`intruders.simulate.rest`)."""
     times = state.samples.time_s
     if not times:
         return float("nan")

@@ -14,7 +14,8 @@ paper's band as a bar; the figure's foot says where the paper states each.  Numb
 the paper's words (CMTwin ≈ 6 cm and Single(4 cm) ≈ 1 cm, from "6 times" and "a difference of
 nearly 5 cm") are open squares, labelled derived, in the figures whose claim uses them; a
 number is never drawn as a multiple of the model's own value.  Particle figures:
-:mod:`particle_figures`; the ladder's and the stability sweep's charts: :mod:`chart_figures`.
+:mod:`intruders.figures.particles`; the ladder's and the stability sweep's charts:
+:mod:`intruders.figures.charts`.
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ import xarray as xr  # noqa: E402
 
 from intruders import paper  # noqa: E402
 from intruders.files import save_figure  # noqa: E402
-from intruders.trajectory import final_mask  # noqa: E402
+from intruders.simulate.trajectory import final_mask  # noqa: E402
 
 COLORS = ["black", "tab:red", "tab:blue", "tab:green", "tab:purple", "tab:orange"]
 QUANTITY = {"dx": ("dx_m", 100.0, "Δx (cm)"), "dz": ("dz_m", 100.0, "Δz (cm)"),
@@ -239,7 +240,7 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
     """Claim 1: the final repulsion of a single intruder against its release distance x0.
 
     Finals are the last samples of runs whose end is final (at rest or at the bottom,
-    :func:`intruders.trajectory.final_mask`); each point says its run count and cell width.
+    :func:`intruders.simulate.trajectory.final_mask`); each point says its run count and cell width.
     Beside them, open grey circles: every ok run's value at the paper's last frame (0.62 s),
     at rest or still moving, so that a sweep whose runs are capped while moving still shows
     where they were on the paper's time axis."""

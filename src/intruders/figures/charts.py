@@ -11,7 +11,7 @@ import numpy as np
 import xarray as xr
 from matplotlib.transforms import Bbox
 
-from intruders.figures import COLORS, QUANTITY, _band, _labels, foot, plt, save
+from intruders.figures.paper_figures import COLORS, QUANTITY, _band, _labels, foot, plt, save
 
 STATUS_STYLE = {"ok": ("o", "tab:green"), "unstable": ("X", "tab:red"),
                 "lost_atoms": ("v", "tab:red"), "overlap": ("s", "tab:orange"),

@@ -29,12 +29,6 @@ from pathlib import Path
 
 import numpy as np
 
-from intruders.bed_state import (
-    BedState,
-    bed_statistics,
-    rms_speed_m_s,
-    rms_speeds_leaving_out,
-)
 from intruders.files import check_data_file, replacing, write_text
 from intruders.kernel import parallel
 from intruders.kernel.lammps_input import (
@@ -49,9 +43,15 @@ from intruders.kernel.lammps_input import (
 )
 from intruders.kernel.restart import RestartStore, file_digest
 from intruders.kernel.simulation import Simulation
+from intruders.kernel.step_bounds import check_time_step, fall_impact_speed_m_s, fall_model
 from intruders.models import Model, model_identity
-from intruders.progress import Progress
-from intruders.stability import check_time_step, fall_impact_speed_m_s, fall_model
+from intruders.simulate.bed_state import (
+    BedState,
+    bed_statistics,
+    rms_speed_m_s,
+    rms_speeds_leaving_out,
+)
+from intruders.simulate.progress import Progress
 
 
 def plan_batch(
@@ -217,10 +217,10 @@ def lattice_bed(model: Model, seed: int, bed_path: str | Path, state_path: str |
                 log_path: str | Path | None = None) -> BedState:
     """Place all grains on a jittered lattice (:func:`plan_lattice`) and let them fall at once.
 
-    The fall runs with :func:`intruders.stability.fall_model`'s soft contacts and step, plus the
-    optional damping of ``bed.fall_damping_time_s``, in chunks of ``relax.chunk_s`` until the rms
-    grain speed is below ``bed.fall_rest_rms_speed_m_s`` or ``bed.fall_max_s`` has passed; the bed
-    is written as it is then (status ``timeout`` if still moving) for :func:`relax_bed`.
+    The fall runs with :func:`intruders.kernel.step_bounds.fall_model`'s soft contacts and step,
+    plus the optional damping of ``bed.fall_damping_time_s``, in chunks of ``relax.chunk_s`` until
+    the rms grain speed is below ``bed.fall_rest_rms_speed_m_s`` or ``bed.fall_max_s`` has passed;
+    the bed is written as it is then (status ``timeout`` if still moving) for :func:`relax_bed`.
     """
     if model.dimension != 3:
         raise ValueError(f"model {model.name}: bed.method lattice is 3D only")

@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.paper import BARELY_M, NEAR_FROZEN_S, SNAPSHOT_TIMES_S, number
+from intruders.simulate.trajectory import final_mask, settle_time_of
 from intruders.statistics import (
     AGREES,
     DISAGREES,
@@ -34,8 +35,6 @@ from intruders.statistics import (
     seed_estimate,
     verdict,
 )
-from intruders.studies.calibration.analysis import rotation_parts
-from intruders.trajectory import final_mask, settle_time_of
 
 CM = 100.0
 #: two cells are the same when their widths differ by less than this, m
@@ -86,7 +85,7 @@ def finals_per_scene(ds: xr.Dataset) -> str:
 
 def _final(ds: xr.Dataset, scene: str, var: str, intruder: int | None = 0) -> np.ndarray:
     """Final value per seed of a per-intruder or a CM variable: NaN unless the run's end is
-    final, i.e. at rest (:func:`intruders.trajectory.final_mask`); on a dataset cut
+    final, i.e. at rest (:func:`intruders.simulate.trajectory.final_mask`); on a dataset cut
     :func:`at_frame`, every ok run's value at that frame."""
     sub = ds[var].sel(scene=scene).where(_kept(ds).sel(scene=scene))
     if intruder is not None and "intruder" in sub.dims:
@@ -313,8 +312,17 @@ def claim_8(ds: xr.Dataset) -> Claim:
     return c
 
 
+def rotation_parts(near: np.ndarray, far: np.ndarray, single: np.ndarray) -> list[str]:
+    """"Both twins clockwise, FarTwin > NearTwin > Single(0)", per seed (one bed per seed):
+    verdicts of NearTwin's Δθ above 0, of the paired Far − Near above 0 and of the paired
+    Near − Single(0) above 0."""
+    return [verdict(seed_estimate(near), POSITIVE),
+            verdict(paired_difference(far, near), POSITIVE),
+            verdict(paired_difference(near, single), POSITIVE)]
+
+
 def claim_9(ds: xr.Dataset) -> Claim:
-    """:func:`intruders.studies.calibration.analysis.rotation_parts`: NearTwin's Δθ above 0,
+    """:func:`rotation_parts`: NearTwin's Δθ above 0,
     paired Far − Near and Near − Single(0) above 0 (the last across scenes: same cell only)."""
     c = Claim(9, "Both twins rotate clockwise, FarTwin more than NearTwin, both more than Single "
               "at x0 = 0.", "Δθ_Far > Δθ_Near > Δθ_Single(0), Δθ_Near > 0 (main text, Fig. 8; "

@@ -13,6 +13,7 @@ from typing import Any
 
 from intruders.kernel.clumps import largest_shell_spacing_m
 from intruders.kernel.lammps_input import required_styles
+from intruders.kernel.step_bounds import StepRefused, check_time_step
 from intruders.models import (
     BED_METHODS,
     DAMPING_MODELS,
@@ -23,7 +24,6 @@ from intruders.models import (
 )
 from intruders.safety import ENGINE_SUFFIXES, MODEL_NAME, SCENE_NAME, name_problem, path_problem
 from intruders.scenes import Scene, overlapping_pairs
-from intruders.stability import StepRefused, check_time_step
 
 
 def _short(text: str, limit: int = 120) -> str:

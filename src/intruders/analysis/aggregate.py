@@ -17,7 +17,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.files import benchmark_cpu_s, load_dataset
-from intruders.trajectory import VARIABLES
+from intruders.simulate.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
                      "config_hash", "surface_height_m", "cell_width_m", "step_verdict",
@@ -134,8 +134,8 @@ def combine_aggregates(parts: Sequence[tuple[xr.Dataset, Collection[tuple[str, i
     """One model's aggregated dataset from several, each giving the (scene, seed) runs listed
     beside it: what :func:`aggregate_runs` would give of all those runs' files.
 
-    So a committed dataset (:mod:`intruders.committed`) can stand in for some of a study's runs
-    and new run files for the rest.  A run is taken from one part only; the time axis is the
+    So a committed dataset (:mod:`intruders.store.committed`) can stand in for some of a study's
+    runs and new run files for the rest.  A run is taken from one part only; the time axis is the
     longest part's (every run of a model samples at the same times), and a shorter part is padded
     as :func:`aggregate_runs` pads a shorter run: positions of an ok run held, the rest NaN.
     """

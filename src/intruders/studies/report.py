@@ -1,4 +1,4 @@
-"""The claims report: the claims of :mod:`intruders.claims` as a markdown table with the
+"""The claims report: the claims of :mod:`intruders.analysis.claims` as a markdown table with the
 dataset's provenance (and, beside the finals at rest, the claims at the paper's last frame), how
 far to trust the model (the calibration's and the ladder's word), and the same as standalone
 HTML for Snakemake's report."""
@@ -10,7 +10,7 @@ import re
 
 import xarray as xr
 
-from intruders.claims import Claim, finals_per_scene
+from intruders.analysis.claims import Claim, finals_per_scene
 from intruders.statistics import AGREES, DISAGREES
 from intruders.studies.calibration.analysis import TARGETS, verdicts
 

@@ -31,10 +31,10 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from intruders.bed import band_capacity
 from intruders.config import load_study, read_study_config
 from intruders.kernel.clumps import cylinder_clump
 from intruders.models import Model
+from intruders.simulate.bed import band_capacity
 
 RATE_2D = 4.3e6  # particle-steps per CPU s, 2D release, rolling resistance (docs/benchmarks.md)
 RATE_3D = 2.0e6  # particle-steps per CPU s, a dense 3D slab (docs/benchmarks.md; paper: 9.9 M)
@@ -49,7 +49,6 @@ PARTICLES_PER_TASK = 20_000
 MAX_TASKS = 64
 #: the narrowest slice of the cell's width one rank gets, in largest grain diameters
 SLICE_DIAMETERS = 4
-LAMMPS_RULES = ("prepare_bed", "relax", "release")
 
 
 @dataclass(frozen=True)

@@ -1,20 +1,18 @@
 """Study configuration: reading the files, and the resolved, checked study.
 
 ``snakemake.utils.validate`` checks types and structure against ``workflow/schemas``; while
-resolving, this module runs the checks a schema cannot make (:mod:`intruders.config_checks`:
+resolving, this module runs the checks a schema cannot make (:mod:`intruders.config.checks`:
 geometry, engine capabilities), which raise one :class:`ConfigError` naming the offending key and
 value, before any job starts.
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from intruders.config_checks import (
+from intruders.config.checks import (
     ConfigError,
     ConfigFileError,
     check_config_values,
@@ -25,7 +23,9 @@ from intruders.config_checks import (
     positive,
 )
 from intruders.files import load_dataset
+from intruders.hashing import config_hash  # noqa: F401  (the workflow's rules import it here)
 from intruders.kernel.engine import installed_styles
+from intruders.kernel.step_bounds import step_bounds
 from intruders.models import (
     Model,
     deep_merge,
@@ -34,7 +34,6 @@ from intruders.models import (
 )
 from intruders.safety import SCENE_NAME, path_problem
 from intruders.scenes import Scene, expand_scenes
-from intruders.stability import step_bounds
 from intruders.studies import SECTIONS, Runs, StudySection
 from intruders.studies.ladder.analysis import select_model
 from intruders.studies.ladder.section import DEFAULT_TABLE
@@ -56,7 +55,7 @@ class Study:
     #: section that owns its runs, its derived models and what it publishes
     sections: dict[str, StudySection] = field(default_factory=dict)
     #: committed aggregated datasets that stand in for a model's costly runs (model -> path),
-    #: each run only while it is the current model's (:mod:`intruders.committed`)
+    #: each run only while it is the current model's (:mod:`intruders.store.committed`)
     committed_datasets: dict[str, str] = field(default_factory=dict)
 
     @property
@@ -185,7 +184,7 @@ def read_config_file(path: str | Path) -> dict[str, Any]:
 
 
 #: the repository: where ``model_files`` paths are read from (the workflow's base directory)
-REPO_ROOT = Path(__file__).resolve().parents[2]
+REPO_ROOT = Path(__file__).resolve().parents[3]
 
 
 def merge_model_files(config: dict[str, Any], root: str | Path = REPO_ROOT) -> dict[str, Any]:
@@ -414,9 +413,3 @@ def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_sc
                                   f"the ladder picked {pick}, which config.yaml no longer has")
             chosen[scene] = (pick, f"auto at tolerance {tolerance:g}: {why}")
     return chosen
-
-
-def config_hash(*parts: Any) -> str:
-    """Short stable hash of config fragments (canonical JSON), for provenance attributes."""
-    text = json.dumps(parts, sort_keys=True, default=str)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]

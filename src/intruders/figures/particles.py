@@ -13,7 +13,7 @@ from matplotlib.patches import Circle
 from matplotlib.ticker import FuncFormatter
 from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
-from intruders.figures import COLORS, plt, save
+from intruders.figures.paper_figures import COLORS, plt, save
 from intruders.files import load_dataset
 
 #: length of the scale bar, m
