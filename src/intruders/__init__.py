@@ -6,7 +6,8 @@ test enforces it, ``tests/test_layers.py``):
 0. the ground, at the top level: the vocabulary (``models`` and ``model_sections``, ``scenes``,
    ``paper``: the paper's numbers), and what everything shares (``files``: atomic writes and
    checked reads, ``safety``: what may reach LAMMPS or a path, ``statistics``: intervals and
-   verdicts, ``hashing``, ``world``: which MPI rank this is);
+   verdicts, ``layout``: where every product lives under the results folder, ``hashing``,
+   ``world``: which MPI rank this is);
 1. ``kernel``: the engine and what drives it (``lammps_input`` is the one place that writes
    LAMMPS input; ``step_bounds`` the analytic step bounds);
 2. ``simulate``: the stages (``bed``, ``release``) and what they record (``bed_state``,

@@ -5,7 +5,7 @@ rule aggregate:
     input:
         runs=lambda wildcards: runs_of(wildcards.model),
     output:
-        res("{model}/dataset.nc"),
+        LAYOUT.dataset(),
     log:
         res("logs/{model}/aggregate.log"),
     conda:

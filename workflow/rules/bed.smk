@@ -4,12 +4,12 @@
 
 rule prepare_bed:
     output:
-        bed=res("{model}/beds/seed{seed}/poured.data"),
-        state=res("{model}/beds/seed{seed}/poured.json"),
+        bed=LAYOUT.bed(name="poured.data"),
+        state=LAYOUT.bed(name="poured.json"),
     log:
         res("logs/{model}/prepare_bed/seed{seed}.log"),
     benchmark:
-        res("benchmarks/{model}/prepare_bed/seed{seed}.tsv")
+        LAYOUT.benchmark("{model}", "prepare_bed", "seed{seed}")
     conda:
         "../../envs/lammps.yaml"
     threads: 1
@@ -25,13 +25,13 @@ checkpoint relax:
     input:
         bed=rules.prepare_bed.output.bed,
     output:
-        bed=res("{model}/beds/seed{seed}/relaxed.data"),
-        state=res("{model}/beds/seed{seed}/bed_state.json"),
-        chunks=directory(res("{model}/beds/seed{seed}/relax_chunks")),
+        bed=LAYOUT.bed(name="relaxed.data"),
+        state=LAYOUT.bed(name="bed_state.json"),
+        chunks=directory(LAYOUT.bed(name="relax_chunks")),
     log:
         res("logs/{model}/relax/seed{seed}.log"),
     benchmark:
-        res("benchmarks/{model}/relax/seed{seed}.tsv")
+        LAYOUT.benchmark("{model}", "relax", "seed{seed}")
     conda:
         "../../envs/lammps.yaml"
     threads: 1

@@ -1,5 +1,6 @@
 # Shared set-up: the resolved, checked study and path helpers.
 
+import glob
 import os
 import sys
 from pathlib import Path
@@ -26,6 +27,7 @@ from intruders.store.committed import (  # noqa: E402
 )
 from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
 from intruders.files import CorruptInputError, netcdf_problem  # noqa: E402
+from intruders.layout import Layout  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
 from intruders.store.provenance import bed_hash  # noqa: E402
 from intruders.studies import SECTIONS  # noqa: E402
@@ -38,7 +40,8 @@ try:
 except (ConfigError, CorruptInputError) as error:
     raise SystemExit(f"\n{error}\n")
 
-RESULTS = config.get("results_dir", "results")
+LAYOUT = Layout.of(config)  # where every product lives (intruders.layout)
+RESULTS = LAYOUT.root
 if Path(RESULTS).exists() and not Path(RESULTS).is_dir():
     raise SystemExit(
         f"\n{ConfigError('results_dir', RESULTS, 'names a file: it must be a folder')}\n"
@@ -47,8 +50,8 @@ if Path(RESULTS).exists() and not Path(RESULTS).is_dir():
 # before any job, each named with what remakes it
 _UNREADABLE = [
     f"{path}: {why}: remove it (rm {path}) and run again, Snakemake remakes it"
-    for pattern in ("*/runs/*/seed*.nc", "*/dataset.nc", "ladder/*/dataset.nc")
-    for path in sorted(Path(RESULTS).glob(pattern))
+    for pattern in (LAYOUT.run("*", "*", "*"), LAYOUT.dataset("*"), LAYOUT.ladder_dataset("*"))
+    for path in sorted(glob.glob(pattern))
     if (why := netcdf_problem(path))
 ]
 if _UNREADABLE:
@@ -109,21 +112,20 @@ def committed_run(wildcards, suffix):
 
 
 def res(path):
-    """A path under the results directory (``results_dir``), wildcards left as they are."""
-    return f"{RESULTS}/{path}"
+    """A path under the results directory (``results_dir``), wildcards left as they are; the
+    layout of runs, beds, datasets, figures and benchmarks is ``LAYOUT``'s."""
+    return LAYOUT.under(path)
 
 
 def runs_of(model):
     """Trajectory files of every (scene, seed) released with a model (study and ladder)."""
-    return [
-        f"{RESULTS}/{model}/runs/{scene}/seed{seed}.nc" for scene, seed in STUDY.runs_for(model)
-    ]
+    return [LAYOUT.run(model, scene, seed) for scene, seed in STUDY.runs_for(model)]
 
 
 def bed_file(owner, seed, name):
     """A file of a relaxed bed: the kept one (``COMMITTED_BEDS``) or the workflow's."""
     kept = COMMITTED_BEDS.get((owner, int(seed)))
-    return str(kept / name) if kept else f"{RESULTS}/{owner}/beds/seed{seed}/{name}"
+    return str(kept / name) if kept else LAYOUT.bed(owner, seed, name)
 
 
 def bed_of(wildcards, name):
@@ -156,18 +158,18 @@ def run_hash(wildcards):
 def figure_targets(model):
     """The figures a model's study can draw, given which scenes it has."""
     scenes = study_scenes_of(model)
-    out = [f"{RESULTS}/{model}/figures/figS1_bed.png", f"{RESULTS}/{model}/report.md"]
+    out = [LAYOUT.figure(model, "figS1_bed.png"), res(f"{model}/report.md")]
     if "twins" in scenes:
         out += [
-            f"{RESULTS}/{model}/figures/fig{n}_{q}.png"
+            LAYOUT.figure(model, f"fig{n}_{q}.png")
             for n, q in (("4", "dx"), ("5", "dz"), ("8", "dtheta"))
         ]
-        out += [f"{RESULTS}/{model}/figures/fig3_trajectories.png"]
+        out += [LAYOUT.figure(model, "fig3_trajectories.png")]
     if sum(s.startswith("single_x0_") for s in scenes) >= 2:
-        out.append(f"{RESULTS}/{model}/figures/x0_sweep.png")
+        out.append(LAYOUT.figure(model, "x0_sweep.png"))
     for scene in SNAPSHOT_SCENES:
         if scene in scenes:
-            out.append(f"{RESULTS}/{model}/figures/snapshots_{scene}.png")
+            out.append(LAYOUT.figure(model, f"snapshots_{scene}.png"))
     return out
 
 
@@ -201,7 +203,7 @@ def study_runs(name, model=None):
     stands in for (``STAND_INS``)."""
     held = STAND_INS.get(name, {})
     return [
-        res(f"{owner}/runs/{scene}/seed{seed}.nc")
+        LAYOUT.run(owner, scene, seed)
         for owner, runs in STUDY.study_runs(name).items()
         if model in (None, owner)
         for scene, seed in runs
@@ -211,7 +213,7 @@ def study_runs(name, model=None):
 
 def ladder_benchmarks(model):
     return [
-        f"{RESULTS}/benchmarks/{model}/release/{scene}/seed{seed}.tsv"
+        LAYOUT.run_benchmark(model, scene, seed)
         for scene, seed in STUDY.study_runs("ladder").get(model, [])
     ]
 
@@ -229,7 +231,7 @@ def ladder_dataset(model):
         if model not in STALE_INPUTS:  # said once: its runs are planned instead
             STALE_INPUTS.add(model)
             print(f"committed dataset not used for {model}: {why}", file=sys.stderr)
-    return f"{RESULTS}/ladder/{model}/dataset.nc"
+    return LAYOUT.ladder_dataset(model)
 
 
 STALE_INPUTS = set()

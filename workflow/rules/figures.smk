@@ -4,14 +4,14 @@
 rule figure_time_series:
     """Paper Figs. 4 (dx), 5 (dz), 8 (dtheta): twins against single intruders."""
     input:
-        res("{model}/dataset.nc"),
+        LAYOUT.dataset(),
     output:
         png=report(
-            res("{model}/figures/fig{number}_{quantity}.png"),
+            LAYOUT.figure(name="fig{number}_{quantity}.png"),
             category="figures",
             caption="../report/figure.rst",
         ),
-        pdf=res("{model}/figures/fig{number}_{quantity}.pdf"),
+        pdf=LAYOUT.figure(name="fig{number}_{quantity}.pdf"),
     log:
         res("logs/{model}/figures/fig{number}_{quantity}.log"),
     wildcard_constraints:
@@ -26,14 +26,14 @@ rule figure_time_series:
 rule figure_trajectories:
     """Paper Fig. 3: paths of the twins, CMTwin, RTwin and Single at x0 = 4 cm."""
     input:
-        res("{model}/dataset.nc"),
+        LAYOUT.dataset(),
     output:
         png=report(
-            res("{model}/figures/fig3_trajectories.png"),
+            LAYOUT.figure(name="fig3_trajectories.png"),
             category="figures",
             caption="../report/figure.rst",
         ),
-        pdf=res("{model}/figures/fig3_trajectories.pdf"),
+        pdf=LAYOUT.figure(name="fig3_trajectories.pdf"),
     log:
         res("logs/{model}/figures/fig3_trajectories.log"),
     conda:
@@ -45,12 +45,12 @@ rule figure_trajectories:
 rule figure_x0_sweep:
     """Claims 1 and 7: final displacement of a single intruder against x0."""
     input:
-        res("{model}/dataset.nc"),
+        LAYOUT.dataset(),
     output:
         png=report(
-            res("{model}/figures/x0_sweep.png"), category="figures", caption="../report/figure.rst"
+            LAYOUT.figure(name="x0_sweep.png"), category="figures", caption="../report/figure.rst"
         ),
-        pdf=res("{model}/figures/x0_sweep.pdf"),
+        pdf=LAYOUT.figure(name="x0_sweep.pdf"),
     log:
         res("logs/{model}/figures/x0_sweep.log"),
     conda:
@@ -62,15 +62,15 @@ rule figure_x0_sweep:
 rule figure_snapshots:
     """Paper Figs. 2, 6, 7: particles at the paper's times (first seed) and the paths."""
     input:
-        run=lambda wc: f"{RESULTS}/{wc.model}/runs/{wc.scene}/seed{STUDY.seeds[0]}.nc",
-        snapshots=lambda wc: f"{RESULTS}/{wc.model}/snapshots/{wc.scene}/seed{STUDY.seeds[0]}",
+        run=lambda wc: LAYOUT.run(wc.model, wc.scene, STUDY.seeds[0]),
+        snapshots=lambda wc: LAYOUT.snapshots(wc.model, wc.scene, STUDY.seeds[0]),
     output:
         png=report(
-            res("{model}/figures/snapshots_{scene}.png"),
+            LAYOUT.figure(name="snapshots_{scene}.png"),
             category="figures",
             caption="../report/figure.rst",
         ),
-        pdf=res("{model}/figures/snapshots_{scene}.pdf"),
+        pdf=LAYOUT.figure(name="snapshots_{scene}.pdf"),
     log:
         res("logs/{model}/figures/snapshots_{scene}.log"),
     conda:
@@ -87,11 +87,11 @@ rule figure_bed:
         lambda wc: bed_file(STUDY.models[wc.model].bed_model, STUDY.seeds[0], "relaxed.data"),
     output:
         png=report(
-            res("{model}/figures/figS1_bed.png"),
+            LAYOUT.figure(name="figS1_bed.png"),
             category="figures",
             caption="../report/figure.rst",
         ),
-        pdf=res("{model}/figures/figS1_bed.pdf"),
+        pdf=LAYOUT.figure(name="figS1_bed.pdf"),
     log:
         res("logs/{model}/figures/figS1_bed.log"),
     conda:
@@ -106,7 +106,7 @@ rule report:
     """The claims of the paper, measured: results/{model}/report.md, with the committed
     calibration's and ladder's tables (where present) saying how far to trust the model."""
     input:
-        dataset=res("{model}/dataset.nc"),
+        dataset=LAYOUT.dataset(),
         calibration=committed_table("calibration"),
         ladder=committed_table("ladder"),
     output:

@@ -7,7 +7,7 @@ rule aggregate_ladder:
         runs=lambda wc: study_runs("ladder", wc.model),
         benchmarks=lambda wc: ladder_benchmarks(wc.model),
     output:
-        res("ladder/{model}/dataset.nc"),
+        LAYOUT.ladder_dataset(),
     log:
         res("logs/ladder/{model}/aggregate.log"),
     conda:
@@ -60,4 +60,4 @@ rule figure_reference_comparison:
 rule ladder:
     input:
         res("ladder/speed_accuracy.png") if LADDER else [],
-        [f"{RESULTS}/ladder/compare_{m}.png" for m in LADDER.models] if LADDER else [],
+        [res(f"ladder/compare_{m}.png") for m in LADDER.models] if LADDER else [],

@@ -11,8 +11,8 @@ rule restore_run:
         run=lambda wc: committed_run(wc, ".nc"),
         benchmark=lambda wc: committed_run(wc, ".tsv"),
     output:
-        run=res("{model}/runs/{scene}/seed{seed}.nc"),
-        benchmark=res("benchmarks/{model}/release/{scene}/seed{seed}.tsv"),
+        run=LAYOUT.run(),
+        benchmark=LAYOUT.run_benchmark(),
     log:
         res("logs/{model}/restore/{scene}/seed{seed}.log"),
     localrule: True
@@ -27,12 +27,12 @@ rule release:
         bed=lambda wc: bed_of(wc, "relaxed.data"),
         bed_state=lambda wc: bed_of(wc, "bed_state.json"),
     output:
-        run=res("{model}/runs/{scene}/seed{seed}.nc"),
-        snapshots=directory(res("{model}/snapshots/{scene}/seed{seed}")),
+        run=LAYOUT.run(),
+        snapshots=directory(LAYOUT.snapshots()),
     log:
         res("logs/{model}/release/{scene}/seed{seed}.log"),
     benchmark:
-        res("benchmarks/{model}/release/{scene}/seed{seed}.tsv")
+        LAYOUT.run_benchmark()
     conda:
         "../../envs/lammps.yaml"
     threads: 1

@@ -3,6 +3,7 @@
 from pathlib import Path
 
 from intruders.files import copy_file, load_dataset, prune, write_text
+from intruders.layout import Layout
 from intruders.simulate.trajectory import write_atomic
 from intruders.store.provenance import clean_revision
 
@@ -14,7 +15,7 @@ provenance = {"produced_by": "intruders workflow (snakemake publish)",
 target = Path(params.target)
 # mirror: keep the layout under results_dir (the study); else flat
 mirror = getattr(params, "mirror", False)
-results = snakemake.config.get("results_dir", "results") if mirror else None
+results = Layout.of(snakemake.config).root if mirror else None
 
 
 def destination(source: str) -> Path:

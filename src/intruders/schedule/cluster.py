@@ -33,6 +33,7 @@ from typing import Any
 
 from intruders.config import load_study, read_study_config
 from intruders.kernel.clumps import cylinder_clump
+from intruders.layout import DEFAULT_RESULTS, Layout
 from intruders.models import Model
 from intruders.simulate.bed import band_capacity
 
@@ -128,7 +129,7 @@ class Sizing:
     """Cluster resources of the LAMMPS jobs of a resolved study (``intruders.config.Study``)."""
 
     study: Any
-    results: Path = Path("results")
+    results: Path = Path(DEFAULT_RESULTS)
     tasks_by_model: dict[str, int] = field(default_factory=dict)
     particles_per_task: int = PARTICLES_PER_TASK
     max_tasks: int = MAX_TASKS
@@ -136,7 +137,7 @@ class Sizing:
     @classmethod
     def from_config(cls, study: Any, config: dict[str, Any]) -> Sizing:
         section = config.get("cluster") or {}
-        return cls(study, Path(config.get("results_dir", "results")),
+        return cls(study, Path(Layout.of(config).root),
                    dict(section.get("tasks") or {}),
                    int(section.get("particles_per_task", PARTICLES_PER_TASK)),
                    int(section.get("max_tasks", MAX_TASKS)))
@@ -167,7 +168,7 @@ class Sizing:
     def measured(self, rule: str, model_name: str, scene: str | None) -> tuple[float, float] | None:
         """From ``<results>/benchmarks/<model>/<rule>/``: the same scene's files, else all of
         them."""
-        root = self.results / "benchmarks" / model_name / rule
+        root = Layout(str(self.results)).benchmarks_dir(model_name, rule)
         if scene is not None and (root / scene).is_dir():
             found = read_benchmarks(sorted((root / scene).glob("*.tsv")))
             if found:

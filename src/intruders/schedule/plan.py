@@ -33,6 +33,7 @@ from typing import Any
 
 from intruders.config import load_study, read_study_config
 from intruders.kernel.restart import restart_root
+from intruders.layout import Layout
 from intruders.schedule.cluster import estimate_cpu_s
 from intruders.store.committed import (
     COMMITTED_BEDS_DIR,
@@ -142,7 +143,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
          committed: str | Path | None = None) -> Plan:
     """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
     study = load_study(config, check_engine=False)
-    results = Path(results or config.get("results_dir", "results"))
+    layout = Layout(str(results)) if results else Layout.of(config)
     kept, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
                              study.models, study.scenes)
     out = Plan(kept=kept)
@@ -158,7 +159,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
                              in stand_ins(study, key).items() for scene, seed in held}
     every = {run for runs in out.wanted.values() for run in runs}
     for run in every:
-        path = results / run[0] / "runs" / run[1] / f"seed{run[2]}.nc"
+        path = Path(layout.run(*run))
         if path.exists():
             out.made[run] = path
         elif (steps := _restart_steps(path)) is not None:
@@ -186,7 +187,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     kept_beds, _ = committed_beds(config.get("committed_beds", COMMITTED_BEDS_DIR), study.models)
     for model, _, seed in out.to_make():
         owner = study.models[model].bed_model
-        bed_dir = results / owner / "beds"
+        bed_dir = layout.beds_dir(owner)
         if (owner, seed) in out.beds or (owner, seed) in kept_beds or (
                 bed_dir / f"seed{seed}" / "relaxed.data").exists():
             continue

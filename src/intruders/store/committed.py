@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from intruders.files import copy_file
+from intruders.layout import DEFAULT_RESULTS, Layout, parse_run
 from intruders.models import Model
 from intruders.store.provenance import bed_hash, run_config_hash
 
@@ -213,7 +214,7 @@ def keep_beds(results_dir: str | Path, models: Iterable[str],
     ``results_dir`` into the kept beds; returns the folders written."""
     written = []
     for model in models:
-        for folder in sorted(Path(results_dir, model, "beds").glob("seed*")):
+        for folder in sorted(Layout(str(results_dir)).beds_dir(model).glob("seed*")):
             state_file = folder / "bed_state.json"
             if not all((folder / name).exists() for name in BED_FILES):
                 continue
@@ -243,9 +244,10 @@ def keep_runs(results_dir: str | Path, models: Iterable[str],
     being written, or one killed, has none."""
     written = []
     for model in models:
-        for run in sorted(Path(results_dir, model, "runs").glob("*/seed*.nc")):
-            scene, seed = run.parts[-2], run.stem
-            bench = Path(results_dir, "benchmarks", model, "release", scene, f"{seed}.tsv")
+        layout = Layout(str(results_dir))
+        for run in sorted(layout.runs_dir(model).glob("*/seed*.nc")):
+            _, scene, seed = parse_run(run)
+            bench = Path(layout.run_benchmark(model, scene, seed))
             if not bench.exists():
                 continue
             target = Path(directory, model, scene, run.name)
@@ -264,7 +266,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m intruders.store.committed",
                                      description=main.__doc__)
     parser.add_argument("models", nargs="+")
-    parser.add_argument("--results", default="results")
+    parser.add_argument("--results", default=DEFAULT_RESULTS)
     parser.add_argument("--into", default=COMMITTED_RUNS_DIR)
     parser.add_argument("--beds", action="store_true", help="keep the relaxed beds too")
     parser.add_argument("--beds-into", default=COMMITTED_BEDS_DIR)

@@ -14,6 +14,7 @@ import xarray as xr
 from intruders.analysis import claims
 from intruders.analysis.aggregate import aggregate_runs, combine_aggregates
 from intruders.files import load_dataset, write_text
+from intruders.layout import parse_run
 from intruders.models import describe
 from intruders.simulate.trajectory import write_atomic
 from intruders.studies import report as claims_report
@@ -37,7 +38,7 @@ def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out:
     section: CalibrationSection = study.section("calibration")
     runs: dict[str, list[str]] = {c: [] for c in section.candidates}
     for path in run_paths:
-        runs[Path(path).parts[-4]].append(str(path))
+        runs[parse_run(path)[0]].append(str(path))
     ds = calibration.calibration_dataset(runs, study.models, list(section.all_seeds))
     ds.attrs["chosen"] = section.chosen
     write_atomic(ds, out.data)
@@ -57,7 +58,7 @@ def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
     points = dict(section.points)
     runs: dict[str, list[str]] = {point: [] for point in points}
     for path in run_paths:
-        runs[Path(path).parts[-4]].append(str(path))
+        runs[parse_run(path)[0]].append(str(path))
     ds = sensitivity.sensitivity_dataset(runs, points, scenes, seeds)
     base = study.models[section.base_model]
     ds.attrs.update(base_model=base.name, base_time_step_s=base.time_step_s)
@@ -90,7 +91,7 @@ def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_p
     stand_ins = dict(stand_ins or {})
     runs: dict[str, list[str]] = {m: [] for m in section.models}
     for path in run_paths:
-        runs[Path(path).parts[-4]].append(str(path))
+        runs[parse_run(path)[0]].append(str(path))
     datasets = {m: _rung_dataset(m, paths, stand_ins.get(m)) for m, paths in runs.items()
                 if paths or m in stand_ins}
     reference = (section.reference_model, load_dataset(reference_path))
@@ -124,7 +125,7 @@ def _rung_dataset(model: str, paths: list[str], stand_in: Any) -> xr.Dataset:
     committed, held = stand_in
     parts = [(load_dataset(committed), [(str(sc), int(se)) for sc, se in held])]
     if paths:
-        made = [(Path(p).parts[-2], int(Path(p).stem[4:])) for p in paths]
+        made = [parse_run(p)[1:] for p in paths]
         parts.append((aggregate_runs(paths, model), made))
     return combine_aggregates(parts)
 
