@@ -11,6 +11,7 @@ import copy
 import dataclasses
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -350,3 +351,16 @@ def test_a_truncated_run_file_is_named_with_what_remakes_it(root, tmp_path, snak
     assert result.returncode != 0
     assert f"{run}: not a readable netCDF file" in output and f"rm {run}" in output
     assert "Job stats" not in output and run.stat().st_size == len(whole) // 2
+
+
+def test_the_config_checker_names_the_file_and_line_snakemake_cannot(tmp_path):
+    """Snakemake parses a --configfile before the workflow runs and names no line; the project's
+    checker does."""
+    broken, good = tmp_path / "broken.yaml", tmp_path / "good.yaml"
+    broken.write_text("seeds: [1\nstudy: {\n")
+    good.write_text(Path(TINY).read_text())
+    result = subprocess.run([sys.executable, "-m", "intruders.config", str(broken), str(good)],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 1
+    assert f"{broken}, line 2" in result.stderr and "YAML syntax error" in result.stderr
+    assert f"{good}: ok" in result.stdout
