@@ -30,6 +30,11 @@ PAPER_YOUNGS_MODULUS_PA = 5.0e9
 MAIN_TEXT = "main text"
 FIGURE = "figure"
 SUPPLEMENT = "supplement"
+#: what a number was measured on: the paper's experiments (the real intruders, 0.255 kg each) or
+#: its DEM (whose intruders' mass it does not state: a lattice body of 1 mm spheres at 1063 kg/m^3
+#: would weigh pi/6 of the cylinder's, about 0.13 kg, unless the mass was set: docs/physics.md)
+EXPERIMENT = "experiment"
+DEM = "DEM"
 
 
 @dataclass(frozen=True)
@@ -46,6 +51,8 @@ class Stated:
     where: str
     #: absolute half-width of the band (None: ±RELATIVE_BAND of the value)
     half_width: float | None = None
+    #: measured in the experiments or in the paper's DEM (:data:`EXPERIMENT`, :data:`DEM`)
+    measured_in: str = EXPERIMENT
 
     @property
     def allowed(self) -> float:
@@ -70,8 +77,9 @@ class Stated:
     def text(self) -> str:
         """Value and band for a report, e.g. "+5 cm ± 30 % (main text)"."""
         scale, unit = _shown(self.unit)
+        dem = ", its DEM" if self.measured_in == DEM else ""
         return f"{self.value * scale:g}{(' ' + unit) if unit else ''} {self.band_text} " \
-               f"({self.source})"
+               f"({self.source}{dem})"
 
 
 def _shown(unit: str) -> tuple[float, str]:
@@ -87,9 +95,11 @@ NUMBERS: tuple[Stated, ...] = (
            "approximate: read off the predecessor experiment's video (Díaz et al., PRL 125, "
            "078002, 2020) and Fig. 5(b); the paper states no number"),
     Stated("single_x0_11.25cm_dx", "Single x0 = 11.25 cm: final Δx (barely any: ±1 cm)", 0.0,
-           "m", MAIN_TEXT, "'barely any lateral displacement'", half_width=BARELY_M),
+           "m", MAIN_TEXT, "'barely any lateral displacement' (the DEM quartet's section)",
+           half_width=BARELY_M, measured_in=DEM),
     Stated("single_x0_11.25cm_dz", "Single x0 = 11.25 cm: final Δz", -0.15, "m", MAIN_TEXT,
-           "'a much greater penetration depth (~15 cm)'"),
+           "'a much greater penetration depth (~15 cm)' (the DEM quartet's section)",
+           measured_in=DEM),
     Stated("twin_single_dx_ratio", "CMTwin final Δx / Single(x0 = 4 cm) final Δx", 6.0, "1",
            MAIN_TEXT, "'approximately 6 times larger than that for Single' (Fig. 4(b))"),
     Stated("cmtwin_dx", "CMTwin final Δx", 0.06, "m", MAIN_TEXT,
@@ -98,7 +108,7 @@ NUMBERS: tuple[Stated, ...] = (
            "derived: CMTwin's 6 cm over the ratio 6 gives 1 cm ('hardly feels the wall')"),
     Stated("rtwin_cmtwin_dx_ratio", "RTwin final Δx / CMTwin final Δx", 1.0, "1", MAIN_TEXT,
            "'the center of mass of RTwin is horizontally repelled approximately the same amount "
-           "as CMTwin'"),
+           "as CMTwin' (a DEM simulation)", measured_in=DEM),
     Stated("twins_settle_time", "twins stop sinking: time CMTwin reaches 90 % of its final Δz",
            0.2, "s", MAIN_TEXT, "'after which [0.2 s] the twins basically stop moving "
            "downwards' (Fig. 5(b))"),
