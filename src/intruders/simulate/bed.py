@@ -42,7 +42,7 @@ from intruders.kernel.lammps_input import (
     write_bed_commands,
 )
 from intruders.kernel.restart import RestartStore, file_digest
-from intruders.kernel.simulation import Simulation
+from intruders.kernel.simulation import Particles, Simulation
 from intruders.kernel.step_bounds import check_time_step, fall_impact_speed_m_s, fall_model
 from intruders.models import Model, model_identity
 from intruders.simulate.bed_state import (
@@ -213,6 +213,20 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
     return state
 
 
+def _write_bed(sim: Simulation, bed_path: str | Path, start_atoms: int, speed: float,
+               at_rest: bool) -> tuple[Particles, str]:
+    """Write the bed's data file; return its particles and its status: ``lost_atoms``,
+    ``unstable`` (a non-finite speed), ``ok`` at rest, else ``timeout``."""
+    with replacing(bed_path) as tmp:
+        sim.commands(write_bed_commands(str(tmp)))
+    particles = sim.particles()
+    if sim.natoms < start_atoms:
+        return particles, "lost_atoms"
+    if not np.isfinite(speed):
+        return particles, "unstable"
+    return particles, "ok" if at_rest else "timeout"
+
+
 def lattice_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Path,
                 log_path: str | Path | None = None) -> BedState:
     """Place all grains on a jittered lattice (:func:`plan_lattice`) and let them fall at once.
@@ -263,15 +277,7 @@ def lattice_bed(model: Model, seed: int, bed_path: str | Path, state_path: str |
             if speed < b.fall_rest_rms_speed_m_s:
                 at_rest = True
                 break
-        with replacing(bed_path) as tmp:
-            sim.commands(write_bed_commands(str(tmp)))
-        particles = sim.particles()
-        if sim.natoms < len(rows):
-            status = "lost_atoms"
-        elif not np.isfinite(speed):
-            status = "unstable"
-        else:
-            status = "ok" if at_rest else "timeout"
+        particles, status = _write_bed(sim, bed_path, len(rows), speed, at_rest)
         state = BedState(
             model=model.name, seed=seed, grain_count=sim.natoms, method="lattice",
             **bed_statistics(particles, model),
@@ -370,15 +376,7 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
                     "engine_cpu_s": saved["engine_cpu_s"] + parallel.total(sim.engine_cpu_s)})
         if at_rest:
             sim.commands(["velocity all set 0 0 0 units box"])
-        with replacing(bed_path) as tmp:
-            sim.commands(write_bed_commands(str(tmp)))
-        particles = sim.particles()
-        if sim.natoms < start_atoms:
-            status = "lost_atoms"
-        elif not np.isfinite(speed):
-            status = "unstable"
-        else:
-            status = "ok" if at_rest else "timeout"
+        particles, status = _write_bed(sim, bed_path, start_atoms, speed, at_rest)
         state = BedState(
             model=model.name, seed=seed, grain_count=sim.natoms, method=model.bed.method,
             **bed_statistics(particles, model),
