@@ -248,3 +248,27 @@ def test_the_slab_publishes_the_claims_of_a_rung():
     assert "**not measured**" in quartet  # a scene the slab did not run
     assert "| # | claim | paper | measured | verdict |" in text.splitlines()  # no figures here
     assert "No runs" in claims_markdown("slab", None)
+
+
+def test_the_slab_figure_shows_depths_and_settling_and_clips_wide_intervals(root, monkeypatch,
+                                                                           tmp_path):
+    """Four panels: Δx and Δz against x0 as points, the ratio on a fixed span (an interval past
+    it ends in an arrow), the settle time; a rung without a value gets no tick."""
+    import xarray as xr
+
+    from intruders.figures import paper_figures
+    from intruders.studies.slab import analysis
+
+    drawn = {}
+    monkeypatch.setattr(paper_figures, "save", lambda fig, path: drawn.update(fig=fig))
+    ds = xr.open_dataset(root / "studies/slab/slab.nc")
+    analysis.figure(ds, tmp_path / "slab.png")
+    ax_x, ax_z, ax_ratio, ax_settle = drawn["fig"].axes
+    assert "sink" in ax_z.get_title() and "stop sinking" in ax_settle.get_title()
+    assert ax_ratio.get_ylim() == analysis.RATIO_AXIS
+    with_ratio = [str(m) for m in ds.model.values
+                  if np.isfinite(ds.value.sel(model=str(m), quantity="twin_single_dx_ratio")).any()]
+    assert [t.get_text().split("\n")[0] for t in ax_ratio.get_xticklabels()] == with_ratio
+    for ax in (ax_x, ax_z):  # points, not lines joining them
+        assert all(line.get_linestyle() in ("None", "") for line in ax.lines
+                   if line.get_marker() not in ("None", None, ""))

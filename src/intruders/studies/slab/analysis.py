@@ -216,63 +216,95 @@ def summary_markdown(ds: xr.Dataset) -> str:
     return "\n".join(lines) + ("\n" if lines[-1] else "")
 
 
-def figure(ds: xr.Dataset, path_png: str | Path) -> None:
-    """Left: final Δx against x0 (the decay), paper points, the 2D reference at its cap (hollow)
-    and each slab rung with its 90 % interval.  Right: CMTwin / Single(4 cm) with intervals and
-    the paper's 6 ± 30 %."""
-    import matplotlib  # noqa: PLC0415  (figures only)
+#: the ratio panel's span: an interval reaching past it is drawn to the edge with an arrow, so
+#: that a two-seed interval does not squash the rest
+RATIO_AXIS = (0.0, 12.0)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt  # noqa: PLC0415  (figures only)
+
+def figure(ds: xr.Dataset, path_png: str | Path) -> None:
+    """(a) final Δx and (b) final Δz of the singles against x0, each rung's seed mean with its
+    90 % interval, the paper's numbers and the 2D reference at its cap (hollow); (c) the twins'
+    ratio CMTwin / Single(4 cm) and (d) the twins' settle time, each against the paper's band.
+    Points are points: each x0 is its own ensemble, rungs side by side (offset ±0.3 cm)."""
+    from intruders.figures.paper_figures import foot, plt, save  # noqa: PLC0415  (figures only)
 
     ref = ds.attrs["reference_2d"]
-    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.8), width_ratios=(3, 2))
-    paper = [(0.0, BY_NAME["single_x0_0cm_dx"]), (0.04, BY_NAME["single_x0_4cm_dx"]),
-             (0.1125, BY_NAME["single_x0_11.25cm_dx"])]
-    for x0, stated in paper:
-        left.errorbar(x0 * CM, stated.value * CM, yerr=stated.allowed * CM, fmt="k*", ms=11,
-                      capsize=4, label="paper (band)" if x0 == 0 else None)
+    models = [str(m) for m in ds.model.values]
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.4))
+    (ax_x, ax_z), (ax_ratio, ax_settle) = axes
     markers = itertools.cycle("osD^vPX")  # as many rungs as the study names
-    n_models = ds.sizes["model"]
-    for i, model in enumerate(str(m) for m in ds.model.values):
-        offset = (i - (n_models - 1) / 2) * 0.15  # cm: side by side, near their x0
-        xs, means, errs = [], [], []
+    style_of = {m: (next(markers), f"C{i}") for i, m in enumerate(models)}
+    width = 0.6 / max(len(models) - 1, 1)
+    for ax, quantity, unit in ((ax_x, "dx", "Δx"), (ax_z, "dz", "Δz")):
+        first = True
         for scene, x0 in SINGLE_X0_M.items():
-            est = seed_estimate(ds.value.sel(model=model, quantity=f"{scene}_dx").values)
-            if est.n:
-                xs.append(x0 * CM + offset)
-                means.append(est.mean * CM)
-                errs.append((est.mean - est.low) * CM if est.has_interval else 0.0)
-        seeds = int(np.isfinite(ds.value.sel(model=model, quantity=[
-            f"{scene}_dx" for scene in SINGLE_X0_M])).any("quantity").sum())
-        style = dict(fmt=next(markers) + "-", capsize=3, color=f"C{i}",
-                     label=f"{model} ({seeds} seed{'s' if seeds != 1 else ''} with a final)")
-        if model == ref:
-            style.update(mfc="none",
-                         label=f"{model} at its {ds.attrs['reference_2d_cap_s']:.3g} s cap (2D)")
-        if xs:  # a rung with no single at rest has no point here (and no legend entry)
-            left.errorbar(xs, means, yerr=errs, **style)
-        ratio = paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
-                             ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
-        if ratio.n:
-            err = (ratio.mean - ratio.low) if ratio.has_interval else 0.0
-            right.errorbar([i], [ratio.mean], yerr=[err], fmt="o", capsize=4, color=f"C{i}",
-                           mfc="none" if model == ref else None)
-    stated = BY_NAME["twin_single_dx_ratio"]
-    right.axhspan(*stated.band, color="0.85", label="paper 6 ± 30 %")
-    right.set_xticks(range(n_models), [str(m) for m in ds.model.values], rotation=30,
-                     ha="right", fontsize=7)
-    right.set_ylabel("CMTwin Δx / Single(x0 = 4 cm) Δx")
-    right.legend(fontsize=8)
-    left.axhline(0.0, color="0.6", lw=0.8)
-    left.set_xlabel("x0: gap between the wall and the intruder (cm)")
-    left.set_ylabel("final Δx (cm)")
-    left.set_title("Single intruders: the wall's reach", fontsize=10)
-    right.set_title("Cooperation: the twins' ratio (90 % intervals)", fontsize=10)
-    left.legend(fontsize=8)
-    sources = "; ".join(f"x0 = {x0 * CM:g} cm: {stated.where}" for x0, stated in paper)
-    fig.text(0.01, 0.005, "Paper: " + sources, fontsize=5.5, wrap=True, va="bottom")
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
-    fig.savefig(path_png, dpi=150)
-    fig.savefig(Path(path_png).with_suffix(".pdf"))
-    plt.close(fig)
+            stated = BY_NAME.get(PAPER_OF.get(f"{scene}_{quantity}", ""))
+            if stated is not None:
+                derived = stated.where.startswith("derived")
+                ax.errorbar([x0 * CM], [stated.value * CM], yerr=[stated.allowed * CM],
+                            fmt="ks" if derived else "k*", ms=9, mfc="none" if derived else "k",
+                            capsize=4, zorder=5,
+                            label=("paper (band; square: derived from its words)" if first
+                                   else None))
+                first = False
+        for i, model in enumerate(models):
+            marker, color = style_of[model]
+            xs, means, errs = [], [], []
+            for scene, x0 in SINGLE_X0_M.items():
+                est = seed_estimate(ds.value.sel(model=model, quantity=f"{scene}_{quantity}")
+                                    .values)
+                if est.n:
+                    xs.append(x0 * CM + (i - (len(models) - 1) / 2) * width)
+                    means.append(est.mean * CM)
+                    errs.append((est.mean - est.low) * CM if est.has_interval else 0.0)
+            if not xs:  # a rung with no single at rest has no point here
+                continue
+            label = (f"{model} at its {ds.attrs['reference_2d_cap_s']:.3g} s cap (2D)"
+                     if model == ref else model)
+            ax.errorbar(xs, means, yerr=errs, fmt=marker, color=color, capsize=3,
+                        mfc="none" if model == ref else color, label=label)
+        ax.axhline(0.0, color="0.6", lw=0.8)
+        ax.set_xlabel("x0: gap between the wall and the intruder (cm)")
+        ax.set_ylabel(f"final {unit} (cm)")
+    ax_x.legend(fontsize=7, loc="upper right")  # one legend for both: the same markers
+    ax_x.set_title("(a) single intruders: the wall's push", fontsize=10)
+    ax_z.set_title("(b) single intruders: how deep they sink", fontsize=10)
+    for ax, name, title in ((ax_ratio, "twin_single_dx_ratio",
+                             "(c) cooperation: CMTwin Δx / Single(x0 = 4 cm) Δx"),
+                            (ax_settle, "twins_settle_time",
+                             "(d) the twins stop sinking (CMTwin at 90 % of its final Δz, s)")):
+        stated = BY_NAME[name]
+        ax.axhspan(*stated.band, color="0.88", label=f"paper {stated.text()}")
+        ticks = []
+        for model in models:
+            marker, color = style_of[model]
+            est = (paired_ratio(ds.value.sel(model=model, quantity="CMTwin_dx").values,
+                                ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
+                   if name == "twin_single_dx_ratio" else
+                   seed_estimate(ds.value.sel(model=model, quantity=name).values))
+            if not est.n or model == ref and name == "twins_settle_time":
+                continue  # no tick for a rung without the value (the 2D ref has no rest)
+            k = len(ticks)
+            ticks.append(f"{model}\n(n = {est.n})")
+            low, high = (est.low, est.high) if est.has_interval else (est.mean, est.mean)
+            if name == "twin_single_dx_ratio":
+                lo_axis, hi_axis = RATIO_AXIS
+                for edge, beyond, arrow in ((hi_axis, high > hi_axis, "^"),
+                                            (lo_axis, low < lo_axis, "v")):
+                    if beyond:  # the interval runs past the panel: say so at its edge
+                        ax.plot([k], [edge], arrow, color=color, ms=7, clip_on=False)
+                low, high = max(low, lo_axis), min(high, hi_axis)
+            ax.errorbar([k], [est.mean], yerr=[[est.mean - low], [high - est.mean]], fmt=marker,
+                        color=color, mfc="none" if model == ref else color, capsize=4)
+        ax.set_xticks(range(len(ticks)), ticks, rotation=20, ha="right", fontsize=7)
+        ax.set_title(title, fontsize=10)
+        ax.legend(fontsize=7, loc="upper right")
+    ax_ratio.set_ylim(*RATIO_AXIS)
+    ax_settle.set_ylim(bottom=0.0)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    sources = "; ".join(f"{stated.description}: {stated.source}, {stated.where}"
+                        for stated in {BY_NAME[v].name: BY_NAME[v] for v in PAPER_OF.values()
+                                       if v in BY_NAME}.values())
+    foot(fig, ["Seed means with 90 % t intervals (ratio: paired per seed); an arrow at a panel's "
+               "edge: the interval runs past it.  Paper: " + sources + "."])
+    save(fig, path_png)
