@@ -95,8 +95,23 @@ def test_fig4_carries_the_papers_numbers_from_the_paper_module(study, tmp_path):
     assert single.where[:30] in caption.replace("\n", " ")
     # every curve says how many runs it averages, and CMTwin is not Single(0)'s colour
     assert all("(n = 3)" in t for t in _legend_texts(fig) if not t.startswith("paper"))
-    colors = {line.get_label(): line.get_color() for line in fig.axes[1].lines}
-    assert colors["CMTwin (n = 3)"] != colors["Single x0=0cm (n = 3)"]
+    colors = {line.get_label().split(" (n")[0]: line.get_color() for line in fig.axes[1].lines}
+    assert colors["CMTwin"] != colors["Single x0=0cm"]
+
+
+def test_a_curve_whose_runs_were_capped_while_moving_says_so(root, tmp_path):
+    """The main job's 2D runs mostly end at their cap still moving: their curves end in an open
+    triangle and their legends count them, unlike finals."""
+    from intruders.figures.paper_figures import moving_at_cap
+
+    ds = load_dataset(root / "studies/default/2d_stiff_deep/dataset.nc")
+    capped = moving_at_cap(ds, "twins")
+    assert capped > 0
+    fig = twins_time_series(ds, "dz", tmp_path / "fig5.png")
+    legend = " ".join(_legend_texts(fig))
+    assert f"CMTwin (n = {int((ds.run_status.sel(scene='twins') == 'ok').sum())}) — {capped} " \
+           "moving at the cap" in legend
+    assert any(line.get_marker() == ">" for line in fig.axes[1].lines)
 
 
 def test_fig5_marks_single_zero_depth_and_derived_numbers_stay_off(study, tmp_path):

@@ -43,7 +43,8 @@ QUANTITY = {"dx": ("dx_m", 100.0, "Δx (cm)"), "dz": ("dz_m", 100.0, "Δz (cm)")
 CM_STYLE = ("tab:purple", "-")
 SINGLE_STYLES = {"single_x0_0cm": ("tab:orange", "-."), "single_x0_4cm": ("tab:green", ":")}
 HELD_NOTE = ("solid: every run still running; dashed: some runs had ended (their positions held "
-             "at the last value); the curve stops at the last run's end.")
+             "at the last value); the curve stops at the last run's end; an open triangle there: "
+             "some of its runs were stopped by their cap while still moving (no final).")
 
 
 def save(fig: plt.Figure, path_png: str | Path) -> None:
@@ -55,6 +56,25 @@ def save(fig: plt.Figure, path_png: str | Path) -> None:
 def ok_runs(ds: xr.Dataset, scene: str) -> int:
     """How many of a scene's runs ended ok (those the means average)."""
     return int((ds.run_status.sel(scene=scene) == "ok").sum())
+
+
+def moving_at_cap(ds: xr.Dataset, scene: str) -> int:
+    """How many of a scene's ok runs were stopped by their cap while still moving: their last
+    value is no final (``run_at_rest`` 0 and the stop reason ``t_max``)."""
+    if "run_at_rest" not in ds or "run_stop_reason" not in ds:
+        return 0
+    ok = ds.run_status.sel(scene=scene) == "ok"
+    capped = (ds.run_at_rest.sel(scene=scene) == 0) & (ds.run_stop_reason.sel(scene=scene)
+                                                       == "t_max")
+    return int((ok & capped).sum())
+
+
+def count_label(ds: xr.Dataset, scene: str, name: str) -> str:
+    """A curve's legend: its name, its run count and, where some were capped while moving, how
+    many (their curve ends in an open triangle: it would have gone on)."""
+    moving = moving_at_cap(ds, scene)
+    return f"{name} (n = {ok_runs(ds, scene)})" + (f" — {moving} moving at the cap"
+                                                    if moving else "")
 
 
 def _seeds(ds: xr.Dataset) -> str:
@@ -74,10 +94,14 @@ def run_ends(ds: xr.Dataset, scene: str) -> tuple[float, float]:
 
 def _band(ax: plt.Axes, t: np.ndarray, mean: np.ndarray, std: np.ndarray, label: str,
           color: str, scale: float, ends: tuple[float, float] | None = None,
-          style: str = "-") -> None:
-    """Mean and ±std band: solid up to ``ends[0]``, dashed (thin) to ``ends[1]``, then nothing."""
+          style: str = "-", moving: bool = False) -> None:
+    """Mean and ±std band: solid up to ``ends[0]``, dashed (thin) to ``ends[1]``, then nothing;
+    with ``moving`` (some runs capped while moving) an open triangle at its end."""
     first, last = ends if ends is not None else (t[-1], t[-1])
     measured, held = t <= first, (t >= first) & (t <= last)
+    if moving and (t <= last).any():
+        end = int(np.flatnonzero(t <= last)[-1])
+        ax.plot([t[end]], [mean[end] * scale], ">", ms=7, mfc="white", mec=color, zorder=4)
     ax.plot(t[measured], mean[measured] * scale, style, color=color, label=label)
     if held.sum() > 1 and last > first:
         ax.plot(t[held], mean[held] * scale, "--", color=color, lw=0.8)
@@ -153,14 +177,16 @@ def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path, twins
     t = ds.time.values
     fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.6), sharey=True)
     tw = ds.sel(scene=twins)
-    n_twins, ends = ok_runs(ds, twins), run_ends(ds, twins)
+    ends = run_ends(ds, twins)
+    moving = moving_at_cap(ds, twins) > 0
     for k, label in enumerate(_labels(ds, twins)):
         _band(ax_a, t, tw[f"{name}_mean"].isel(intruder=k).values,
-              tw[f"{name}_std"].isel(intruder=k).values, f"{label} (n = {n_twins})", COLORS[k],
-              scale, ends)
+              tw[f"{name}_std"].isel(intruder=k).values, count_label(ds, twins, label),
+              COLORS[k], scale, ends, moving=moving)
     cm_label = "CMTwin" if quantity != "dtheta" else "twins' mean"
     _band(ax_b, t, tw[f"cm_{name}_mean"].values, tw[f"cm_{name}_std"].values,
-          f"{cm_label} (n = {n_twins})", CM_STYLE[0], scale, ends, CM_STYLE[1])
+          count_label(ds, twins, cm_label), CM_STYLE[0], scale, ends, CM_STYLE[1],
+          moving=moving)
     last = max(ends[1], *(run_ends(ds, s)[1] for s in singles if _has(ds, s)))
     sources: list[str] = []
     for single in singles:
@@ -171,8 +197,8 @@ def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path, twins
         gap_cm = single.split("_x0_")[-1]
         _band(ax_b, t, sub[f"{name}_mean"].isel(intruder=0).values,
               sub[f"{name}_std"].isel(intruder=0).values,
-              f"Single x0={gap_cm} (n = {ok_runs(ds, single)})", color, scale,
-              run_ends(ds, single), style)
+              count_label(ds, single, f"Single x0={gap_cm}"), color, scale,
+              run_ends(ds, single), style, moving=moving_at_cap(ds, single) > 0)
         number = stated(f"{single}_{quantity}", derived=True)
         if number is not None:
             sources.append(paper_number(ax_b, last * 1.03, number, scale, color))
