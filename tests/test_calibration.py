@@ -110,7 +110,7 @@ def test_settle_time_of_a_rising_centre_is_not_defined(tmp_path):
 
 
 def test_the_calibration_figure_is_drawn(tmp_path):
-    from intruders.studies.figures import calibration_figure
+    from intruders.studies.calibration.products import calibration_figure
 
     runs = {"a": _candidate(tmp_path, "a", 0.05, -0.14)}
     ds = calibration_dataset(runs, {"a": Model(name="m", dimension=2)}, [1, 2])

@@ -19,7 +19,7 @@ from intruders.analysis.aggregate import aggregate_runs, combine_aggregates
 from intruders.config import ConfigError, load_study
 from intruders.schedule.plan import plan
 from intruders.store.committed import held_runs
-from intruders.studies.products import write_slab_products
+from intruders.studies.slab.products import write_slab_products
 
 WIDE = "slab_coarse_wide"
 

@@ -154,7 +154,7 @@ def test_products_name_each_rung_physics(tmp_path):
     from types import SimpleNamespace
 
     from intruders.models import Contact, Model, describe
-    from intruders.studies.ladder.analysis import write_ladder_products
+    from intruders.studies.ladder.products import write_ladder_products
 
     datasets = {"ref": fake_dataset(1.0, 1000.0, noise=0.001), "good": fake_dataset(0.95, 100.0)}
     model = Model(name="m", dimension=2, time_step_s=4e-6, contact=Contact(rolling_friction=2.0))
@@ -267,7 +267,7 @@ def test_the_report_holds_the_convergence_table_each_rung_against_its_base(tmp_p
     another rung (the narrow cell's step check when the reference is the whole cell)."""
     from types import SimpleNamespace
 
-    from intruders.studies.ladder.analysis import write_ladder_products
+    from intruders.studies.ladder.products import write_ladder_products
 
     datasets = {"ref": fake_dataset(1.0, 1000.0, noise=0.001),
                 "finer": fake_dataset(1.0, 2000.0, noise=0.001),  # the same motion: converged

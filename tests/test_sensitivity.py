@@ -159,7 +159,7 @@ def test_targets_are_judged_by_the_seeds_interval():
 
 
 def test_figure_is_drawn(tmp_path):
-    from intruders.studies.figures import sensitivity_figure
+    from intruders.studies.sensitivity.products import sensitivity_figure
 
     scenes, seeds = ["single_x0_0cm"], [1]
     runs = {"b": [_run(tmp_path / "b.nc", scenes[0], 1, 0.03, -0.1)],

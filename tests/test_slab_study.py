@@ -219,7 +219,7 @@ def test_the_stiffness_is_extrapolated_per_seed_from_a_pair_that_differs_only_in
 def test_the_claims_are_those_of_the_reference_where_it_is_a_rung(default_config):
     import copy
 
-    from intruders.studies.products import claims_subject
+    from intruders.studies.slab.products import claims_subject
 
     study = load_study(default_config, check_engine=False)
     section = study.section("slab_study")
@@ -238,7 +238,7 @@ def test_the_claims_are_those_of_the_reference_where_it_is_a_rung(default_config
 
 
 def test_the_slab_publishes_the_claims_of_a_rung():
-    from intruders.studies.products import claims_markdown
+    from intruders.studies.slab.products import claims_markdown
 
     text = claims_markdown("slab_coarse", rung(0.01, 0.06))
     assert text.startswith("# Claims of Espinosa et al. (2022), model `slab_coarse`")

@@ -1,7 +1,7 @@
 """Snakemake script: error against cost over the ladder, chart, table and summary."""
 
 from intruders.files import load_dataset
-from intruders.studies.ladder.analysis import write_ladder_products
+from intruders.studies.ladder.products import write_ladder_products
 
 params = snakemake.params
 paths = snakemake.input.datasets

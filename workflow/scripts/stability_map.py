@@ -1,7 +1,7 @@
 """Snakemake script: the stability dataset, map and summary of one base model's sweep."""
 
 from intruders.config import load_study
-from intruders.studies.stability.analysis import map_products
+from intruders.studies.stability.products import map_products
 
 study = load_study(snakemake.config, check_engine=False)
 sweep, base = study.section("stability"), snakemake.wildcards.base

@@ -1,6 +1,7 @@
 """The studies: one subpackage per study, its config section (``<study>.section``, a
-:class:`intruders.studies.base.StudySection`) beside its computation (``<study>.analysis``);
-``products`` and ``figures`` are what the studies share.
+:class:`intruders.studies.base.StudySection`) beside its computation (``<study>.analysis``) and
+the writer of its products and figures (``<study>.products``, drawing with the shared helpers of
+:mod:`intruders.figures`); ``report`` is the default study's claims report.
 
 :data:`SECTIONS` is the one list that names them: the config loader resolves every section in
 this order, and a model's runs are listed in it too (so the order is part of the DAG).

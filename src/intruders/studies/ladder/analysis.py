@@ -18,8 +18,6 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 import xarray as xr
 
-from intruders.files import write_text
-from intruders.simulate.trajectory import write_atomic
 from intruders.statistics import hold_interp, nrmse, nrmse_interval
 
 QUANTITIES = ("dx", "dz", "dtheta")
@@ -297,79 +295,3 @@ def convergence_markdown(convergence: xr.Dataset, reference: str, tolerance: flo
                      f"{float(row.worst_nrmse):.3f} [{float(row.worst_low):.3f}, "
                      f"{float(row.worst_high):.3f}] | {scenes} | **{row.verdict.values}** |")
     return lines
-
-
-def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
-                          scenes: Iterable[str], tolerance: float, out,  # noqa: ANN001
-                          descriptions: Mapping[str, str] | None = None,
-                          beds: Mapping[str, str] | None = None,
-                          convergence: Iterable[str] = ()) -> xr.Dataset:
-    """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice;
-    ``descriptions`` (model -> physics and numerics in one line) label the rungs; ``beds`` as in
-    :func:`speed_accuracy_table`; ``convergence`` names the rungs of the convergence table."""
-    from intruders.figures.charts import speed_accuracy_chart  # noqa: PLC0415  (matplotlib)
-
-    table = speed_accuracy_table(datasets, reference, scenes, beds)
-    # models with failed runs are not candidates: their error is that of the survivors only
-    candidate_error = np.where(table.ok_fraction.values >= 1.0, table.error.values, np.nan)
-    front = pareto_front(table.cpu_s_per_run.values, candidate_error)
-    table["on_pareto_front"] = ("model", np.isin(np.arange(table.sizes["model"]), front))
-    provenance = {m: ds.attrs.get("git_revision", "") for m, ds in datasets.items()}
-    table.attrs["git_revisions"] = "; ".join(f"{m}: {r}" for m, r in provenance.items())
-    choice, why = select_model(table, tolerance)
-    table.attrs.update(default_tolerance=tolerance, chosen_model=choice or "", choice_reason=why)
-    checks = convergence_table(datasets, table.scene.values, beds or {}, convergence, tolerance)
-    verdicts = dict(zip(checks.rung.values, checks.verdict.values, strict=True))
-    against = dict(zip(checks.rung.values, checks.against.values, strict=True))
-    table["convergence_verdict"] = ("model", [str(verdicts.get(m, "")) for m in table.model.values],
-                                    {"long_name": "its base's convergence in the knob this rung "
-                                     "changes (else empty)"})
-    table["convergence_against"] = ("model", [str(against.get(m, "")) for m in table.model.values],
-                                    {"long_name": "the base of a convergence rung: the rung "
-                                     "whose beds it shares (else empty)"})
-    for column, source, attrs in (
-            ("convergence_nrmse", "worst_nrmse", "its worst nRMSE against that base"),
-            ("convergence_low", "worst_low", "90 % low of it"),
-            ("convergence_high", "worst_high", "90 % high of it")):
-        values = [float(checks[source].sel(rung=m)) if m in against else np.nan
-                  for m in table.model.values]
-        table[column] = ("model", values, {"long_name": attrs})
-    descriptions = dict(descriptions or {})
-    if descriptions:
-        table["description"] = ("model", [descriptions.get(str(m), "") for m in table.model.values])
-    write_atomic(table, out.table)
-    speed_accuracy_chart(table, front, out.png)
-    lines = [f"# Speed against accuracy (reference `{reference}`)", "",
-             "| model | CPU s per run | speed-up | particles | runs ok | nRMSE dx | nRMSE dz "
-             "| nRMSE dθ | worst dx/dz [90 % interval] | Pareto |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for m in table.model.values:
-        row = table.sel(model=m)
-        mean = row.nrmse.mean("scene")
-        lines.append(
-            f"| {m} | {float(row.cpu_s_per_run):.0f} | {float(row.speedup):.1f} | "
-            f"{float(row.particles):.0f} | {float(row.ok_fraction):.0%} | "
-            f"{float(mean.sel(quantity='dx')):.3f} | "
-            f"{float(mean.sel(quantity='dz')):.3f} | {float(mean.sel(quantity='dtheta')):.3f} | "
-            f"{float(row.error):.3f}{_interval(row)} | "
-            f"{'yes' if bool(row.on_pareto_front) else ''} |")
-    lines += ["", "Per scene (nRMSE dx / dz; the noise floor in the last row):", "",
-              "| model | " + " | ".join(str(s) for s in table.scene.values) + " |",
-              "| --- |" + " --- |" * table.sizes["scene"]]
-    for m in [*table.model.values, None]:
-        cells = []
-        for scene in table.scene.values:
-            row = (table.noise_floor if m is None else table.nrmse.sel(model=m)).sel(scene=scene)
-            dx, dz = (float(row.sel(quantity=q)) for q in ("dx", "dz"))
-            cells.append(f"{dx:.3f} / {dz:.3f}")
-        lines.append(f"| {m if m is not None else 'noise floor'} | " + " | ".join(cells) + " |")
-    if descriptions:
-        lines += ["", "What each rung is:", "", "| model | physics and numerics |", "| --- | --- |"]
-        lines += [f"| {m} | {descriptions.get(str(m), '')} |" for m in table.model.values]
-    floor = table.noise_floor.mean("scene")
-    lines += ["", "Noise floor (mean over scenes): " + ", ".join(
-        f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",
-        f"Choice at tolerance {tolerance:g}: **{choice or 'none'}**: {why}."]
-    lines += convergence_markdown(checks, reference, tolerance, descriptions)
-    write_text(out.summary, "\n".join(lines) + "\n")
-    return table

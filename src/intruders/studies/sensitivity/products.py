@@ -1,21 +1,54 @@
-"""Figures of the studies built on many models: the sensitivity study's small multiples and
-the calibration's targets against candidates."""
+"""The sensitivity study's products in one call: its dataset (netCDF), figure (small multiples,
+PNG/PDF) and markdown summary; apart from its computation (:mod:`.analysis`)."""
 
 from __future__ import annotations
 
-import textwrap
+from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import xarray as xr
 
 from intruders.figures.paper_figures import COLORS, plt, save
+from intruders.files import write_text
+from intruders.layout import parse_run
 from intruders.paper import RELATIVE_BAND
-from intruders.studies.calibration.analysis import TARGETS
+from intruders.simulate.trajectory import write_atomic
+from intruders.studies.sensitivity import analysis as sensitivity
 from intruders.studies.sensitivity.analysis import PAPER_TARGETS, VARIABLE, base_point
+from intruders.studies.sensitivity.section import SensitivitySection
 
 _ROWS = (("dx", 100.0, "final Δx (cm)"), ("dz", 100.0, "final Δz (cm)"),
          ("dtheta", 1.0, "final Δθ (rad, clockwise +)"))
+
+
+def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
+                               out: Any) -> xr.Dataset:
+    """The dataset (netCDF), the figure (PNG/PDF) and the markdown summary of the study.
+
+    ``run_paths`` are ``{results}/{point}/runs/{scene}/seed{seed}.nc``: grouped by point.
+    """
+    section: SensitivitySection = study.section("sensitivity")
+    scenes, seeds = list(section.scenes), list(section.seeds)
+    points = dict(section.points)
+    runs: dict[str, list[str]] = {point: [] for point in points}
+    for path in run_paths:
+        runs[parse_run(path)[0]].append(str(path))
+    ds = sensitivity.sensitivity_dataset(runs, points, scenes, seeds)
+    base = study.models[section.base_model]
+    ds.attrs.update(base_model=base.name, base_time_step_s=base.time_step_s)
+    base_values = {}
+    for key, _ in points.values():
+        if key != "base":
+            value = sensitivity.base_value(base, key)
+            base_values[key] = float(value) if value is not None else None
+    for key, value in base_values.items():
+        ds.attrs[f"base_{key}"] = value if value is not None else "none"
+    write_atomic(ds, out.data)
+    sensitivity_figure(ds, base_values, out.png)
+    write_text(out.summary, sensitivity.summary_markdown(ds, base.name))
+    return ds
 
 
 def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: str | Path) -> None:
@@ -65,44 +98,5 @@ def sensitivity_figure(ds: xr.Dataset, base_values: dict[str, float], path_png: 
     fig.suptitle(f"Sensitivity around {ds.attrs.get('base_model', '')}: one knob at a time\n"
                  f"(open marker: base; dashed: paper, band ±{RELATIVE_BAND:.0%} or 1 cm; "
                  f"bars: seed std)", fontsize=9)
-    fig.tight_layout()
-    save(fig, path_png)
-
-
-def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
-    """One panel per target: each candidate's seed mean (bar: seed std, dots: seeds) against
-    the paper's number (dashed) and its band; last panel: the rotations."""
-    candidates = [str(c) for c in ds.candidate.values]
-    x = np.arange(len(candidates))
-    fig, axes = plt.subplots(2, 4, figsize=(13, 6.5), squeeze=False)
-    for ax, target in zip(axes.flat, TARGETS, strict=False):
-        scale = 100.0 if target.unit == "m" else 1.0
-        values = ds.value.sel(target=target.name).values * scale
-        mean = ds["mean"].sel(target=target.name).values * scale
-        std = np.nan_to_num(ds["std"].sel(target=target.name).values * scale)
-        ax.errorbar(x, mean, yerr=std, fmt="o", color=COLORS[0], capsize=4, ms=7)
-        for k in range(values.shape[1]):
-            ax.plot(x + 0.12, values[:, k], ".", color="0.5")
-        low, high = target.band
-        ax.axhline(target.value * scale, color="k", ls="--", lw=0.8)
-        ax.axhspan(low * scale, high * scale, color="k", alpha=0.08, lw=0)
-        unit = {"m": "cm", "1": "", "s": "s"}[target.unit]
-        ax.set_title("\n".join(textwrap.wrap(target.description, 42)), fontsize=8)
-        ax.set_ylabel(unit)
-        ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
-        ax.set_xlim(-0.5, len(candidates) - 0.5)
-    ax = axes.flat[len(TARGETS)]
-    for b, body in enumerate(("single_x0_0cm", "NearTwin", "FarTwin")):
-        mean = ds["mean"].sel(target=f"dtheta_{body}").values
-        ax.errorbar(x + 0.15 * (b - 1), mean,
-                    yerr=np.nan_to_num(ds["std"].sel(target=f"dtheta_{body}").values),
-                    fmt="o", color=COLORS[(b + 1) % len(COLORS)], capsize=3, label=body)
-    ax.axhline(0.0, color="k", lw=0.6)
-    ax.set_title("final Δθ (rad, clockwise +)", fontsize=8)
-    ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
-    ax.set_xlim(-0.5, len(candidates) - 0.5)
-    ax.legend(frameon=False, fontsize=7)
-    fig.suptitle(f"Calibration against the paper (dashed; band: ±{RELATIVE_BAND:.0%} or the "
-                 f"paper's band); chosen: {ds.attrs.get('chosen', '')}", fontsize=9)
     fig.tight_layout()
     save(fig, path_png)

@@ -1,7 +1,5 @@
-"""A study's products in one call each: its dataset (netCDF), figure (PNG/PDF) and markdown
-summary.  Apart from the studies' computations (:mod:`intruders.studies.calibration.analysis`,
-:mod:`intruders.studies.sensitivity.analysis`) so that those import no figures and the figures may
-import them."""
+"""The slab study's products in one call: its dataset (netCDF), figure (PNG/PDF), markdown
+table and the paper's claims on its reference; apart from its computation (:mod:`.analysis`)."""
 
 from __future__ import annotations
 
@@ -18,61 +16,11 @@ from intruders.layout import parse_run
 from intruders.models import describe
 from intruders.simulate.trajectory import write_atomic
 from intruders.studies import report as claims_report
-from intruders.studies.calibration import analysis as calibration
-from intruders.studies.calibration.section import CalibrationSection
-from intruders.studies.figures import calibration_figure, sensitivity_figure
-from intruders.studies.sensitivity import analysis as sensitivity
-from intruders.studies.sensitivity.section import SensitivitySection
 from intruders.studies.slab import analysis as slab_study
 from intruders.studies.slab import decision as slab_decision
 from intruders.studies.slab.comparison import compared_pairs
 from intruders.studies.slab.section import SlabSection
 from intruders.studies.slab.stiffness import differs_only_in_stiffness
-
-
-def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out: Any) -> xr.Dataset:
-    """The dataset (netCDF), the figure (PNG/PDF) and the markdown table of the calibration.
-
-    ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc``: grouped by model.
-    """
-    section: CalibrationSection = study.section("calibration")
-    runs: dict[str, list[str]] = {c: [] for c in section.candidates}
-    for path in run_paths:
-        runs[parse_run(path)[0]].append(str(path))
-    ds = calibration.calibration_dataset(runs, study.models, list(section.all_seeds))
-    ds.attrs["chosen"] = section.chosen
-    write_atomic(ds, out.data)
-    calibration_figure(ds, out.png)
-    write_text(out.summary, calibration.summary_markdown(ds, section.chosen))
-    return ds
-
-
-def write_sensitivity_products(study: Any, run_paths: Iterable[str | Path],
-                               out: Any) -> xr.Dataset:
-    """The dataset (netCDF), the figure (PNG/PDF) and the markdown summary of the study.
-
-    ``run_paths`` are ``{results}/{point}/runs/{scene}/seed{seed}.nc``: grouped by point.
-    """
-    section: SensitivitySection = study.section("sensitivity")
-    scenes, seeds = list(section.scenes), list(section.seeds)
-    points = dict(section.points)
-    runs: dict[str, list[str]] = {point: [] for point in points}
-    for path in run_paths:
-        runs[parse_run(path)[0]].append(str(path))
-    ds = sensitivity.sensitivity_dataset(runs, points, scenes, seeds)
-    base = study.models[section.base_model]
-    ds.attrs.update(base_model=base.name, base_time_step_s=base.time_step_s)
-    base_values = {}
-    for key, _ in points.values():
-        if key != "base":
-            value = sensitivity.base_value(base, key)
-            base_values[key] = float(value) if value is not None else None
-    for key, value in base_values.items():
-        ds.attrs[f"base_{key}"] = value if value is not None else "none"
-    write_atomic(ds, out.data)
-    sensitivity_figure(ds, base_values, out.png)
-    write_text(out.summary, sensitivity.summary_markdown(ds, base.name))
-    return ds
 
 
 def write_slab_products(study: Any, run_paths: Iterable[str | Path], reference_path: str | Path,

@@ -1,0 +1,77 @@
+"""The calibration's products in one call: its dataset (netCDF), figure (PNG/PDF) and
+markdown table; apart from its computation (:mod:`.analysis`), which imports no figures."""
+
+from __future__ import annotations
+
+import textwrap
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from intruders.figures.paper_figures import COLORS, plt, save
+from intruders.files import write_text
+from intruders.layout import parse_run
+from intruders.paper import RELATIVE_BAND
+from intruders.simulate.trajectory import write_atomic
+from intruders.studies.calibration import analysis as calibration
+from intruders.studies.calibration.analysis import TARGETS
+from intruders.studies.calibration.section import CalibrationSection
+
+
+def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out: Any) -> xr.Dataset:
+    """The dataset (netCDF), the figure (PNG/PDF) and the markdown table of the calibration.
+
+    ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc``: grouped by model.
+    """
+    section: CalibrationSection = study.section("calibration")
+    runs: dict[str, list[str]] = {c: [] for c in section.candidates}
+    for path in run_paths:
+        runs[parse_run(path)[0]].append(str(path))
+    ds = calibration.calibration_dataset(runs, study.models, list(section.all_seeds))
+    ds.attrs["chosen"] = section.chosen
+    write_atomic(ds, out.data)
+    calibration_figure(ds, out.png)
+    write_text(out.summary, calibration.summary_markdown(ds, section.chosen))
+    return ds
+
+
+def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
+    """One panel per target: each candidate's seed mean (bar: seed std, dots: seeds) against
+    the paper's number (dashed) and its band; last panel: the rotations."""
+    candidates = [str(c) for c in ds.candidate.values]
+    x = np.arange(len(candidates))
+    fig, axes = plt.subplots(2, 4, figsize=(13, 6.5), squeeze=False)
+    for ax, target in zip(axes.flat, TARGETS, strict=False):
+        scale = 100.0 if target.unit == "m" else 1.0
+        values = ds.value.sel(target=target.name).values * scale
+        mean = ds["mean"].sel(target=target.name).values * scale
+        std = np.nan_to_num(ds["std"].sel(target=target.name).values * scale)
+        ax.errorbar(x, mean, yerr=std, fmt="o", color=COLORS[0], capsize=4, ms=7)
+        for k in range(values.shape[1]):
+            ax.plot(x + 0.12, values[:, k], ".", color="0.5")
+        low, high = target.band
+        ax.axhline(target.value * scale, color="k", ls="--", lw=0.8)
+        ax.axhspan(low * scale, high * scale, color="k", alpha=0.08, lw=0)
+        unit = {"m": "cm", "1": "", "s": "s"}[target.unit]
+        ax.set_title("\n".join(textwrap.wrap(target.description, 42)), fontsize=8)
+        ax.set_ylabel(unit)
+        ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
+        ax.set_xlim(-0.5, len(candidates) - 0.5)
+    ax = axes.flat[len(TARGETS)]
+    for b, body in enumerate(("single_x0_0cm", "NearTwin", "FarTwin")):
+        mean = ds["mean"].sel(target=f"dtheta_{body}").values
+        ax.errorbar(x + 0.15 * (b - 1), mean,
+                    yerr=np.nan_to_num(ds["std"].sel(target=f"dtheta_{body}").values),
+                    fmt="o", color=COLORS[(b + 1) % len(COLORS)], capsize=3, label=body)
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_title("final Δθ (rad, clockwise +)", fontsize=8)
+    ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
+    ax.set_xlim(-0.5, len(candidates) - 0.5)
+    ax.legend(frameon=False, fontsize=7)
+    fig.suptitle(f"Calibration against the paper (dashed; band: ±{RELATIVE_BAND:.0%} or the "
+                 f"paper's band); chosen: {ds.attrs.get('chosen', '')}", fontsize=9)
+    fig.tight_layout()
+    save(fig, path_png)
