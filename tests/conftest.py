@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import inspect
 import os
 import shutil
 import subprocess
@@ -83,9 +84,23 @@ def smoke_report(tiny_results, tmp_path_factory, root, snakemake_cmd, clean_env)
 SLOW_FIXTURES = {"tiny_results", "slurm_run", "snakemake_cmd"}
 
 
+#: calls that start LAMMPS in the test's own process: a test making one is ``slow`` too
+ENGINE_CALLS = ("Simulation(", "release_run(", "lattice_bed(", "relax_bed(", "prepare_bed(",
+                "open_lammps(")
+
+
+def _calls_the_engine(item: pytest.Item) -> bool:
+    function = getattr(item, "function", None)
+    try:
+        source = inspect.getsource(function) if function is not None else ""
+    except (OSError, TypeError):
+        return False
+    return any(call in source for call in ENGINE_CALLS)
+
+
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Mark the end-to-end tests ``slow``, so ``pytest -m "not slow"`` is a quick loop; the
-    README's plain ``pytest`` still runs everything."""
+    """Mark the end-to-end tests and those that run LAMMPS themselves ``slow``, so ``pytest -m
+    "not slow"`` is a quick loop; the README's plain ``pytest`` still runs everything."""
     for item in items:
-        if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+        if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())) or _calls_the_engine(item):
             item.add_marker(pytest.mark.slow)
