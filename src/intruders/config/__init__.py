@@ -25,7 +25,7 @@ from intruders.config.checks import (
 from intruders.files import load_dataset
 from intruders.hashing import config_hash  # noqa: F401  (the workflow's rules import it here)
 from intruders.kernel.engine import installed_styles
-from intruders.kernel.step_bounds import step_bounds
+from intruders.kernel.step_bounds import step_for
 from intruders.models import (
     Model,
     deep_merge,
@@ -261,8 +261,8 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
         models[name] = model_from_dict(name, data)
         if "steps_per_contact" in data:
             positive(f"models.{name}.steps_per_contact", data["steps_per_contact"])
-            models[name] = replace(models[name], time_step_s=step_bounds(
-                models[name]).limiting_time_s / float(data["steps_per_contact"]))
+            models[name] = replace(models[name], time_step_s=step_for(
+                models[name], data["steps_per_contact"]))
         check_model(models[name], installed, ("steps_per_contact", data["steps_per_contact"])
                     if "steps_per_contact" in data else None)
         check_snapshot_times(name, data, models[name])

@@ -126,6 +126,13 @@ def step_bounds(model: Model, time_step_s: float | None = None,
     )
 
 
+def step_for(model: Model, steps_per_contact: float) -> float:
+    """The step that resolves the model's shortest time (Hertz contact of its smallest grains,
+    or the rolling period) in ``steps_per_contact`` steps, s: what ``steps_per_contact`` in a
+    model's config means (the config and the stability sweep resolve it here)."""
+    return step_bounds(model).limiting_time_s / float(steps_per_contact)
+
+
 class StepRefused(ValueError):
     """The time step is beyond the hard bound: the run would not be trustworthy."""
 

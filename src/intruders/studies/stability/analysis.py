@@ -21,7 +21,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.files import load_dataset
-from intruders.kernel.step_bounds import step_bounds
+from intruders.kernel.step_bounds import step_for
 from intruders.models import Model
 
 
@@ -46,7 +46,7 @@ def sweep_model(base: Model, youngs_modulus_Pa: float, steps_per_contact: float,
     ``step_verdict`` and how they fail instead of being refused)."""
     contact = dataclasses.replace(base.contact, youngs_modulus_Pa=youngs_modulus_Pa)
     stiff = dataclasses.replace(base, contact=contact)
-    dt = step_bounds(stiff).limiting_time_s / steps_per_contact
+    dt = step_for(stiff, steps_per_contact)
     release = dataclasses.replace(base.release, t_max_s=t_max_s, stop_at_rest=False,
                                   snapshot_times_s=())
     name = f"{base.name}__{point_name(youngs_modulus_Pa, steps_per_contact)}"
