@@ -48,13 +48,13 @@ ladder:
            slab_coarse_shell6,
            # the whole cell's own rungs, on the reference's beds (paired): step, stiffness, both
            slab_coarse_wide_s8, slab_coarse_wide_E20M, slab_coarse_wide_E10M,
-           slab_coarse_wide_E5M, slab_coarse_wide_E5M_s8, slab_coarse_wide_E2M_s8]
+           slab_coarse_wide_E5M, slab_coarse_wide_E5M_s8]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
                 slab_coarse_E500M: 3, slab_coarse_shell6: 3, slab_coarse_wide_s8: 6,
                 slab_coarse_wide_E20M: 6, slab_coarse_wide_E10M: 6, slab_coarse_wide_E5M: 6,
-                slab_coarse_wide_E5M_s8: 6, slab_coarse_wide_E2M_s8: 6}
+                slab_coarse_wide_E5M_s8: 6}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
   # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]

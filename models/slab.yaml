@@ -139,13 +139,3 @@ slab_coarse_wide_E5M_s8:
   bed_from: slab_coarse_wide
   contact: {youngs_modulus_Pa: 5.0e+6}
   steps_per_contact: 8
-
-slab_coarse_wide_E2M_s8:
-  description: >-
-    slab_coarse_wide at E = 2 MPa and 8 steps per contact, on its beds: softer than the
-    rungs above, the stiffness where a 5x cheaper release would be (the paper's Kn read in SI,
-    0.5 MPa, overlapped grains beyond the guard)
-  extends: slab_coarse_wide
-  bed_from: slab_coarse_wide
-  contact: {youngs_modulus_Pa: 2.0e+6}
-  steps_per_contact: 8
