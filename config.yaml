@@ -45,11 +45,14 @@ committed_datasets: {slab_coarse_wide: inputs/ladder/slab_coarse_wide_dataset.nc
 ladder:
   reference: slab_coarse_wide
   models: [slab_coarse, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M,
-           slab_coarse_shell6]
+           slab_coarse_shell6,
+           # the whole cell's own rungs, on the reference's beds (paired; docs/models.md):
+           # the others (8 steps, 20/10/5 MPa) join as their runs are kept
+           slab_coarse_wide_E5M_s8]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
-                slab_coarse_E500M: 3, slab_coarse_shell6: 3}
+                slab_coarse_E500M: 3, slab_coarse_shell6: 3, slab_coarse_wide_E5M_s8: 6}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
   # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]
