@@ -121,9 +121,9 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     with most of the paper's targets met at rest), the committed ladder table was made against
     it, and the default study follows the table's pick by its intervals; where the pick is a 3D
     model (the reference itself, or a cheaper 3D rung), whose every-scene study does not fit the
-    main job's budget, the default is a 2D rung of the ladder (its error against the reference
-    is published) chosen for that budget.  Re-publish the ladder and the calibration after
-    changing either."""
+    main job's budget, or where the data cannot decide yet (inconclusive: more seeds decide), the
+    default is a 2D rung of the ladder (its error against the reference is published) chosen for
+    that budget.  Re-publish the ladder and the calibration after changing either."""
     ladder = default_config["ladder"]
     with xr.open_dataset(root / "studies/calibration/calibration.nc") as calibration:
         assert calibration.attrs["chosen"] == ladder["reference"]
@@ -137,7 +137,12 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     pick, why = select_model(table, ladder["default_tolerance"])
     study = load_study(default_config, check_engine=False)
     (default,) = default_config["study"]["models"]
-    if pick is not None and study.models[pick].dimension == 3:
+    if pick is None:
+        # the data cannot decide (a rung within the tolerance by its point, not its interval):
+        # the default keeps the 2D rung it had until more seeds decide
+        assert why.startswith("inconclusive") and "more seeds decide" in why, why
+        assert default in ladder["models"] and study.models[default].dimension == 2, default
+    elif study.models[pick].dimension == 3:
         assert default in ladder["models"] and study.models[default].dimension == 2, default
     else:
         assert default == pick, why
