@@ -69,10 +69,6 @@ class Layout:
                       seed: object = "{seed}") -> str:
         return self.benchmark(model, "release", scene, f"seed{seed}")
 
-    def log(self, *parts: str) -> str:
-        """A job's log: ``logs/<parts>.log``."""
-        return f"{self.root}/logs/{'/'.join(parts)}.log"
-
 
 def parse_run(path: str | Path) -> tuple[str, str, int]:
     """(model, scene, seed) of a run file laid out by :meth:`Layout.run` (or kept so)."""

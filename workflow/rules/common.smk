@@ -78,8 +78,8 @@ def study_scenes_of(model):
     return {scene for scene, _ in STUDY.runs_for(model) if scene in STUDY.study_scenes}
 
 
-# kept runs (intruders.store.committed) copied back instead of released: each only while its hash is
-# the current model's, and not where the default study draws its particles (a kept run has no
+# kept runs (intruders.store.committed) copied back instead of released: each only while its hash
+# is the current model's, and not where the default study draws its particles (a kept run has no
 # snapshots); the others are said once and released
 COMMITTED_RUNS, STALE_RUNS = committed_runs(
     config.get("committed_runs", COMMITTED_RUNS_DIR), STUDY.models, STUDY.scenes
@@ -92,9 +92,9 @@ for _model in STUDY.models_in_use:
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
 
-# kept beds (intruders.store.committed) read instead of prepared again (by the releases, the bed history
-# and figure): each only while its bed hash is the current model's; the others are said once and
-# prepared
+# kept beds (intruders.store.committed) read instead of prepared again (by the releases, the bed
+# history and figure): each only while its bed hash is the current model's; the others are said
+# once and prepared
 COMMITTED_BEDS, STALE_BEDS = committed_beds(
     config.get("committed_beds", COMMITTED_BEDS_DIR), STUDY.models
 )
@@ -143,9 +143,9 @@ def beds_for(runs):
 
 
 def model_hash(wildcards):
-    """Hash of what makes a model's bed (``intruders.store.provenance.bed_hash``): changing it re-runs
-    the bed (params rerun trigger); release settings are left out, so changing them re-runs the
-    releases only."""
+    """Hash of what makes a model's bed (``intruders.store.provenance.bed_hash``): changing it
+    re-runs the bed (params rerun trigger); release settings are left out, so changing them
+    re-runs the releases only."""
     return bed_hash(STUDY.models[wildcards.model])
 
 
@@ -188,8 +188,8 @@ def relax_chunk_records(wildcards):
 
 
 # {study: {model: (dataset, [[scene, seed], ...])}}: the runs of each study that takes committed
-# datasets run by run (intruders.store.committed.stand_ins) which a dataset holds as the current model
-# makes them: they are not released (the ladder takes whole datasets: ladder_dataset)
+# datasets run by run (intruders.store.committed.stand_ins) which a dataset holds as the current
+# model makes them: they are not released (the ladder takes whole datasets: ladder_dataset)
 STAND_INS = {
     name: {m: (p, [list(run) for run in held]) for m, (p, held) in stand_ins(STUDY, name).items()}
     for name, mode in STANDS_IN.items()

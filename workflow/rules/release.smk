@@ -1,6 +1,6 @@
 # Release: one run per (model, scene, seed), on the relaxed bed of (model, seed); a run kept in
-# the repository (`committed_runs`, intruders.store.committed) is copied back instead, while its hash
-# is the current model's.
+# the repository (`committed_runs`, intruders.store.committed) is copied back instead, while its
+# hash is the current model's.
 
 
 ruleorder: restore_run > release

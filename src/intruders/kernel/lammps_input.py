@@ -407,10 +407,9 @@ def guard_commands(model: Model, radii: Sequence[float], width_m: float) -> list
     within ``release.bottom_gap_m`` of the floor or its centre leaves the cell [0, ``width_m``].
 
     The same quantities the sampling checks (:mod:`intruders.simulate.release`), from the same
-    variables
-    ``ix_k``, ``iz_k``, but looked at every :data:`GUARD_EVERY_STEPS` steps instead of only at
-    samples: a run cannot report ``ok`` after driving an intruder into the floor between two
-    samples.  The next sample is taken where the guard stopped, and classifies the run.
+    variables ``ix_k``, ``iz_k``, but looked at every :data:`GUARD_EVERY_STEPS` steps instead of
+    only at samples: a run cannot report ``ok`` after driving an intruder into the floor between
+    two samples.  The next sample is taken where the guard stopped, and classifies the run.
     """
     gap = model.release.bottom_gap_m
     terms = []

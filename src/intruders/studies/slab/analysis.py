@@ -226,7 +226,12 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
     90 % interval, the paper's numbers and the 2D reference at its cap (hollow); (c) the twins'
     ratio CMTwin / Single(4 cm) and (d) the twins' settle time, each against the paper's band.
     Points are points: each x0 is its own ensemble, rungs side by side (offset ±0.3 cm)."""
-    from intruders.figures.paper_figures import foot, plt, save  # noqa: PLC0415  (figures only)
+    from intruders.figures.paper_figures import (  # noqa: PLC0415  (figures only)
+        foot,
+        is_derived,
+        plt,
+        save,
+    )
 
     ref = ds.attrs["reference_2d"]
     models = [str(m) for m in ds.model.values]
@@ -240,7 +245,7 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
         for scene, x0 in SINGLE_X0_M.items():
             stated = BY_NAME.get(PAPER_OF.get(f"{scene}_{quantity}", ""))
             if stated is not None:
-                derived = stated.where.startswith("derived")
+                derived = is_derived(stated)
                 ax.errorbar([x0 * CM], [stated.value * CM], yerr=[stated.allowed * CM],
                             fmt="ks" if derived else "k*", ms=9, mfc="none" if derived else "k",
                             capsize=4, zorder=5,
@@ -282,7 +287,7 @@ def figure(ds: xr.Dataset, path_png: str | Path) -> None:
                                 ds.value.sel(model=model, quantity="single_x0_4cm_dx").values)
                    if name == "twin_single_dx_ratio" else
                    seed_estimate(ds.value.sel(model=model, quantity=name).values))
-            if not est.n or model == ref and name == "twins_settle_time":
+            if not est.n or (model == ref and name == "twins_settle_time"):
                 continue  # no tick for a rung without the value (the 2D ref has no rest)
             k = len(ticks)
             ticks.append(f"{model}\n(n = {est.n})")
