@@ -246,13 +246,20 @@ class Shell:
     (sqrt 2 - 1) keeps grains out of the shell (``largest_shell_spacing_m``; the paper: 1 mm).
     ``filled`` also fills the interior, to show that the shell alone changes nothing: the body's
     mass and inertia come from the solid cylinder (``fix rigid infile``), never from the spheres.
-    2D models ignore this section.
+    ``mass_factor`` scales that cylinder's mass and inertia: the paper's DEM built an intruder as a
+    simple cubic lattice of touching 1 mm spheres of 1063 kg/m^3, which fills pi/6 of the cylinder,
+    so unless it was given its mass that body weighed pi/6 x 1063 / 1110 = 0.50 of the experiment's
+    0.255 kg (1110 kg/m^3 is the experiment's mean density; docs/physics.md).  2D models ignore
+    this section.
     """
 
     #: 3D intruders: sphere diameter and spacing of the clump's lattice
     lattice_spacing_m: float = 0.003
     #: 3D intruders: fill the clump's interior too (the shell alone suffices)
     filled: bool = False
+    #: 3D intruders: the body's mass and inertia as a fraction of the scene's solid cylinder
+    #: (0.5: the paper's DEM as built, if it summed its spheres' mass)
+    mass_factor: float = 1.0
 
 
 @dataclass(frozen=True)

@@ -74,6 +74,12 @@ class Model:
         """Index of the vertical coordinate in LAMMPS: y in 2D (its 2D plane is x-y), z in 3D."""
         return 1 if self.dimension == 2 else 2
 
+    def intruder_mass_kg(self, cylinder_mass_kg: float) -> float:
+        """An intruder's mass as modelled: the scene's cylinder scaled by ``shell.mass_factor``
+        in 3D (2D disks carry the cylinder's mass, the 2D mass convention)."""
+        factor = self.shell.mass_factor if self.dimension == 3 else 1.0
+        return cylinder_mass_kg * factor
+
     @property
     def disk_mass_thickness_m(self) -> float:
         """Thickness of material a 2D grain disk stands for (the 2D mass convention)."""
@@ -183,6 +189,8 @@ def model_dict(model: Model) -> dict[str, Any]:
         contact.pop("damping_match_speed_m_s")
     if data["relax"]["rest_leave_out_fastest_fraction"] == 0.0:
         data["relax"].pop("rest_leave_out_fastest_fraction")
+    if data["shell"]["mass_factor"] == 1.0:
+        data["shell"].pop("mass_factor")
     if model.bed.method == "pour":
         for key in LATTICE_KEYS:
             data["bed"].pop(key, None)

@@ -288,6 +288,7 @@ properties:
           properties:
             lattice_spacing_m: {$ref: "#/definitions/positive"}
             filled: {type: boolean}
+            mass_factor: {$ref: "#/definitions/positive"}
         engine:
           type: object
           additionalProperties: false

@@ -84,6 +84,7 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
                 continue
             elif name.endswith(("_m", "_s", "_Pa", "_kg_m3", "_m_s")):
                 positive(where, value)
+    positive(f"{key}.shell.mass_factor", model.shell.mass_factor)
     b, c = model.bed, model.container
     if b.radius_min_m > b.radius_max_m:
         raise ConfigError(f"{key}.bed.radius_min_m", b.radius_min_m, "exceeds bed.radius_max_m")

@@ -16,7 +16,7 @@ from __future__ import annotations
 import bisect
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -250,6 +250,13 @@ def _resume(sim: Simulation, model: Model, scene: Scene, width: float,
     return state
 
 
+def modelled_scene(model: Model, scene: Scene) -> Scene:
+    """The scene with each intruder's mass as the model makes it (``Model.intruder_mass_kg``):
+    what is placed, weighed and recorded in the run's ``mass_kg``."""
+    return replace(scene, intruders=tuple(
+        replace(i, mass_kg=model.intruder_mass_kg(i.mass_kg)) for i in scene.intruders))
+
+
 def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
                 output_path: str | Path, log_path: str | Path | None = None,
                 snapshot_dir: str | Path | None = None,
@@ -263,6 +270,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
     output and, if an earlier process of the same run left one, resumes from it.
     """
     bounds = check_time_step(model) if enforce_step_bound else step_bounds(model)
+    scene = modelled_scene(model, scene)
     cpu_start = time.process_time()
     rel = model.release
     axis = model.vertical_axis
