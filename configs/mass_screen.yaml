@@ -3,10 +3,11 @@
 # `snakemake --cores 2 --configfile configs/mass_screen.yaml sensitivity`
 # Cost, set before the runs: 3 seeds x 4 scenes x 3 points = 36 releases, 9 of them kept
 # (inputs/runs/slab_coarse_wide_E5M_s8), 27 to release at ~450 CPU s: ~3.4 CPU-hours.
-seeds: [1, 2, 3]
+# (the study section is required; this file's target is the sensitivity study alone)
+seeds: [6]
 study:
   models: [slab_coarse_wide_E5M_s8]
-  scenes: [twins, single_x0_0cm]
+  scenes: [twins]
 model_files: [models/2d.yaml, models/ladder_2dn.yaml, models/slab.yaml]
 scenes:
   single:
