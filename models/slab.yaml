@@ -139,3 +139,19 @@ slab_coarse_wide_E5M_s8:
   bed_from: slab_coarse_wide
   contact: {youngs_modulus_Pa: 5.0e+6}
   steps_per_contact: 8
+# The overshoot's screen (docs/calibration.md, "The overshoot"): one lever at a time on the whole
+# cell's fastest rung, on the reference's beds (paired per seed with slab_coarse_wide_E5M_s8)
+slab_coarse_wide_E5M_s8_m0p5:
+  description: >-
+    slab_coarse_wide_E5M_s8 with the intruder at half its mass (0.1275 kg): the paper's DEM as
+    built, if its body summed its lattice spheres' mass; on the reference's beds
+  extends: slab_coarse_wide_E5M_s8
+  bed_from: slab_coarse_wide
+  shell: {mass_factor: 0.5}
+slab_coarse_wide_E5M_s8_wmu0p8:
+  description: >-
+    slab_coarse_wide_E5M_s8 with plate and wall friction 0.8 (grains keep 0.5) at release; on
+    the reference's beds
+  extends: slab_coarse_wide_E5M_s8
+  bed_from: slab_coarse_wide
+  contact: {wall_friction: 0.8}
