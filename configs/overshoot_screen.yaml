@@ -2,8 +2,8 @@
 # time on the whole cell's fastest rung, each on the reference's kept beds (paired per seed with
 # the rung), judged against the paper's targets by the calibration's rule.
 # `snakemake --cores 2 --configfile=configs/overshoot_screen.yaml calibration`
-# Cost, set before the runs: 3 seeds x 4 scenes x 3 candidates = 36 releases, 9 of them kept
-# (inputs/runs/slab_coarse_wide_E5M_s8), 27 to release at ~450 CPU s: ~3.4 CPU-hours.
+# Cost, set before the runs: 4 scenes x (3 seeds x 3 candidates + the reference's 2) = 44 runs, 17 of them kept
+# (inputs/runs/: the reference's 8, the rung's 9), 27 to release at ~450 CPU s: ~3.4 CPU-hours.
 # (The study section is required; its seed is one the screen does not release, since a study's
 # first seed keeps snapshots and would release a kept run again.)
 seeds: [6]
@@ -20,9 +20,12 @@ calibration:
   scenes: [single_x0_0cm, single_x0_11.25cm, twins, single_x0_4cm]
   seeds: [1, 2, 3]
   candidates:
-    - {model: slab_coarse_wide_E5M_s8}
+    # the reference at its own numerics, at the seeds whose four runs are kept (inputs/runs:
+    # nothing to release; its seed 2 lives only in the ladder's dataset)
+    - {model: slab_coarse_wide, seeds: [1, 3]}
+    - {model: slab_coarse_wide_E5M_s8, paired_with: slab_coarse_wide}
     # the intruder as the paper's DEM built it (a lattice of 1 mm spheres filling pi/6 of it)
-    - {model: slab_coarse_wide_E5M_s8_m0p5}
+    - {model: slab_coarse_wide_E5M_s8_m0p5, paired_with: slab_coarse_wide_E5M_s8}
     # the plates' and walls' hold on the bed (the 25 cm cell's sensitivity: hypersensitive)
-    - {model: slab_coarse_wide_E5M_s8_wmu0p8}
+    - {model: slab_coarse_wide_E5M_s8_wmu0p8, paired_with: slab_coarse_wide_E5M_s8}
   chosen: slab_coarse_wide_E5M_s8

@@ -15,6 +15,7 @@ from intruders.studies.calibration.analysis import (
     BY_NAME,
     best_candidate,
     calibration_dataset,
+    paired_changes,
     settle_time_s,
     summary_markdown,
     verdicts,
@@ -167,3 +168,34 @@ def test_the_chosen_reference_is_the_one_the_committed_table_picks(default_confi
                                            default_config["calibration"]["candidates"]}
 
 
+
+
+def test_a_paired_candidate_is_compared_seed_by_seed_and_the_early_depth_is_reported(tmp_path):
+    runs = {"good": _candidate(tmp_path, "good", 0.05, -0.14),
+            "deep": _candidate(tmp_path, "deep", 0.07, -0.22)}
+    model = Model(name="m", dimension=2)
+    ds = calibration_dataset(runs, {"good": model, "deep": model}, [1, 2])
+    good = ds["mean"].sel(candidate="good")
+    assert float(good.sel(target="cmtwin_dx")) == pytest.approx(0.06)
+    assert float(good.sel(target="single_x0_4cm_dx")) == pytest.approx(0.01)
+    # the twins sink linearly until 0.25 s: at 0.2 s, 80 % of the final depth
+    assert float(good.sel(target="twins_dz_fraction_at_0p2s")) == pytest.approx(0.8)
+    ds.attrs["deep_paired_with"] = "good"
+    changes = {name: (change, judged) for name, change, _, judged in
+               paired_changes(ds, "deep", "good")}
+    change, judged = changes["single_x0_0cm_dx"]
+    # +2 cm on both seeds against the base's 0.14 cm spread: a change
+    assert change.n == 2 and change.mean == pytest.approx(0.02) and judged == "disagrees"
+    assert changes["cmtwin_dx"][1] == "agrees"  # the twins are the same in both
+    text = summary_markdown(ds, "good")
+    assert "## Paired on shared beds" in text
+    assert "| `deep` | `good` | Single x0 = 0: final Δx | 2 | 2.00 ± 0.00 cm [2.00, 2.00] " \
+           "| ± 0.14 cm | **changes** |" in text
+    assert "| CMTwin Δz(0.2 s) / final Δz | 0.80 ± 0.00 [0.80, 0.80] |" in text
+
+
+def test_a_pairing_on_other_beds_is_refused_by_name(default_config):
+    config = copy.deepcopy(default_config)
+    config["calibration"]["candidates"][1]["paired_with"] = "slab_coarse"
+    with pytest.raises(ConfigError, match="paired_with.*other beds"):
+        load_study(config, check_engine=False)

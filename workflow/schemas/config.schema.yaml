@@ -123,6 +123,7 @@ properties:
           required: [model]
           properties:
             model: {type: string}
+            paired_with: {type: string}
             scenes: {type: array, items: {type: string}, minItems: 1}
             seeds:
               oneOf:

@@ -31,6 +31,8 @@ from intruders.statistics import (
     DISAGREES,
     INCONCLUSIVE,
     NOT_MEASURED,
+    Estimate,
+    change_from_base,
     combine,
     seed_estimate,
     verdict,
@@ -39,11 +41,16 @@ from intruders.statistics import (
 #: the paper's numbers the calibration judges, and the scenes each needs
 TARGET_SCENES: dict[str, tuple[str, ...]] = {
     "single_x0_0cm_dx": ("single_x0_0cm",), "single_x0_0cm_dz": ("single_x0_0cm",),
+    "single_x0_4cm_dx": ("single_x0_4cm",),
     "single_x0_11.25cm_dx": ("single_x0_11.25cm",), "single_x0_11.25cm_dz": ("single_x0_11.25cm",),
-    "twin_single_dx_ratio": ("twins", "single_x0_4cm"), "twins_settle_time": ("twins",),
-    "packing_3d_equivalent": ()}
+    "cmtwin_dx": ("twins",), "twin_single_dx_ratio": ("twins", "single_x0_4cm"),
+    "twins_settle_time": ("twins",), "packing_3d_equivalent": ()}
 TARGETS: tuple[Stated, ...] = tuple(number(name) for name in TARGET_SCENES)
 BY_NAME = {t.name: t for t in TARGETS}
+#: the settling signal beside the settle time: the share of its final depth the twins' centre
+#: has sunk at this time (s; the paper: nearly all of it by 0.2 s); not a banded target
+EARLY_TIME_S = 0.2
+EARLY_DEPTH = "twins_dz_fraction_at_0p2s"
 #: a miss (distance from the paper's number over the band's half-width) counts at most this much
 MISS_CAP = 10.0
 #: the rotation bodies, their scene and intruder index
@@ -88,8 +95,16 @@ def seed_values(runs: Mapping[str, xr.Dataset], model: Any) -> dict[str, float]:
         if _ok(run):
             final = final_values(run)
             values[f"{name}_dx"], values[f"{name}_dz"] = final["dx"], final["dz"]
+    values[EARLY_DEPTH] = nan
+    if _ok(single4):
+        values["single_x0_4cm_dx"] = final_values(single4)["dx"]
     if _ok(twins):
         values["twins_settle_time"] = settle_time_s(twins)
+        values["cmtwin_dx"] = float(_cm_series(twins, "x").isel(time=-1))
+        sunk = _cm_series(twins, "z")
+        final_dz = float(sunk.isel(time=-1))
+        if final_dz < 0 and float(twins.time[-1]) >= EARLY_TIME_S:
+            values[EARLY_DEPTH] = float(sunk.sel(time=EARLY_TIME_S, method="nearest")) / final_dz
         if _ok(single4):
             single_dx = final_values(single4)["dx"]
             cm_dx = float(_cm_series(twins, "x").isel(time=-1))
@@ -113,7 +128,8 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
     ``runs`` maps a candidate model to its run files (any of the calibration scenes).
     """
     candidates = list(runs)
-    names = [t.name for t in TARGETS] + [f"dtheta_{b}" for b in ROTATION] + ["rotation_order"]
+    names = ([t.name for t in TARGETS] + [f"dtheta_{b}" for b in ROTATION]
+             + ["rotation_order", EARLY_DEPTH])
     data = np.full((len(candidates), len(names), len(seeds)), np.nan)
     cpu = np.zeros((len(candidates), len(seeds)))
     ran = np.zeros((len(candidates), len(seeds)), dtype=bool)
@@ -151,7 +167,8 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
                 "band_high": ("target", [BY_NAME[n].band[1] if n in BY_NAME else np.nan
                                          for n in names]),
                 "unit": ("target", [BY_NAME[n].unit if n in BY_NAME else
-                                    ("1" if n == "rotation_order" else "rad") for n in names])})
+                                    ("1" if n in ("rotation_order", EARLY_DEPTH) else "rad")
+                                    for n in names])})
     ds["mean"] = ds.value.mean("seed")
     ds["std"] = ds.value.std("seed", ddof=1)
     ds["cpu_s"] = (("candidate", "seed"), np.where(ran, cpu, np.nan), {
@@ -167,6 +184,9 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
         ds.attrs[f"{candidate}_git_revision"] = "; ".join(sorted(revisions.get(candidate, ())))
         ds.attrs[f"{candidate}_rolling_friction"] = model.contact.rolling_friction
         ds.attrs[f"{candidate}_friction"] = model.contact.friction
+        ds.attrs[f"{candidate}_wall_friction"] = model.contact.wall_friction
+        ds.attrs[f"{candidate}_mass_factor"] = (model.shell.mass_factor if model.dimension == 3
+                                                else 1.0)
         ds.attrs[f"{candidate}_youngs_modulus_Pa"] = model.contact.youngs_modulus_Pa
         ds.attrs[f"{candidate}_time_step_s"] = model.time_step_s
         ds.attrs[f"{candidate}_runs_not_ok"] = "; ".join(status.get(candidate, [])) or "none"
@@ -175,6 +195,9 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
 
 
 def _seeds(ds: xr.Dataset, candidate: str, target: str) -> np.ndarray:
+    """A target's per-seed values (none: a table made before the target was judged)."""
+    if target not in ds.target.values:
+        return np.full(ds.sizes["seed"], np.nan)
     return ds.value.sel(candidate=candidate, target=target).values
 
 
@@ -195,13 +218,36 @@ def score(ds: xr.Dataset, candidate: str) -> tuple[int, int, float]:
     """(targets agreeing, disagreeing, summed miss of the means over what each band allows; a
     target not measured misses by MISS_CAP)."""
     judged = verdicts(ds, candidate)
-    row = ds["mean"].sel(candidate=candidate)
     miss = 0.0
     for t in TARGETS:
-        mean = float(row.sel(target=t.name))
+        values = _seeds(ds, candidate, t.name)
+        mean = float(np.nanmean(values)) if np.isfinite(values).any() else math.nan
         miss += min(abs(mean - t.value) / t.allowed, MISS_CAP) if math.isfinite(mean) else MISS_CAP
     return (sum(v == AGREES for v in judged.values()),
             sum(v == DISAGREES for v in judged.values()), miss)
+
+
+#: what a paired comparison reports: every banded target but the bed's packing (the beds are
+#: shared), the rotations and the early-depth signal
+PAIRED_QUANTITIES = (tuple(t.name for t in TARGETS if t.name != "packing_3d_equivalent")
+                     + tuple(f"dtheta_{b}" for b in ROTATION) + (EARLY_DEPTH,))
+PAIRED_WORD = {AGREES: "same", DISAGREES: "**changes**", INCONCLUSIVE: "inconclusive",
+               NOT_MEASURED: "not measured"}
+
+
+def paired_changes(ds: xr.Dataset, candidate: str, base: str
+                   ) -> list[tuple[str, Estimate, float, str]]:
+    """(quantity, per-seed change candidate − base on the shared beds, the band, the verdict)
+    for each :data:`PAIRED_QUANTITIES` either measured: the one rule of
+    :func:`intruders.statistics.change_from_base` (the band, fixed before the data: ± the base's
+    seed std; **same** inside it, **changes** wholly outside)."""
+    rows = []
+    for name in PAIRED_QUANTITIES:
+        mine, theirs = _seeds(ds, candidate, name), _seeds(ds, base, name)
+        change, band, judged = change_from_base(mine, theirs, paired=True)
+        if change.n:
+            rows.append((name, change, band, judged))
+    return rows
 
 
 def best_candidate(ds: xr.Dataset) -> str:
@@ -283,9 +329,11 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
     lines.append(f"| mean NearTwin / mean Single(0) (source, not the published text: about "
                  f"{NEAR_TWIN_OVER_SINGLE_ROTATION:g}) | " + " | ".join(cells)
                  + " |")
+    lines += _early_depth_lines(ds, candidates) + _paired_lines(ds, candidates)
     lines += ["", "| candidate | dimension | cell width (m) | seeds | runs with a final | "
-              "rolling friction | grain friction | E (Pa) | step (s) | CPU s per seed, all its "
-              "scenes | runs not ok |", "| --- |" + " --- |" * 10]
+              "rolling friction | grain friction | plate and wall friction | intruder mass "
+              "factor | E (Pa) | step (s) | CPU s per seed, all its scenes | runs not ok |",
+              "| --- |" + " --- |" * 12]
     for c in candidates:
         seeds = ", ".join(str(int(s)) for s in ds.seed.values[ds.ran.sel(candidate=c).values])
         lines.append(f"| `{c}` | {ds.attrs.get(f'{c}_dimension', '')}D | "
@@ -293,8 +341,56 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
                      f"{ds.attrs.get(f'{c}_runs_final', '')} | "
                      f"{ds.attrs[f'{c}_rolling_friction']:g} | "
                      f"{ds.attrs[f'{c}_friction']:g} | "
+                     f"{ds.attrs.get(f'{c}_wall_friction', math.nan):g} | "
+                     f"{ds.attrs.get(f'{c}_mass_factor', math.nan):g} | "
                      f"{ds.attrs[f'{c}_youngs_modulus_Pa']:.3g} | "
                      f"{ds.attrs[f'{c}_time_step_s']:.3g} | "
                      f"{float(ds.cpu_s.sel(candidate=c).mean(skipna=True)):.0f} | "
                      f"{ds.attrs[f'{c}_runs_not_ok']} |")
     return "\n".join(lines) + "\n"
+
+
+def _early_depth_lines(ds: xr.Dataset, candidates: list[str]) -> list[str]:
+    """The settling signal: the share of the final depth the twins' centre has sunk by 0.2 s."""
+    if EARLY_DEPTH not in ds.target.values:
+        return []
+    cells = [seed_estimate(_seeds(ds, c, EARLY_DEPTH)).text() for c in candidates]
+    return ["", f"Settling: the share of its final Δz the twins' centre has sunk at "
+            f"{EARLY_TIME_S:g} s, mean ± seed std [90 % t interval] (the paper: nearly all of it; "
+            "not a banded target).", "", "| | " + " | ".join(f"`{c}`" for c in candidates) + " |",
+            "| --- |" + " --- |" * len(candidates),
+            f"| CMTwin Δz({EARLY_TIME_S:g} s) / final Δz | " + " | ".join(cells) + " |"]
+
+
+def _quantity_text(name: str) -> tuple[str, float, str]:
+    """(label, scale, unit shown) of a paired quantity."""
+    if name in BY_NAME:
+        target = BY_NAME[name]
+        scale, unit = (100.0, "cm") if target.unit == "m" else (1.0, {"1": "", "s": "s"}.get(
+            target.unit, target.unit))
+        return target.description, scale, unit
+    if name == EARLY_DEPTH:
+        return f"CMTwin Δz({EARLY_TIME_S:g} s) / final Δz", 1.0, ""
+    return f"final Δθ of {name.removeprefix('dtheta_')}", 1.0, "rad"
+
+
+def _paired_lines(ds: xr.Dataset, candidates: list[str]) -> list[str]:
+    """Each candidate against the one it shares beds with (``paired_with``), seed by seed."""
+    pairs = [(c, str(ds.attrs[f"{c}_paired_with"])) for c in candidates
+             if ds.attrs.get(f"{c}_paired_with") in candidates]
+    if not pairs:
+        return []
+    lines = ["", "## Paired on shared beds", "",
+             "Per-seed change candidate − base on the seeds where both have a final, mean ± std "
+             "[90 % t interval]; the band, fixed before the data, is ± the base's seed std: "
+             "**changes** when the interval lies wholly outside it, same when inside, "
+             "inconclusive otherwise.", "",
+             "| candidate | base | quantity | seeds | change | band | verdict |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for candidate, base in pairs:
+        for name, change, band, judged in paired_changes(ds, candidate, base):
+            label, scale, unit = _quantity_text(name)
+            band_text = f"± {band * scale:.2f} {unit}".rstrip()
+            lines.append(f"| `{candidate}` | `{base}` | {label} | {change.n} | "
+                         f"{change.text(scale, unit)} | {band_text} | {PAIRED_WORD[judged]} |")
+    return lines

@@ -32,6 +32,8 @@ def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out:
         runs[parse_run(path)[0]].append(str(path))
     ds = calibration.calibration_dataset(runs, study.models, list(section.all_seeds))
     ds.attrs["chosen"] = section.chosen
+    for candidate, base in section.paired_with.items():
+        ds.attrs[f"{candidate}_paired_with"] = base
     write_atomic(ds, out.data)
     calibration_figure(ds, out.png)
     write_text(out.summary, calibration.summary_markdown(ds, section.chosen))
@@ -43,7 +45,7 @@ def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
     the paper's number (dashed) and its band; last panel: the rotations."""
     candidates = [str(c) for c in ds.candidate.values]
     x = np.arange(len(candidates))
-    fig, axes = plt.subplots(2, 4, figsize=(13, 6.5), squeeze=False)
+    fig, axes = plt.subplots(3, 4, figsize=(13, 9.5), squeeze=False)
     for ax, target in zip(axes.flat, TARGETS, strict=False):
         scale = 100.0 if target.unit == "m" else 1.0
         values = ds.value.sel(target=target.name).values * scale
@@ -71,6 +73,21 @@ def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
     ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
     ax.set_xlim(-0.5, len(candidates) - 0.5)
     ax.legend(frameon=False, fontsize=7)
+    ax = axes.flat[len(TARGETS) + 1]
+    if calibration.EARLY_DEPTH in ds.target.values:
+        early = ds.value.sel(target=calibration.EARLY_DEPTH)
+        ax.errorbar(x, early.mean("seed").values,
+                    yerr=np.nan_to_num(early.std("seed", ddof=1).values), fmt="o",
+                    color=COLORS[0], capsize=4, ms=7)
+        for k in range(early.shape[1]):
+            ax.plot(x + 0.12, early.values[:, k], ".", color="0.5")
+        ax.axhline(1.0, color="k", ls="--", lw=0.8)
+        ax.set_title(f"twins' centre: Δz({calibration.EARLY_TIME_S:g} s) / final Δz "
+                     "(paper: ≈ 1)", fontsize=8)
+        ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
+        ax.set_xlim(-0.5, len(candidates) - 0.5)
+    for ax in axes.flat[len(TARGETS) + 2:]:
+        ax.set_visible(False)
     fig.suptitle(f"Calibration against the paper (dashed; band: ±{RELATIVE_BAND:.0%} or the "
                  f"paper's band); chosen: {ds.attrs.get('chosen', '')}", fontsize=9)
     fig.tight_layout()

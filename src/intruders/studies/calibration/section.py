@@ -24,6 +24,8 @@ class CalibrationSection:
     chosen: str
     seeds: tuple[int, ...]
     candidate_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
+    #: {candidate: the candidate whose beds it shares}: compared with it seed by seed
+    paired_with: Mapping[str, str] = field(default_factory=dict)
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> CalibrationSection:
@@ -40,10 +42,21 @@ class CalibrationSection:
             if "seeds" in entry:
                 own_seeds[name] = context.seeds_of(f"calibration.candidates.{name}.seeds",
                                                    entry["seeds"])
+        pairs: dict[str, str] = {}
+        for entry in section.get("candidates", []):
+            base = entry.get("paired_with")
+            if base is None:
+                continue
+            key = f"calibration.candidates.{entry['model']}.paired_with"
+            if base not in candidates or base == entry["model"]:
+                raise context.error(key, base, "names no other candidate")
+            if context.model(key, base).bed_model != context.model(key, entry["model"]).bed_model:
+                raise context.error(key, base, "releases on other beds: nothing to pair")
+            pairs[entry["model"]] = base
         if section.get("chosen") not in candidates:
             raise context.error("calibration.chosen", section.get("chosen"), "names no candidate")
         return cls(candidates, section["chosen"],
-                   context.seeds_of("calibration.seeds", section.get("seeds")), own_seeds)
+                   context.seeds_of("calibration.seeds", section.get("seeds")), own_seeds, pairs)
 
     def seeds_of(self, candidate: str) -> tuple[int, ...]:
         """The seeds a candidate releases at (its own, or the section's)."""
