@@ -9,6 +9,7 @@ from snakemake.utils import min_version, validate
 min_version("9.0")
 sys.path.insert(0, f"{workflow.basedir}/src")
 from intruders.config import ConfigError, merge_model_files, read_config_file  # noqa: E402
+from intruders.config.auto_models import with_auto_models  # noqa: E402
 
 # Every config file through the project's own loader first: a YAML alias (a "billion laughs"
 # would hang the schema's message), a duplicate key, a file that is not text, each named with its
@@ -38,6 +39,11 @@ config.update(_merged)
 
 
 validate(config, "workflow/schemas/config.schema.yaml")
+
+try:  # `model: auto`: the ladder's pick, from its table (loading the study reads no file)
+    config.update(with_auto_models(dict(config), workflow.basedir))
+except ConfigError as error:
+    raise SystemExit(f"\n{error}\n")
 
 
 report: "workflow/report/workflow.rst"

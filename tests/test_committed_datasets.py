@@ -86,7 +86,7 @@ def test_the_slab_study_releases_what_no_committed_dataset_or_kept_run_holds(
     expected = plan(default_config, ["slab_study"], tmp_path, root / "inputs/runs")
     assert counts.get("release", 0) == len(expected.needed("slab_study"))
     assert counts.get("restore_run", 0) == sum(
-        run in expected.kept for run in expected.wanted["slab_study"]
+        run in expected.committed for run in expected.wanted["slab_study"]
         if run not in expected.stand_in.get("slab_study", set()))
     assert "single_x0_11.25cm" in result.stdout
     assert "slab_coarse/runs/twins/seed1.nc" not in result.stdout  # the committed one stands in
@@ -95,7 +95,7 @@ def test_the_slab_study_releases_what_no_committed_dataset_or_kept_run_holds(
 def test_the_slab_study_from_a_committed_dataset_and_kept_runs_is_the_published_one(
         root, default_config, tmp_path):
     """The whole cell's seeds 1 and 3: the ladder scenes from its committed dataset, Single(11.25
-    cm) from the kept runs; every per-seed value is the published study's (the same runs)."""
+    cm) from the committed runs; every per-seed value is the published study's (the same runs)."""
     default_config["slab_study"]["models"] = {WIDE: {"seeds": [1, 3]}}
     study = load_study(default_config, check_engine=False)
     section = study.section("slab_study")

@@ -1,6 +1,6 @@
-"""Kept runs and beds (intruders.store.committed): a finished run copied into the repository comes
-back into a fresh results folder instead of being released, and a kept relaxed bed is released on
-instead of prepared again, only while they belong to the current model."""
+"""Committed runs and beds (intruders.store.committed): a finished run copied into the
+repository comes back into a fresh results folder instead of being released, and a committed bed
+is released on instead of prepared again, only while they belong to the current model."""
 
 from __future__ import annotations
 
@@ -69,7 +69,7 @@ def test_a_kept_run_of_another_model_is_released_and_said(tiny_results, tmp_path
 
 def test_a_kept_run_whose_particles_the_study_draws_is_released(tiny_results, tmp_path, root,
                                                                  snakemake_cmd, clean_env):
-    """A kept run has no snapshots: the default study's first seed of twins is drawn from them,
+    """A committed run has no snapshots: the default study's first seed of twins is drawn from them,
     so that run is released (else two rules would make it)."""
     out, _ = tiny_results
     kept = tmp_path / "kept"

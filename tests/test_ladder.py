@@ -10,6 +10,7 @@ import pytest
 import xarray as xr
 
 from intruders.config import ConfigError, load_study
+from intruders.config.auto_models import with_auto_models
 from intruders.studies.ladder.analysis import pareto_front, select_model, speed_accuracy_table
 from intruders.studies.stability.analysis import normalised_rmse
 
@@ -89,14 +90,17 @@ def test_scene_with_model_auto_takes_the_ladder_choice(default_config, table, tm
     renamed.to_netcdf(path)
     default_config["ladder"]["table"] = str(path)
     default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)
-    study = load_study(default_config, check_engine=False)
+    with pytest.raises(ConfigError, match="the ladder's pick, read before the study loads"):
+        load_study(default_config, check_engine=False)  # loading reads no table
+    study = load_study(with_auto_models(default_config), check_engine=False)
     model, why = study.scene_models["twins"]
     assert model == "2dn" and "tolerance 0.1" in why
     assert ("twins", 3) in study.runs_for("2dn")
     # seed 3 is a study seed only (the ladder's are 1 and 2, and 2d is also a ladder rung)
     assert ("twins", 3) not in study.runs_for("2d")
     default_config["scenes"]["twins"]["tolerance"] = 1e-9
-    model, why = load_study(default_config, check_engine=False).scene_models["twins"]
+    model, why = load_study(with_auto_models(default_config),
+                            check_engine=False).scene_models["twins"]
     assert model == "2dn_ref" and "no model cheaper" in why
 
 
@@ -104,7 +108,7 @@ def test_model_auto_without_a_ladder_table_is_a_clear_error(default_config, tmp_
     default_config["ladder"]["table"] = str(tmp_path / "missing.nc")
     default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)
     with pytest.raises(ConfigError, match="run `snakemake ladder`"):
-        load_study(default_config, check_engine=False)
+        with_auto_models(default_config)
 
 
 def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):

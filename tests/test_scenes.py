@@ -7,18 +7,26 @@ import math
 import numpy as np
 import pytest
 
-from intruders.scenes import (
-    PAPER_INTRUDER,
-    centre_of_mass_x0_m,
-    expand_scenes,
-    overlapping_pairs,
-    touching_pairs,
-)
+from intruders.scenes import PAPER_INTRUDER, Scene, expand_scenes, overlapping_pairs
 from intruders.simulate.bed import plan_batch
 from intruders.simulate.bed_state import surface_profile
 from intruders.simulate.release import overlapping_grains
 
 R = PAPER_INTRUDER["radius_m"]
+
+
+def touching_pairs(scene: Scene) -> list[tuple[str, str]]:
+    """Pairs whose surfaces touch (centres two radii apart, to 0.1 um)."""
+    members = scene.intruders
+    return [(a.label, b.label) for k, a in enumerate(members) for b in members[k + 1:]
+            if abs(math.dist((a.center_x_m, a.height_m), (b.center_x_m, b.height_m))
+                   - a.radius_m - b.radius_m) <= 1e-7]
+
+
+def centre_of_mass_x0_m(scene: Scene) -> float:
+    """The common centre of mass as a wall-to-centre distance (m)."""
+    total = sum(i.mass_kg for i in scene.intruders)
+    return sum(i.mass_kg * i.center_x_m for i in scene.intruders) / total
 
 
 def test_single_sweep_expands_to_one_scene_per_x0_with_readable_names():

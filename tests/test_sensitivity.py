@@ -51,7 +51,7 @@ def test_points_keep_the_base_steps_per_contact_and_beds(default_config):
     assert step_bounds(stiff).limiting_time_s / stiff.time_step_s == pytest.approx(k_base)
     peaked = study.models["2d__radius_mode_m_0p0029"]
     assert peaked.bed_model == peaked.name  # another size distribution pours its own beds
-    assert peaked.name in study.bed_owners
+    assert peaked.name in {study.models[m].bed_model for m in study.models_released}
     assert ("single_x0_11.25cm", 2) in study.runs_for("2d__friction_0p3")
 
 

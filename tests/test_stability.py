@@ -77,15 +77,14 @@ def test_release_refuses_a_too_large_step_before_touching_the_bed(tmp_path, defa
 
 def test_sweep_model_sets_the_step_from_the_contact_time(default_config):
     from intruders.config import load_study
-    from intruders.studies.stability.analysis import parse_point, point_name, sweep_model
+    from intruders.studies.stability.analysis import point_name, sweep_model
 
     base = load_study(default_config, check_engine=False).models["2dn"]
     model = sweep_model(base, 5e8, 10, 0.2)
     assert model.contact.youngs_modulus_Pa == 5e8
     assert step_bounds(model).steps_per_contact == pytest.approx(10)
     assert model.release.t_max_s == 0.2 and not model.release.stop_at_rest
-    assert parse_point(point_name(5e8, 2.5)) == (5e8, 2.5)
-    assert parse_point(model.name) == (5e8, 10)
+    assert point_name(5e8, 2.5) == "E5e08_k2p5" and model.name.endswith("__E5e08_k10")
     # past the bound on purpose, on the base's own beds: an ordinary model of the release rule
     assert not model.enforce_step_bound and model.bed_model == "2dn"
     assert MODEL_NAME.fullmatch(model.name), model.name

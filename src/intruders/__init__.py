@@ -15,7 +15,7 @@ test enforces it, ``tests/test_layers.py``):
 3. ``analysis`` (aggregation, the paper's claims measured) and ``figures`` (the paper's figures,
    the charts, particle snapshots);
 4. ``studies``: one subpackage per study (its config section and computation), the report;
-5. ``config`` (loading and checking a configuration, resolving the studies), ``store`` (kept runs
-   and beds, provenance) and ``schedule`` (job sizes, what a study still costs): what the
-   workflow calls to put the rest together.
+5. ``config`` (loading and checking a configuration, resolving the studies), ``store``
+   (committed runs and beds, provenance) and ``schedule`` (job sizes, what a study still costs):
+   what the workflow calls to put the rest together.
 """

@@ -1,5 +1,5 @@
 """Where every product lives under the results folder (``results_dir``): the one module that
-spells the layout.  The rules, the planner, the job sizing and the kept-run code all ask it.
+spells the layout.  The rules, the planner, the job sizing and the committed-run code all ask it.
 
 Each method takes the DAG's wildcards and defaults to their placeholders, so a rule's output is
 ``LAYOUT.run()`` (``results/{model}/runs/{scene}/seed{seed}.nc``) and a concrete file
@@ -71,6 +71,6 @@ class Layout:
 
 
 def parse_run(path: str | Path) -> tuple[str, str, int]:
-    """(model, scene, seed) of a run file laid out by :meth:`Layout.run` (or kept so)."""
+    """(model, scene, seed) of a run file laid out by :meth:`Layout.run` (or committed so)."""
     path = Path(path)
     return path.parts[-4], path.parts[-2], int(path.stem.removeprefix("seed"))

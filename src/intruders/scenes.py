@@ -133,14 +133,3 @@ def _surface_gaps(scene: Scene) -> list[tuple[str, str, float]]:
 def overlapping_pairs(scene: Scene) -> list[tuple[str, str, float]]:
     """Pairs of intruders that overlap, with their overlap depth (m)."""
     return [(a, b, -gap) for a, b, gap in _surface_gaps(scene) if -gap > TOUCH_TOLERANCE_M]
-
-
-def touching_pairs(scene: Scene) -> list[tuple[str, str]]:
-    """Pairs whose surfaces touch (gap within tolerance): the paper's twins and quartets."""
-    return [(a, b) for a, b, gap in _surface_gaps(scene) if abs(gap) <= 1e-7]
-
-
-def centre_of_mass_x0_m(scene: Scene) -> float:
-    """Horizontal position of the common centre of mass, as a wall-to-centre distance (m)."""
-    total = sum(i.mass_kg for i in scene.intruders)
-    return sum(i.mass_kg * i.center_x_m for i in scene.intruders) / total

@@ -78,8 +78,8 @@ def study_scenes_of(model):
     return {scene for scene, _ in STUDY.runs_for(model) if scene in STUDY.study_scenes}
 
 
-# kept runs (intruders.store.committed) copied back instead of released: each only while its hash
-# is the current model's, and not where the default study draws its particles (a kept run has no
+# committed runs (intruders.store.committed) copied back instead of released: each only while its hash
+# is the current model's, and not where the default study draws its particles (a committed run has no
 # snapshots); the others are said once and released
 COMMITTED_RUNS, STALE_RUNS = committed_runs(
     config.get("committed_runs", COMMITTED_RUNS_DIR), STUDY.models, STUDY.scenes
@@ -92,7 +92,7 @@ for _model in STUDY.models_in_use:
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
 
-# kept beds (intruders.store.committed) read instead of prepared again (by the releases, the bed
+# committed beds (intruders.store.committed) read instead of prepared again (by the releases, the bed
 # history and figure): each only while its bed hash is the current model's; the others are said
 # once and prepared
 COMMITTED_BEDS, STALE_BEDS = committed_beds(
@@ -103,7 +103,7 @@ for _line in STALE_BEDS:
 
 
 def committed_run(wildcards, suffix):
-    """The kept run's file (``.nc``) or benchmark (``.tsv``); for a run that is not kept, a
+    """The committed run's file (``.nc``) or benchmark (``.tsv``); for a run that is not committed, a
     path no rule makes, so that ``release`` makes the run instead (``ruleorder``)."""
     key = (wildcards.model, wildcards.scene, int(wildcards.seed))
     if key in COMMITTED_RUNS:
@@ -123,9 +123,9 @@ def runs_of(model):
 
 
 def bed_file(owner, seed, name):
-    """A file of a relaxed bed: the kept one (``COMMITTED_BEDS``) or the workflow's."""
-    kept = COMMITTED_BEDS.get((owner, int(seed)))
-    return str(kept / name) if kept else LAYOUT.bed(owner, seed, name)
+    """A file of a relaxed bed: the committed one (``COMMITTED_BEDS``) or the workflow's."""
+    committed = COMMITTED_BEDS.get((owner, int(seed)))
+    return str(committed / name) if committed else LAYOUT.bed(owner, seed, name)
 
 
 def bed_of(wildcards, name):
@@ -177,10 +177,10 @@ def relax_chunk_records(wildcards):
     """Every chunk record of every bed of the model: known only once each relax has run."""
     records = []
     for seed in STUDY.seeds_for_beds(wildcards.model):
-        kept = COMMITTED_BEDS.get((wildcards.model, int(seed)))
+        committed = COMMITTED_BEDS.get((wildcards.model, int(seed)))
         chunk_dir = (
-            kept / "relax_chunks"
-            if kept
+            committed / "relax_chunks"
+            if committed
             else checkpoints.relax.get(model=wildcards.model, seed=seed).output.chunks
         )
         records += sorted(str(p) for p in Path(chunk_dir).glob("chunk_*.json"))

@@ -1,4 +1,4 @@
-# Release: one run per (model, scene, seed), on the relaxed bed of (model, seed); a run kept in
+# Release: one run per (model, scene, seed), on the relaxed bed of (model, seed); a run committed to
 # the repository (`committed_runs`, intruders.store.committed) is copied back instead, while its
 # hash is the current model's.
 

@@ -15,15 +15,15 @@ properties:
     type: string
   committed_runs:
     description: >-
-      Where finished runs are kept in the repository (default inputs/runs/, <model>/<scene>/seed<N>.nc
+      Where finished runs are committed in the repository (default inputs/runs/, <model>/<scene>/seed<N>.nc
       and its benchmark .tsv; `python -m intruders.store.committed MODEL...` keeps them): each is copied
       into the results instead of released while its hash is the current model's.
     type: string
   committed_beds:
     description: >-
-      Where relaxed beds are kept in the repository (default inputs/beds/, <model>/seed<N>/ with
+      Where relaxed beds are committed in the repository (default inputs/beds/, <model>/seed<N>/ with
       relaxed.data and bed_state.json; `python -m intruders.store.committed --beds MODEL...` keeps
-      them): a release reads a kept bed instead of its bed being prepared again while the bed
+      them): a release reads a committed bed instead of its bed being prepared again while the bed
       hash its state records is the current model's (not for the default study's models).
     type: string
   committed_datasets:

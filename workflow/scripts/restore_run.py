@@ -1,4 +1,4 @@
-"""Snakemake script: a kept run (and its benchmark) copied back into the results."""
+"""Snakemake script: a committed run (and its benchmark) copied back into the results."""
 
 from intruders.files import copy_file, write_text
 

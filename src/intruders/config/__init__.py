@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from intruders.config.auto_models import RESOLVED, with_auto_models
 from intruders.config.checks import (
     ConfigError,
     ConfigFileError,
@@ -22,7 +23,6 @@ from intruders.config.checks import (
     check_snapshot_times,
     positive,
 )
-from intruders.files import load_dataset
 from intruders.hashing import config_hash  # noqa: F401  (the workflow's rules import it here)
 from intruders.kernel.engine import installed_styles
 from intruders.kernel.step_bounds import step_for
@@ -35,8 +35,6 @@ from intruders.models import (
 from intruders.safety import SCENE_NAME, path_problem
 from intruders.scenes import Scene, expand_scenes
 from intruders.studies import SECTIONS, Runs, StudySection
-from intruders.studies.ladder.analysis import select_model
-from intruders.studies.ladder.section import DEFAULT_TABLE
 
 
 @dataclass(frozen=True)
@@ -98,12 +96,6 @@ class Study:
         return tuple(dict.fromkeys(
             (*self.models_in_use,
              *(model for section in self.sections.values() for model in section.runs()))))
-
-    @property
-    def bed_owners(self) -> tuple[str, ...]:
-        """Models whose beds must be prepared (the others borrow them)."""
-        used = {self.models[m].bed_model for m in self.models_released}
-        return tuple(sorted(used))
 
     def seeds_for_beds(self, model: str) -> list[int]:
         seeds = set()
@@ -218,8 +210,9 @@ def merge_model_files(config: dict[str, Any], root: str | Path = REPO_ROOT) -> d
 
 
 def read_study_config(path: str | Path, root: str | Path = REPO_ROOT) -> dict[str, Any]:
-    """A config file read as the workflow reads it: checked YAML, catalogue merged."""
-    return merge_model_files(read_config_file(path), root)
+    """A config file read as the workflow reads it: checked YAML, catalogue merged, and the
+    ladder's pick for every ``model: auto`` scene (its table read here, not in loading)."""
+    return with_auto_models(merge_model_files(read_config_file(path), root), root)
 
 
 def parse_seeds(value: Any) -> tuple[int, ...]:
@@ -384,7 +377,8 @@ def expand_entries(entries: list[str], groups: dict[str, list[str]]) -> list[str
 
 def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_scenes: list[str],
                   models: dict[str, Model]) -> dict[str, tuple[str, str]]:
-    """Models that scenes ask for: a named one, or ``auto`` (the ladder's data decides)."""
+    """Models that scenes ask for: a named one, or ``auto`` (the ladder's pick, resolved before
+    loading: :mod:`intruders.studies.ladder.choice`)."""
     chosen: dict[str, tuple[str, str]] = {}
     for entry, spec in config.get("scenes", {}).items():
         wanted = spec.get("model")
@@ -398,18 +392,15 @@ def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_sc
                     raise ConfigError(f"scenes.{entry}.model", wanted, "names no model")
                 chosen[scene] = (wanted, f"scenes.{entry}.model names it")
                 continue
-            tolerance = spec.get("tolerance")
-            if tolerance is None:
-                raise ConfigError(f"scenes.{entry}.tolerance", None, "model: auto needs one")
-            table_path = Path((config.get("ladder") or {}).get("table", DEFAULT_TABLE))
-            if not table_path.exists():
+            resolved = (config.get(RESOLVED) or {}).get(scene)
+            if resolved is None:
                 raise ConfigError(f"scenes.{entry}.model", "auto",
-                                  f"needs the ladder's table {table_path}: run `snakemake ladder`")
-            pick, why = select_model(load_dataset(table_path), float(tolerance), scene)
-            if pick is None:
-                raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
-            if pick not in models:
+                                  "is the ladder's pick, read before the study loads "
+                                  "(read_study_config or the workflow: "
+                                  "intruders.config.auto_models.with_auto_models)")
+            if resolved["model"] not in models:
                 raise ConfigError(f"scenes.{entry}.model", "auto",
-                                  f"the ladder picked {pick}, which config.yaml no longer has")
-            chosen[scene] = (pick, f"auto at tolerance {tolerance:g}: {why}")
+                                  f"the ladder picked {resolved['model']}, which config.yaml "
+                                  "no longer has")
+            chosen[scene] = (resolved["model"], resolved["reason"])
     return chosen

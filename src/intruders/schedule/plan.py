@@ -1,20 +1,20 @@
 """What a study still costs to (re)build: its runs and beds that neither the results folder nor
-the kept runs hold, and their CPU seconds, before any job starts.
+the committed runs hold, and their CPU seconds, before any job starts.
 
 The results folder may not outlive a session (docs/restarts.md), and a 3D release costs
 400-9 000 CPU s, so a study is planned like money: ``python -m intruders.schedule.plan slab_study
 calibration`` lists, per model, the runs each study asks for, how many are already made (in
-``results_dir``) or kept (``committed_runs``, :mod:`intruders.store.committed`; for the ladder and
-the slab study also the committed datasets, ``committed_datasets``: the ladder's whole, the slab
-study's run by run), and the CPU the rest will take:
+``results_dir``) or committed (``committed_runs``, :mod:`intruders.store.committed`; for the
+ladder and the slab study also the committed datasets, ``committed_datasets``: the ladder's
+whole, the slab study's run by run), and the CPU the rest will take:
 
-- a release: the mean ``cpu_s`` of the made or kept runs of the same model and scene (and of
+- a release: the mean ``cpu_s`` of the made or committed runs of the same model and scene (and of
   the runs behind the committed datasets, which record theirs), else of the model's
   other scenes, else the particle-steps estimate of :mod:`intruders.schedule.cluster` (its engine
   rate, no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
 - a bed (prepare + relax, for each (bed model, seed) a run to make needs and neither the results
-  nor the kept beds, ``committed_beds``, hold): the mean of the model's measured beds, made or
-  kept (``poured.json``, ``bed_state.json``), else unmeasured.
+  nor the committed beds, ``committed_beds``, hold): the mean of the model's measured beds, made or
+  committed (``poured.json``, ``bed_state.json``), else unmeasured.
 
 Measured CPU depends on what ran beside a job (two single-rank jobs on two cores are slower than
 one alone) and on the machine (a run records its ``host_cpu``; one machine here ran a core at half
@@ -88,7 +88,7 @@ class Plan:
 
     wanted: dict[str, list[Run]] = field(default_factory=dict)  # by study key
     made: dict[Run, Path] = field(default_factory=dict)
-    kept: dict[Run, Path] = field(default_factory=dict)
+    committed: dict[Run, Path] = field(default_factory=dict)
     #: by study key: runs a committed dataset stands in for there (the ladder, the slab study)
     stand_in: dict[str, set[Run]] = field(default_factory=dict)
     release_cpu: dict[Run, tuple[float, str]] = field(default_factory=dict)
@@ -100,14 +100,14 @@ class Plan:
         """The runs of study ``key`` that nothing holds yet."""
         covered = self.stand_in.get(key, set())
         return [r for r in self.wanted[key]
-                if r not in self.made and r not in self.kept and r not in covered]
+                if r not in self.made and r not in self.committed and r not in covered]
 
     def to_make(self) -> list[Run]:
         """Every study's needed runs, each once, in the order the studies were asked."""
         return list(dict.fromkeys(run for key in self.wanted for run in self.needed(key)))
 
     def markdown(self) -> str:
-        lines = ["| study | model | runs asked | made | kept | to make | of them resuming "
+        lines = ["| study | model | runs asked | made | committed | to make | of them resuming "
                  "| CPU s to make | from |", "|" + " --- |" * 9]
         counted: set[Run] = set()  # a run two studies ask for is costed in the first one only
         for key, runs in self.wanted.items():
@@ -120,10 +120,11 @@ class Plan:
                 sources = ", ".join(sorted({self.release_cpu[r][1] for r in todo})) or "-"
                 made = sum(r in self.made for r in mine)
                 covered = self.stand_in.get(key, set())
-                # a kept run already restored into the results counts as made only
-                kept = sum((r in self.kept or r in covered) and r not in self.made for r in mine)
+                # a committed run already restored into the results counts as made only
+                held = sum((r in self.committed or r in covered) and r not in self.made
+                           for r in mine)
                 resuming = sum(r in self.in_flight for r in todo)
-                lines.append(f"| {key} | {model} | {len(mine)} | {made} | {kept} | {len(todo)} "
+                lines.append(f"| {key} | {model} | {len(mine)} | {made} | {held} | {len(todo)} "
                              f"| {resuming} | {cpu:.0f} | {sources} |")
         release = sum(self.release_cpu[r][0] for r in self.to_make())
         bed_cpu = [c for c, _ in self.beds.values() if c is not None]
@@ -144,9 +145,9 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
     study = load_study(config, check_engine=False)
     layout = Layout(str(results)) if results else Layout.of(config)
-    kept, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
-                             study.models, study.scenes)
-    out = Plan(kept=kept)
+    held_runs, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
+                                  study.models, study.scenes)
+    out = Plan(committed=held_runs)
     for key in keys:
         if key == "study":
             runs = {m: study.default_runs(m) for m in study.models_in_use}
@@ -168,7 +169,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     for model, path in study.committed_datasets.items():
         if model in study.models and Path(path).exists():  # their runs' cpu, whatever the hash
             measured.update({(model, sc, se): c for (sc, se), c in _cpu_of_dataset(path).items()})
-    for run, path in [*out.made.items(), *out.kept.items()]:
+    for run, path in [*out.made.items(), *out.committed.items()]:
         cpu = _cpu_of_run(path)
         if cpu is not None:
             measured[run] = cpu
@@ -204,7 +205,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("studies", nargs="+", help="config sections (study: the default study)")
     parser.add_argument("--configfile", default="config.yaml")
     parser.add_argument("--results", help="the results folder (default: results_dir)")
-    parser.add_argument("--committed", help="the kept runs (default: committed_runs)")
+    parser.add_argument("--committed", help="the committed runs (default: committed_runs)")
     args = parser.parse_args(argv)
     config = read_study_config(args.configfile)
     print(plan(config, args.studies, args.results, args.committed).markdown(), end="")

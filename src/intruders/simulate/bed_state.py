@@ -146,9 +146,9 @@ class BedState:
     #: lattice beds: top of the lattice before the fall (m), and the fall's own step (s)
     lattice_top_m: float | None = None
     fall_time_step_s: float | None = None
-    #: what made the bed (:func:`intruders.store.provenance.bed_hash`): a kept bed stands in while
-    #: it is the current model's (:mod:`intruders.store.committed`); "" for a bed made before it was
-    #: recorded
+    #: what made the bed (:func:`intruders.store.provenance.bed_hash`): a committed bed stands in
+    #: while it is the current model's (:mod:`intruders.store.committed`); "" for a bed made
+    #: before it was recorded
     bed_hash: str = ""
     #: grains in the air above the surface, left out of it (:func:`surface_grains`); None: a bed
     #: whose state was written before they were counted

@@ -1,2 +1,2 @@
-"""What outlives a results folder: kept runs, beds and datasets (``committed``), and what each
+"""What outlives a results folder: committed runs, beds and datasets (``committed``), and what each
 product was made from (``provenance``)."""

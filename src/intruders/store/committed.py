@@ -114,7 +114,7 @@ def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]
 # (:func:`intruders.store.provenance.run_provenance`): the file is then what the release would
 # write.
 
-#: where kept runs live unless ``committed_runs`` says otherwise (relative to the repository)
+#: where committed runs live unless ``committed_runs`` says otherwise (relative to the repository)
 COMMITTED_RUNS_DIR = "inputs/runs"
 RUN_FILE = re.compile(r"seed[0-9]+\.nc")
 
@@ -129,8 +129,8 @@ def run_attrs(path: str | Path) -> dict[str, Any]:
 
 def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict[str, Any]
                    ) -> tuple[dict[tuple[str, str, int], Path], list[str]]:
-    """The kept runs that stand in for releases, by (model, scene, seed), and a line for each
-    kept run that does not (its model or scene is gone, or it was made by another model)."""
+    """The committed runs that stand in for releases, by (model, scene, seed), and a line for each
+    committed run that does not (its model or scene is gone, or it was made by another model)."""
     usable: dict[tuple[str, str, int], Path] = {}
     stale: list[str] = []
     for path in sorted(Path(directory).glob("*/*/seed*.nc")):
@@ -160,7 +160,7 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
     return usable, stale
 
 
-# --- kept beds --------------------------------------------------------------------------------
+# --- committed beds ---------------------------------------------------------------------------
 # A 3D bed costs 400-9 000 CPU s too, and every run of a seed needs it.  A relaxed bed (its
 # ``relaxed.data``, ``bed_state.json``, the relaxation's ``relax_chunks/`` records and the
 # preparation's ``poured.json``, what it cost) is kept in
@@ -168,22 +168,23 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
 # there instead of the bed being prepared again, while the ``bed_hash`` its state records (written
 # by the relax job) is the current model's (:func:`intruders.store.provenance.bed_hash`).
 
-#: where kept beds live unless ``committed_beds`` says otherwise (relative to the repository)
+#: where committed beds live unless ``committed_beds`` says otherwise (relative to the repository)
 COMMITTED_BEDS_DIR = "inputs/beds"
 BED_FILES = ("relaxed.data", "bed_state.json", "relax_chunks")
 
 
 def committed_beds(directory: str | Path, models: dict[str, Model]
                    ) -> tuple[dict[tuple[str, int], Path], list[str]]:
-    """The kept beds that stand in for preparing and relaxing one, by (model, seed): each one's
-    folder; and a line for each kept bed that does not (gone model, another model, not at rest)."""
+    """The committed beds that stand in for preparing and relaxing one, by (model, seed): each
+    one's folder; and a line for each committed bed that does not (gone model, another model, not
+    at rest)."""
     usable: dict[tuple[str, int], Path] = {}
     stale: list[str] = []
     for folder in sorted(Path(directory).glob("*/seed*")):
         model_name, seed_name = folder.parts[-2], folder.name
         if not re.fullmatch(r"seed[0-9]+", seed_name) or not all(
                 (folder / name).exists() for name in BED_FILES):
-            stale.append(f"{folder}: not a kept bed (seed<N>/ with {' and '.join(BED_FILES)})")
+            stale.append(f"{folder}: not a committed bed (seed<N>/ with {' and '.join(BED_FILES)})")
             continue
         try:
             state = json.loads((folder / "bed_state.json").read_text())
@@ -211,7 +212,7 @@ def committed_beds(directory: str | Path, models: dict[str, Model]
 def keep_beds(results_dir: str | Path, models: Iterable[str],
               directory: str | Path = COMMITTED_BEDS_DIR) -> list[Path]:
     """Copy every relaxed bed of ``models`` that ended at rest and records its bed hash from
-    ``results_dir`` into the kept beds; returns the folders written."""
+    ``results_dir`` into the committed beds; returns the folders written."""
     written = []
     for model in models:
         for folder in sorted(Layout(str(results_dir)).beds_dir(model).glob("seed*")):
@@ -274,12 +275,12 @@ def main(argv: list[str] | None = None) -> int:
     written = keep_runs(args.results, args.models, args.into)
     for path in written:
         print(path)
-    print(f"{len(written)} runs kept in {args.into}")
+    print(f"{len(written)} runs written to {args.into} (commit them)")
     if args.beds:
         beds = keep_beds(args.results, args.models, args.beds_into)
         for path in beds:
             print(path)
-        print(f"{len(beds)} beds kept in {args.beds_into}")
+        print(f"{len(beds)} beds written to {args.beds_into} (commit them)")
     return 0
 
 

@@ -84,14 +84,15 @@ BED_PARTS = ("dimension", "time_step_s", "container", "bed", "contact", "relax",
 
 def bed_hash(model: Model) -> str:
     """The hash of what makes a model's bed: changing it re-makes the bed (the bed rules' params),
-    and a kept bed stands in only while it is the current one (:mod:`intruders.store.committed`)."""
+    and a committed bed stands in only while it is the current one
+    (:mod:`intruders.store.committed`)."""
     parts = model_dict(model)
     return config_hash({part: parts[part] for part in BED_PARTS})
 
 
 def run_config_hash(model: Model, scene: Scene, seed: int) -> str:
-    """The hash that names one run: the model's identity, the scene and the seed (what a kept run
-    or a committed dataset is checked against, :mod:`intruders.store.committed`)."""
+    """The hash that names one run: the model's identity, the scene and the seed (what a
+    committed run or a committed dataset is checked against, :mod:`intruders.store.committed`)."""
     return config_hash(model_identity(model), asdict(scene), seed)
 
 

@@ -33,12 +33,6 @@ def point_name(youngs_modulus_Pa: float, steps_per_contact: float) -> str:
     return f"E{text(youngs_modulus_Pa)}_k{text(steps_per_contact)}"
 
 
-def parse_point(name: str) -> tuple[float, float]:
-    """(E, k) of a point's name (:func:`point_name`, with or without its model's prefix)."""
-    e_part, k_part = name.rpartition("__")[2].split("_k")
-    return float(e_part.removeprefix("E").replace("p", ".")), float(k_part.replace("p", "."))
-
-
 def sweep_model(base: Model, youngs_modulus_Pa: float, steps_per_contact: float,
                 t_max_s: float) -> Model:
     """The base model at another stiffness and step (dt = t_c / k), run for ``t_max_s`` on the

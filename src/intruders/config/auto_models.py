@@ -1,0 +1,47 @@
+"""``model: auto``: the ladder's pick for a scene, read from its table before a study loads.
+
+Loading a study (:func:`intruders.config.load_study`) reads no file; the ladder's published
+table is the one input a config takes from disk, so it is read here and its picks handed over in
+the config as ``resolved_scene_models`` (the workflow's Snakefile and
+:func:`intruders.config.read_study_config` call :func:`with_auto_models`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from intruders.config.checks import ConfigError
+from intruders.files import load_dataset
+from intruders.scenes import expand_scenes
+from intruders.studies.ladder.analysis import select_model
+from intruders.studies.ladder.section import DEFAULT_TABLE
+
+#: the config key the picks are handed over in: {scene: {"model": name, "reason": text}}
+RESOLVED = "resolved_scene_models"
+
+
+def with_auto_models(config: dict[str, Any], root: str | Path = ".") -> dict[str, Any]:
+    """The config with the ladder's pick for every scene whose entry says ``model: auto``
+    (at the entry's ``tolerance``), under :data:`RESOLVED`; the config itself when none does."""
+    wanted = {entry: spec for entry, spec in (config.get("scenes") or {}).items()
+              if isinstance(spec, dict) and spec.get("model") == "auto"}
+    if not wanted:
+        return config
+    table_path = Path(root) / str((config.get("ladder") or {}).get("table", DEFAULT_TABLE))
+    if not table_path.exists():
+        raise ConfigError(f"scenes.{next(iter(wanted))}.model", "auto",
+                          f"needs the ladder's table {table_path}: run `snakemake ladder`")
+    table = load_dataset(table_path)
+    picks: dict[str, dict[str, str]] = {}
+    for entry, spec in wanted.items():
+        tolerance = spec.get("tolerance")
+        if tolerance is None:
+            raise ConfigError(f"scenes.{entry}.tolerance", None, "model: auto needs one")
+        for scene in expand_scenes(entry, spec):
+            pick, why = select_model(table, float(tolerance), scene.name)
+            if pick is None:
+                raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
+            picks[scene.name] = {"model": pick,
+                                 "reason": f"auto at tolerance {float(tolerance):g}: {why}"}
+    return {**config, RESOLVED: picks}
