@@ -199,3 +199,15 @@ def test_a_pairing_on_other_beds_is_refused_by_name(default_config):
     config["calibration"]["candidates"][1]["paired_with"] = "slab_coarse"
     with pytest.raises(ConfigError, match="paired_with.*other beds"):
         load_study(config, check_engine=False)
+
+
+def test_a_labelled_calibration_has_its_own_folder_and_a_bad_label_is_refused(default_config):
+    config = copy.deepcopy(default_config)
+    config["calibration"]["label"] = "screen"
+    section = load_study(config, check_engine=False).section("calibration")
+    publication = section.publication("results", str)
+    assert publication.netcdf == ("results/calibration/screen/calibration.nc",)
+    assert publication.target == "calibration/screen"
+    config["calibration"]["label"] = "../escape"
+    with pytest.raises(ConfigError, match="calibration.label"):
+        load_study(config, check_engine=False)

@@ -1,17 +1,21 @@
 # The calibration: candidate reference models release the calibration scenes on their beds; the
 # table measures each against the paper's numbers.  Target: `snakemake --cores 2 calibration`.
+# Its folder: `calibration`, or `calibration/<label>` for a screen of its own (calibration.label).
+
+CALIBRATION = STUDY.section("calibration")
+CALIBRATION_DIR = CALIBRATION.folder if CALIBRATION else "calibration"
 
 
 rule calibration_table:
     input:
         runs=study_runs("calibration"),
     output:
-        data=res("calibration/calibration.nc"),
-        png=report(res("calibration/calibration.png"), category="calibration"),
-        pdf=res("calibration/calibration.pdf"),
-        summary=res("calibration/calibration.md"),
+        data=res(f"{CALIBRATION_DIR}/calibration.nc"),
+        png=report(res(f"{CALIBRATION_DIR}/calibration.png"), category="calibration"),
+        pdf=res(f"{CALIBRATION_DIR}/calibration.pdf"),
+        summary=res(f"{CALIBRATION_DIR}/calibration.md"),
     log:
-        res("logs/calibration/table.log"),
+        res(f"logs/{CALIBRATION_DIR}/table.log"),
     conda:
         "../../envs/analysis.yaml"
     script:
@@ -20,4 +24,4 @@ rule calibration_table:
 
 rule calibration:
     input:
-        res("calibration/calibration.png"),
+        res(f"{CALIBRATION_DIR}/calibration.png"),

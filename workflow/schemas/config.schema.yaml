@@ -114,6 +114,7 @@ properties:
           - {type: integer, minimum: 1}
           - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
       chosen: {type: string}
+      label: {type: string}
       candidates:
         type: array
         minItems: 1

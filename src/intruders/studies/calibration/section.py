@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from intruders.models import Model
+from intruders.safety import SCENE_NAME
 from intruders.studies.base import Context, Publication, Runs
 
 
@@ -26,6 +27,14 @@ class CalibrationSection:
     candidate_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
     #: {candidate: the candidate whose beds it shares}: compared with it seed by seed
     paired_with: Mapping[str, str] = field(default_factory=dict)
+    #: a calibration of its own (a screen beside the reference's): its results and its
+    #: published folder are ``calibration/<label>`` (None: ``calibration``)
+    label: str | None = None
+
+    @property
+    def folder(self) -> str:
+        """Where its products live under the results and under ``studies/``."""
+        return f"calibration/{self.label}" if self.label else "calibration"
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> CalibrationSection:
@@ -55,8 +64,13 @@ class CalibrationSection:
             pairs[entry["model"]] = base
         if section.get("chosen") not in candidates:
             raise context.error("calibration.chosen", section.get("chosen"), "names no candidate")
+        label = section.get("label")
+        if label is not None and (not isinstance(label, str) or not SCENE_NAME.fullmatch(label)):
+            raise context.error("calibration.label", label,
+                                "must be a plain name (letters, digits, _ . -)")
         return cls(candidates, section["chosen"],
-                   context.seeds_of("calibration.seeds", section.get("seeds")), own_seeds, pairs)
+                   context.seeds_of("calibration.seeds", section.get("seeds")), own_seeds, pairs,
+                   label)
 
     def seeds_of(self, candidate: str) -> tuple[int, ...]:
         """The seeds a candidate releases at (its own, or the section's)."""
@@ -75,6 +89,7 @@ class CalibrationSection:
                 for model, scenes in self.candidates.items()}
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
-        return Publication("calibration", (f"{results}/calibration/calibration.nc",),
-                           tuple(f"{results}/calibration/calibration.{ext}"
-                                 for ext in ("png", "pdf", "md")))
+        where = f"{results}/{self.folder}"
+        return Publication("calibration", (f"{where}/calibration.nc",),
+                           tuple(f"{where}/calibration.{ext}" for ext in ("png", "pdf", "md")),
+                           folder=self.folder)
