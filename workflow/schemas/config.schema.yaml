@@ -320,7 +320,7 @@ properties:
         count: {type: integer, minimum: 1}
         labels: {type: array, items: {type: string}}
         rigid: {type: boolean}
-        model: {type: string, description: "a model name, or auto (the ladder decides)"}
+        model: {type: string, description: "a model name, or auto (the ladder's pick at tolerance, read from its table before the study loads: intruders.config.auto_models)"}
         tolerance: {$ref: "#/definitions/positive"}
         density_factor: {$ref: "#/definitions/positive"}
         intruder:

@@ -70,10 +70,12 @@ def fidelity_note(model: str, calibration: xr.Dataset | None,
         chosen = str(calibration.attrs.get("chosen", ""))
         if chosen in calibration.candidate.values:
             judged = verdicts(calibration, chosen)
-            met = [t.description for t in TARGETS if judged[t.name] == AGREES]
-            missed = [t.description for t in TARGETS if judged[t.name] == DISAGREES]
+            # the targets the table judged (one made before a target was added lacks it)
+            held = [t for t in TARGETS if t.name in calibration.target.values]
+            met = [t.description for t in held if judged[t.name] == AGREES]
+            missed = [t.description for t in held if judged[t.name] == DISAGREES]
             lines.append(f"Calibrated reference `{chosen}` (studies/calibration/calibration.md): "
-                         f"{len(met)} of {len(TARGETS)} of the paper's numbers agree (the seeds' "
+                         f"{len(met)} of {len(held)} of the paper's numbers agree (the seeds' "
                          f"90 % interval inside the paper's band); disagree: "
                          f"{'; '.join(missed) if missed else 'none'}; the rest inconclusive or "
                          "not measured.")
