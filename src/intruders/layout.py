@@ -69,6 +69,10 @@ class Layout:
                       seed: object = "{seed}") -> str:
         return self.benchmark(model, "release", scene, f"seed{seed}")
 
+    def log(self, name: str) -> str:
+        """A job's ``log:`` file, ``logs/<name>.log`` (name: e.g. ``{model}/relax/seed{seed}``)."""
+        return f"{self.root}/logs/{name}.log"
+
 
 def parse_run(path: str | Path) -> tuple[str, str, int]:
     """(model, scene, seed) of a run file laid out by :meth:`Layout.run` (or committed so)."""

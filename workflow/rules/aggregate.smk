@@ -7,7 +7,7 @@ rule aggregate:
     output:
         LAYOUT.dataset(),
     log:
-        res("logs/{model}/aggregate.log"),
+        LAYOUT.log("{model}/aggregate"),
     conda:
         "../../envs/analysis.yaml"
     script:
@@ -19,7 +19,7 @@ rule model_choice:
     output:
         res("model_choice.md"),
     log:
-        res("logs/model_choice.log"),
+        LAYOUT.log("model_choice"),
     params:
         rows=[
             (

@@ -7,7 +7,7 @@ rule prepare_bed:
         bed=LAYOUT.bed(name="poured.data"),
         state=LAYOUT.bed(name="poured.json"),
     log:
-        res("logs/{model}/prepare_bed/seed{seed}.log"),
+        LAYOUT.log("{model}/prepare_bed/seed{seed}"),
     benchmark:
         LAYOUT.benchmark("{model}", "prepare_bed", "seed{seed}")
     conda:
@@ -29,7 +29,7 @@ checkpoint relax:
         state=LAYOUT.bed(name="bed_state.json"),
         chunks=directory(LAYOUT.bed(name="relax_chunks")),
     log:
-        res("logs/{model}/relax/seed{seed}.log"),
+        LAYOUT.log("{model}/relax/seed{seed}"),
     benchmark:
         LAYOUT.benchmark("{model}", "relax", "seed{seed}")
     conda:
@@ -52,7 +52,7 @@ rule bed_history:
     output:
         res("{model}/bed_history.nc"),
     log:
-        res("logs/{model}/bed_history.log"),
+        LAYOUT.log("{model}/bed_history"),
     conda:
         "../../envs/analysis.yaml"
     script:

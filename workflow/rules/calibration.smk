@@ -15,7 +15,7 @@ rule calibration_table:
         pdf=res(f"{CALIBRATION_DIR}/calibration.pdf"),
         summary=res(f"{CALIBRATION_DIR}/calibration.md"),
     log:
-        res(f"logs/{CALIBRATION_DIR}/table.log"),
+        LAYOUT.log(f"{CALIBRATION_DIR}/table"),
     conda:
         "../../envs/analysis.yaml"
     script:

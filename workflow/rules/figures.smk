@@ -13,7 +13,7 @@ rule figure_time_series:
         ),
         pdf=LAYOUT.figure(name="fig{number}_{quantity}.pdf"),
     log:
-        res("logs/{model}/figures/fig{number}_{quantity}.log"),
+        LAYOUT.log("{model}/figures/fig{number}_{quantity}"),
     wildcard_constraints:
         number="4|5|8",
         quantity="dx|dz|dtheta",
@@ -35,7 +35,7 @@ rule figure_trajectories:
         ),
         pdf=LAYOUT.figure(name="fig3_trajectories.pdf"),
     log:
-        res("logs/{model}/figures/fig3_trajectories.log"),
+        LAYOUT.log("{model}/figures/fig3_trajectories"),
     conda:
         "../../envs/analysis.yaml"
     script:
@@ -52,7 +52,7 @@ rule figure_x0_sweep:
         ),
         pdf=LAYOUT.figure(name="x0_sweep.pdf"),
     log:
-        res("logs/{model}/figures/x0_sweep.log"),
+        LAYOUT.log("{model}/figures/x0_sweep"),
     conda:
         "../../envs/analysis.yaml"
     script:
@@ -72,7 +72,7 @@ rule figure_snapshots:
         ),
         pdf=LAYOUT.figure(name="snapshots_{scene}.pdf"),
     log:
-        res("logs/{model}/figures/snapshots_{scene}.log"),
+        LAYOUT.log("{model}/figures/snapshots_{scene}"),
     conda:
         "../../envs/analysis.yaml"
     params:
@@ -93,7 +93,7 @@ rule figure_bed:
         ),
         pdf=LAYOUT.figure(name="figS1_bed.pdf"),
     log:
-        res("logs/{model}/figures/figS1_bed.log"),
+        LAYOUT.log("{model}/figures/figS1_bed"),
     conda:
         "../../envs/analysis.yaml"
     params:
@@ -113,7 +113,7 @@ rule report:
         md=res("{model}/report.md"),
         html=report(res("{model}/claims.html"), category="claims", caption="../report/claims.rst"),
     log:
-        res("logs/{model}/report.log"),
+        LAYOUT.log("{model}/report"),
     conda:
         "../../envs/analysis.yaml"
     script:

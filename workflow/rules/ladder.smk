@@ -9,7 +9,7 @@ rule aggregate_ladder:
     output:
         LAYOUT.ladder_dataset(),
     log:
-        res("logs/ladder/{model}/aggregate.log"),
+        LAYOUT.log("ladder/{model}/aggregate"),
     conda:
         "../../envs/analysis.yaml"
     script:
@@ -25,7 +25,7 @@ rule speed_accuracy:
         pdf=res("ladder/speed_accuracy.pdf"),
         summary=res("ladder/speed_accuracy.md"),
     log:
-        res("logs/ladder/speed_accuracy.log"),
+        LAYOUT.log("ladder/speed_accuracy"),
     conda:
         "../../envs/analysis.yaml"
     params:
@@ -50,7 +50,7 @@ rule figure_reference_comparison:
         png=report(res("ladder/compare_{model}.png"), category="ladder"),
         pdf=res("ladder/compare_{model}.pdf"),
     log:
-        res("logs/ladder/compare_{model}.log"),
+        LAYOUT.log("ladder/compare_{model}"),
     conda:
         "../../envs/analysis.yaml"
     script:

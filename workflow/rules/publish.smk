@@ -19,7 +19,7 @@ for part, publication in PUBLICATIONS.items():
         output:
             res(f"published/{part}.txt"),
         log:
-            res(f"logs/publish/{part}.log"),
+            LAYOUT.log(f"publish/{part}"),
         localrule: True
         conda:
             "../../envs/analysis.yaml"
@@ -41,7 +41,7 @@ rule publish_study:
     output:
         res("published/study.txt"),
     log:
-        res("logs/publish/study.log"),
+        LAYOUT.log("publish/study"),
     conda:
         "../../envs/analysis.yaml"
     params:

@@ -14,7 +14,7 @@ rule restore_run:
         run=LAYOUT.run(),
         benchmark=LAYOUT.run_benchmark(),
     log:
-        res("logs/{model}/restore/{scene}/seed{seed}.log"),
+        LAYOUT.log("{model}/restore/{scene}/seed{seed}"),
     localrule: True
     conda:
         "../../envs/analysis.yaml"
@@ -30,7 +30,7 @@ rule release:
         run=LAYOUT.run(),
         snapshots=directory(LAYOUT.snapshots()),
     log:
-        res("logs/{model}/release/{scene}/seed{seed}.log"),
+        LAYOUT.log("{model}/release/{scene}/seed{seed}"),
     benchmark:
         LAYOUT.run_benchmark()
     conda:

@@ -12,7 +12,7 @@ rule sensitivity_table:
         pdf=res("sensitivity/{base}/sensitivity.pdf"),
         summary=res("sensitivity/{base}/sensitivity.md"),
     log:
-        res("logs/sensitivity/{base}/table.log"),
+        LAYOUT.log("sensitivity/{base}/table"),
     conda:
         "../../envs/analysis.yaml"
     script:

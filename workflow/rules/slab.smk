@@ -18,7 +18,7 @@ rule slab_table:
         summary=res("slab/slab.md"),
         claims=res("slab/claims.md"),
     log:
-        res("logs/slab/table.log"),
+        LAYOUT.log("slab/table"),
     conda:
         "../../envs/analysis.yaml"
     params:

@@ -18,7 +18,7 @@ rule stability_map:
         pdf=res("stability/{base}/stability_map.pdf"),
         summary=res("stability/{base}/stability.md"),
     log:
-        res("logs/stability/{base}/map.log"),
+        LAYOUT.log("stability/{base}/map"),
     conda:
         "../../envs/analysis.yaml"
     script:
