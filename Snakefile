@@ -74,11 +74,15 @@ rule all:
     input:
         # Every relax checkpoint is listed here too, so that all beds relax in parallel
         # instead of one after another (checkpoint .get() in a loop stops at the first).
-        beds_for({model: STUDY.runs_for(model) for model in STUDY.models_in_use}),
-        expand(res("{model}/dataset.nc"), model=STUDY.models_in_use),
+        beds_for(
+            {model: RESOLVED_CONFIG.runs_for(model) for model in RESOLVED_CONFIG.models_in_use}
+        ),
+        expand(res("{model}/dataset.nc"), model=RESOLVED_CONFIG.models_in_use),
         expand(
             res("{model}/bed_history.nc"),
-            model=sorted({STUDY.models[m].bed_model for m in STUDY.models_in_use}),
+            model=sorted(
+                {RESOLVED_CONFIG.models[m].bed_model for m in RESOLVED_CONFIG.models_in_use}
+            ),
         ),
-        [figure_targets(model) for model in STUDY.models_in_use],
+        [figure_targets(model) for model in RESOLVED_CONFIG.models_in_use],
         res("model_choice.md"),

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import yaml
 
-from intruders.config import load_study, read_study_config
+from intruders.config import read_study_config, resolve_config
 from intruders.simulate.bed import prepare_bed, relax_bed
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,7 +44,7 @@ def bed_benchmark(model_name: str, seed: int, out: Path | None,
     config = read_study_config(ROOT / "config.yaml", ROOT)
     for setting in settings:
         _override(config, model_name, setting)
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     model = study.models[model_name]
     out = out or ROOT / "results" / model_name / "beds" / f"seed{seed}"
     out.mkdir(parents=True, exist_ok=True)

@@ -30,7 +30,7 @@ from typing import Any
 
 import yaml
 
-from intruders.config import load_study, read_study_config
+from intruders.config import read_study_config, resolve_config
 from intruders.kernel import lammps_input
 from intruders.simulate import release
 
@@ -66,7 +66,7 @@ def _model(config: dict[str, Any], name: str, changes: list[str], duration_s: fl
         section[leaf] = _value(value)
     entry.setdefault("release", {}).update(t_max_s=duration_s, stop_at_rest=False)
     entry["restart"] = {"interval_s": None}
-    return load_study(config, check_engine=False), name
+    return resolve_config(config, check_engine=False), name
 
 
 def _timed(study: Any, name: str, scene: str, bed: Path, spin_integral: bool) -> dict[str, float]:

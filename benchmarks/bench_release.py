@@ -28,7 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from intruders.config import load_study, read_study_config
+from intruders.config import read_study_config, resolve_config
 from intruders.kernel import parallel, simulation
 from intruders.kernel.simulation import Simulation
 from intruders.simulate.release import release_run
@@ -85,7 +85,7 @@ def release_benchmark(model_name: str, scene_name: str, duration_s: float,
     config = read_study_config(ROOT / "config.yaml", ROOT)
     config["models"][model_name].setdefault("release", {}).update(
         t_max_s=duration_s, stop_at_rest=False)
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     model, scene = study.models[model_name], study.scenes[scene_name]
     if bed is None or not bed.exists():
         raise SystemExit(f"no relaxed bed at {bed}: run `snakemake --cores 2` first, or pass --bed")

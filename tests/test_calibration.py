@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from intruders.config import ConfigError, load_study
+from intruders.config import ConfigError, resolve_config
 from intruders.models import Model
 from intruders.paper import number
 from intruders.studies.calibration.analysis import (
@@ -123,15 +123,15 @@ def test_bad_calibration_config_names_the_key(default_config):
     config = copy.deepcopy(default_config)
     config["calibration"]["chosen"] = "nonesuch"
     with pytest.raises(ConfigError, match="calibration.chosen"):
-        load_study(config, check_engine=False)
+        resolve_config(config, check_engine=False)
     config = copy.deepcopy(default_config)
     config["calibration"]["candidates"].append({"model": "2d_reff"})
     with pytest.raises(ConfigError, match="calibration.candidates.model = '2d_reff'"):
-        load_study(config, check_engine=False)
+        resolve_config(config, check_engine=False)
 
 
 def test_candidates_release_their_own_scenes(default_config):
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     section = study.section("calibration")
     for model, scenes in section.candidates.items():
         runs = study.runs_for(model)
@@ -145,7 +145,7 @@ def test_a_candidate_may_release_at_its_own_seeds(default_config):
     config["calibration"]["seeds"] = [1, 2]
     config["calibration"]["candidates"][0]["seeds"] = 4
     config["calibration"]["candidates"][1].pop("seeds", None)
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     section = study.section("calibration")
     first, second = list(section.candidates)[:2]
     assert section.seeds_of(first) == (1, 2, 3, 4) and section.seeds_of(second) == (1, 2)
@@ -153,7 +153,7 @@ def test_a_candidate_may_release_at_its_own_seeds(default_config):
     assert (section.candidates[first][0], 4) in study.runs_for(first)
     config["calibration"]["candidates"][0]["seeds"] = [0]
     with pytest.raises(ConfigError, match="seeds"):
-        load_study(config, check_engine=False)
+        resolve_config(config, check_engine=False)
 
 def test_the_chosen_reference_is_the_one_the_committed_table_picks(default_config, root):
     """The committed calibration table picks the configured reference, and the ladder measures
@@ -198,16 +198,16 @@ def test_a_pairing_on_other_beds_is_refused_by_name(default_config):
     config = copy.deepcopy(default_config)
     config["calibration"]["candidates"][1]["paired_with"] = "slab_coarse"
     with pytest.raises(ConfigError, match="paired_with.*other beds"):
-        load_study(config, check_engine=False)
+        resolve_config(config, check_engine=False)
 
 
 def test_a_labelled_calibration_has_its_own_folder_and_a_bad_label_is_refused(default_config):
     config = copy.deepcopy(default_config)
     config["calibration"]["label"] = "screen"
-    section = load_study(config, check_engine=False).section("calibration")
+    section = resolve_config(config, check_engine=False).section("calibration")
     publication = section.publication("results", str)
     assert publication.netcdf == ("results/calibration/screen/calibration.nc",)
     assert publication.target == "calibration/screen"
     config["calibration"]["label"] = "../escape"
     with pytest.raises(ConfigError, match="calibration.label"):
-        load_study(config, check_engine=False)
+        resolve_config(config, check_engine=False)

@@ -79,10 +79,10 @@ def test_markers_are_mirror_images_on_the_rim_nearest_the_mid_plane(spacing):
     """The pair whose midpoint reads a clump's rotation: on the rim, across the mid-plane."""
     from dataclasses import replace
 
-    from intruders.config import load_study, read_study_config
+    from intruders.config import read_study_config, resolve_config
     from intruders.kernel.lammps_input import intruder_atom_offsets, marker_atom_ids
 
-    study = load_study(read_study_config("config.yaml"), check_engine=False)
+    study = resolve_config(read_study_config("config.yaml"), check_engine=False)
     model = study.models["slab_coarse_wide"]
     model = replace(model, shell=replace(model.shell, lattice_spacing_m=spacing))
     offsets, _ = intruder_atom_offsets(model, R, L)

@@ -16,7 +16,7 @@ import xarray as xr
 from test_dag import job_stats
 
 from intruders.analysis.aggregate import aggregate_runs, combine_aggregates
-from intruders.config import ConfigError, load_study
+from intruders.config import ConfigError, resolve_config
 from intruders.schedule.plan import plan
 from intruders.store.committed import held_runs
 from intruders.studies.slab.products import write_slab_products
@@ -59,7 +59,7 @@ def test_a_run_is_given_by_one_dataset_only(root):
 
 
 def test_only_runs_of_the_current_model_stand_in(default_config):
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     path = study.committed_datasets["slab_coarse"]
     asked = study.study_runs("slab_study")["slab_coarse"]
     held = held_runs(path, study.models["slab_coarse"], study.scenes, asked)
@@ -73,7 +73,7 @@ def test_only_runs_of_the_current_model_stand_in(default_config):
 def test_a_committed_dataset_of_no_model_stops_with_its_key(default_config):
     default_config["committed_datasets"]["nope"] = "inputs/ladder/slab_coarse_dataset.nc"
     with pytest.raises(ConfigError, match="committed_datasets.nope"):
-        load_study(default_config, check_engine=False)
+        resolve_config(default_config, check_engine=False)
 
 
 def test_the_slab_study_releases_what_no_committed_dataset_or_kept_run_holds(
@@ -97,7 +97,7 @@ def test_the_slab_study_from_a_committed_dataset_and_kept_runs_is_the_published_
     """The whole cell's seeds 1 and 3: the ladder scenes from its committed dataset, Single(11.25
     cm) from the committed runs; every per-seed value is the published study's (the same runs)."""
     default_config["slab_study"]["models"] = {WIDE: {"seeds": [1, 3]}}
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     section = study.section("slab_study")
     asked = section.runs()[WIDE]
     committed = str(root / study.committed_datasets[WIDE])

@@ -13,7 +13,7 @@ import numpy as np
 import xarray as xr
 from conftest import TINY
 
-from intruders.config import load_study
+from intruders.config import resolve_config
 from intruders.files import write_netcdf
 from intruders.store.committed import committed_runs, keep_beds, keep_runs
 
@@ -84,7 +84,7 @@ def test_a_kept_run_whose_particles_the_study_draws_is_released(tiny_results, tm
 
 def test_a_damaged_or_misplaced_kept_run_is_refused_and_said(tiny_results, tmp_path):
     out, config = tiny_results
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     kept = tmp_path / "kept"
     keep_runs(out.parent, ["tiny"], kept)
     good = kept / "tiny/single_x0_0cm/seed1.nc"

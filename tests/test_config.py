@@ -7,17 +7,17 @@ import subprocess
 import pytest
 import yaml
 
-from intruders.config import ConfigError, load_study, parse_seeds
+from intruders.config import ConfigError, parse_seeds, resolve_config
 
 
 def error_of(config: dict, check_engine: bool = False) -> ConfigError:
     with pytest.raises(ConfigError) as info:
-        load_study(config, check_engine=check_engine)
+        resolve_config(config, check_engine=check_engine)
     return info.value
 
 
 def test_default_config_is_valid(default_config):
-    study = load_study(default_config)
+    study = resolve_config(default_config)
     assert "2d" in study.models
     assert {"single_x0_0cm", "single_x0_4cm", "single_x0_11.25cm", "twins", "rigid_twin",
             "quartet_horizontal", "quartet_vertical", "drop_1x", "drop_4x"} <= set(
@@ -104,7 +104,7 @@ def test_extends_unknown_model(default_config):
 
 
 def test_extends_merges_parent_values(default_config):
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     narrow = study.models["2dn"]
     assert narrow.container.width_m == 0.25
     assert narrow.container.height_m == study.models["2d"].container.height_m
@@ -148,7 +148,7 @@ def test_restart_interval_is_checked_and_kept_out_of_every_hash(root, default_co
     from intruders.models import model_identity
 
     name = next(iter(default_config["models"]))
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     assert study.models[name].restart.interval_s == 0.05  # the default
     other = dataclasses.replace(study.models[name], restart=dataclasses.replace(
         study.models[name].restart, interval_s=None))
@@ -245,4 +245,4 @@ def test_a_shell_the_smallest_grains_slip_through_is_named(default_config):
     err = error_of(default_config)
     assert err.key == "models.slab.shell.lattice_spacing_m" and "slip through" in err.reason
     default_config["models"]["slab"]["shell"]["lattice_spacing_m"] = widest * 0.99
-    load_study(default_config)  # rougher than the paper's shell, but it holds every grain
+    resolve_config(default_config)  # rougher than the paper's shell, but it holds every grain

@@ -7,7 +7,7 @@ import subprocess
 
 import pytest
 
-from intruders.config import load_study, read_study_config
+from intruders.config import read_study_config, resolve_config
 
 
 def job_stats(output: str) -> dict[str, int]:
@@ -30,7 +30,7 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     assert result.returncode == 0, result.stderr
     if seeds:
         default_config["seeds"] = seeds
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     n_models, n_seeds = len(study.study_models), len(study.seeds)
     n_scenes = len(study.study_scenes)
     # scenes may name a model of their own (drop_4x names the study model)
@@ -61,7 +61,7 @@ def test_paper_model_dry_runs_through_the_slurm_profile(root, snakemake_cmd, cle
         cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
     assert result.returncode == 0, result.stderr[-3000:]
     counts = job_stats(result.stdout)
-    seeds = load_study(read_study_config(root / "config.yaml", root), check_engine=False).seeds
+    seeds = resolve_config(read_study_config(root / "config.yaml", root), check_engine=False).seeds
     assert counts["prepare_bed"] == counts["relax"] == len(seeds)
     assert "paper/beds/seed1/poured.data" in result.stdout
 

@@ -22,9 +22,9 @@ from conftest import TINY
 from intruders.config import (
     ConfigError,
     ConfigFileError,
-    load_study,
     read_config_file,
     read_study_config,
+    resolve_config,
 )
 from intruders.kernel import lammps_input as li
 from intruders.kernel.simulation import Simulation
@@ -35,7 +35,7 @@ from intruders.simulate.release import release_run, scene_cell_width_m
 
 def error_of(config: dict) -> ConfigError:
     with pytest.raises(ConfigError) as info:
-        load_study(config, check_engine=False)
+        resolve_config(config, check_engine=False)
     return info.value
 
 
@@ -158,7 +158,7 @@ def test_the_engine_refuses_two_commands_in_one(tmp_path):
 
 
 def li_model():
-    study = load_study(yaml.safe_load(Path(TINY).read_text()), check_engine=False)
+    study = resolve_config(yaml.safe_load(Path(TINY).read_text()), check_engine=False)
     return study.models["tiny"]
 
 
@@ -208,7 +208,7 @@ COMMAND_WORDS = {
 @pytest.mark.parametrize("config_path", ["config.yaml", TINY])
 def test_every_lammps_command_of_the_configs_is_one_safe_line(root, config_path):
     config = read_study_config(root / config_path, root)
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     results = root / "results"
     for name, model in study.models.items():
         path = str(results / name / "beds" / "seed1" / "relaxed.data")
@@ -240,7 +240,7 @@ def test_the_guard_stops_at_the_floor_between_samples(tiny_results, tmp_path):
     """Samples 0.1 s apart, a dense intruder dropped from high: between two samples it reaches
     the floor; the guard stops the run there, not a sample later inside the floor."""
     results, config = tiny_results
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     model = study.models["tiny"]
     model = dataclasses.replace(model, release=dataclasses.replace(
         model.release, sample_interval_s=0.1, t_max_s=0.3, bottom_gap_m=0.01))

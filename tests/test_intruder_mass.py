@@ -7,7 +7,7 @@ from dataclasses import replace
 
 import pytest
 
-from intruders.config import ConfigError, load_study
+from intruders.config import ConfigError, resolve_config
 from intruders.config.checks import check_model
 from intruders.kernel.lammps_input import rigid_body_infile
 from intruders.models import Shell, model_identity
@@ -18,7 +18,7 @@ from intruders.store.provenance import run_config_hash
 
 @pytest.fixture()
 def models(default_config):
-    return load_study(default_config, check_engine=False).models
+    return resolve_config(default_config, check_engine=False).models
 
 
 def test_half_mass_halves_the_3d_bodies_and_leaves_2d_alone(models):

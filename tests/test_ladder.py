@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from intruders.config import ConfigError, load_study
+from intruders.config import ConfigError, resolve_config
 from intruders.config.auto_models import with_auto_models
 from intruders.studies.ladder.analysis import pareto_front, select_model, speed_accuracy_table
 from intruders.studies.stability.analysis import normalised_rmse
@@ -91,15 +91,15 @@ def test_scene_with_model_auto_takes_the_ladder_choice(default_config, table, tm
     default_config["ladder"]["table"] = str(path)
     default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)
     with pytest.raises(ConfigError, match="the ladder's pick, read before the study loads"):
-        load_study(default_config, check_engine=False)  # loading reads no table
-    study = load_study(with_auto_models(default_config), check_engine=False)
+        resolve_config(default_config, check_engine=False)  # loading reads no table
+    study = resolve_config(with_auto_models(default_config), check_engine=False)
     model, why = study.scene_models["twins"]
     assert model == "2dn" and "tolerance 0.1" in why
     assert ("twins", 3) in study.runs_for("2dn")
     # seed 3 is a study seed only (the ladder's are 1 and 2, and 2d is also a ladder rung)
     assert ("twins", 3) not in study.runs_for("2d")
     default_config["scenes"]["twins"]["tolerance"] = 1e-9
-    model, why = load_study(with_auto_models(default_config),
+    model, why = resolve_config(with_auto_models(default_config),
                             check_engine=False).scene_models["twins"]
     assert model == "2dn_ref" and "no model cheaper" in why
 
@@ -139,7 +139,7 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     assert set(table.model.values) == {ladder["reference"], *ladder["models"]}
     assert "error_high" in table  # decided by intervals
     pick, why = select_model(table, ladder["default_tolerance"])
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     (default,) = default_config["study"]["models"]
     if pick is None:
         # the data cannot decide (a rung within the tolerance by its point, not its interval):
@@ -183,11 +183,11 @@ def test_a_committed_dataset_stands_in_only_for_the_model_that_made_it(tmp_path,
     import numpy as np
     import xarray as xr
 
-    from intruders.config import config_hash, load_study
+    from intruders.config import config_hash, resolve_config
     from intruders.models import model_identity
     from intruders.store.committed import mismatch
 
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     model, scenes = study.models["2dn"], ["twins", "single_x0_0cm"]
     hashes = [[config_hash(model_identity(model), asdict(study.scenes[s]), seed)
                for seed in (1, 2)] for s in scenes]
@@ -210,14 +210,14 @@ def test_a_rung_may_release_at_its_own_seeds(default_config):
     ladder = dict(default_config["ladder"], seeds=[1, 2])
     rung = ladder["models"][0]
     ladder["model_seeds"] = {rung: 6, ladder["reference"]: [1, 2, 3]}
-    section = load_study({**default_config, "ladder": ladder},
+    section = resolve_config({**default_config, "ladder": ladder},
                          check_engine=False).section("ladder")
     runs = section.runs()
     assert {seed for _, seed in runs[rung]} == set(range(1, 7))
     assert {seed for _, seed in runs[ladder["reference"]]} == {1, 2, 3}
     assert {seed for _, seed in runs[ladder["models"][1]]} == {1, 2}
     with pytest.raises(ConfigError, match="ladder.model_seeds"):
-        load_study({**default_config, "ladder": dict(ladder, model_seeds={"slab": 3})},
+        resolve_config({**default_config, "ladder": dict(ladder, model_seeds={"slab": 3})},
                    check_engine=False)
 
 
@@ -307,10 +307,10 @@ def test_a_convergence_rung_must_be_a_rung_on_another_rungs_beds(default_config)
     config["ladder"]["model_seeds"].pop("slab_coarse_step24", None)
     config["ladder"]["convergence"] = ["slab_coarse_step24"]
     with pytest.raises(ConfigError, match="ladder.convergence = 'slab_coarse_step24'.*not a rung"):
-        load_study(config, check_engine=False)
+        resolve_config(config, check_engine=False)
     config["ladder"]["models"].append("slab_coarse_step24")
-    load_study(config, check_engine=False)
+    resolve_config(config, check_engine=False)
     own = next(m for m in ("slab_coarse", "slab_coarse_wide") if m in config["ladder"]["models"])
     config["ladder"]["convergence"] = [own]  # a rung on its own beds: nothing to pair with
     with pytest.raises(ConfigError, match=f"ladder.convergence = '{own}'.*beds"):
-        load_study(config, check_engine=False)
+        resolve_config(config, check_engine=False)

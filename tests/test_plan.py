@@ -7,7 +7,7 @@ import json
 import pytest
 import xarray as xr
 
-from intruders.config import load_study, read_study_config
+from intruders.config import read_study_config, resolve_config
 from intruders.schedule.plan import plan
 from intruders.store.provenance import bed_hash, run_config_hash
 
@@ -20,7 +20,7 @@ def smoke(root):
 
 
 def _run_file(path, config, scene, seed, cpu_s):
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     path.parent.mkdir(parents=True, exist_ok=True)
     attrs = {"model": "tiny", "scene": scene, "seed": seed, "cpu_s": cpu_s,
              "config_hash": run_config_hash(study.models["tiny"], study.scenes[scene], seed)}
@@ -69,7 +69,7 @@ def test_a_kept_bed_is_not_made_again_and_prices_the_beds_to_make(smoke, tmp_pat
     (kept_bed / "relax_chunks").mkdir(parents=True)
     (kept_bed / "relaxed.data").write_text("")
     (kept_bed / "poured.json").write_text(json.dumps({"cpu_s": 12.0}))
-    model = load_study(smoke, check_engine=False).models["tiny"]
+    model = resolve_config(smoke, check_engine=False).models["tiny"]
     (kept_bed / "bed_state.json").write_text(json.dumps(
         {"model": "tiny", "seed": 1, "status": "ok", "bed_hash": bed_hash(model), "cpu_s": 6.0}))
     out = plan({**smoke, "committed_beds": str(tmp_path / "beds")}, ["study"],

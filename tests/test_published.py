@@ -9,12 +9,12 @@ from dataclasses import asdict
 import numpy as np
 import xarray as xr
 
-from intruders.config import config_hash, load_study
+from intruders.config import config_hash, resolve_config
 from intruders.models import model_identity
 
 
 def test_the_published_slab_study_is_the_configured_one(default_config, root):
-    section = load_study(default_config, check_engine=False).section("slab_study")
+    section = resolve_config(default_config, check_engine=False).section("slab_study")
     with xr.open_dataset(root / "studies/slab/slab.nc") as ds:
         published = ds.load()
     assert "dirty" not in published.attrs["publish_git_revision"]
@@ -29,7 +29,7 @@ def test_the_published_default_study_is_the_configured_one(default_config, root)
     """`studies/default/` is the default study of config.yaml: each model `study.models` (or a
     scene) names has its dataset there, holding every (scene, seed) the study releases with it,
     made by that model's current configuration and published from a clean revision."""
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     published = sorted(p.name for p in (root / "studies/default").iterdir() if p.is_dir())
     assert published == sorted(study.models_in_use)
     for model in study.models_in_use:
@@ -49,7 +49,7 @@ def test_each_published_stability_map_is_the_configured_sweep(default_config, ro
     """Every swept model's published map (`studies/stability/` for the first,
     `studies/stability/<base>/` for each of `stability.also`) holds exactly its configured
     (E, steps per contact) points and seeds, each run made, from a clean revision."""
-    section = load_study(default_config, check_engine=False).section("stability")
+    section = resolve_config(default_config, check_engine=False).section("stability")
     for i, base in enumerate(section.base_models):
         folder = root / "studies/stability" / ("" if i == 0 else base)
         with xr.open_dataset(folder / "stability.nc") as ds:

@@ -9,7 +9,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from intruders.config import load_study
+from intruders.config import resolve_config
 from intruders.config.checks import ConfigError
 from intruders.files import read_json
 from intruders.kernel.lammps_input import GRAIN_TYPE
@@ -53,7 +53,7 @@ def test_zero_leaves_nothing_out_and_a_fraction_rounds_up():
 
 
 def test_the_key_at_its_default_keeps_the_bed_hash_and_a_value_makes_a_new_bed(default_config):
-    model = load_study(default_config, check_engine=False).models["slab"]
+    model = resolve_config(default_config, check_engine=False).models["slab"]
     assert model.relax.rest_leave_out_fastest_fraction == 0.0
     # the kept full-slab bed (inputs/beds/slab/seed2) was made before the key existed
     assert bed_hash(model) == "ccc408d76c2340d3"
@@ -67,7 +67,7 @@ def test_a_bad_fraction_is_named(default_config, value):
     default_config["models"]["slab"].setdefault("relax", {})[
         "rest_leave_out_fastest_fraction"] = value
     with pytest.raises(ConfigError) as info:
-        load_study(default_config, check_engine=False)
+        resolve_config(default_config, check_engine=False)
     assert info.value.key == "models.slab.relax.rest_leave_out_fastest_fraction"
     assert info.value.value == value
 

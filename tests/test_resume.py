@@ -97,12 +97,12 @@ def test_a_killed_release_resumes_from_its_restart(tiny_results, tmp_path, root,
 
 
 def test_a_killed_relaxation_resumes(tiny_results, tmp_path, monkeypatch):
-    from intruders.config import load_study
+    from intruders.config import resolve_config
     from intruders.kernel import restart
     from intruders.simulate.bed import relax_bed
 
     reference_dir, config = tiny_results
-    model = load_study(config, check_engine=False).models["tiny"]
+    model = resolve_config(config, check_engine=False).models["tiny"]
     save = restart.RestartStore.save
 
     class Killed(Exception):

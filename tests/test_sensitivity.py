@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from intruders.config import ConfigError, load_study
+from intruders.config import ConfigError, resolve_config
 from intruders.kernel.lammps_input import interaction_commands
 from intruders.kernel.step_bounds import step_bounds
 from intruders.models import Bed
@@ -40,7 +40,7 @@ def test_points_keep_the_base_steps_per_contact_and_beds(default_config):
         {"key": "contact.friction", "values": [0.3]},
         {"key": "contact.youngs_modulus_Pa", "values": [5.0e8]},
         {"key": "bed.radius_mode_m", "values": [0.0029]}])
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     base = study.models["2d"]
     k_base = step_bounds(base).limiting_time_s / base.time_step_s
     friction = study.models["2d__friction_0p3"]
@@ -58,7 +58,7 @@ def test_points_keep_the_base_steps_per_contact_and_beds(default_config):
 def test_a_knob_that_names_nothing_is_refused(default_config):
     default_config["sensitivity"]["knobs"].append({"key": "contact.frction", "values": [0.3]})
     with pytest.raises(ConfigError) as info:
-        load_study(default_config, check_engine=False)
+        resolve_config(default_config, check_engine=False)
     assert info.value.key == "sensitivity.knobs.contact.frction"
     assert "no parameter 'frction'" in str(info.value)
 
@@ -66,7 +66,7 @@ def test_a_knob_that_names_nothing_is_refused(default_config):
 def test_a_bad_knob_value_is_refused_by_the_model_checks(default_config):
     _around_2d(default_config, [{"key": "contact.restitution", "values": [1.5]}])
     with pytest.raises(ConfigError) as info:
-        load_study(default_config, check_engine=False)
+        resolve_config(default_config, check_engine=False)
     assert info.value.key == "models.2d__restitution_1p5.contact.restitution"
 
 
@@ -84,7 +84,7 @@ def test_peaked_radii_follow_their_distribution():
 
 def test_intruder_friction_has_its_own_pair_coefficients(default_config):
     _around_2d(default_config, [{"key": "contact.intruder_friction", "values": [1.0]}])
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     plain = interaction_commands(study.models["2d"])
     rough = interaction_commands(study.models["2d__intruder_friction_1"])
     assert not any(c.startswith("pair_coeff * 2") for c in plain)
@@ -172,7 +172,7 @@ def test_figure_is_drawn(tmp_path):
 
 
 def test_an_unset_intruder_friction_is_the_grain_friction(default_config):
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     assert base_value(study.models["2d"], "contact.intruder_friction") == 0.5
     assert base_value(study.models["2d"], "contact.rolling_friction") == 1.0
 

@@ -7,7 +7,7 @@ import pytest
 import xarray as xr
 from test_claims import scenes_dataset
 
-from intruders.config import load_study
+from intruders.config import resolve_config
 from intruders.statistics import seed_estimate
 from intruders.studies.slab import analysis as slab_study
 from intruders.studies.slab import comparison as slab_comparison
@@ -84,24 +84,24 @@ def test_rungs_on_the_same_beds_are_compared_per_seed_against_the_first():
 @pytest.mark.parametrize(("against", "why"), [("2d_stiff", "another rung"),
                                               ("slab_coarse_e01_hh", "another rung")])
 def test_a_rung_is_compared_only_with_another_rung(default_config, against, why):
-    from intruders.config import ConfigError, load_study
+    from intruders.config import ConfigError, resolve_config
 
     default_config["slab_study"]["models"] = {
         "slab_coarse": 2, "slab_coarse_e01_hh": {"seeds": 2, "scenes": ["single_x0_4cm"],
                                                  "against": against}}
     with pytest.raises(ConfigError) as error:
-        load_study(default_config, check_engine=False)
+        resolve_config(default_config, check_engine=False)
     assert "slab_study.models.slab_coarse_e01_hh.against" in str(error.value)
     assert why in str(error.value)
 
 
 def test_a_rung_on_other_beds_is_compared_unpaired(default_config):
-    from intruders.config import load_study
+    from intruders.config import resolve_config
 
     models = default_config["slab_study"]["models"]
     models["slab_coarse_wide"] = {"seeds": 2, "scenes": ["single_x0_4cm"],
                                   "against": "slab_coarse"}
-    section = load_study(default_config, check_engine=False).section("slab_study")
+    section = resolve_config(default_config, check_engine=False).section("slab_study")
     assert section.compared_with["slab_coarse_wide"] == "slab_coarse"
     base = rung(0.01, 0.06)
     wide = rung(0.03, 0.06)  # its own beds: Single(4 cm) 2 cm farther
@@ -190,7 +190,7 @@ def test_the_stiffness_is_extrapolated_per_seed_from_a_pair_that_differs_only_in
         default_config):
     from intruders.studies.slab import stiffness
 
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     models = study.models
     assert stiffness.differs_only_in_stiffness(models["slab_coarse_E500M"], models["slab_coarse"])
     assert not stiffness.differs_only_in_stiffness(models["slab_coarse_step24"],
@@ -221,7 +221,7 @@ def test_the_claims_are_those_of_the_reference_where_it_is_a_rung(default_config
 
     from intruders.studies.slab.products import claims_subject
 
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     section = study.section("slab_study")
     assert claims_subject(study, section) == default_config["ladder"]["reference"]
     config = copy.deepcopy(default_config)  # the other of the two 3D cells as the reference
@@ -230,10 +230,10 @@ def test_the_claims_are_those_of_the_reference_where_it_is_a_rung(default_config
     config["ladder"]["models"] = [config["ladder"]["reference"]] + [
         m for m in config["ladder"]["models"] if m != other]
     config["ladder"]["reference"] = other
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     assert claims_subject(study, study.section("slab_study")) == other
     del config["ladder"]  # no reference: the study's first rung
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     assert claims_subject(study, study.section("slab_study")) == next(iter(section.models))
 
 

@@ -14,7 +14,7 @@ import pytest
 import xarray as xr
 import yaml
 
-from intruders.config import load_study
+from intruders.config import resolve_config
 from intruders.kernel import parallel
 from intruders.schedule.cluster import MEASURED_MARGIN, Sizing, job_size
 
@@ -22,7 +22,7 @@ from intruders.schedule.cluster import MEASURED_MARGIN, Sizing, job_size
 @pytest.fixture()
 def sizing(default_config, tmp_path):
     default_config["results_dir"] = str(tmp_path)
-    return Sizing.from_config(load_study(default_config, check_engine=False), default_config)
+    return Sizing.from_config(resolve_config(default_config, check_engine=False), default_config)
 
 
 def test_2d_models_run_on_one_rank_and_the_3d_ones_ask_srun(sizing):
@@ -46,7 +46,7 @@ def test_2d_models_run_on_one_rank_and_the_3d_ones_ask_srun(sizing):
 
 def test_config_names_a_models_ranks_and_retries_ask_for_more(default_config, tmp_path):
     default_config["cluster"] = {"tasks": {"2d": "3", "paper": 16}}  # --config hands strings
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     sizing = Sizing.from_config(study, default_config)
     assert sizing.tasks("2d") == 3 and sizing.tasks("paper") == 16
     first, second = (sizing.resources("relax", "paper", attempt=a) for a in (1, 2))
@@ -153,9 +153,9 @@ def test_a_release_on_two_ranks_writes_once_from_rank_0(tiny_results, tmp_path, 
     config_file.write_text(yaml.safe_dump(config))
     code = f"""
 import dataclasses, yaml
-from intruders.config import load_study
+from intruders.config import resolve_config
 from intruders.simulate.release import release_run
-study = load_study(yaml.safe_load(open({str(config_file)!r})), check_engine=False)
+study = resolve_config(yaml.safe_load(open({str(config_file)!r})), check_engine=False)
 model = study.models["tiny"]
 model = dataclasses.replace(model, release=dataclasses.replace(model.release, t_max_s=0.02))
 release_run(model, study.scenes["twins"], 1, {str(out / "beds/seed1/relaxed.data")!r},

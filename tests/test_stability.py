@@ -54,9 +54,9 @@ def test_too_large_step_is_refused_before_running():
 def test_default_2d_step_lies_in_the_measured_stable_region(default_config):
     """The default runs at ~12 steps per contact: past the a-priori soft bound (20, a recorded
     warning), inside the hard one, and no coarser than the 10 at which every sweep run was ok."""
-    from intruders.config import load_study
+    from intruders.config import resolve_config
 
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     bounds = step_bounds(study.models["2d"])
     assert bounds.verdict == "warn"
     assert 10 <= bounds.steps_per_contact < 20
@@ -64,10 +64,10 @@ def test_default_2d_step_lies_in_the_measured_stable_region(default_config):
 
 
 def test_release_refuses_a_too_large_step_before_touching_the_bed(tmp_path, default_config):
-    from intruders.config import load_study
+    from intruders.config import resolve_config
     from intruders.simulate.release import release_run
 
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     model = dataclasses.replace(study.models["2d"], time_step_s=1e-3)
     with pytest.raises(StepRefused):
         release_run(model, study.scenes["twins"], 1, tmp_path / "no_such_bed.data",
@@ -76,10 +76,10 @@ def test_release_refuses_a_too_large_step_before_touching_the_bed(tmp_path, defa
 
 
 def test_sweep_model_sets_the_step_from_the_contact_time(default_config):
-    from intruders.config import load_study
+    from intruders.config import resolve_config
     from intruders.studies.stability.analysis import point_name, sweep_model
 
-    base = load_study(default_config, check_engine=False).models["2dn"]
+    base = resolve_config(default_config, check_engine=False).models["2dn"]
     model = sweep_model(base, 5e8, 10, 0.2)
     assert model.contact.youngs_modulus_Pa == 5e8
     assert step_bounds(model).steps_per_contact == pytest.approx(10)
@@ -93,10 +93,10 @@ def test_sweep_model_sets_the_step_from_the_contact_time(default_config):
 def test_sweep_points_are_models_made_at_config_load(default_config):
     """Every (E, k) of the sweep is a model of the study, released like any other; the points
     beyond the hard bound are not refused at load (they opt out of the bound)."""
-    from intruders.config import load_study
+    from intruders.config import resolve_config
 
     default_config["stability"]["steps_per_contact"] = [20, 1]
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     section = study.section("stability")
     assert set(section.points_of("2dn")) == {"2dn__E5e06_k20", "2dn__E5e06_k1", "2dn__E5e07_k20",
                                             "2dn__E5e07_k1", "2dn__E5e08_k20", "2dn__E5e08_k1"}
@@ -148,11 +148,11 @@ def test_a_second_model_is_swept_on_the_same_scene_and_published_in_its_own_fold
     """`stability.also` sweeps another model (e.g. the 3D slab) on the same scene, seeds and
     duration: its points are models of their own, each base gets its own map and publishes
     alone into `studies/stability/<base>/`; a base swept twice is one clear error."""
-    from intruders.config import ConfigError, load_study
+    from intruders.config import ConfigError, resolve_config
 
     default_config["stability"]["also"] = [
         {"base_model": "slab_coarse", "youngs_modulus_Pa": [5e7], "steps_per_contact": [12, 3]}]
-    study = load_study(default_config, check_engine=False)
+    study = resolve_config(default_config, check_engine=False)
     section = study.section("stability")
     assert section.base_models == ("2dn", "slab_coarse")
     slab = section.points_of("slab_coarse")
@@ -169,4 +169,4 @@ def test_a_second_model_is_swept_on_the_same_scene_and_published_in_its_own_fold
     assert extra.netcdf == ("results/stability/slab_coarse/stability.nc",)
     default_config["stability"]["also"].append(dict(default_config["stability"]["also"][0]))
     with pytest.raises(ConfigError, match=r"stability\.also\[1\]\.base_model.*slab_coarse"):
-        load_study(default_config, check_engine=False)
+        resolve_config(default_config, check_engine=False)

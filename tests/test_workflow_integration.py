@@ -115,12 +115,12 @@ def test_report_lists_all_claims(tiny_results):
 
 
 def test_bed_data_file_keeps_the_2d_mass_convention(tiny_results, root):
-    from intruders.config import load_study
+    from intruders.config import resolve_config
     from intruders.kernel.lammps_input import read_bed_commands
     from intruders.kernel.simulation import Simulation
 
     out, config = tiny_results
-    model = load_study(config, check_engine=False).models["tiny"]
+    model = resolve_config(config, check_engine=False).models["tiny"]
     with Simulation() as sim:
         sim.commands(read_bed_commands(model, str(out / "beds/seed1/relaxed.data")))
         particles = sim.particles()
@@ -129,12 +129,12 @@ def test_bed_data_file_keeps_the_2d_mass_convention(tiny_results, root):
 
 
 def test_a_run_that_blows_up_on_purpose_is_classified(tiny_results, tmp_path):
-    from intruders.config import load_study
+    from intruders.config import resolve_config
     from intruders.simulate.release import release_run
     from intruders.studies.stability.analysis import sweep_model
 
     out, config = tiny_results
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     model = sweep_model(study.models["tiny"], 5e7, 1.0, 0.1)  # one step per contact
     attrs = release_run(model, study.scenes["twins"], 1, out / "beds/seed1/relaxed.data",
                         tmp_path / "boom.nc", tmp_path / "boom.log", enforce_step_bound=False)
@@ -264,11 +264,11 @@ def test_slab_release_resumed_from_a_restart_continues_theta(slab_results, tmp_p
                                                              monkeypatch):
     """3D theta comes from marker atoms and the unwrapped angle saved with each restart: a run
     stopped after its first restart and run again resumes the angle where it stood."""
-    from intruders.config import load_study, read_study_config
+    from intruders.config import read_study_config, resolve_config
     from intruders.kernel.restart import RestartStore
     from intruders.simulate.release import release_run
 
-    study = load_study(read_study_config(TINY), check_engine=False)
+    study = resolve_config(read_study_config(TINY), check_engine=False)
     model, scene = study.models["tiny_slab"], study.scenes["twins"]
     bed = slab_results / "tiny_slab/beds/seed1/relaxed.data"
     release_run(model, scene, 1, bed, tmp_path / "whole.nc", restarts=False)

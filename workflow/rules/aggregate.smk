@@ -24,11 +24,11 @@ rule model_choice:
         rows=[
             (
                 scene,
-                *STUDY.scene_models.get(
-                    scene, (", ".join(STUDY.study_models), "the study's models")
+                *RESOLVED_CONFIG.scene_models.get(
+                    scene, (", ".join(RESOLVED_CONFIG.study_models), "the study's models")
                 ),
             )
-            for scene in STUDY.study_scenes
+            for scene in RESOLVED_CONFIG.study_scenes
         ],
     run:
         lines = ["| scene | model | why |", "| --- | --- | --- |"]

@@ -47,7 +47,8 @@ rule bed_history:
     input:
         chunks=relax_chunk_records,
         states=lambda wc: [
-            bed_file(wc.model, seed, "bed_state.json") for seed in STUDY.seeds_for_beds(wc.model)
+            bed_file(wc.model, seed, "bed_state.json")
+            for seed in RESOLVED_CONFIG.seeds_for_beds(wc.model)
         ],
     output:
         res("{model}/bed_history.nc"),

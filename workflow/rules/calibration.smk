@@ -2,7 +2,7 @@
 # table measures each against the paper's numbers.  Target: `snakemake --cores 2 calibration`.
 # Its folder: `calibration`, or `calibration/<label>` for a screen of its own (calibration.label).
 
-CALIBRATION = STUDY.section("calibration")
+CALIBRATION = RESOLVED_CONFIG.section("calibration")
 CALIBRATION_DIR = CALIBRATION.folder if CALIBRATION else "calibration"
 
 

@@ -25,7 +25,7 @@ from intruders.store.committed import (  # noqa: E402
     mismatch,
     stand_ins,
 )
-from intruders.config import ConfigError, config_hash, load_study  # noqa: E402
+from intruders.config import ConfigError, config_hash, resolve_config  # noqa: E402
 from intruders.files import CorruptInputError, netcdf_problem  # noqa: E402
 from intruders.layout import Layout  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
@@ -36,7 +36,7 @@ from intruders.studies.ladder.section import DEFAULT_TABLE  # noqa: E402
 try:
     # the engine's styles are checked where it is importable: under --sdm conda it may live in
     # the jobs' environment only (envs/lammps.yaml), and a missing style stops the first job
-    STUDY = load_study(config, check_engine=find_spec("lammps") is not None)
+    RESOLVED_CONFIG = resolve_config(config, check_engine=find_spec("lammps") is not None)
 except (ConfigError, CorruptInputError) as error:
     raise SystemExit(f"\n{error}\n")
 
@@ -56,8 +56,8 @@ _UNREADABLE = [
 ]
 if _UNREADABLE:
     raise SystemExit("\n" + "\n".join(_UNREADABLE) + "\n")
-SIZING = Sizing.from_config(STUDY, config)
-LADDER = STUDY.section("ladder")
+SIZING = Sizing.from_config(RESOLVED_CONFIG, config)
+LADDER = RESOLVED_CONFIG.section("ladder")
 PUBLISH_HASH = config_hash(
     {k: config.get(k) for k in ("models", "scenes", *(kind.key for kind in SECTIONS))}
 )
@@ -75,18 +75,22 @@ SNAPSHOT_SCENES = ("twins", "quartet_horizontal", "quartet_vertical")
 
 def study_scenes_of(model):
     """The default study's scenes released with a model."""
-    return {scene for scene, _ in STUDY.runs_for(model) if scene in STUDY.study_scenes}
+    return {
+        scene
+        for scene, _ in RESOLVED_CONFIG.runs_for(model)
+        if scene in RESOLVED_CONFIG.study_scenes
+    }
 
 
 # committed runs (intruders.store.committed) copied back instead of released: each only while its hash
 # is the current model's, and not where the default study draws its particles (a committed run has no
 # snapshots); the others are said once and released
 COMMITTED_RUNS, STALE_RUNS = committed_runs(
-    config.get("committed_runs", COMMITTED_RUNS_DIR), STUDY.models, STUDY.scenes
+    config.get("committed_runs", COMMITTED_RUNS_DIR), RESOLVED_CONFIG.models, RESOLVED_CONFIG.scenes
 )
-for _model in STUDY.models_in_use:
+for _model in RESOLVED_CONFIG.models_in_use:
     for _scene in set(SNAPSHOT_SCENES) & study_scenes_of(_model):
-        _path = COMMITTED_RUNS.pop((_model, _scene, STUDY.seeds[0]), None)
+        _path = COMMITTED_RUNS.pop((_model, _scene, RESOLVED_CONFIG.seeds[0]), None)
         if _path is not None:
             STALE_RUNS.append(f"{_path}: the default study draws its particles (snapshots)")
 for _line in STALE_RUNS:
@@ -96,7 +100,7 @@ for _line in STALE_RUNS:
 # history and figure): each only while its bed hash is the current model's; the others are said
 # once and prepared
 COMMITTED_BEDS, STALE_BEDS = committed_beds(
-    config.get("committed_beds", COMMITTED_BEDS_DIR), STUDY.models
+    config.get("committed_beds", COMMITTED_BEDS_DIR), RESOLVED_CONFIG.models
 )
 for _line in STALE_BEDS:
     print(f"committed bed not used: {_line}", file=sys.stderr)
@@ -119,7 +123,7 @@ def res(path):
 
 def runs_of(model):
     """Trajectory files of every (scene, seed) released with a model (study and ladder)."""
-    return [LAYOUT.run(model, scene, seed) for scene, seed in STUDY.runs_for(model)]
+    return [LAYOUT.run(model, scene, seed) for scene, seed in RESOLVED_CONFIG.runs_for(model)]
 
 
 def bed_file(owner, seed, name):
@@ -130,14 +134,16 @@ def bed_file(owner, seed, name):
 
 def bed_of(wildcards, name):
     """A file of the relaxed bed a release uses: that of the model's bed model (``bed_from``)."""
-    return bed_file(STUDY.models[wildcards.model].bed_model, wildcards.seed, name)
+    return bed_file(RESOLVED_CONFIG.models[wildcards.model].bed_model, wildcards.seed, name)
 
 
 def beds_for(runs):
     """Relaxed beds that these runs ({model: [(scene, seed)]}) release on (every checkpoint is
     listed, so that all beds relax in parallel instead of one after another); only their seeds."""
     beds = {
-        (STUDY.models[model].bed_model, seed) for model, pairs in runs.items() for _, seed in pairs
+        (RESOLVED_CONFIG.models[model].bed_model, seed)
+        for model, pairs in runs.items()
+        for _, seed in pairs
     }
     return [bed_file(owner, seed, "relaxed.data") for owner, seed in sorted(beds)]
 
@@ -146,13 +152,13 @@ def model_hash(wildcards):
     """Hash of what makes a model's bed (``intruders.store.provenance.bed_hash``): changing it
     re-runs the bed (params rerun trigger); release settings are left out, so changing them
     re-runs the releases only."""
-    return bed_hash(STUDY.models[wildcards.model])
+    return bed_hash(RESOLVED_CONFIG.models[wildcards.model])
 
 
 def run_hash(wildcards):
     """Hash of the resolved model and scene of a release."""
-    model = model_identity(STUDY.models[wildcards.model])
-    return config_hash(model, asdict(STUDY.scenes[wildcards.scene]))
+    model = model_identity(RESOLVED_CONFIG.models[wildcards.model])
+    return config_hash(model, asdict(RESOLVED_CONFIG.scenes[wildcards.scene]))
 
 
 def figure_targets(model):
@@ -176,7 +182,7 @@ def figure_targets(model):
 def relax_chunk_records(wildcards):
     """Every chunk record of every bed of the model: known only once each relax has run."""
     records = []
-    for seed in STUDY.seeds_for_beds(wildcards.model):
+    for seed in RESOLVED_CONFIG.seeds_for_beds(wildcards.model):
         committed = COMMITTED_BEDS.get((wildcards.model, int(seed)))
         chunk_dir = (
             committed / "relax_chunks"
@@ -191,7 +197,10 @@ def relax_chunk_records(wildcards):
 # datasets run by run (intruders.store.committed.stand_ins) which a dataset holds as the current
 # model makes them: they are not released (the ladder takes whole datasets: ladder_dataset)
 STAND_INS = {
-    name: {m: (p, [list(run) for run in held]) for m, (p, held) in stand_ins(STUDY, name).items()}
+    name: {
+        m: (p, [list(run) for run in held])
+        for m, (p, held) in stand_ins(RESOLVED_CONFIG, name).items()
+    }
     for name, mode in STANDS_IN.items()
     if mode == "runs"
 }
@@ -204,7 +213,7 @@ def study_runs(name, model=None):
     held = STAND_INS.get(name, {})
     return [
         LAYOUT.run(owner, scene, seed)
-        for owner, runs in STUDY.study_runs(name).items()
+        for owner, runs in RESOLVED_CONFIG.study_runs(name).items()
         if model in (None, owner)
         for scene, seed in runs
         if [scene, seed] not in held.get(owner, ("", []))[1]
@@ -214,17 +223,20 @@ def study_runs(name, model=None):
 def ladder_benchmarks(model):
     return [
         LAYOUT.run_benchmark(model, scene, seed)
-        for scene, seed in STUDY.study_runs("ladder").get(model, [])
+        for scene, seed in RESOLVED_CONFIG.study_runs("ladder").get(model, [])
     ]
 
 
 def ladder_dataset(model):
     """A model's ladder dataset; a committed copy stands in when it holds every ladder run of
     the current model (``committed_datasets``: the reference's, and costly rungs')."""
-    path = STUDY.committed_datasets.get(model)
+    path = RESOLVED_CONFIG.committed_datasets.get(model)
     if path and Path(path).exists():
         why = mismatch(
-            path, STUDY.models[model], STUDY.scenes, STUDY.study_runs("ladder").get(model, [])
+            path,
+            RESOLVED_CONFIG.models[model],
+            RESOLVED_CONFIG.scenes,
+            RESOLVED_CONFIG.study_runs("ladder").get(model, []),
         )
         if why is None:
             return path
@@ -253,7 +265,7 @@ def committed_table(name):
 def publications():
     """What `publish` copies of each configured study, by its name (its section says)."""
     out = {}
-    for section in STUDY.sections.values():
+    for section in RESOLVED_CONFIG.sections.values():
         made = section.publication(RESULTS, ladder_dataset)
         for publication in made if isinstance(made, tuple) else (made,):
             out[publication.name] = publication

@@ -62,8 +62,8 @@ rule figure_x0_sweep:
 rule figure_snapshots:
     """Paper Figs. 2, 6, 7: particles at the paper's times (first seed) and the paths."""
     input:
-        run=lambda wc: LAYOUT.run(wc.model, wc.scene, STUDY.seeds[0]),
-        snapshots=lambda wc: LAYOUT.snapshots(wc.model, wc.scene, STUDY.seeds[0]),
+        run=lambda wc: LAYOUT.run(wc.model, wc.scene, RESOLVED_CONFIG.seeds[0]),
+        snapshots=lambda wc: LAYOUT.snapshots(wc.model, wc.scene, RESOLVED_CONFIG.seeds[0]),
     output:
         png=report(
             LAYOUT.figure(name="snapshots_{scene}.png"),
@@ -76,7 +76,7 @@ rule figure_snapshots:
     conda:
         "../../envs/analysis.yaml"
     params:
-        width_m=lambda wc: STUDY.models[wc.model].container.width_m,
+        width_m=lambda wc: RESOLVED_CONFIG.models[wc.model].container.width_m,
     script:
         "../scripts/figure_snapshots.py"
 
@@ -84,7 +84,9 @@ rule figure_snapshots:
 rule figure_bed:
     """Supplement: render of the relaxed bed of the first seed."""
     input:
-        lambda wc: bed_file(STUDY.models[wc.model].bed_model, STUDY.seeds[0], "relaxed.data"),
+        lambda wc: bed_file(
+            RESOLVED_CONFIG.models[wc.model].bed_model, RESOLVED_CONFIG.seeds[0], "relaxed.data"
+        ),
     output:
         png=report(
             LAYOUT.figure(name="figS1_bed.png"),
@@ -97,7 +99,7 @@ rule figure_bed:
     conda:
         "../../envs/analysis.yaml"
     params:
-        width_m=lambda wc: STUDY.models[wc.model].container.width_m,
+        width_m=lambda wc: RESOLVED_CONFIG.models[wc.model].container.width_m,
     script:
         "../scripts/figure_bed.py"
 

@@ -33,8 +33,10 @@ rule speed_accuracy:
         reference=LADDER.reference if LADDER else None,
         scenes=list(LADDER.scenes) if LADDER else None,
         tolerance=LADDER.default_tolerance if LADDER else None,
-        descriptions={m: describe(STUDY.models[m]) for m in LADDER.rungs} if LADDER else {},
-        beds={m: STUDY.models[m].bed_model for m in LADDER.rungs} if LADDER else {},
+        descriptions=(
+            {m: describe(RESOLVED_CONFIG.models[m]) for m in LADDER.rungs} if LADDER else {}
+        ),
+        beds={m: RESOLVED_CONFIG.models[m].bed_model for m in LADDER.rungs} if LADDER else {},
         convergence=list(LADDER.convergence) if LADDER else [],
     script:
         "../scripts/speed_accuracy.py"

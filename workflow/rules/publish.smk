@@ -35,8 +35,8 @@ rule publish_study:
     """The default study's dataset, report and figures (PNG; the PDFs are regenerated from the
     dataset by `snakemake`), per model in use."""
     input:
-        netcdf=expand(LAYOUT.dataset(), model=STUDY.models_in_use),
-        files=[path for model in STUDY.models_in_use for path in figure_targets(model)]
+        netcdf=expand(LAYOUT.dataset(), model=RESOLVED_CONFIG.models_in_use),
+        files=[path for model in RESOLVED_CONFIG.models_in_use for path in figure_targets(model)]
         + [res("model_choice.md")],
     output:
         res("published/study.txt"),

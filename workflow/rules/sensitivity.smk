@@ -21,9 +21,9 @@ rule sensitivity_table:
 
 rule sensitivity:
     input:
-        beds_for(STUDY.study_runs("sensitivity")),
+        beds_for(RESOLVED_CONFIG.study_runs("sensitivity")),
         [
             res(f"sensitivity/{section.base_model}/sensitivity.png")
-            for section in [STUDY.section("sensitivity")]
+            for section in [RESOLVED_CONFIG.section("sensitivity")]
             if section
         ],

@@ -8,7 +8,9 @@ rule slab_table:
     input:
         runs=study_runs("slab_study"),
         reference=(
-            STUDY.section("slab_study").reference_dataset if STUDY.section("slab_study") else []
+            RESOLVED_CONFIG.section("slab_study").reference_dataset
+            if RESOLVED_CONFIG.section("slab_study")
+            else []
         ),
         committed=[path for path, _ in STAND_INS["slab_study"].values()],
     output:

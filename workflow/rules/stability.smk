@@ -9,7 +9,7 @@ rule stability_map:
     input:
         lambda wc: [
             path
-            for point in STUDY.section("stability").points_of(wc.base)
+            for point in RESOLVED_CONFIG.section("stability").points_of(wc.base)
             for path in study_runs("stability", point)
         ],
     output:
@@ -29,7 +29,7 @@ rule stability:
     input:
         [
             res(f"stability/{base}/stability_map.png")
-            for section in [STUDY.section("stability")]
+            for section in [RESOLVED_CONFIG.section("stability")]
             if section
             for base in section.base_models
         ],

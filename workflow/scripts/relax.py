@@ -1,12 +1,12 @@
 """Snakemake script (checkpoint): relax the poured bed of (model, seed) until at rest."""
 
-from intruders.config import load_study
+from intruders.config import resolve_config
 from intruders.kernel.parallel import relaunch_under_mpi
 from intruders.simulate.bed import relax_bed
 
 relaunch_under_mpi(snakemake)  # (tasks > 1: on every MPI rank, then exit)
 
-study = load_study(snakemake.config, check_engine=False)
+study = resolve_config(snakemake.config, check_engine=False)
 wc = snakemake.wildcards
 out = snakemake.output
 relax_bed(study.models[wc.model], int(wc.seed), snakemake.input.bed, out.bed, out.state,

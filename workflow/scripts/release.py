@@ -2,14 +2,14 @@
 
 import json
 
-from intruders.config import load_study
+from intruders.config import resolve_config
 from intruders.kernel.parallel import relaunch_under_mpi
 from intruders.simulate.release import release_run
 from intruders.store.provenance import run_provenance
 
 relaunch_under_mpi(snakemake)  # (tasks > 1: on every MPI rank, then exit)
 
-study = load_study(snakemake.config, check_engine=False)
+study = resolve_config(snakemake.config, check_engine=False)
 wc = snakemake.wildcards
 model, scene, seed = study.models[wc.model], study.scenes[wc.scene], int(wc.seed)
 bed = json.loads(open(snakemake.input.bed_state).read())

@@ -1,4 +1,4 @@
-"""Study configuration: reading the files, and the resolved, checked study.
+"""Reading a configuration and resolving it: every model, scene, seed and study section, checked.
 
 ``snakemake.utils.validate`` checks types and structure against ``workflow/schemas``; while
 resolving, this module runs the checks a schema cannot make (:mod:`intruders.config.checks`:
@@ -12,7 +12,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from intruders.config.auto_models import RESOLVED, with_auto_models
+from intruders.config.auto_models import RESOLVED_KEY, with_auto_models
 from intruders.config.checks import (
     ConfigError,
     ConfigFileError,
@@ -38,7 +38,7 @@ from intruders.studies import SECTIONS, Runs, StudySection
 
 
 @dataclass(frozen=True)
-class Study:
+class ResolvedConfig:
     """What the workflow runs: models, scenes (expanded), seeds, and the studies' sections."""
 
     models: dict[str, Model]
@@ -58,7 +58,7 @@ class Study:
 
     @property
     def models_in_use(self) -> tuple[str, ...]:
-        """Study models and the models scenes chose for themselves."""
+        """The default study's models and the models scenes chose for themselves."""
         chosen = [m for m, _ in self.scene_models.values() if m not in self.study_models]
         return (*self.study_models, *dict.fromkeys(chosen))
 
@@ -233,7 +233,7 @@ def parse_seeds(value: Any) -> tuple[int, ...]:
     raise ConfigError("seeds", value, "must be a positive integer or a list of them")
 
 
-def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
+def resolve_config(config: dict[str, Any], check_engine: bool = True) -> ResolvedConfig:
     """Resolve and check the whole configuration; raise :class:`ConfigError` on the first fault."""
     check_config_values(config)
     seeds = parse_seeds(config.get("seeds", 1))
@@ -307,7 +307,7 @@ def load_study(config: dict[str, Any], check_engine: bool = True) -> Study:
     for name in committed:
         if name not in models:
             raise ConfigError(f"committed_datasets.{name}", committed[name], "names no model")
-    return Study(models, scenes, seeds, study_models, tuple(study_scenes), scene_models,
+    return ResolvedConfig(models, scenes, seeds, study_models, tuple(study_scenes), scene_models,
                  sections, committed)
 
 
@@ -392,7 +392,7 @@ def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_sc
                     raise ConfigError(f"scenes.{entry}.model", wanted, "names no model")
                 chosen[scene] = (wanted, f"scenes.{entry}.model names it")
                 continue
-            resolved = (config.get(RESOLVED) or {}).get(scene)
+            resolved = (config.get(RESOLVED_KEY) or {}).get(scene)
             if resolved is None:
                 raise ConfigError(f"scenes.{entry}.model", "auto",
                                   "is the ladder's pick, read before the study loads "

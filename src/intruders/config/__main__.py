@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sys
 
-from intruders.config import ConfigError, load_study, read_study_config
+from intruders.config import ConfigError, read_study_config, resolve_config
 
 
 def main(paths: list[str]) -> int:
@@ -20,7 +20,7 @@ def main(paths: list[str]) -> int:
     status = 0
     for path in paths:
         try:
-            load_study(read_study_config(path), check_engine=False)
+            resolve_config(read_study_config(path), check_engine=False)
         except ConfigError as error:
             print(error, file=sys.stderr)
             status = 1

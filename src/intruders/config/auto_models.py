@@ -1,6 +1,6 @@
 """``model: auto``: the ladder's pick for a scene, read from its table before a study loads.
 
-Loading a study (:func:`intruders.config.load_study`) reads no file; the ladder's published
+Loading a study (:func:`intruders.config.resolve_config`) reads no file; the ladder's published
 table is the one input a config takes from disk, so it is read here and its picks handed over in
 the config as ``resolved_scene_models`` (the workflow's Snakefile and
 :func:`intruders.config.read_study_config` call :func:`with_auto_models`).
@@ -18,12 +18,12 @@ from intruders.studies.ladder.analysis import select_model
 from intruders.studies.ladder.section import DEFAULT_TABLE
 
 #: the config key the picks are handed over in: {scene: {"model": name, "reason": text}}
-RESOLVED = "resolved_scene_models"
+RESOLVED_KEY = "resolved_scene_models"
 
 
 def with_auto_models(config: dict[str, Any], root: str | Path = ".") -> dict[str, Any]:
     """The config with the ladder's pick for every scene whose entry says ``model: auto``
-    (at the entry's ``tolerance``), under :data:`RESOLVED`; the config itself when none does."""
+    (at the entry's ``tolerance``), under :data:`RESOLVED_KEY`; the config itself when none does."""
     wanted = {entry: spec for entry, spec in (config.get("scenes") or {}).items()
               if isinstance(spec, dict) and spec.get("model") == "auto"}
     if not wanted:
@@ -44,4 +44,4 @@ def with_auto_models(config: dict[str, Any], root: str | Path = ".") -> dict[str
                 raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
             picks[scene.name] = {"model": pick,
                                  "reason": f"auto at tolerance {float(tolerance):g}: {why}"}
-    return {**config, RESOLVED: picks}
+    return {**config, RESOLVED_KEY: picks}

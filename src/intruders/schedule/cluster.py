@@ -31,7 +31,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from intruders.config import load_study, read_study_config
+from intruders.config import read_study_config, resolve_config
 from intruders.kernel.clumps import cylinder_clump
 from intruders.layout import DEFAULT_RESULTS, Layout
 from intruders.models import Model
@@ -126,7 +126,8 @@ def read_benchmarks(paths: list[Path]) -> tuple[float, float] | None:
 
 @dataclass
 class Sizing:
-    """Cluster resources of the LAMMPS jobs of a resolved study (``intruders.config.Study``)."""
+    """Cluster resources of the LAMMPS jobs of a resolved config
+    (``intruders.config.ResolvedConfig``)."""
 
     study: Any
     results: Path = Path(DEFAULT_RESULTS)
@@ -196,7 +197,7 @@ class Sizing:
 
 def table(config: dict[str, Any], models: list[str] | None = None) -> str:
     """Markdown: what each LAMMPS job of each model asks for (first attempt), and why."""
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     sizing = Sizing.from_config(study, config)
     lines = ["| model | rule | particles | steps | tasks | runtime (min) | mem_mb | from |",
              "| --- | --- | --- | --- | --- | --- | --- | --- |"]

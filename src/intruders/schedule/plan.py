@@ -31,7 +31,7 @@ from pathlib import Path
 from statistics import fmean
 from typing import Any
 
-from intruders.config import load_study, read_study_config
+from intruders.config import read_study_config, resolve_config
 from intruders.kernel.restart import restart_root
 from intruders.layout import Layout
 from intruders.schedule.cluster import estimate_cpu_s
@@ -143,7 +143,7 @@ class Plan:
 def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None = None,
          committed: str | Path | None = None) -> Plan:
     """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
-    study = load_study(config, check_engine=False)
+    study = resolve_config(config, check_engine=False)
     layout = Layout(str(results)) if results else Layout.of(config)
     held_runs, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
                                   study.models, study.scenes)

@@ -1,7 +1,7 @@
 """What a study is to the workflow: one typed config section that says which runs it needs,
 which models it derives, and what it publishes.
 
-A study owns its section: :func:`intruders.config.load_study` hands each registered section
+A study owns its section: :func:`intruders.config.resolve_config` hands each registered section
 (:data:`intruders.studies.SECTIONS`) its part of the config and a :class:`Context` to resolve it
 against, and keeps what comes back; the rules read runs and publications from it.  So a new study
 is a section class here and its rules, not a branch in the config loader and the rules.
