@@ -320,3 +320,30 @@ def test_slab_shell_clump_moves_like_the_filled_one(slab_results):
     for name in ("x_m", "z_m"):
         assert float(np.abs(shell[name] - filled[name]).max()) < 0.002
     assert float(np.abs(shell.z_m - shell.z0_m).max()) > 0.01  # larger than the tolerance
+
+
+def test_slab_release_records_the_plates_force_the_centre_y_and_the_tilt(slab_results,
+                                                                          tmp_path):
+    """``release.plate_forces``: the plates' pull on each clump, where it sits across the gap and
+    how far its axis tilts, sampled with the trajectory; the trajectory itself is unchanged."""
+    from dataclasses import replace
+
+    from intruders.config import read_study_config, resolve_config
+    from intruders.simulate.release import release_run
+    from intruders.simulate.trajectory import PLATE_VARIABLES
+
+    study = resolve_config(read_study_config(TINY), check_engine=False)
+    model, scene = study.models["tiny_slab"], study.scenes["twins"]
+    short = replace(model, release=replace(model.release, t_max_s=0.06, stop_at_rest=False))
+    probed = replace(short, release=replace(short.release, plate_forces=True))
+    bed = slab_results / "tiny_slab/beds/seed1/relaxed.data"
+    release_run(short, scene, 1, bed, tmp_path / "plain.nc", restarts=False)
+    release_run(probed, scene, 1, bed, tmp_path / "probed.nc", restarts=False)
+    plain, probe = (xr.open_dataset(tmp_path / f"{n}.nc") for n in ("plain", "probed"))
+    assert set(PLATE_VARIABLES) <= set(probe.data_vars)
+    assert not set(PLATE_VARIABLES) & set(plain.data_vars)
+    assert np.array_equal(plain.x_m.values, probe.x_m.values)  # a diagnosis only
+    gap = model.container.thickness_m
+    assert ((probe.y_m > 0) & (probe.y_m < gap)).all()
+    assert (probe.plate_squeeze_N >= 0).all() and (probe.tilt_rad >= 0).all()
+    assert float(probe.tilt_rad.max()) < 0.2  # it stays between the plates

@@ -229,6 +229,11 @@ class Release:
     #: stop (status ok, stop_reason "bottom") once an intruder's lowest point comes this close
     #: (m) to the floor: it has reached the bottom of the cell.  None: never.
     bottom_gap_m: float | None = None
+    #: 3D: record at every sample the plates' force on each intruder (their in-plane, i.e.
+    #: frictional, x and z components and their summed normal squeeze, N), its centre's y and
+    #: its axis's tilt out of the y direction (rad): does the 5.2 cm cylinder wedge between plates
+    #: 5.3 cm apart?  A diagnosis; the run's physics is unchanged.
+    plate_forces: bool = False
 
     def cell_width_m(self, container_width_m: float, far_edge_m: float) -> float:
         """Width of the cell a scene whose farthest intruder edge is ``far_edge_m`` runs in."""

@@ -191,6 +191,8 @@ def model_dict(model: Model) -> dict[str, Any]:
         data["relax"].pop("rest_leave_out_fastest_fraction")
     if data["shell"]["mass_factor"] == 1.0:
         data["shell"].pop("mass_factor")
+    if not data["release"]["plate_forces"]:
+        data["release"].pop("plate_forces")
     if model.bed.method == "pour":
         for key in LATTICE_KEYS:
             data["bed"].pop(key, None)

@@ -284,6 +284,7 @@ properties:
             max_cpu_s: {type: [number, "null"], exclusiveMinimum: 0}
             cut_beyond_m: {type: [number, "null"], exclusiveMinimum: 0}
             bottom_gap_m: {type: [number, "null"], exclusiveMinimum: 0}
+            plate_forces: {type: boolean}
         shell:
           type: object
           additionalProperties: false

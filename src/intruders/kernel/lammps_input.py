@@ -210,8 +210,10 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
     if model.dimension == 2:
         commands.append(f"fix floor all wall/gran {wall} yplane 0 NULL")
     else:
+        # ``contacts``: each atom's plate force as a per-atom array (release.plate_forces)
+        contacts = " contacts" if model.release.plate_forces else ""
         commands.append(
-            f"fix plates all wall/gran {wall} yplane 0 {c.thickness_m:.8g}")
+            f"fix plates all wall/gran {wall} yplane 0 {c.thickness_m:.8g}{contacts}")
         commands.append(f"fix floor all wall/gran {wall} zplane 0 NULL")
     disc = " disc" if model.dimension == 2 else ""
     commands += [
@@ -394,6 +396,18 @@ def intruder_observer_commands(model: Model, count: int) -> list[str]:
         names.append(f"c_spin_{k}")
     if model.dimension == 2:
         commands.append(f"fix mean_spin all ave/time 1 1 1 {' '.join(names)} ave running")
+    if model.dimension == 3 and model.release.plate_forces:
+        # fix plates' per-atom contacts array: 1 in contact, 2-4 the force (N), 5-7 the point
+        commands.append("variable plate_squeeze atom abs(f_plates[3])")
+        for k in range(count):
+            group = f"intruder_{k}"
+            commands += [
+                f"compute plates_{k} {group} reduce sum f_plates[2] f_plates[4] v_plate_squeeze",
+                f"variable ipx_{k} equal c_plates_{k}[1]",
+                f"variable ipz_{k} equal c_plates_{k}[2]",
+                f"variable ipn_{k} equal c_plates_{k}[3]",
+                f"variable iy_{k} equal xcm({group},y)",
+            ]
     return commands
 
 

@@ -86,7 +86,7 @@ class Samples:
     def add(self, t: float, **arrays: np.ndarray) -> None:
         self.time_s.append(t)
         for name, value in arrays.items():
-            self.values[name].append(np.asarray(value, dtype=float))
+            self.values.setdefault(name, []).append(np.asarray(value, dtype=float))
 
     def as_arrays(self, n_intruders: int) -> dict[str, np.ndarray]:
         """Arrays (time, intruder), well shaped even if a run failed before its first sample."""
@@ -402,6 +402,26 @@ def _trailing_motion(state: ReleaseState, hold_s: float) -> float:
                                   values["theta_rad"], np.array(state.placed.radii), hold_s)
 
 
+def _plate_sample(sim: Simulation, model: Model, particles: Any, markers: list[list[int]],
+                  count: int) -> dict[str, np.ndarray]:
+    """The plates' force on each intruder, its centre's y and its axis's tilt
+    (``release.plate_forces``; none otherwise).  The tilt is the angle of the vector joining the
+    two marker atoms, mirror images across the clump's mid-plane and so along its axis, from y."""
+    if model.dimension != 3 or not model.release.plate_forces:
+        return {}
+    rows = np.searchsorted(particles.ids, markers)
+    axis_vectors = particles.positions[rows[:, 1]] - particles.positions[rows[:, 0]]
+    length = np.linalg.norm(axis_vectors, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        tilt = np.arccos(np.clip(np.abs(axis_vectors[:, 1]) / length, 0.0, 1.0))
+    tilt[length == 0] = np.nan  # a clump with no mirror pair: one marker, no axis
+    ids = range(count)
+    return {"plate_fx_N": sim.variables([f"ipx_{k}" for k in ids]),
+            "plate_fz_N": sim.variables([f"ipz_{k}" for k in ids]),
+            "plate_squeeze_N": sim.variables([f"ipn_{k}" for k in ids]),
+            "y_m": sim.variables([f"iy_{k}" for k in ids]), "tilt_rad": tilt}
+
+
 def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str, list[str]],
             sign: float, width: float, axis: int, snapshots_to: Path | None,
             cpu_start: float) -> bool:
@@ -432,7 +452,8 @@ def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str,
     while pending and t >= pending[0] - rel.sample_interval_s / 2:
         sim.commands(snapshot_commands(str(snapshots_to / f"t{pending.pop(0):.3f}s.dump")))
     state.samples.add(t, x_m=pos[:, 0], z_m=pos[:, 1], theta_rad=theta_cw,
-                      vx_m_s=vel[:, 0], vz_m_s=vel[:, 1], omega_rad_s=omega_cw)
+                      vx_m_s=vel[:, 0], vz_m_s=vel[:, 1], omega_rad_s=omega_cw,
+                      **_plate_sample(sim, model, p, markers, len(radii)))
     lowest = float(np.min(pos[:, 1] - np.array(radii)))
     if rel.bottom_gap_m is not None and lowest < rel.bottom_gap_m:
         # it reached the bottom of the cell (the paper's 4x drop does); resting there it

@@ -26,13 +26,23 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "omega_rad_s": ("rad s-1", "angular velocity about the intruder axis, clockwise positive"),
 }
 
+#: a 3D run's plate diagnosis (``release.plate_forces``), written when sampled
+PLATE_VARIABLES: dict[str, tuple[str, str]] = {
+    "plate_fx_N": ("N", "the plates' horizontal (in-plane, frictional) force on the intruder"),
+    "plate_fz_N": ("N", "the plates' vertical (in-plane, frictional) force on the intruder"),
+    "plate_squeeze_N": ("N", "the plates' normal forces on the intruder, summed in magnitude"),
+    "y_m": ("m", "the intruder centre's position across the gap, from the front plate"),
+    "tilt_rad": ("rad", "the intruder axis's tilt out of the plates' normal (y)"),
+}
+
 
 def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.ndarray],
                 x0_m: np.ndarray, z0_m: np.ndarray, mass_kg: np.ndarray,
                 attrs: dict[str, Any], radius_m: np.ndarray | None = None) -> xr.Dataset:
     """Assemble a run's Dataset with dims (intruder, time)."""
     data_vars = {}
-    for name, (units, long_name) in VARIABLES.items():
+    described = {**VARIABLES, **{k: v for k, v in PLATE_VARIABLES.items() if k in samples}}
+    for name, (units, long_name) in described.items():
         data_vars[name] = xr.DataArray(
             np.asarray(samples[name], dtype=float).T, dims=("intruder", "time"),
             attrs={"units": units, "long_name": long_name},
