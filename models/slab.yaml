@@ -155,3 +155,11 @@ slab_coarse_wide_E5M_s8_wmu0p8:
   extends: slab_coarse_wide_E5M_s8
   bed_from: slab_coarse_wide
   contact: {wall_friction: 0.8}
+# The plates' hold on one intruder, measured (release.plate_forces): the rung's own physics
+slab_coarse_wide_E5M_s8_plates:
+  description: >-
+    slab_coarse_wide_E5M_s8 recording the plates' force on each intruder, its centre's y and
+    its axis tilt at every sample (a diagnosis; the same trajectory); on the reference's beds
+  extends: slab_coarse_wide_E5M_s8
+  bed_from: slab_coarse_wide
+  release: {plate_forces: true}
