@@ -48,7 +48,9 @@ class SensitivitySection:
                 data["bed_from"] = base.bed_model
             model = model_from_dict(name, data)
             # the base's steps per contact: the step follows the contact time, exactly the
-            # base's step when the knob leaves the contact time alone
+            # base's step when the knob leaves the contact time alone (a ratio of the base's own
+            # step, not steps_per_contact resolved again: that would move the last bit of the
+            # points' steps, and so the identities of the runs they made)
             ratio = step_bounds(model).limiting_time_s / base_limit
             model = replace(model, time_step_s=base.time_step_s * ratio)
             context.check_model(model)
