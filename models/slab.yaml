@@ -155,6 +155,15 @@ slab_coarse_wide_E5M_s8_wmu0p8:
   extends: slab_coarse_wide_E5M_s8
   bed_from: slab_coarse_wide
   contact: {wall_friction: 0.8}
+# The screen's half mass at the reference's own numerics (50 MPa, 12 steps per contact): what
+# confirms the lever before it can become the reference
+slab_coarse_wide_m0p5:
+  description: >-
+    slab_coarse_wide with the intruder at half its mass (0.1275 kg, the paper's DEM as built if
+    its body summed its lattice spheres' mass), on its own beds
+  extends: slab_coarse_wide
+  bed_from: slab_coarse_wide
+  shell: {mass_factor: 0.5}
 # The plates' hold on one intruder, measured (release.plate_forces): the rung's own physics
 slab_coarse_wide_E5M_s8_plates:
   description: >-
