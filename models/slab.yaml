@@ -172,3 +172,19 @@ slab_coarse_wide_E5M_s8_plates:
   extends: slab_coarse_wide_E5M_s8
   bed_from: slab_coarse_wide
   release: {plate_forces: true}
+# The screen's second stage: the half mass with each lever the settling may need (on the
+# reference's beds, paired with slab_coarse_wide_E5M_s8_m0p5; configs/overshoot_screen2.yaml)
+slab_coarse_wide_E5M_s8_m0p5_roll0p1:
+  description: >-
+    slab_coarse_wide_E5M_s8_m0p5 with rolling resistance 0.1 (sds, expanded polystyrene beads
+    are not perfect spheres); on the reference's beds
+  extends: slab_coarse_wide_E5M_s8_m0p5
+  bed_from: slab_coarse_wide
+  contact: {rolling_friction: 0.1}
+slab_coarse_wide_E5M_s8_m0p5_mu0p8:
+  description: >-
+    slab_coarse_wide_E5M_s8_m0p5 with grain friction 0.8 (grain-grain and grain-intruder) at
+    release; on the reference's beds
+  extends: slab_coarse_wide_E5M_s8_m0p5
+  bed_from: slab_coarse_wide
+  contact: {friction: 0.8}
