@@ -96,3 +96,19 @@ def test_committed_datasets_stand_in_where_a_study_takes_them(default_config, tm
     assert ("slab_coarse", "single_x0_11.25cm", 1) in slab_needed  # not a ladder scene
     # priced from the runs behind the committed datasets, which recorded their CPU
     assert all(out.release_cpu[run][1].startswith("measured") for run in shared)
+
+
+def test_a_model_never_run_is_priced_at_a_run_of_the_same_numerics(smoke, tmp_path):
+    """A physics lever (here grain friction) on another model's beds, step and cell costs what
+    that model's runs cost, not the cluster-rate estimate; a model of another step does not."""
+    smoke["models"]["tiny_mu"] = {"extends": "tiny", "bed_from": "tiny",
+                                  "contact": {"friction": 0.8}}
+    smoke["study"]["models"] = ["tiny", "tiny_mu"]
+    results = tmp_path / "results"
+    _run_file(results / "tiny/runs/twins/seed1.nc", smoke, "twins", 1, 50.0)
+    out = plan(smoke, ["study"], results, tmp_path / "kept")
+    assert out.release_cpu[("tiny_mu", "twins", 1)] == (
+        50.0, "measured on tiny (same step, cell and beds; mean of 1)")
+    smoke["models"]["tiny_mu"]["time_step_s"] = 2.0e-6
+    out = plan(smoke, ["study"], results, tmp_path / "kept")
+    assert out.release_cpu[("tiny_mu", "twins", 1)][1].startswith("estimate")

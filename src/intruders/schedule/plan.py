@@ -140,6 +140,20 @@ class Plan:
         return "\n".join(lines) + "\n"
 
 
+def _same_numerics(models: dict[str, Any], model: str, measured: set[str]) -> str | None:
+    """A measured model whose runs cost what this one's will: the same step, cell and beds (a
+    physics lever such as a friction or a mass changes the cost per step little; the step, the
+    cell and the grains set it)."""
+    mine = models[model]
+    for other in sorted(measured):
+        theirs = models.get(other)
+        if theirs is not None and other != model and (
+                theirs.time_step_s, theirs.container, theirs.bed_model, theirs.dimension) == (
+                mine.time_step_s, mine.container, mine.bed_model, mine.dimension):
+            return other
+    return None
+
+
 def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None = None,
          committed: str | Path | None = None) -> Plan:
     """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
@@ -177,10 +191,15 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         model, scene, _ = run
         same = [c for (m, s, _), c in measured.items() if (m, s) == (model, scene)]
         other = [c for (m, _, _), c in measured.items() if m == model]
+        sibling = _same_numerics(study.models, model, {m for m, _, _ in measured})
+        kin = [c for (m, s, _), c in measured.items() if (m, s) == (sibling, scene)]
         if same:
             out.release_cpu[run] = (fmean(same), f"measured (mean of {len(same)})")
         elif other:
             out.release_cpu[run] = (fmean(other), "measured (other scenes)")
+        elif kin:
+            out.release_cpu[run] = (fmean(kin), f"measured on {sibling} (same step, cell and "
+                                                f"beds; mean of {len(kin)})")
         else:
             out.release_cpu[run] = (estimate_cpu_s("release", study.models[model],
                                                    study.scenes[scene]),
