@@ -390,7 +390,8 @@ def _paired_lines(ds: xr.Dataset, candidates: list[str]) -> list[str]:
     for candidate, base in pairs:
         for name, change, band, judged in paired_changes(ds, candidate, base):
             label, scale, unit = _quantity_text(name)
-            band_text = f"± {band * scale:.2f} {unit}".rstrip()
+            band_text = (f"± {band * scale:.2f} {unit}".rstrip() if math.isfinite(band)
+                         else "— (one seed: none)")
             lines.append(f"| `{candidate}` | `{base}` | {label} | {change.n} | "
                          f"{change.text(scale, unit)} | {band_text} | {PAIRED_WORD[judged]} |")
     return lines
