@@ -192,6 +192,8 @@ def test_a_paired_candidate_is_compared_seed_by_seed_and_the_early_depth_is_repo
     assert "| `deep` | `good` | Single x0 = 0: final Δx | 2 | 2.00 ± 0.00 cm [2.00, 2.00] " \
            "| ± 0.14 cm | **changes** |" in text
     assert "| CMTwin Δz(0.2 s) / final Δz | 0.80 ± 0.00 [0.80, 0.80] |" in text
+    assert "| Single(0)'s sense (its interval against 0; the paper implies clockwise) | " \
+           "0.10 ± 0.00 rad [0.10, 0.10]: clockwise |" in text
 
 
 def test_a_pairing_on_other_beds_is_refused_by_name(default_config):

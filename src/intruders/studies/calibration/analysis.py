@@ -315,6 +315,14 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
         lines.append(f"| {body} (per seed) | " + " | ".join(cells) + " |")
     cells = []
     for c in candidates:
+        estimate = seed_estimate(_seeds(ds, c, "dtheta_single_x0_0cm"))
+        sense = {AGREES: "clockwise", DISAGREES: "counter-clockwise"}.get(
+            verdict(estimate, (0.0, math.inf)), "either sense")
+        cells.append(f"{estimate.text(1.0, 'rad')}: {sense}" if estimate.n else "—")
+    lines.append("| Single(0)'s sense (its interval against 0; the paper implies clockwise) | "
+                 + " | ".join(cells) + " |")
+    cells = []
+    for c in candidates:
         order = ds.value.sel(candidate=c, target="rotation_order").values
         measured = order[np.isfinite(order)]
         seeds = f"{int(measured.sum())}/{measured.size} seeds" if measured.size else "—"
