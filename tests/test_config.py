@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import subprocess
+from pathlib import Path
 
 import pytest
 import yaml
@@ -246,3 +247,14 @@ def test_a_shell_the_smallest_grains_slip_through_is_named(default_config):
     assert err.key == "models.slab.shell.lattice_spacing_m" and "slip through" in err.reason
     default_config["models"]["slab"]["shell"]["lattice_spacing_m"] = widest * 0.99
     resolve_config(default_config)  # rougher than the paper's shell, but it holds every grain
+
+
+@pytest.mark.parametrize("name", sorted(
+    p.name for p in (Path(__file__).resolve().parents[1] / "configs").glob("*.yaml")))
+def test_every_shipped_config_resolves(root, name):
+    """Each standalone config in configs/ (the smoke study, the screens) loads and checks as the
+    workflow would: a typo in one is caught here, not after its runs were planned."""
+    from intruders.config import read_study_config
+
+    study = resolve_config(read_study_config(root / "configs" / name, root), check_engine=False)
+    assert study.models and study.scenes
