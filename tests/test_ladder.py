@@ -314,3 +314,21 @@ def test_a_convergence_rung_must_be_a_rung_on_another_rungs_beds(default_config)
     config["ladder"]["convergence"] = [own]  # a rung on its own beds: nothing to pair with
     with pytest.raises(ConfigError, match=f"ladder.convergence = '{own}'.*beds"):
         resolve_config(config, check_engine=False)
+
+
+def test_the_model_choice_table_gives_the_ladder_error_behind_each_choice(table):
+    from intruders.studies.report import model_choice_markdown
+
+    table.attrs["default_tolerance"] = 0.2
+    table.attrs["choice_reason"] = "good: within 0.2 by its interval"
+    text = model_choice_markdown([("twins", "good", "the study's models"),
+                                  ("drop_4x", "other", "scenes.drop_4x.model names it"),
+                                  ("single_x0_0cm", "ref", "the study's models")], table)
+    good = table.sel(model="good")
+    assert (f"| twins | good | the study's models | `good`: {float(good.error):.3f} "
+            f"[{float(good.error_low):.3f}, {float(good.error_high):.3f}] | "
+            f"{float(good.cpu_s_per_run):.0f} |") in text
+    assert "`other`: not on the ladder | — |" in text
+    assert "`ref`: the reference itself" in text
+    assert "The ladder's tolerance: 0.2" in text
+    assert "not on the ladder" in model_choice_markdown([("twins", "good", "x")], None)

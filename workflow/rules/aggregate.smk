@@ -15,11 +15,16 @@ rule aggregate:
 
 
 rule model_choice:
-    """Which model runs each scene of the study, and why (``model: auto`` asks the ladder)."""
+    """Which model runs each scene of the study, and why (``model: auto`` asks the ladder), with
+    the error the ladder measured of each model against its reference."""
+    input:
+        ladder=committed_table("ladder"),
     output:
         res("model_choice.md"),
     log:
         LAYOUT.log("model_choice"),
+    conda:
+        "../../envs/analysis.yaml"
     params:
         rows=[
             (
@@ -30,7 +35,5 @@ rule model_choice:
             )
             for scene in RESOLVED_CONFIG.study_scenes
         ],
-    run:
-        lines = ["| scene | model | why |", "| --- | --- | --- |"]
-        lines += [f"| {scene} | {model} | {why} |" for scene, model, why in params.rows]
-        Path(output[0]).write_text("\n".join(lines) + "\n")
+    script:
+        "../scripts/model_choice.py"

@@ -124,3 +124,34 @@ def report_html(markdown: str) -> str:
              "td,th{border:1px solid #bbb;padding:4px;vertical-align:top}")
     return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><style>{style}</style></head>"
             f"<body>{''.join(body)}</body></html>\n")
+
+
+def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset | None) -> str:
+    """``results/model_choice.md``: which model runs each scene and why, with what the ladder
+    measured of that model against its reference (worst nRMSE of Δx, Δz [90 % interval], the
+    tolerance's verdict, CPU s per run): the error behind each choice, or a plain "not on the
+    ladder" where none was measured."""
+    reference = str(ladder.attrs.get("reference", "")) if ladder is not None else ""
+    lines = [f"| scene | model | why | error against the ladder's reference `{reference}` "
+             "(worst nRMSE of Δx, Δz [90 % interval]) | CPU s per run (ladder) |",
+             "| --- | --- | --- | --- | --- |"]
+    for scene, models, why in rows:
+        errors, costs = [], []
+        for model in (m.strip() for m in models.split(",")):
+            if ladder is None or model not in ladder.model.values:
+                errors.append(f"`{model}`: not on the ladder")
+                costs.append("—")
+                continue
+            row = ladder.sel(model=model)
+            if model == reference:
+                errors.append(f"`{model}`: the reference itself")
+            else:
+                errors.append(f"`{model}`: {float(row.error):.3f} [{float(row.error_low):.3f}, "
+                              f"{float(row.error_high):.3f}]")
+            costs.append(f"{float(row.cpu_s_per_run):.0f}")
+        lines.append(f"| {scene} | {models} | {why} | {'; '.join(errors)} | {'; '.join(costs)} |")
+    tolerance = ladder.attrs.get("default_tolerance") if ladder is not None else None
+    if tolerance is not None:
+        lines += ["", f"The ladder's tolerance: {float(tolerance):g} (set before its data); its "
+                  f"choice: {ladder.attrs.get('choice_reason', '')} (studies/ladder/)."]
+    return "\n".join(lines) + "\n"
