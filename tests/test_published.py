@@ -85,3 +85,23 @@ def test_the_published_ladder_holds_its_rungs_and_nothing_else(default_config, r
     expected |= {f"{ladder['reference']}_dataset.nc"}
     expected |= {f"compare_{m}.{ext}" for m in ladder["models"] for ext in ("png", "pdf")}
     assert {p.name for p in (root / "studies/ladder").iterdir()} == expected
+
+
+def test_the_published_overshoot_screen_is_the_configured_one(root):
+    """`studies/calibration/overshoot_screen/` is what `configs/overshoot_screen.yaml` asks:
+    its candidates, its pairings, every candidate's seeds, from a clean revision."""
+    from intruders.config import read_study_config
+
+    config = read_study_config(root / "configs/overshoot_screen.yaml", root)
+    section = resolve_config(config, check_engine=False).section("calibration")
+    with xr.open_dataset(root / "studies/calibration" / section.label / "calibration.nc") as ds:
+        published = ds.load()
+    assert "dirty" not in published.attrs["publish_git_revision"]
+    assert list(published.candidate.values) == list(section.candidates)
+    assert published.attrs["chosen"] == section.chosen
+    for candidate, base in section.paired_with.items():
+        assert published.attrs[f"{candidate}_paired_with"] == base
+    for candidate in section.candidates:
+        ran = published.ran.sel(candidate=candidate)
+        assert [int(s) for s in published.seed.values[ran.values]] == list(
+            section.seeds_of(candidate)), candidate
