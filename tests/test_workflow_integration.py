@@ -345,5 +345,5 @@ def test_slab_release_records_the_plates_force_the_centre_y_and_the_tilt(slab_re
     assert np.array_equal(plain.x_m.values, probe.x_m.values)  # a diagnosis only
     gap = model.container.thickness_m
     assert ((probe.y_m > 0) & (probe.y_m < gap)).all()
-    assert (probe.plate_squeeze_N >= 0).all() and (probe.tilt_rad >= 0).all()
+    assert (probe.plate_squeeze_N >= 0).all() and (probe.tilt_rad >= 0).all()  # no NaN
     assert float(probe.tilt_rad.max()) < 0.2  # it stays between the plates

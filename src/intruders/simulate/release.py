@@ -31,6 +31,7 @@ from intruders.kernel.lammps_input import (
     dump_commands,
     guard_commands,
     interaction_commands,
+    intruder_atom_offsets,
     intruder_commands,
     intruder_observer_commands,
     marker_atom_ids,
@@ -309,6 +310,8 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         if checkpoint is None:
             state.next_restart = restart_every
         n = len(centers)
+        atom_ranges = (intruder_atom_ranges(model, state.placed.first_id, scene)
+                       if model.dimension == 3 and rel.plate_forces else [])
         # the per-intruder variables of lammps_input.intruder_commands, and the clockwise sign
         names = {v: [f"{v}_{k}" for k in range(n)] for v in ("ix", "iz", "ivx", "ivz", "iw")}
         sign = clockwise_sign(model)
@@ -320,7 +323,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         sampling = checkpoint is None  # a resumed run has its last sample already
         while True:
             if sampling and _sample(sim, model, state, names, sign, width, axis,
-                                    snapshots_to, cpu_start):
+                                    snapshots_to, cpu_start, atom_ranges):
                 break
             sampling = True
             progress.update(state.steps * model.time_step_s, sim.steps_run)
@@ -402,20 +405,35 @@ def _trailing_motion(state: ReleaseState, hold_s: float) -> float:
                                   values["theta_rad"], np.array(state.placed.radii), hold_s)
 
 
-def _plate_sample(sim: Simulation, model: Model, particles: Any, markers: list[list[int]],
-                  count: int) -> dict[str, np.ndarray]:
+def intruder_atom_ranges(model: Model, first_id: int, scene: Scene) -> list[tuple[int, int]]:
+    """Each intruder's atom ids as [first, last + 1): created one intruder after the other
+    (:func:`intruders.kernel.lammps_input.intruder_commands`)."""
+    ranges, atom_id = [], first_id
+    for member in scene.intruders:
+        count = len(intruder_atom_offsets(model, member.radius_m, member.length_m)[0])
+        ranges.append((atom_id, atom_id + count))
+        atom_id += count
+    return ranges
+
+
+def _plate_sample(sim: Simulation, model: Model, particles: Any,
+                  atom_ranges: list[tuple[int, int]]) -> dict[str, np.ndarray]:
     """The plates' force on each intruder, its centre's y and its axis's tilt
-    (``release.plate_forces``; none otherwise).  The tilt is the angle of the vector joining the
-    two marker atoms, mirror images across the clump's mid-plane and so along its axis, from y."""
+    (``release.plate_forces``; none otherwise).  The axis is the principal direction of the
+    clump's atoms whose spread differs from the other two (a cylinder spreads alike in every
+    direction across its axis); the tilt is its angle from the plates' normal, y."""
     if model.dimension != 3 or not model.release.plate_forces:
         return {}
-    rows = np.searchsorted(particles.ids, markers)
-    axis_vectors = particles.positions[rows[:, 1]] - particles.positions[rows[:, 0]]
-    length = np.linalg.norm(axis_vectors, axis=1)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        tilt = np.arccos(np.clip(np.abs(axis_vectors[:, 1]) / length, 0.0, 1.0))
-    tilt[length == 0] = np.nan  # a clump with no mirror pair: one marker, no axis
-    ids = range(count)
+    tilt = []
+    for start, stop in atom_ranges:
+        rows = np.searchsorted(particles.ids, np.arange(start, stop))
+        atoms = particles.positions[rows] - particles.positions[rows].mean(axis=0)
+        spread, vectors = np.linalg.eigh(atoms.T @ atoms)  # ascending
+        # an axisymmetric body spreads equally across its axis: the axis is the odd one out
+        along = 0 if spread[1] - spread[0] > spread[2] - spread[1] else 2
+        tilt.append(float(np.arccos(min(1.0, abs(vectors[1, along])))))
+    tilt = np.array(tilt)
+    ids = range(len(atom_ranges))
     return {"plate_fx_N": sim.variables([f"ipx_{k}" for k in ids]),
             "plate_fz_N": sim.variables([f"ipz_{k}" for k in ids]),
             "plate_squeeze_N": sim.variables([f"ipn_{k}" for k in ids]),
@@ -424,7 +442,7 @@ def _plate_sample(sim: Simulation, model: Model, particles: Any, markers: list[l
 
 def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str, list[str]],
             sign: float, width: float, axis: int, snapshots_to: Path | None,
-            cpu_start: float) -> bool:
+            cpu_start: float, atom_ranges: list[tuple[int, int]]) -> bool:
     """Take the sample at the current step, check the run; True when the run must stop."""
     rel = model.release
     radii = state.placed.radii
@@ -453,7 +471,7 @@ def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str,
         sim.commands(snapshot_commands(str(snapshots_to / f"t{pending.pop(0):.3f}s.dump")))
     state.samples.add(t, x_m=pos[:, 0], z_m=pos[:, 1], theta_rad=theta_cw,
                       vx_m_s=vel[:, 0], vz_m_s=vel[:, 1], omega_rad_s=omega_cw,
-                      **_plate_sample(sim, model, p, markers, len(radii)))
+                      **_plate_sample(sim, model, p, atom_ranges))
     lowest = float(np.min(pos[:, 1] - np.array(radii)))
     if rel.bottom_gap_m is not None and lowest < rel.bottom_gap_m:
         # it reached the bottom of the cell (the paper's 4x drop does); resting there it
