@@ -378,7 +378,7 @@ def expand_entries(entries: list[str], groups: dict[str, list[str]]) -> list[str
 def _scene_models(config: dict[str, Any], groups: dict[str, list[str]], study_scenes: list[str],
                   models: dict[str, Model]) -> dict[str, tuple[str, str]]:
     """Models that scenes ask for: a named one, or ``auto`` (the ladder's pick, resolved before
-    loading: :mod:`intruders.studies.ladder.choice`)."""
+    loading: :mod:`intruders.config.auto_models`)."""
     chosen: dict[str, tuple[str, str]] = {}
     for entry, spec in config.get("scenes", {}).items():
         wanted = spec.get("model")

@@ -187,11 +187,12 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         cpu = _cpu_of_run(path)
         if cpu is not None:
             measured[run] = cpu
+    measured_models = {m for m, _, _ in measured}
     for run in out.to_make():
         model, scene, _ = run
         same = [c for (m, s, _), c in measured.items() if (m, s) == (model, scene)]
         other = [c for (m, _, _), c in measured.items() if m == model]
-        sibling = _same_numerics(study.models, model, {m for m, _, _ in measured})
+        sibling = _same_numerics(study.models, model, measured_models)
         kin = [c for (m, s, _), c in measured.items() if (m, s) == (sibling, scene)]
         if same:
             out.release_cpu[run] = (fmean(same), f"measured (mean of {len(same)})")

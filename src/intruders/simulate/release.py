@@ -416,18 +416,18 @@ def intruder_atom_ranges(model: Model, first_id: int, scene: Scene) -> list[tupl
     return ranges
 
 
-def _plate_sample(sim: Simulation, model: Model, particles: Any,
+def _plate_sample(sim: Simulation, particles: Any,
                   atom_ranges: list[tuple[int, int]]) -> dict[str, np.ndarray]:
     """The plates' force on each intruder, its centre's y and its axis's tilt
     (``release.plate_forces``; none otherwise).  The axis is the principal direction of the
     clump's atoms whose spread differs from the other two (a cylinder spreads alike in every
     direction across its axis); the tilt is its angle from the plates' normal, y."""
-    if model.dimension != 3 or not model.release.plate_forces:
+    if not atom_ranges:  # none unless release.plate_forces in 3D (release_run)
         return {}
     tilt = []
     for start, stop in atom_ranges:
-        rows = np.searchsorted(particles.ids, np.arange(start, stop))
-        atoms = particles.positions[rows] - particles.positions[rows].mean(axis=0)
+        atoms = particles.positions[np.searchsorted(particles.ids, np.arange(start, stop))]
+        atoms = atoms - atoms.mean(axis=0)
         spread, vectors = np.linalg.eigh(atoms.T @ atoms)  # ascending
         # an axisymmetric body spreads equally across its axis: the axis is the odd one out
         along = 0 if spread[1] - spread[0] > spread[2] - spread[1] else 2
@@ -471,7 +471,7 @@ def _sample(sim: Simulation, model: Model, state: ReleaseState, names: dict[str,
         sim.commands(snapshot_commands(str(snapshots_to / f"t{pending.pop(0):.3f}s.dump")))
     state.samples.add(t, x_m=pos[:, 0], z_m=pos[:, 1], theta_rad=theta_cw,
                       vx_m_s=vel[:, 0], vz_m_s=vel[:, 1], omega_rad_s=omega_cw,
-                      **_plate_sample(sim, model, p, atom_ranges))
+                      **_plate_sample(sim, p, atom_ranges))
     lowest = float(np.min(pos[:, 1] - np.array(radii)))
     if rel.bottom_gap_m is not None and lowest < rel.bottom_gap_m:
         # it reached the bottom of the cell (the paper's 4x drop does); resting there it

@@ -185,8 +185,7 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
         ds.attrs[f"{candidate}_rolling_friction"] = model.contact.rolling_friction
         ds.attrs[f"{candidate}_friction"] = model.contact.friction
         ds.attrs[f"{candidate}_wall_friction"] = model.contact.wall_friction
-        ds.attrs[f"{candidate}_mass_factor"] = (model.shell.mass_factor if model.dimension == 3
-                                                else 1.0)
+        ds.attrs[f"{candidate}_mass_factor"] = model.intruder_mass_kg(1.0)
         ds.attrs[f"{candidate}_youngs_modulus_Pa"] = model.contact.youngs_modulus_Pa
         ds.attrs[f"{candidate}_time_step_s"] = model.time_step_s
         ds.attrs[f"{candidate}_runs_not_ok"] = "; ".join(status.get(candidate, [])) or "none"
