@@ -139,6 +139,31 @@ slab_coarse_wide_E5M_s8:
   bed_from: slab_coarse_wide
   contact: {youngs_modulus_Pa: 5.0e+6}
   steps_per_contact: 8
+# The grain-size rung (issue: the whole-cell ladder): grains 1.5x the coarse slab's, on beds of its
+# own.  The step scales with the smallest grain's radius (the Hertz contact time of two equal
+# grains of one density goes as R), the grain count as R^-3: about 1.5 x 3.4 = 5x cheaper per
+# simulated second than slab_coarse_wide at the same E and steps per contact.  The 5.3 cm gap
+# holds 2.7 of the largest grains across (the coarse slab's: 4): the cost of coarse-graining is
+# what the ladder measures.
+slab_coarser_wide:
+  description: >-
+    slab_coarse_wide with grains 1.5x as large (radius 3-9.75 mm, ~3.4x fewer) on beds of its
+    own; 3 mm clump spheres as before
+  extends: slab_coarse_wide
+  # the loose lattice the bed falls from stacks the larger grains higher (to about 1.13 m)
+  container: {height_m: 1.2}
+  bed: {radius_min_m: 0.003, radius_max_m: 0.00975}
+  # the bottom: one largest grain diameter
+  release: {bottom_gap_m: 0.0195}
+
+slab_coarser_wide_E5M_s8:
+  description: >-
+    slab_coarser_wide at E = 5 MPa and 8 steps per contact (the whole cell's fastest numerics),
+    on its beds: every lever of the ladder at once
+  extends: slab_coarser_wide
+  bed_from: slab_coarser_wide
+  contact: {youngs_modulus_Pa: 5.0e+6}
+  steps_per_contact: 8
 # The overshoot's screen (docs/calibration.md, "The overshoot"): one lever at a time on the whole
 # cell's fastest rung, on the reference's beds (paired per seed with slab_coarse_wide_E5M_s8)
 slab_coarse_wide_E5M_s8_m0p5:
