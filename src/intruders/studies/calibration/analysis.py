@@ -259,12 +259,18 @@ def best_candidate(ds: xr.Dataset) -> str:
 MARK = {AGREES: " ✓", DISAGREES: " ✗", INCONCLUSIVE: " ?", NOT_MEASURED: ""}
 
 
+def _shown(name: str) -> tuple[float, str, int]:
+    """(scale, unit shown, digits) of a target or paired quantity: metres as cm, ratios bare,
+    angles in rad; the packing to three digits.  The one place the tables map a unit."""
+    unit = BY_NAME[name].unit if name in BY_NAME else "1" if name == EARLY_DEPTH else "rad"
+    scale, shown = (100.0, "cm") if unit == "m" else (1.0, "" if unit == "1" else unit)
+    return scale, shown, 3 if name == "packing_3d_equivalent" else 2
+
+
 def _fmt(target: str, mean: float, std: float) -> str:
     if not math.isfinite(mean):
         return "not measured"
-    unit = BY_NAME[target].unit if target in BY_NAME else "rad"
-    scale, shown = (100.0, "cm") if unit == "m" else (1.0, "" if unit == "1" else unit)
-    digits = 3 if target == "packing_3d_equivalent" else 2
+    scale, shown, digits = _shown(target)
     spread = f" ± {std * scale:.{digits}f}" if math.isfinite(std) else ""
     return f"{mean * scale:.{digits}f}{spread} {shown}".rstrip()
 
@@ -274,8 +280,7 @@ def _cell(ds: xr.Dataset, candidate: str, target: Stated) -> str:
     estimate = seed_estimate(_seeds(ds, candidate, target.name))
     if estimate.n == 0:
         return "not measured"
-    scale = 100.0 if target.unit == "m" else 1.0
-    digits = 3 if target.name == "packing_3d_equivalent" else 2
+    scale, _, digits = _shown(target.name)
     interval = (f" [{estimate.low * scale:.{digits}f}, {estimate.high * scale:.{digits}f}]"
                 if estimate.has_interval else "")
     return (_fmt(target.name, estimate.mean, estimate.std) + interval
@@ -371,14 +376,12 @@ def _early_depth_lines(ds: xr.Dataset, candidates: list[str]) -> list[str]:
 
 def _quantity_text(name: str) -> tuple[str, float, str]:
     """(label, scale, unit shown) of a paired quantity."""
+    scale, unit, _ = _shown(name)
     if name in BY_NAME:
-        target = BY_NAME[name]
-        scale, unit = (100.0, "cm") if target.unit == "m" else (1.0, {"1": "", "s": "s"}.get(
-            target.unit, target.unit))
-        return target.description, scale, unit
+        return BY_NAME[name].description, scale, unit
     if name == EARLY_DEPTH:
-        return f"CMTwin Δz({EARLY_TIME_S:g} s) / final Δz", 1.0, ""
-    return f"final Δθ of {name.removeprefix('dtheta_')}", 1.0, "rad"
+        return f"CMTwin Δz({EARLY_TIME_S:g} s) / final Δz", scale, unit
+    return f"final Δθ of {name.removeprefix('dtheta_')}", scale, unit
 
 
 def _paired_lines(ds: xr.Dataset, candidates: list[str]) -> list[str]:

@@ -4,6 +4,7 @@ markdown table; apart from its computation (:mod:`.analysis`), which imports no 
 from __future__ import annotations
 
 import textwrap
+import warnings
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
@@ -40,28 +41,39 @@ def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out:
     return ds
 
 
+def _seed_panel(ax: plt.Axes, x: np.ndarray, candidates: list[str], values: np.ndarray,
+                title: str, unit: str, paper_value: float,
+                band: tuple[float, float] | None = None) -> None:
+    """A target's panel: each candidate's seed mean (bar: seed std, dots: its seeds) against the
+    paper's number (dashed) and, where it has one, its band (shaded)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a candidate with no seed: NaN
+        mean = np.nanmean(values, axis=1)
+        std = np.nanstd(values, axis=1, ddof=1)
+    ax.errorbar(x, mean, yerr=np.nan_to_num(std), fmt="o", color=COLORS[0], capsize=4, ms=7)
+    for k in range(values.shape[1]):
+        ax.plot(x + 0.12, values[:, k], ".", color="0.5")
+    ax.axhline(paper_value, color="k", ls="--", lw=0.8)
+    if band is not None:
+        ax.axhspan(*band, color="k", alpha=0.08, lw=0)
+    ax.set_title("\n".join(textwrap.wrap(title, 42)), fontsize=8)
+    ax.set_ylabel(unit)
+    ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
+    ax.set_xlim(-0.5, len(candidates) - 0.5)
+
+
 def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
     """One panel per target: each candidate's seed mean (bar: seed std, dots: seeds) against
-    the paper's number (dashed) and its band; last panel: the rotations."""
+    the paper's number (dashed) and its band; then the rotations and the twins' early depth."""
     candidates = [str(c) for c in ds.candidate.values]
     x = np.arange(len(candidates))
     fig, axes = plt.subplots(3, 4, figsize=(13, 9.5), squeeze=False)
     for ax, target in zip(axes.flat, TARGETS, strict=False):
         scale = 100.0 if target.unit == "m" else 1.0
-        values = ds.value.sel(target=target.name).values * scale
-        mean = ds["mean"].sel(target=target.name).values * scale
-        std = np.nan_to_num(ds["std"].sel(target=target.name).values * scale)
-        ax.errorbar(x, mean, yerr=std, fmt="o", color=COLORS[0], capsize=4, ms=7)
-        for k in range(values.shape[1]):
-            ax.plot(x + 0.12, values[:, k], ".", color="0.5")
         low, high = target.band
-        ax.axhline(target.value * scale, color="k", ls="--", lw=0.8)
-        ax.axhspan(low * scale, high * scale, color="k", alpha=0.08, lw=0)
-        unit = {"m": "cm", "1": "", "s": "s"}[target.unit]
-        ax.set_title("\n".join(textwrap.wrap(target.description, 42)), fontsize=8)
-        ax.set_ylabel(unit)
-        ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
-        ax.set_xlim(-0.5, len(candidates) - 0.5)
+        _seed_panel(ax, x, candidates, ds.value.sel(target=target.name).values * scale,
+                    target.description, {"m": "cm", "1": "", "s": "s"}[target.unit],
+                    target.value * scale, (low * scale, high * scale))
     ax = axes.flat[len(TARGETS)]
     for b, body in enumerate(("single_x0_0cm", "NearTwin", "FarTwin")):
         mean = ds["mean"].sel(target=f"dtheta_{body}").values
@@ -75,17 +87,9 @@ def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
     ax.legend(frameon=False, fontsize=7)
     ax = axes.flat[len(TARGETS) + 1]
     if calibration.EARLY_DEPTH in ds.target.values:
-        early = ds.value.sel(target=calibration.EARLY_DEPTH)
-        ax.errorbar(x, early.mean("seed").values,
-                    yerr=np.nan_to_num(early.std("seed", ddof=1).values), fmt="o",
-                    color=COLORS[0], capsize=4, ms=7)
-        for k in range(early.shape[1]):
-            ax.plot(x + 0.12, early.values[:, k], ".", color="0.5")
-        ax.axhline(1.0, color="k", ls="--", lw=0.8)
-        ax.set_title(f"twins' centre: Δz({calibration.EARLY_TIME_S:g} s) / final Δz "
-                     "(paper: ≈ 1)", fontsize=8)
-        ax.set_xticks(x, candidates, rotation=30, ha="right", fontsize=7)
-        ax.set_xlim(-0.5, len(candidates) - 0.5)
+        _seed_panel(ax, x, candidates, ds.value.sel(target=calibration.EARLY_DEPTH).values,
+                    f"twins' centre: Δz({calibration.EARLY_TIME_S:g} s) / final Δz "
+                    "(paper: ≈ 1)", "", 1.0)
     for ax in axes.flat[len(TARGETS) + 2:]:
         ax.set_visible(False)
     fig.suptitle(f"Calibration against the paper (dashed; band: ±{RELATIVE_BAND:.0%} or the "
