@@ -75,7 +75,7 @@ rule all:
         # Every relax checkpoint is listed here too, so that all beds relax in parallel
         # instead of one after another (checkpoint .get() in a loop stops at the first).
         beds_for(
-            {model: RESOLVED_CONFIG.runs_for(model) for model in RESOLVED_CONFIG.models_in_use}
+            {model: RESOLVED_CONFIG.default_runs(model) for model in RESOLVED_CONFIG.models_in_use}
         ),
         expand(res("{model}/dataset.nc"), model=RESOLVED_CONFIG.models_in_use),
         expand(

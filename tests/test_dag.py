@@ -75,3 +75,17 @@ def test_publish_parts_run_alone_and_publish_needs_all(root, snakemake_cmd, clea
     for part in ("ladder", "stability", "stability_slab_coarse", "sensitivity", "calibration",
                  "slab", "study"):
         assert f"rule publish_{part}:" in result.stdout
+
+
+def test_the_main_jobs_dataset_holds_its_own_runs_only(root, snakemake_cmd, clean_env, tmp_path):
+    """A study model that the ladder releases at six seeds: the main job (one seed) makes or
+    restores its one run, not the ladder's six (those are the ladder's, in its own dataset)."""
+    result = subprocess.run(
+        snakemake_cmd + ["-n", "--cores", "2", "--config",
+                         "study={models: [slab_coarse_wide_E5M_s8], scenes: [twins]}", "seeds=1",
+                         f"results_dir={tmp_path}"],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr
+    runs = re.findall(r"wildcards: model=slab_coarse_wide_E5M_s8, scene=(\w+), seed=(\d+)",
+                      result.stdout)
+    assert sorted(set(runs)) == [("twins", "1")]

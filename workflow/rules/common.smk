@@ -75,11 +75,7 @@ SNAPSHOT_SCENES = ("twins", "quartet_horizontal", "quartet_vertical")
 
 def study_scenes_of(model):
     """The default study's scenes released with a model."""
-    return {
-        scene
-        for scene, _ in RESOLVED_CONFIG.runs_for(model)
-        if scene in RESOLVED_CONFIG.study_scenes
-    }
+    return {scene for scene, _ in RESOLVED_CONFIG.default_runs(model)}
 
 
 # committed runs (intruders.store.committed) copied back instead of released: each only while its hash
@@ -122,8 +118,9 @@ def res(path):
 
 
 def runs_of(model):
-    """Trajectory files of every (scene, seed) released with a model (study and ladder)."""
-    return [LAYOUT.run(model, scene, seed) for scene, seed in RESOLVED_CONFIG.runs_for(model)]
+    """Trajectory files of the default study's runs made with a model: its dataset holds those
+    only (another study's runs of the same model are that study's, not the main job's)."""
+    return [LAYOUT.run(model, scene, seed) for scene, seed in RESOLVED_CONFIG.default_runs(model)]
 
 
 def bed_file(owner, seed, name):
