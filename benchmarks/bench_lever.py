@@ -8,13 +8,16 @@ report is the ratio of their CPU per simulated second (median over the pairs, an
 Levers:
 * ``--set KEY=VALUE`` (repeatable): the lever is the model with these keys changed
   (``contact.youngs_modulus_Pa=5e6``, ``steps_per_contact=8``), e.g. a softer or coarser rung;
+* ``--lever-model NAME --lever-bed PATH``: the lever is another model on a bed of its own (a
+  rung whose grains differ, so that it cannot release on the baseline's bed);
 * ``--spin-integral``: the baseline adds back the per-step spin integral that 3D releases no
   longer run (``fix ave/time 1 1 1`` of each clump's mean spin, which makes LAMMPS compute the
   virial every step); the lever is the release as it is (theta from marker atoms).
 
 Usage: python benchmarks/bench_lever.py --model slab_coarse_wide --scene twins
        --bed inputs/beds/slab_coarse_wide/seed2/relaxed.data --duration 0.01 --pairs 3
-       (--spin-integral | --set contact.youngs_modulus_Pa=5e6 ...)
+       (--spin-integral | --set contact.youngs_modulus_Pa=5e6 ...
+        | --lever-model slab_coarser_wide_E5M_s8 --lever-bed results/slab_coarser_wide/...)
 """
 
 from __future__ import annotations
@@ -93,22 +96,30 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=0.01)
     parser.add_argument("--pairs", type=int, default=3)
     parser.add_argument("--set", action="append", default=[], dest="changes")
+    parser.add_argument("--lever-model", help="the lever is this model, on --lever-bed")
+    parser.add_argument("--lever-bed", type=Path)
     parser.add_argument("--spin-integral", action="store_true")
     parser.add_argument("--configfile", type=Path, default=ROOT / "config.yaml")
     args = parser.parse_args()
-    if not args.changes and not args.spin_integral:
-        raise SystemExit("name a lever: --set KEY=VALUE or --spin-integral")
+    if not args.changes and not args.spin_integral and not args.lever_model:
+        raise SystemExit("name a lever: --set KEY=VALUE, --lever-model or --spin-integral")
+    if bool(args.lever_model) != bool(args.lever_bed):
+        raise SystemExit("--lever-model and --lever-bed go together")
     config = read_study_config(args.configfile, ROOT)
     base = _model(config, args.model, [], args.duration)
-    lever = _model(config, args.model, args.changes, args.duration)
+    lever = _model(config, args.lever_model or args.model, args.changes, args.duration)
+    lever_bed = args.lever_bed or args.bed
     pairs = []
     for _ in range(args.pairs):
         a = _timed(*base, args.scene, args.bed, spin_integral=args.spin_integral)
-        b = _timed(*lever, args.scene, args.bed, spin_integral=False)
+        b = _timed(*lever, args.scene, lever_bed, spin_integral=False)
         pairs.append({"baseline": a, "lever": b,
                       "ratio": a["cpu_per_simulated_s"] / b["cpu_per_simulated_s"]})
     print(json.dumps({"model": args.model, "scene": args.scene, "bed": str(args.bed),
-                      "lever": args.changes or ["theta from markers, no per-step spin fix"],
+                      "lever": ([f"model {args.lever_model} on {lever_bed}"] if args.lever_model
+                                else [])
+                      + (args.changes or ([] if args.lever_model
+                                          else ["theta from markers, no per-step spin fix"])),
                       "duration_s": args.duration,
                       "ratio_median": statistics.median(p["ratio"] for p in pairs),
                       "pairs": pairs}, indent=2))
