@@ -5,15 +5,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from intruders.analysis.claims import (
-    claim_1,
-    claim_6,
-    claim_8,
-    claim_10,
-    claim_11,
-    evaluate,
-    last_frame_claims,
-)
+from intruders.analysis.claims import claim_1, claim_10, evaluate, last_frame_claims
+from intruders.analysis.group_claims import claim_6, claim_8, claim_11, claim_12
 from intruders.studies.report import report_markdown
 
 
@@ -89,8 +82,8 @@ def test_claim_8_compares_the_columns_centre_with_the_rows():
 
 def test_missing_scenes_are_not_measured():
     verdicts = [c.verdict for c in evaluate(quartets([0.0] * 4, [0.0] * 4, (0.0, 0.0)))]
-    assert len(verdicts) == 11
-    assert all(verdicts[k - 1] == "not measured" for k in (1, 2, 3, 4, 5, 7, 9, 10, 11))
+    assert len(verdicts) == 12
+    assert all(verdicts[k - 1] == "not measured" for k in (1, 2, 3, 4, 5, 7, 9, 10, 11, 12))
 
 
 def sweep(dx_by_x0: dict[str, float], wall_spread: float = 0.0) -> xr.Dataset:
@@ -136,6 +129,32 @@ def test_claim_11_the_drop_moves_less_than_the_column():
     widths["drop_1x"] = 0.4
     assert claim_11(scenes_dataset({"quartet_vertical": column, "drop_1x": less},
                                    widths)).verdict == "not comparable"
+
+
+def test_claim_12_the_dense_drop_reaches_the_floor_moving_less_than_the_column():
+    column = {"dx": [[0.08 + b] * 4 for b in BED], "dz": [[-0.25 + b] * 4 for b in BED]}
+    drop = {"dx": [[0.03 + b] for b in BED], "dz": [[-0.30 + b] for b in BED]}
+    widths = {"quartet_vertical": 0.475, "drop_4x": 0.475}
+
+    def scene(stops: list[str], drop_dx: float = 0.03) -> xr.Dataset:
+        ds = scenes_dataset({"quartet_vertical": column,
+                             "drop_4x": {**drop, "dx": [[drop_dx + b] for b in BED]}}, widths)
+        ds["run_stop_reason"] = ds.run_stop_reason.astype("<U16")
+        ds["run_stop_reason"].loc[{"scene": "drop_4x"}] = stops
+        return ds
+
+    assert claim_12(scene(["bottom"] * 3)).verdict == "agrees"
+    assert "3 of 3 runs" in claim_12(scene(["bottom"] * 3)).measured
+    # resting short of the floor in every seed: the paper's "touches the bottom" fails
+    assert claim_12(scene(["rest"] * 3)).verdict == "disagrees"
+    assert claim_12(scene(["bottom", "rest", "bottom"])).verdict == "inconclusive"
+    # at the floor, but farther from the wall than the column's centre
+    assert claim_12(scene(["bottom"] * 3, drop_dx=0.12)).verdict == "disagrees"
+    # read at a frame before the runs reached the floor: not yet
+    early = scene(["bottom"] * 3)
+    early["run_end_time_s"] = (("scene", "seed"), np.full((2, 3), 0.5))
+    early.attrs["claims_frame_s"] = 0.25
+    assert claim_12(early.sel(time=slice(None, 0.25))).verdict == "disagrees"
 
 
 def test_one_seed_decides_nothing():

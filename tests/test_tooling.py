@@ -31,5 +31,5 @@ def test_snakemake_report_holds_the_figures_and_the_claims_table(smoke_report):
     start = html.index("data:text/html;charset=utf8;filename=claims.html;base64,")
     encoded = html[start:].split(",", 1)[1].split('"', 1)[0]
     claims = base64.b64decode(encoded).decode()
-    # a header and eleven claims; the smoke study's one seed decides none of them
-    assert claims.count("<tr>") == 12 and "<b>inconclusive</b>" in claims
+    # a header and twelve claims; the smoke study's one seed decides none of them
+    assert claims.count("<tr>") == 13 and "<b>inconclusive</b>" in claims

@@ -106,7 +106,7 @@ def test_report_lists_all_claims(tiny_results):
     out, _ = tiny_results
     cells = [re.split(r"(?<!\\)\|", line) for line in (out / "report.md").read_text().splitlines()]
     rows = [c for c in cells if len(c) == 8 and c[1].strip().isdigit()]
-    assert [int(r[1]) for r in rows] == list(range(1, 12))
+    assert [int(r[1]) for r in rows] == list(range(1, 13))
     verdicts = [r[5].strip() for r in rows]
     # the tiny study has twins and singles at 0 and 4 cm: claims 2, 3, 4, 9 and 10 are measured
     assert all(verdicts[k - 1] != "**not measured**" for k in (2, 3, 4, 9, 10))

@@ -10,7 +10,7 @@ import re
 
 import xarray as xr
 
-from intruders.analysis.claims import Claim, finals_per_scene
+from intruders.analysis.claim_parts import Claim, finals_per_scene
 from intruders.statistics import AGREES, DISAGREES
 from intruders.studies.calibration.analysis import TARGETS, verdicts
 
