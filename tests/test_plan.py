@@ -112,3 +112,15 @@ def test_a_model_never_run_is_priced_at_a_run_of_the_same_numerics(smoke, tmp_pa
     smoke["models"]["tiny_mu"]["time_step_s"] = 2.0e-6
     out = plan(smoke, ["study"], results, tmp_path / "kept")
     assert out.release_cpu[("tiny_mu", "twins", 1)][1].startswith("estimate")
+
+
+def test_a_committed_run_whose_particles_the_study_draws_is_still_to_make(smoke, tmp_path):
+    """The default study draws its first seed's twins (snapshots), which a committed run lacks:
+    the planner counts that run to make, as the workflow releases it; seed 2's is restored."""
+    results, kept = tmp_path / "results", tmp_path / "kept"
+    for seed in (1, 2):
+        _run_file(kept / f"tiny/twins/seed{seed}.nc", smoke, "twins", seed, 50.0)
+    out = plan(smoke, ["study"], results, kept)
+    todo = out.to_make()
+    assert ("tiny", "twins", 1) in todo and ("tiny", "twins", 2) not in todo
+    assert out.release_cpu[("tiny", "twins", 1)] == (50.0, "measured (mean of 1)")

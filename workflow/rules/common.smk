@@ -29,6 +29,7 @@ from intruders.config import ConfigError, config_hash, resolve_config  # noqa: E
 from intruders.files import CorruptInputError, netcdf_problem  # noqa: E402
 from intruders.layout import Layout  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
+from intruders.scenes import SNAPSHOT_SCENES  # noqa: E402
 from intruders.store.provenance import bed_hash  # noqa: E402
 from intruders.studies import SECTIONS  # noqa: E402
 from intruders.studies.ladder.section import DEFAULT_TABLE  # noqa: E402
@@ -69,10 +70,6 @@ wildcard_constraints:
     seed="[0-9]+",
 
 
-#: scenes whose particles the default study draws (figure_snapshots, first seed)
-SNAPSHOT_SCENES = ("twins", "quartet_horizontal", "quartet_vertical")
-
-
 def study_scenes_of(model):
     """The default study's scenes released with a model."""
     return {scene for scene, _ in RESOLVED_CONFIG.default_runs(model)}
@@ -84,11 +81,10 @@ def study_scenes_of(model):
 COMMITTED_RUNS, STALE_RUNS = committed_runs(
     config.get("committed_runs", COMMITTED_RUNS_DIR), RESOLVED_CONFIG.models, RESOLVED_CONFIG.scenes
 )
-for _model in RESOLVED_CONFIG.models_in_use:
-    for _scene in set(SNAPSHOT_SCENES) & study_scenes_of(_model):
-        _path = COMMITTED_RUNS.pop((_model, _scene, RESOLVED_CONFIG.seeds[0]), None)
-        if _path is not None:
-            STALE_RUNS.append(f"{_path}: the default study draws its particles (snapshots)")
+for _run in sorted(RESOLVED_CONFIG.snapshot_runs):
+    _path = COMMITTED_RUNS.pop(_run, None)
+    if _path is not None:
+        STALE_RUNS.append(f"{_path}: the default study draws its particles (snapshots)")
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
 

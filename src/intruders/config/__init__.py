@@ -33,7 +33,7 @@ from intruders.models import (
     resolve_model_dict,
 )
 from intruders.safety import SCENE_NAME, path_problem
-from intruders.scenes import Scene, expand_scenes
+from intruders.scenes import SNAPSHOT_SCENES, Scene, expand_scenes
 from intruders.studies import SECTIONS, Runs, StudySection
 
 
@@ -81,6 +81,14 @@ class ResolvedConfig:
             if (owner is None and model in self.study_models) or owner == model:
                 runs += [(scene, seed) for seed in self.seeds]
         return runs
+
+    @property
+    def snapshot_runs(self) -> set[tuple[str, str, int]]:
+        """(model, scene, seed) whose particles the default study draws: its snapshot scenes at
+        its first seed.  A committed run has no snapshots, so these are always released."""
+        return {(model, scene, self.seeds[0]) for model in self.models_in_use
+                for scene, seed in self.default_runs(model)
+                if scene in SNAPSHOT_SCENES and seed == self.seeds[0]}
 
     def runs_for(self, model: str) -> list[tuple[str, int]]:
         """Every (scene, seed) the workflow releases with ``model``: the study's, then each
