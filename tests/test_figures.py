@@ -64,10 +64,15 @@ def test_speed_accuracy_chart_puts_the_reference_at_zero_error_and_cost_one(root
     (offsets,) = [c.get_offsets() for c in zero.collections]
     assert offsets.tolist() == [[1.0, 0.0]]
     assert any(reference in t.get_text() and "error 0" in t.get_text() for t in zero.texts)
+    # the reference's label lies inside the figure (it ran off its right edge)
+    renderer = _renderer(fig)
+    figure_box = fig.bbox
+    for text in zero.texts:
+        box = text.get_window_extent(renderer)
+        assert box.x0 >= figure_box.x0 and box.x1 <= figure_box.x1, text.get_text()
     # no marker of the log axes sits at the reference's cost (it used to, inside the noise band)
     drawn = np.concatenate([c.get_offsets() for c in main.collections if len(c.get_offsets())])
     assert not np.any(np.isclose(drawn[:, 0], 1.0))
-    renderer = _renderer(fig)
     labels = [t for t in main.texts if t.get_text()]
     assert len(labels) == table.sizes["model"] - 1
     assert _overlaps([t.get_window_extent(renderer) for t in labels]) == []

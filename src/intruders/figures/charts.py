@@ -181,12 +181,13 @@ def speed_accuracy_chart(table: xr.Dataset, front: Sequence[int],
            ylabel="worst nRMSE of mean Δx, Δz against the reference")
     ax.legend(frameon=False, fontsize=7, loc="lower left")
     ax_zero.scatter([1.0], [0.0], marker="*", s=160, color="gold", edgecolor="black", zorder=3)
-    # the label on the side with room: left of the star when the reference is the costliest
-    costliest = not (finite > 1.0).any()
+    # the label on the side with room: left of the star when some rung is cheaper (the axis
+    # then spans decades below 1), right only when none is (the reference is the cheapest)
+    left = bool((finite < 1.0).any())
     ax_zero.annotate(f"{reference}: the reference (error 0 by definition, cost 1 = "
                      f"{ref_cost:.0f} CPU s per run)", (1.0, 0.0),
-                     xytext=(-10, 0) if costliest else (10, 0), textcoords="offset points",
-                     ha="right" if costliest else "left", va="center", fontsize=7.5)
+                     xytext=(-10, 0) if left else (10, 0), textcoords="offset points",
+                     ha="right" if left else "left", va="center", fontsize=7.5)
     ax_zero.set_ylim(-1, 1)
     ax_zero.set_yticks([0.0], ["0"])
     ax_zero.set_xlabel("CPU seconds per release run, relative to the reference's")
