@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import asdict
 
 import numpy as np
+import pytest
 import xarray as xr
 
 from intruders.config import config_hash, resolve_config
@@ -87,12 +88,13 @@ def test_the_published_ladder_holds_its_rungs_and_nothing_else(default_config, r
     assert {p.name for p in (root / "studies/ladder").iterdir()} == expected
 
 
-def test_the_published_overshoot_screen_is_the_configured_one(root):
-    """`studies/calibration/overshoot_screen/` is what `configs/overshoot_screen.yaml` asks:
-    its candidates, its pairings, every candidate's seeds, from a clean revision."""
+@pytest.mark.parametrize("name", ["overshoot_screen", "half_mass_reference"])
+def test_a_published_calibration_screen_is_the_configured_one(root, name):
+    """`studies/calibration/<label>/` is what `configs/<name>.yaml` asks: its candidates, its
+    pairings, every candidate's seeds, from a clean revision."""
     from intruders.config import read_study_config
 
-    config = read_study_config(root / "configs/overshoot_screen.yaml", root)
+    config = read_study_config(root / f"configs/{name}.yaml", root)
     section = resolve_config(config, check_engine=False).section("calibration")
     with xr.open_dataset(root / "studies/calibration" / section.label / "calibration.nc") as ds:
         published = ds.load()
