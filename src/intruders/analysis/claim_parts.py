@@ -11,7 +11,7 @@ import xarray as xr
 
 from intruders.paper import BARELY_M
 from intruders.simulate.trajectory import final_mask
-from intruders.statistics import Estimate, seed_estimate
+from intruders.statistics import NOT_COMPARABLE, Estimate, seed_estimate, verdict
 
 CM = 100.0
 #: two cells are the same when their widths differ by less than this, m
@@ -103,3 +103,13 @@ def same_cell(ds: xr.Dataset, *scenes: str) -> bool:
         for s in scenes])
     widths = widths[np.isfinite(widths)]
     return widths.size > 0 and float(widths.max() - widths.min()) < SAME_CELL_M
+
+
+def across_scenes(ds: xr.Dataset, scenes: tuple[str, ...],
+                  *judged: tuple[Estimate, tuple[float, float]]) -> list[str]:
+    """The verdict of each (paired estimate, band) comparing ``scenes``, where they ran in one
+    cell (:func:`same_cell`); ``not comparable`` for each otherwise: a difference across cells
+    measures the cells, not the claim."""
+    if not same_cell(ds, *scenes):
+        return [NOT_COMPARABLE] * len(judged)
+    return [verdict(estimate, band) for estimate, band in judged]

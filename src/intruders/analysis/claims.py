@@ -24,6 +24,7 @@ from intruders.analysis.claim_parts import (
     BARELY,
     CM,
     Claim,
+    across_scenes,
     at_frame,
     cm_text,
     final_of,
@@ -107,8 +108,7 @@ def claim_2(ds: xr.Dataset) -> Claim:
     c.measured = (f"CMTwin {seed_cm(cm)} (paper ≈ {number('cmtwin_dx').text()}), "
                   f"Single(4 cm) {seed_cm(single)} (paper ≈ "
                   f"{number('single_x0_4cm_dx').text()}), per-seed ratio {ratio.text()}")
-    c.verdict = verdict(ratio, stated.band) if same_cell(ds, "twins", "single_x0_4cm") \
-        else NOT_COMPARABLE
+    (c.verdict,) = across_scenes(ds, ("twins", "single_x0_4cm"), (ratio, stated.band))
     return c
 
 
@@ -148,8 +148,7 @@ def claim_4(ds: xr.Dataset) -> Claim:
     single = final_of(ds, "single_x0_4cm", "dz_m")
     shallower = paired_difference(total, single)
     parts = [verdict(settle, stated.band),
-             verdict(shallower, POSITIVE) if same_cell(ds, "twins", "single_x0_4cm")
-             else NOT_COMPARABLE]
+             *across_scenes(ds, ("twins", "single_x0_4cm"), (shallower, POSITIVE))]
     c.measured = (f"CMTwin settles at {settle.text(1.0, 's')}: {parts[0]}; final Δz CMTwin "
                   f"{seed_cm(total)}, Single(4 cm) {seed_cm(single)}, "
                   f"CM − Single {cm_text(shallower)}: {parts[1]}")
@@ -169,10 +168,8 @@ def claim_5(ds: xr.Dataset) -> Claim:
     rx, cx = final_of(ds, "rigid_twin", "cm_dx_m", None), final_of(ds, "twins", "cm_dx_m", None)
     rz, cz = final_of(ds, "rigid_twin", "cm_dz_m", None), final_of(ds, "twins", "cm_dz_m", None)
     ratio, shallower = paired_ratio(rx, cx), paired_difference(rz, cz)
-    if same_cell(ds, "twins", "rigid_twin"):
-        parts = [verdict(ratio, stated.band), verdict(shallower, POSITIVE)]
-    else:
-        parts = [NOT_COMPARABLE, NOT_COMPARABLE]
+    parts = across_scenes(ds, ("twins", "rigid_twin"), (ratio, stated.band),
+                          (shallower, POSITIVE))
     c.measured = (f"Δx: RTwin {seed_cm(rx)}, CMTwin {seed_cm(cx)}, "
                   f"ratio {ratio.text()}: {parts[0]}; Δz: RTwin {seed_cm(rz)}, "
                   f"CMTwin {seed_cm(cz)}, R − CM {cm_text(shallower)}: {parts[1]}")

@@ -10,10 +10,10 @@ import xarray as xr
 from intruders.analysis.claim_parts import (
     FRAME_ATTR,
     Claim,
+    across_scenes,
     cm_text,
     final_of,
     has_ok_runs,
-    same_cell,
     seed_cm,
 )
 from intruders.statistics import (
@@ -21,7 +21,6 @@ from intruders.statistics import (
     DISAGREES,
     INCONCLUSIVE,
     NEGATIVE,
-    NOT_COMPARABLE,
     POSITIVE,
     combine,
     paired_difference,
@@ -68,10 +67,8 @@ def claim_8(ds: xr.Dataset) -> Claim:
     vx, hx = (final_of(ds, s, "cm_dx_m", None) for s in ("quartet_vertical", "quartet_horizontal"))
     vz, hz = (final_of(ds, s, "cm_dz_m", None) for s in ("quartet_vertical", "quartet_horizontal"))
     farther, deeper = paired_difference(vx, hx), paired_difference(vz, hz)
-    if same_cell(ds, "quartet_vertical", "quartet_horizontal"):
-        parts = [verdict(farther, POSITIVE), verdict(deeper, NEGATIVE)]
-    else:
-        parts = [NOT_COMPARABLE, NOT_COMPARABLE]
+    parts = across_scenes(ds, ("quartet_vertical", "quartet_horizontal"),
+                          (farther, POSITIVE), (deeper, NEGATIVE))
     c.measured = (f"CM Δx: vertical {seed_cm(vx)}, horizontal "
                   f"{seed_cm(hx)}, V − H {cm_text(farther)}: {parts[0]}; CM Δz: vertical "
                   f"{seed_cm(vz)}, horizontal {seed_cm(hz)}, V − H "
@@ -92,10 +89,8 @@ def claim_11(ds: xr.Dataset) -> Claim:
     dx, vx = final_of(ds, "drop_1x", "dx_m"), final_of(ds, "quartet_vertical", "cm_dx_m", None)
     dz, vz = final_of(ds, "drop_1x", "dz_m"), final_of(ds, "quartet_vertical", "cm_dz_m", None)
     less_x, less_z = paired_difference(dx, vx), paired_difference(dz, vz)
-    if same_cell(ds, "drop_1x", "quartet_vertical"):
-        parts = [verdict(less_x, NEGATIVE), verdict(less_z, POSITIVE)]
-    else:
-        parts = [NOT_COMPARABLE, NOT_COMPARABLE]
+    parts = across_scenes(ds, ("drop_1x", "quartet_vertical"), (less_x, NEGATIVE),
+                          (less_z, POSITIVE))
     c.measured = (f"Δx: drop {seed_cm(dx)}, column CM {seed_cm(vx)}, "
                   f"drop − column {cm_text(less_x)}: {parts[0]}; Δz: drop {seed_cm(dz)}, "
                   f"column CM {seed_cm(vz)}, drop − column {cm_text(less_z)}: {parts[1]}")
@@ -135,8 +130,7 @@ def claim_12(ds: xr.Dataset) -> Claim:
         dx = final_of(ds, "drop_4x", "dx_m")
         vx = final_of(ds, "quartet_vertical", "cm_dx_m", None)
         less = paired_difference(dx, vx)
-        parts.append(verdict(less, NEGATIVE) if same_cell(ds, "drop_4x", "quartet_vertical")
-                     else NOT_COMPARABLE)
+        parts += across_scenes(ds, ("drop_4x", "quartet_vertical"), (less, NEGATIVE))
         c.measured += (f"; Δx: drop {seed_cm(dx)}, column CM "
                        f"{seed_cm(vx)}, drop − column {cm_text(less)}: {parts[1]}")
     c.verdict = combine(parts)
