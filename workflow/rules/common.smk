@@ -79,12 +79,11 @@ def study_scenes_of(model):
 # is the current model's, and not where the default study draws its particles (a committed run has no
 # snapshots); the others are said once and released
 COMMITTED_RUNS, STALE_RUNS = committed_runs(
-    config.get("committed_runs", COMMITTED_RUNS_DIR), RESOLVED_CONFIG.models, RESOLVED_CONFIG.scenes
+    config.get("committed_runs", COMMITTED_RUNS_DIR),
+    RESOLVED_CONFIG.models,
+    RESOLVED_CONFIG.scenes,
+    RESOLVED_CONFIG.snapshot_runs,
 )
-for _run in sorted(RESOLVED_CONFIG.snapshot_runs):
-    _path = COMMITTED_RUNS.pop(_run, None)
-    if _path is not None:
-        STALE_RUNS.append(f"{_path}: the default study draws its particles (snapshots)")
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
 

@@ -160,9 +160,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     study = resolve_config(config, check_engine=False)
     layout = Layout(str(results)) if results else Layout.of(config)
     held_runs, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
-                                  study.models, study.scenes)
-    for run in study.snapshot_runs:  # released for their particles, committed or not
-        held_runs.pop(run, None)
+                                  study.models, study.scenes, study.snapshot_runs)
     out = Plan(committed=held_runs)
     for key in keys:
         if key == "study":

@@ -127,10 +127,13 @@ def run_attrs(path: str | Path) -> dict[str, Any]:
         return dict(ds.attrs)
 
 
-def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict[str, Any]
+def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict[str, Any],
+                   drawn: Iterable[tuple[str, str, int]] = ()
                    ) -> tuple[dict[tuple[str, str, int], Path], list[str]]:
     """The committed runs that stand in for releases, by (model, scene, seed), and a line for each
-    committed run that does not (its model or scene is gone, or it was made by another model)."""
+    committed run that does not (its model or scene is gone, or it was made by another model, or
+    it is one of ``drawn``: runs whose particles the default study draws, which a committed run
+    lacks, ``ResolvedConfig.snapshot_runs``)."""
     usable: dict[tuple[str, str, int], Path] = {}
     stale: list[str] = []
     for path in sorted(Path(directory).glob("*/*/seed*.nc")):
@@ -157,6 +160,10 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
                              f"{attrs.get('config_hash')}, the current model's {expected})")
             else:
                 usable[(model_name, scene_name, seed)] = path
+    for run in sorted(drawn):
+        path = usable.pop(run, None)
+        if path is not None:
+            stale.append(f"{path}: the default study draws its particles (snapshots)")
     return usable, stale
 
 
