@@ -116,10 +116,9 @@ def main() -> None:
         pairs.append({"baseline": a, "lever": b,
                       "ratio": a["cpu_per_simulated_s"] / b["cpu_per_simulated_s"]})
     print(json.dumps({"model": args.model, "scene": args.scene, "bed": str(args.bed),
-                      "lever": ([f"model {args.lever_model} on {lever_bed}"] if args.lever_model
-                                else [])
-                      + (args.changes or ([] if args.lever_model
-                                          else ["theta from markers, no per-step spin fix"])),
+                      "lever": [*([f"model {args.lever_model} on {lever_bed}"]
+                                  if args.lever_model else []), *args.changes]
+                      or ["theta from markers, no per-step spin fix"],
                       "duration_s": args.duration,
                       "ratio_median": statistics.median(p["ratio"] for p in pairs),
                       "pairs": pairs}, indent=2))
