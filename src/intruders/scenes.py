@@ -19,9 +19,10 @@ from typing import Any
 
 SCENE_KINDS = ("single", "row", "column", "custom")
 
-#: The paper's intruder: radius 3.75 cm, length 5.2 cm, mass 0.255 kg.
 #: scenes whose particles the default study draws (figure_snapshots, from its first seed's run)
 SNAPSHOT_SCENES = ("twins", "quartet_horizontal", "quartet_vertical")
+
+#: The paper's intruder: radius 3.75 cm, length 5.2 cm, mass 0.255 kg.
 PAPER_INTRUDER = {"radius_m": 0.0375, "length_m": 0.052, "mass_kg": 0.255}
 
 #: Intruders closer than this (m) count as touching, not overlapping (float round-off).
