@@ -71,19 +71,20 @@ class Stated:
         """The band as the reports show it: "± 30 %" or "± 1 cm"."""
         if self.half_width is None:
             return f"± {RELATIVE_BAND:.0%}"
-        scale, unit = _shown(self.unit)
+        scale, unit = shown_in(self.unit)
         return f"± {self.half_width * scale:g}{(' ' + unit) if unit else ''}"
 
     def text(self) -> str:
         """Value and band for a report, e.g. "+5 cm ± 30 % (main text)"."""
-        scale, unit = _shown(self.unit)
+        scale, unit = shown_in(self.unit)
         dem = ", its DEM" if self.measured_in == DEM else ""
         return f"{self.value * scale:g}{(' ' + unit) if unit else ''} {self.band_text} " \
                f"({self.source}{dem})"
 
 
-def _shown(unit: str) -> tuple[float, str]:
-    """Scale and unit a value of ``unit`` is shown in (lengths in cm)."""
+def shown_in(unit: str) -> tuple[float, str]:
+    """Scale and unit a value of ``unit`` is shown in (lengths in cm, ratios bare); the reports'
+    one mapping."""
     return {"m": (100.0, "cm"), "1": (1.0, "")}.get(unit, (1.0, unit))
 
 

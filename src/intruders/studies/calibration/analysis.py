@@ -24,7 +24,13 @@ import xarray as xr
 
 from intruders.analysis.claims import rotation_parts
 from intruders.files import load_dataset
-from intruders.paper import NEAR_TWIN_OVER_SINGLE_ROTATION, RELATIVE_BAND, Stated, number
+from intruders.paper import (
+    NEAR_TWIN_OVER_SINGLE_ROTATION,
+    RELATIVE_BAND,
+    Stated,
+    number,
+    shown_in,
+)
 from intruders.simulate.trajectory import final_values, is_final, settle_time_of
 from intruders.statistics import (
     AGREES,
@@ -259,18 +265,17 @@ def best_candidate(ds: xr.Dataset) -> str:
 MARK = {AGREES: " ✓", DISAGREES: " ✗", INCONCLUSIVE: " ?", NOT_MEASURED: ""}
 
 
-def _shown(name: str) -> tuple[float, str, int]:
-    """(scale, unit shown, digits) of a target or paired quantity: metres as cm, ratios bare,
-    angles in rad; the packing to three digits.  The one place the tables map a unit."""
+def display_unit(name: str) -> tuple[float, str, int]:
+    """(scale, unit shown, digits) of a target or paired quantity (:func:`intruders.paper.shown_in`;
+    angles in rad), the packing to three digits."""
     unit = BY_NAME[name].unit if name in BY_NAME else "1" if name == EARLY_DEPTH else "rad"
-    scale, shown = (100.0, "cm") if unit == "m" else (1.0, "" if unit == "1" else unit)
-    return scale, shown, 3 if name == "packing_3d_equivalent" else 2
+    return (*shown_in(unit), 3 if name == "packing_3d_equivalent" else 2)
 
 
 def _fmt(target: str, mean: float, std: float) -> str:
     if not math.isfinite(mean):
         return "not measured"
-    scale, shown, digits = _shown(target)
+    scale, shown, digits = display_unit(target)
     spread = f" ± {std * scale:.{digits}f}" if math.isfinite(std) else ""
     return f"{mean * scale:.{digits}f}{spread} {shown}".rstrip()
 
@@ -280,7 +285,7 @@ def _cell(ds: xr.Dataset, candidate: str, target: Stated) -> str:
     estimate = seed_estimate(_seeds(ds, candidate, target.name))
     if estimate.n == 0:
         return "not measured"
-    scale, _, digits = _shown(target.name)
+    scale, _, digits = display_unit(target.name)
     interval = (f" [{estimate.low * scale:.{digits}f}, {estimate.high * scale:.{digits}f}]"
                 if estimate.has_interval else "")
     return (_fmt(target.name, estimate.mean, estimate.std) + interval
@@ -376,7 +381,7 @@ def _early_depth_lines(ds: xr.Dataset, candidates: list[str]) -> list[str]:
 
 def _quantity_text(name: str) -> tuple[str, float, str]:
     """(label, scale, unit shown) of a paired quantity."""
-    scale, unit, _ = _shown(name)
+    scale, unit, _ = display_unit(name)
     if name in BY_NAME:
         return BY_NAME[name].description, scale, unit
     if name == EARLY_DEPTH:

@@ -69,11 +69,10 @@ def calibration_figure(ds: xr.Dataset, path_png: str | Path) -> None:
     x = np.arange(len(candidates))
     fig, axes = plt.subplots(3, 4, figsize=(13, 9.5), squeeze=False)
     for ax, target in zip(axes.flat, TARGETS, strict=False):
-        scale = 100.0 if target.unit == "m" else 1.0
+        scale, unit, _ = calibration.display_unit(target.name)
         low, high = target.band
         _seed_panel(ax, x, candidates, ds.value.sel(target=target.name).values * scale,
-                    target.description, {"m": "cm", "1": "", "s": "s"}[target.unit],
-                    target.value * scale, (low * scale, high * scale))
+                    target.description, unit, target.value * scale, (low * scale, high * scale))
     ax = axes.flat[len(TARGETS)]
     for b, body in enumerate(("single_x0_0cm", "NearTwin", "FarTwin")):
         mean = ds["mean"].sel(target=f"dtheta_{body}").values
