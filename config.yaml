@@ -6,7 +6,7 @@
 seeds: 3                  # N means seeds 1..N; or a list, e.g. [3, 7]
 
 study:                    # the models and scenes of the default study
-  models: [2d_stiff_deep]
+  models: [slab_coarse_wide_E5M_s8_m0p5]
   scenes: [single, twins, rigid_twin, quartet_horizontal, quartet_vertical, drop_1x, drop_4x]
 
 # the model catalogue: each file maps model names to models (a model may `extends:` another)
@@ -26,8 +26,7 @@ scenes:                   # what is released; add your own here, no code needed
   drop_1x:                # dropped from 11.25 cm (the vertical quartet's centre height)
     {kind: single, x0_m: 0.0, height_m: 0.1125, labels: [Drop1x]}
   drop_4x:                # the same with 4x the intruder density, on stiff contacts
-    {kind: single, x0_m: 0.0, height_m: 0.1125, density_factor: 4.0, labels: [Drop4x],
-     model: 2d_stiff_deep}
+    {kind: single, x0_m: 0.0, height_m: 0.1125, density_factor: 4.0, labels: [Drop4x]}
 
 # committed datasets of costly runs (provenance in their attributes): each run stands in for its
 # release while its hash is the current model's; the ladder takes a model's whole, the slab study

@@ -8,6 +8,7 @@ import subprocess
 import pytest
 
 from intruders.config import read_study_config, resolve_config
+from intruders.store.committed import committed_beds, committed_runs
 
 
 def job_stats(output: str) -> dict[str, int]:
@@ -37,9 +38,19 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     in_use = study.models_in_use
     n_bed_owners = len({study.models[m].bed_model for m in in_use})
     counts = job_stats(result.stdout)
-    assert counts["prepare_bed"] == n_bed_owners * n_seeds
-    assert counts["relax"] == n_bed_owners * n_seeds
-    assert counts["release"] == n_models * n_scenes * n_seeds  # each scene runs once
+    # committed beds and runs (inputs/) stand in for preparing and releasing them
+    beds, _ = committed_beds(root / "inputs/beds", study.models)
+    n_beds = len({(study.models[m].bed_model, seed) for m in in_use for seed in study.seeds}
+                 - set(beds))
+    runs, _ = committed_runs(root / "inputs/runs", study.models, study.scenes,
+                             study.snapshot_runs)
+    asked = {(m, scene, seed) for m in in_use for scene, seed in study.default_runs(m)}
+    n_restored = len(asked & set(runs))
+    assert counts.get("prepare_bed", 0) == n_beds
+    assert counts.get("relax", 0) == n_beds
+    assert counts.get("restore_run", 0) == n_restored
+    # each scene runs once, released or restored
+    assert counts.get("release", 0) + n_restored == n_models * n_scenes * n_seeds
     assert counts["aggregate"] == len(in_use)
     assert counts["figure_time_series"] == 3 * n_models  # paper Figs. 4, 5, 8 (twins' model)
     assert counts["figure_trajectories"] == n_models
@@ -50,8 +61,8 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     assert not any("__E" in m for m in in_use)
     assert counts["bed_history"] == n_bed_owners
     # relax is a checkpoint: its jobs are announced as such, and snakemake says the DAG may grow
-    assert result.stdout.count("checkpoint relax:") == n_bed_owners * n_seeds
-    assert "involves checkpoint jobs" in result.stdout
+    assert result.stdout.count("checkpoint relax:") == n_beds
+    assert ("involves checkpoint jobs" in result.stdout) == (n_beds > 0)
 
 
 def test_paper_model_dry_runs_through_the_slurm_profile(root, snakemake_cmd, clean_env, tmp_path):

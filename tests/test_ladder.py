@@ -123,11 +123,11 @@ def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
 def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_config, root):
     """The ladder's reference is the one the committed calibration table picks (the candidate
     with most of the paper's targets met at rest), the committed ladder table was made against
-    it, and the default study follows the table's pick by its intervals; where the pick is a 3D
-    model (the reference itself, or a cheaper 3D rung), whose every-scene study does not fit the
-    main job's budget, or where the data cannot decide yet (inconclusive: more seeds decide), the
-    default is a 2D rung of the ladder (its error against the reference is published) chosen for
-    that budget.  Re-publish the ladder and the calibration after changing either."""
+    it, and the default study runs 3D in the whole cell on the ladder's numerics: its pick, or
+    where the data cannot decide yet (inconclusive: more seeds decide) the rung within the
+    tolerance by its point; the intruder's mass is the one the published confirmation at the
+    reference's numerics picks (``studies/calibration/half_mass_reference``).  Re-publish the
+    ladder and the calibration after changing either."""
     ladder = default_config["ladder"]
     with xr.open_dataset(root / "studies/calibration/calibration.nc") as calibration:
         assert calibration.attrs["chosen"] == ladder["reference"]
@@ -142,14 +142,17 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     study = resolve_config(default_config, check_engine=False)
     (default,) = default_config["study"]["models"]
     if pick is None:
-        # the data cannot decide (a rung within the tolerance by its point, not its interval):
-        # the default keeps the 2D rung it had until more seeds decide
         assert why.startswith("inconclusive") and "more seeds decide" in why, why
-        assert default in ladder["models"] and study.models[default].dimension == 2, default
-    elif study.models[pick].dimension == 3:
-        assert default in ladder["models"] and study.models[default].dimension == 2, default
-    else:
-        assert default == pick, why
+        (pick,) = [m for m in table.model.values if f"{m} (" in why]
+    rung, model = study.models[str(pick)], study.models[default]
+    reference = study.models[ladder["reference"]]
+    assert model.dimension == 3 and model.container == reference.container, default
+    confirmation = root / "studies/calibration/half_mass_reference/calibration.nc"
+    with xr.open_dataset(confirmation) as mass:
+        assert "dirty" not in mass.attrs["publish_git_revision"]
+        shell = study.models[mass.attrs["chosen"]].shell
+    assert model.shell == shell
+    assert dataclasses.replace(model, name=rung.name, shell=rung.shell) == rung, default
 
 
 def test_a_point_within_the_tolerance_but_not_its_interval_is_inconclusive(table):
