@@ -17,8 +17,10 @@ from intruders.studies.stability.analysis import normalised_rmse
 TIME = np.linspace(0.0, 0.5, 51)
 
 
-def fake_dataset(scale: float, cpu: float, seeds: int = 3, noise: float = 0.0) -> xr.Dataset:
-    """A model whose dx(t) is `scale` times the reference shape, with seed scatter `noise`."""
+def fake_dataset(scale: float, cpu: float, seeds: int = 3, noise: float = 0.0,
+                 steps: float | None = None) -> xr.Dataset:
+    """A model whose dx(t) is `scale` times the reference shape, with seed scatter `noise`; its
+    runs take `steps` steps (default: 5 ms of CPU each)."""
     rng = np.random.default_rng(0)
     shape = (1, seeds, 2, TIME.size)
     base = np.tanh(TIME / 0.1)[None, None, None, :] * np.array([0.02, 0.05])[None, None, :, None]
@@ -31,7 +33,8 @@ def fake_dataset(scale: float, cpu: float, seeds: int = 3, noise: float = 0.0) -
          "intruder_label": (("scene", "intruder"), np.array([["NearTwin", "FarTwin"]])),
          "run_cpu_s": (("scene", "seed"), np.full((1, seeds), cpu)),
          "run_benchmark_cpu_s": (("scene", "seed"), np.full((1, seeds), cpu * 1.1)),
-         "run_particles": (("scene", "seed"), np.full((1, seeds), 1000.0))},
+         "run_particles": (("scene", "seed"), np.full((1, seeds), 1000.0)),
+         "run_steps": (("scene", "seed"), np.full((1, seeds), steps or cpu / 5e-3))},
         coords={"scene": ["twins"], "seed": np.arange(1, seeds + 1), "intruder": [0, 1],
                 "time": TIME})
     return ds
@@ -57,6 +60,17 @@ def test_errors_scale_with_the_deviation_and_the_reference_scores_zero(table):
     assert float(err.sel(model="cheap_bad")) == pytest.approx(0.5 * shape_rms, abs=0.02)
     assert float(table.speedup.sel(model="good")) == pytest.approx(10.0)
     assert np.all(table.noise_floor > 0)
+
+
+def test_the_steps_ratio_is_the_gain_no_load_changes():
+    """A rung run beside other jobs costs more CPU per step; its steps ratio does not move."""
+    datasets = {"ref": fake_dataset(1.0, 1000.0, noise=0.001),
+                "loaded": fake_dataset(1.0, 500.0, steps=1000.0 / 5e-3 / 4)}
+    table = speed_accuracy_table(datasets, "ref", ["twins"])
+    assert float(table.speedup.sel(model="loaded")) == pytest.approx(2.0)
+    assert float(table.step_speedup.sel(model="loaded")) == pytest.approx(4.0)
+    assert float(table.cpu_ms_per_step_high.sel(model="loaded")) == pytest.approx(10.0)
+    assert float(table.cpu_ms_per_step_low.sel(model="ref")) == pytest.approx(5.0)
 
 
 def test_pareto_front_drops_dominated_models(table):

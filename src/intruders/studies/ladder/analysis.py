@@ -94,6 +94,8 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     cost = np.full(len(models), np.nan)
     bench_cost = np.full(len(models), np.nan)
     particles = np.full(len(models), np.nan)
+    steps = np.full(len(models), np.nan)
+    per_step = np.full((len(models), 2), np.nan)
     ok_fraction = np.full(len(models), np.nan)
     for i, name in enumerate(models):
         ds = datasets[name]
@@ -102,6 +104,12 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
         if "run_benchmark_cpu_s" in ds:
             bench_cost[i] = float(np.nanmean(ds["run_benchmark_cpu_s"].sel(scene=scenes).values))
         particles[i] = float(np.nanmean(ds["run_particles"].sel(scene=scenes).values))
+        run_steps = ds["run_steps"].sel(scene=scenes).values.astype(float)
+        steps[i] = float(np.nanmean(run_steps))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ms = 1e3 * ds["run_cpu_s"].sel(scene=scenes).values / run_steps
+        if np.isfinite(ms).any():
+            per_step[i] = np.nanmin(ms), np.nanmax(ms)
         for j, scene in enumerate(scenes):
             for q, quantity in enumerate(QUANTITIES):
                 err, noise = scene_error(ds, datasets[reference], scene, quantity)
@@ -117,6 +125,11 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
             "benchmark_cpu_s_per_run": ("model", bench_cost, {
                 "units": "s", "long_name": "CPU s per release job, Snakemake benchmark"}),
             "particles": ("model", particles, {"long_name": "mean particle count of a run"}),
+            "steps_per_run": ("model", steps, {"long_name": "mean time steps of a release"}),
+            "cpu_ms_per_step_low": ("model", per_step[:, 0], {
+                "units": "ms", "long_name": "least CPU per step among its runs"}),
+            "cpu_ms_per_step_high": ("model", per_step[:, 1], {
+                "units": "ms", "long_name": "most CPU per step among its runs"}),
             "ok_fraction": ("model", ok_fraction, {"long_name": "share of runs that ended ok"}),
         },
         coords={"model": models, "scene": scenes, "quantity": list(QUANTITIES)},
@@ -136,6 +149,11 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     table["error_high"] = ("model", high, {"long_name": "90 % bootstrap high of the worst nRMSE"})
     speedup = table.cpu_s_per_run.sel(model=reference) / table.cpu_s_per_run
     table["speedup"] = speedup.assign_attrs(long_name="reference CPU per run / model CPU per run")
+    # CPU per run is what the runs cost under the load they ran beside (on two shared cores the
+    # same bed's step cost 3.6-8 ms); the steps ratio is the part of the gain no load changes
+    step_ratio = table.steps_per_run.sel(model=reference) / table.steps_per_run
+    table["step_speedup"] = step_ratio.assign_attrs(
+        long_name="reference steps per run / model steps per run (independent of the load)")
     return table
 
 

@@ -61,20 +61,29 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     write_atomic(table, out.table)
     speed_accuracy_chart(table, front, out.png)
     lines = [f"# Speed against accuracy (reference `{reference}`)", "",
-             "| model | CPU s per run | speed-up | particles | runs ok | nRMSE dx | nRMSE dz "
-             "| nRMSE dθ | worst dx/dz [90 % interval] | Pareto |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| model | CPU s per run | speed-up | steps per run | fewer steps | CPU ms per step "
+             "| particles | runs ok | nRMSE dx | nRMSE dz | nRMSE dθ "
+             "| worst dx/dz [90 % interval] | Pareto |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for m in table.model.values:
         row = table.sel(model=m)
         mean = row.nrmse.mean("scene")
         lines.append(
             f"| {m} | {float(row.cpu_s_per_run):.0f} | {float(row.speedup):.1f} | "
+            f"{float(row.steps_per_run):.0f} | {float(row.step_speedup):.1f} | "
+            f"{float(row.cpu_ms_per_step_low):.1f}-{float(row.cpu_ms_per_step_high):.1f} | "
             f"{float(row.particles):.0f} | {float(row.ok_fraction):.0%} | "
             f"{float(mean.sel(quantity='dx')):.3f} | "
             f"{float(mean.sel(quantity='dz')):.3f} | {float(mean.sel(quantity='dtheta')):.3f} | "
             f"{float(row.error):.3f}{_interval(row)} | "
             f"{'yes' if bool(row.on_pareto_front) else ''} |")
-    lines += ["", "Per scene (nRMSE dx / dz; the noise floor in the last row):", "",
+    lines += ["", "CPU s per run is what the runs cost beside the load they ran with: on this "
+              "machine's two shared cores one bed's step costs more when other runs share it "
+              "(the CPU ms per step column), so the speed-up mixes the rung with the load.  The "
+              "steps ratio (fewer steps) is the part of the gain no load changes; a rung on the "
+              "reference's grains costs the same per step (paired benchmarks, "
+              "docs/benchmarks.md), so for it the steps ratio is the gain.", "",
+              "Per scene (nRMSE dx / dz; the noise floor in the last row):", "",
               "| model | " + " | ".join(str(s) for s in table.scene.values) + " |",
               "| --- |" + " --- |" * table.sizes["scene"]]
     for m in [*table.model.values, None]:
