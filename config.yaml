@@ -112,5 +112,6 @@ slab_study:
            slab_coarse_shell6: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            # the paper's grains (radius 1-3.25 mm): does the coarse slab's depth come from its grains?
            slab: {seeds: [1, 2], scenes: [single_x0_0cm], against: slab_coarse}}
-  # the 2D side: the main job's model, from its published study (clean, 3 seeds, every scene)
-  reference_2d: {model: 2d_stiff_deep, dataset: studies/default/2d_stiff_deep/dataset.nc}
+  # the 2D side: the main job's model until 2026-12-23, from its archived study (clean, 3 seeds)
+  reference_2d: {model: 2d_stiff_deep,
+                 dataset: studies/archive/default_2d_stiff_deep_2026-12-16/2d_stiff_deep/dataset.nc}

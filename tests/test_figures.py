@@ -105,11 +105,12 @@ def test_fig4_carries_the_papers_numbers_from_the_paper_module(study, tmp_path):
 
 
 def test_a_curve_whose_runs_were_capped_while_moving_says_so(root, tmp_path):
-    """The main job's 2D runs mostly end at their cap still moving: their curves end in an open
-    triangle and their legends count them, unlike finals."""
+    """The former main job's 2D runs mostly end at their cap still moving: their curves end in an
+    open triangle and their legends count them, unlike finals."""
     from intruders.figures.paper_figures import moving_at_cap
 
-    ds = load_dataset(root / "studies/default/2d_stiff_deep/dataset.nc")
+    ds = load_dataset(root / "studies/archive/default_2d_stiff_deep_2026-12-16/2d_stiff_deep"
+                      / "dataset.nc")
     capped = moving_at_cap(ds, "twins")
     assert capped > 0
     fig = twins_time_series(ds, "dz", tmp_path / "fig5.png")
