@@ -8,8 +8,9 @@
 # ~1 170 CPU s (~3.9 CPU-hours); the reference's seeds 1 and 3 and the half-mass rung's seeds 1-3
 # are committed (inputs/runs).  Measured beside three other runs on two cores, a release took
 # ~1 700 CPU s: the first stage is the two scenes that carry the overshoot's magnitudes
-# (Single(0)'s and CMTwin's, the settling, the rotations: 6 releases, ~2.8 CPU-hours); Single(4 cm)
-# (the ratio) and Single(11.25 cm) join when their runs are made.
+# (Single(0)'s and CMTwin's, the settling, the rotations: 6 releases, ~2.8 CPU-hours).  Second
+# stage (2026-12-24): Single(4 cm) (the ratio) and Single(11.25 cm), seeds 1-3, 6 releases at
+# ~1 300 CPU s two at a time (~2.2 CPU-hours).
 # (The study section is required; its seed is one the study does not release, since a study's
 # first seed keeps snapshots and would release a committed run again.)
 seeds: [6]
@@ -30,8 +31,7 @@ calibration:
     # the reference at the seeds whose four runs are committed (its seed 2 lives only in the
     # ladder's dataset)
     - {model: slab_coarse_wide, seeds: [1, 3]}
-    - {model: slab_coarse_wide_m0p5, paired_with: slab_coarse_wide,
-       scenes: [single_x0_0cm, twins]}
+    - {model: slab_coarse_wide_m0p5, paired_with: slab_coarse_wide}
     # the fast rung at the half mass (the first screen's runs): its numerics against the reference's
     - {model: slab_coarse_wide_E5M_s8_m0p5, paired_with: slab_coarse_wide_m0p5}
   chosen: slab_coarse_wide_m0p5
