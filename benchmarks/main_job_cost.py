@@ -3,7 +3,9 @@
 Why: the README states what the main job costs on this machine; this reads that from the run
 itself instead of an estimate.  Each job's benchmark file (``results/benchmarks/{model}/{rule}/
 ...tsv``) holds its wall ``s`` and its ``cpu_time``; jobs without a benchmark (aggregation,
-figures, report) are counted in the end-to-end wall time the caller measured, not here.
+figures, report) are counted in the end-to-end wall time the caller measured, not here.  A run
+restored from ``inputs/runs/`` brings its benchmark file along (what it cost when it was made):
+those, told by their restore log, are listed apart and not counted as this run's CPU.
 
 Usage: python benchmarks/main_job_cost.py results [--wall-s 6540] [--cores 2]
 """
@@ -20,11 +22,18 @@ def job_rows(results: Path) -> list[tuple[str, str, float, float]]:
     """(model, rule, wall s, CPU s) of every job with a benchmark file under ``results``."""
     rows = []
     for path in sorted((results / "benchmarks").glob("*/*/**/*.tsv")):
-        model, rule = path.relative_to(results / "benchmarks").parts[:2]
+        parts = path.relative_to(results / "benchmarks").parts
+        model, rule = parts[:2]
+        if (results / "logs" / model / "restore" / Path(*parts[2:]).with_suffix(".log")).exists():
+            rule = RESTORED
         with open(path) as handle:
             row = next(csv.DictReader(handle, delimiter="\t"))
         rows.append((model, rule, float(row["s"]), float(row["cpu_time"])))
     return rows
+
+
+#: the rule name under which restored runs are listed (their CPU was spent when they were made)
+RESTORED = "restored (inputs/runs; CPU spent when made)"
 
 
 def cost_table(rows: list[tuple[str, str, float, float]], wall_s: float | None,
@@ -39,8 +48,10 @@ def cost_table(rows: list[tuple[str, str, float, float]], wall_s: float | None,
     for (model, rule), cpus in sorted(groups.items()):
         lines.append(f"| {model} | {rule} | {len(cpus)} | {sum(cpus):.0f} | "
                      f"{sum(cpus) / len(cpus):.0f} ({min(cpus):.0f}-{max(cpus):.0f}) |")
-    total = sum(cpu for *_, cpu in rows)
-    lines += ["", f"LAMMPS jobs: {len(rows)}, {total:.0f} CPU s ({total / 3600:.2f} CPU h)."]
+    ran = [cpu for _, rule, _, cpu in rows if rule != RESTORED]
+    total = sum(ran)
+    lines += ["", f"LAMMPS jobs run here: {len(ran)}, {total:.0f} CPU s "
+              f"({total / 3600:.2f} CPU h); runs restored: {len(rows) - len(ran)}."]
     if wall_s:
         lines.append(f"End to end: {wall_s:.0f} s wall ({wall_s / 60:.0f} min) on {cores} cores; "
                      f"the LAMMPS jobs used {total / (wall_s * cores):.0%} of the cores' time.")
