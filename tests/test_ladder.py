@@ -11,6 +11,7 @@ import xarray as xr
 
 from intruders.config import ConfigError, resolve_config
 from intruders.config.auto_models import with_auto_models
+from intruders.models import same_but_intruder
 from intruders.studies.ladder.analysis import pareto_front, select_model, speed_accuracy_table
 from intruders.studies.stability.analysis import normalised_rmse
 
@@ -166,7 +167,7 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
         assert "dirty" not in mass.attrs["publish_git_revision"]
         shell = study.models[mass.attrs["chosen"]].shell
     assert model.shell == shell
-    assert dataclasses.replace(model, name=rung.name, shell=rung.shell) == rung, default
+    assert same_but_intruder(model, rung), default
 
 
 def test_a_point_within_the_tolerance_but_not_its_interval_is_inconclusive(table):
@@ -349,3 +350,28 @@ def test_the_model_choice_table_gives_the_ladder_error_behind_each_choice(table)
     assert "`ref`: the reference itself" in text
     assert "The ladder's tolerance: 0.2" in text
     assert "not on the ladder" in model_choice_markdown([("twins", "good", "x")], None)
+
+
+def test_a_model_that_is_a_rung_but_for_its_intruder_reads_that_rungs_error(table,
+                                                                             default_config):
+    """The main job's half-mass model is not on the ladder, but it is the fast rung in all but
+    the intruder's mass: the table and the report give that rung's measured error, said as
+    such; a model differing in anything else (the contacts) gets none."""
+    from intruders.studies.report import fidelity_note, model_choice_markdown
+
+    study = resolve_config(default_config, check_engine=False)
+    ladder = study.section("ladder")
+    assert ladder.stand_in("slab_coarse_wide_E5M_s8_m0p5", study.models) == \
+        "slab_coarse_wide_E5M_s8"
+    assert ladder.stand_in("slab_coarse_wide_E5M_s8", study.models) == "slab_coarse_wide_E5M_s8"
+    assert ladder.stand_in("slab_coarse_wide_E5M_s8_m0p5_mu0p8", study.models) is None
+    text = model_choice_markdown([("twins", "half", "the study's models")], table,
+                                 {"half": "good"})
+    good = table.sel(model="good")
+    assert (f"`half` (its numerics: `good`, the same but for the intruder's body): "
+            f"{float(good.error):.3f} [{float(good.error_low):.3f}, "
+            f"{float(good.error_high):.3f}]") in text
+    note = fidelity_note("half", None, table, "good")
+    assert "it is `good` but for the intruder's body" in note and f"{float(good.error):.3f}" in note
+    assert "not on the ladder: its error against the reference is not measured" in \
+        fidelity_note("half", None, table, None)

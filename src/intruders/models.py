@@ -26,7 +26,7 @@ Physics choices made here (see also ``docs/physics.md``):
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields, replace
 from typing import Any
 
 from intruders.model_sections import (  # noqa: F401  (re-exported: a model and its sections)
@@ -175,6 +175,13 @@ def describe(model: Model) -> str:
 #: poured before they existed keep their hashes (and their beds and runs)
 LATTICE_KEYS = ("method", "lattice_gap_m", "fall_youngs_modulus_Pa", "fall_friction",
                 "fall_damping_time_s", "fall_rest_rms_speed_m_s", "fall_max_s")
+
+
+def same_but_intruder(model: Model, other: Model) -> bool:
+    """Whether ``model`` is ``other`` in everything but its name and the intruder's body
+    (``shell``: mass factor, clump spheres): the same grains, beds, contacts and step, so that
+    what the ladder measured of ``other``'s numerics speaks for ``model``'s."""
+    return replace(model, name=other.name, shell=other.shell) == other
 
 
 def model_dict(model: Model) -> dict[str, Any]:

@@ -35,5 +35,6 @@ rule model_choice:
             )
             for scene in RESOLVED_CONFIG.study_scenes
         ],
+        stand_ins=LADDER_STAND_INS,
     script:
         "../scripts/model_choice.py"

@@ -96,6 +96,16 @@ COMMITTED_BEDS, STALE_BEDS = committed_beds(
 for _line in STALE_BEDS:
     print(f"committed bed not used: {_line}", file=sys.stderr)
 
+# a model off the ladder that equals a rung but for the intruder's body: that rung's measured
+# error speaks for its numerics (the model choice table and the reports say so)
+_LADDER = RESOLVED_CONFIG.section("ladder")
+LADDER_STAND_INS = {
+    model: rung
+    for model in RESOLVED_CONFIG.models_in_use
+    if _LADDER is not None
+    and (rung := _LADDER.stand_in(model, RESOLVED_CONFIG.models)) not in (None, model)
+}
+
 
 def committed_run(wildcards, suffix):
     """The committed run's file (``.nc``) or benchmark (``.tsv``); for a run that is not committed, a

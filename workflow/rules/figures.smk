@@ -118,5 +118,7 @@ rule report:
         LAYOUT.log("{model}/report"),
     conda:
         "../../envs/analysis.yaml"
+    params:
+        stand_in=lambda wc: LADDER_STAND_INS.get(wc.model),
     script:
         "../scripts/report.py"

@@ -11,7 +11,7 @@ tables = {key: load_dataset(paths[0]) if len(paths) else None
           for key, paths in (("calibration", snakemake.input.calibration),
                              ("ladder", snakemake.input.ladder))}
 note = claims_report.fidelity_note(snakemake.wildcards.model, tables["calibration"],
-                                   tables["ladder"])
+                                   tables["ladder"], snakemake.params.stand_in)
 markdown = claims_report.report_markdown(ds, claims.evaluate(ds), note,
                                          claims.last_frame_claims(ds))
 write_text(snakemake.output.md, markdown)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import html
 import re
+from collections.abc import Mapping
 
 import xarray as xr
 
@@ -62,9 +63,10 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
 
 
 def fidelity_note(model: str, calibration: xr.Dataset | None,
-                  ladder: xr.Dataset | None) -> str:
+                  ladder: xr.Dataset | None, stand_in: str | None = None) -> str:
     """How far to trust the model: the calibrated reference's verdicts against the paper's
-    numbers (studies/calibration) and this model's error against that reference (the ladder)."""
+    numbers (studies/calibration) and this model's error against that reference (the ladder);
+    ``stand_in``: the rung it equals but for the intruder's body, whose error is said instead."""
     lines = ["## Fidelity", ""]
     if calibration is not None:
         chosen = str(calibration.attrs.get("chosen", ""))
@@ -85,6 +87,13 @@ def fidelity_note(model: str, calibration: xr.Dataset | None,
                      f"worst nRMSE of Δx, Δz {float(row.error):.3f} at "
                      f"{float(row.speedup):.1f}x less CPU ({float(row.cpu_s_per_run):.0f} CPU s "
                      "per run; studies/ladder/speed_accuracy.md).")
+    elif ladder is not None and stand_in in ladder.model.values:
+        row = ladder.sel(model=stand_in)
+        lines.append(f"`{model}` is not on the ladder; it is `{stand_in}` but for the intruder's "
+                     f"body, whose worst nRMSE of Δx, Δz against the ladder's reference "
+                     f"`{ladder.attrs.get('reference', '')}` is {_with_interval(row)} "
+                     "(studies/ladder/speed_accuracy.md): the error of its numerics, not of its "
+                     "intruder.")
     elif ladder is not None:
         lines.append(f"`{model}` is not on the ladder: its error against the reference is not "
                      "measured.")
@@ -126,11 +135,19 @@ def report_html(markdown: str) -> str:
             f"<body>{''.join(body)}</body></html>\n")
 
 
-def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset | None) -> str:
+def _with_interval(row: xr.Dataset) -> str:
+    return (f"{float(row.error):.3f} [{float(row.error_low):.3f}, "
+            f"{float(row.error_high):.3f}]")
+
+
+def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset | None,
+                          stand_ins: Mapping[str, str] | None = None) -> str:
     """``results/model_choice.md``: which model runs each scene and why, with what the ladder
     measured of that model against its reference (worst nRMSE of Δx, Δz [90 % interval], the
-    tolerance's verdict, CPU s per run): the error behind each choice, or a plain "not on the
-    ladder" where none was measured."""
+    tolerance's verdict, CPU s per run): the error behind each choice; for a model off the ladder
+    that equals a rung but for the intruder's body (``stand_ins``), that rung's; else a plain
+    "not on the ladder"."""
+    stand_ins = dict(stand_ins or {})
     reference = str(ladder.attrs.get("reference", "")) if ladder is not None else ""
     lines = [f"| scene | model | why | error against the ladder's reference `{reference}` "
              "(worst nRMSE of Δx, Δz [90 % interval]) | CPU s per run (ladder) |",
@@ -138,16 +155,19 @@ def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset |
     for scene, models, why in rows:
         errors, costs = [], []
         for model in (m.strip() for m in models.split(",")):
-            if ladder is None or model not in ladder.model.values:
+            rung = model if ladder is not None and model in ladder.model.values else \
+                stand_ins.get(model)
+            if ladder is None or rung not in ladder.model.values:
                 errors.append(f"`{model}`: not on the ladder")
                 costs.append("—")
                 continue
-            row = ladder.sel(model=model)
-            if model == reference:
-                errors.append(f"`{model}`: the reference itself")
+            row = ladder.sel(model=rung)
+            said = f"`{model}`" if rung == model else \
+                f"`{model}` (its numerics: `{rung}`, the same but for the intruder's body)"
+            if rung == reference:
+                errors.append(f"{said}: the reference itself")
             else:
-                errors.append(f"`{model}`: {float(row.error):.3f} [{float(row.error_low):.3f}, "
-                              f"{float(row.error_high):.3f}]")
+                errors.append(f"{said}: {_with_interval(row)}")
             costs.append(f"{float(row.cpu_s_per_run):.0f}")
         lines.append(f"| {scene} | {models} | {why} | {'; '.join(errors)} | {'; '.join(costs)} |")
     tolerance = ladder.attrs.get("default_tolerance") if ladder is not None else None

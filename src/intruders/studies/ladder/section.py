@@ -8,7 +8,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
-from intruders.models import Model
+from intruders.models import Model, same_but_intruder
 from intruders.studies.base import Context, Publication, Runs
 
 #: where ``model: auto`` scenes read the ladder's table when the section names none
@@ -77,6 +77,16 @@ class LadderSection:
 
     def derived_models(self) -> Mapping[str, Model]:
         return {}
+
+    def stand_in(self, model: str, models: Mapping[str, Model]) -> str | None:
+        """The rung whose measured error speaks for ``model``: itself where on the ladder, else
+        the one rung it equals in everything but the intruder's body (the same grains, beds,
+        contacts and step: a calibration of the intruder on a measured rung), else None."""
+        if model in self.rungs:
+            return model
+        same = [r for r in self.rungs
+                if r in models and model in models and same_but_intruder(models[model], models[r])]
+        return same[0] if len(same) == 1 else None
 
     def seeds_of(self, model: str) -> tuple[int, ...]:
         """The seeds a rung (or the reference) releases at."""
