@@ -17,6 +17,9 @@ import csv
 from collections import defaultdict
 from pathlib import Path
 
+#: the rule name under which restored runs are listed (their CPU was spent when they were made)
+RESTORED = "restored (inputs/runs; CPU spent when made)"
+
 
 def job_rows(results: Path) -> list[tuple[str, str, float, float]]:
     """(model, rule, wall s, CPU s) of every job with a benchmark file under ``results``."""
@@ -30,10 +33,6 @@ def job_rows(results: Path) -> list[tuple[str, str, float, float]]:
             row = next(csv.DictReader(handle, delimiter="\t"))
         rows.append((model, rule, float(row["s"]), float(row["cpu_time"])))
     return rows
-
-
-#: the rule name under which restored runs are listed (their CPU was spent when they were made)
-RESTORED = "restored (inputs/runs; CPU spent when made)"
 
 
 def cost_table(rows: list[tuple[str, str, float, float]], wall_s: float | None,
