@@ -92,6 +92,45 @@ def test_a_model_with_failed_runs_never_qualifies(table):
     assert select_model(table, 0.1)[0] == "ref"
 
 
+def test_a_rung_at_another_intruder_is_measured_against_its_own_baseline():
+    """The ladder measures numerics: a rung at the heavier intruder is compared with the
+    reference's numerics at that intruder, not with the lighter reference, and is never chosen
+    (it is not the reference's physics)."""
+    datasets = {"light_ref": fake_dataset(0.7, 1000.0, noise=0.001),
+                "heavy_ref": fake_dataset(1.0, 1000.0, noise=0.001),
+                "heavy_fast": fake_dataset(1.0, 100.0, noise=0.001, steps=1000.0 / 5e-3 / 8),
+                "light_fast": fake_dataset(0.5, 200.0)}
+    table = speed_accuracy_table(datasets, "light_ref", ["twins"],
+                                 baselines={"heavy_fast": "heavy_ref"})
+    assert table.baseline.sel(model="heavy_fast").item() == "heavy_ref"
+    assert table.baseline.sel(model="heavy_ref").item() == "light_ref"
+    assert float(table.error.sel(model="heavy_fast")) == pytest.approx(0.0, abs=1e-12)
+    assert float(table.error.sel(model="heavy_ref")) > 0.1  # the intruder's change itself
+    assert float(table.step_speedup.sel(model="heavy_fast")) == pytest.approx(8.0)
+    pick, why = select_model(table, 0.1)
+    assert pick == "light_ref" and "no model cheaper" in why  # heavy_fast: not the physics
+    assert select_model(table, 0.5)[0] == "light_fast"
+    # without baselines the heavier rung would be the cheapest within a loose tolerance
+    mislabelled = speed_accuracy_table(datasets, "light_ref", ["twins"])
+    assert select_model(mislabelled, 0.5)[0] == "heavy_fast"
+
+
+def test_the_ladder_gives_each_intruder_its_own_baseline(default_config):
+    """With the half mass as the reference, the experiment's-mass rungs are measured against
+    the reference's numerics at the experiment's mass, the half-mass rung against the reference."""
+    from intruders.studies.ladder.section import intruder_baselines
+
+    models = resolve_config(copy.deepcopy(default_config)).models
+    rungs = ["slab_coarse_wide", "slab_coarse_wide_E5M_s8", "slab_coarse_wide_E5M_s8_m0p5",
+             "slab_coarse"]
+    baselines = intruder_baselines("slab_coarse_wide_m0p5", rungs, models)
+    assert baselines == {"slab_coarse_wide_E5M_s8": "slab_coarse_wide",
+                         "slab_coarse": "slab_coarse_wide"}
+    # no rung of the reference's numerics at the half mass: the half-mass rung has no baseline
+    # but the reference
+    assert intruder_baselines("slab_coarse_wide", rungs, models) == {}
+
+
 def test_selection_says_when_nothing_qualifies(table):
     table = table.drop_sel(model="ref")
     pick, why = select_model(table, 0.01)
@@ -102,6 +141,7 @@ def test_scene_with_model_auto_takes_the_ladder_choice(default_config, table, tm
     path = tmp_path / "table.nc"
     renamed = table.assign_coords(model=["2dn_ref", "2dn", "2dn_soft", "2dn_coarse_step"])
     renamed.attrs["reference"] = "2dn_ref"
+    renamed["baseline"] = ("model", ["2dn_ref"] * 4)
     renamed.to_netcdf(path)
     default_config["ladder"]["table"] = str(path)
     default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)

@@ -180,8 +180,10 @@ LATTICE_KEYS = ("method", "lattice_gap_m", "fall_youngs_modulus_Pa", "fall_frict
 def same_but_intruder(model: Model, other: Model) -> bool:
     """Whether ``model`` is ``other`` in everything but its name and the intruder's body
     (``shell``: mass factor, clump spheres): the same grains, beds, contacts and step, so that
-    what the ladder measured of ``other``'s numerics speaks for ``model``'s."""
-    return replace(model, name=other.name, shell=other.shell) == other
+    what the ladder measured of ``other``'s numerics speaks for ``model``'s.  The same beds: one
+    may release on the other's (``bed_from``)."""
+    return (replace(model, name=other.name, shell=other.shell, bed_from=other.bed_from) == other
+            and model.bed_model == other.bed_model)
 
 
 def model_dict(model: Model) -> dict[str, Any]:

@@ -38,15 +38,17 @@ rule speed_accuracy:
         ),
         beds={m: RESOLVED_CONFIG.models[m].bed_model for m in LADDER.rungs} if LADDER else {},
         convergence=list(LADDER.convergence) if LADDER else [],
+        baselines=dict(LADDER.baselines) if LADDER else {},
     script:
         "../scripts/speed_accuracy.py"
 
 
 rule figure_reference_comparison:
-    """Supplement: a rung's Δx(t), Δz(t) against the reference's, with the nRMSE."""
+    """Supplement: a rung's Δx(t), Δz(t) against its baseline's (the reference's, or the
+    reference's numerics at the rung's intruder), with the nRMSE."""
     input:
         model=lambda wc: ladder_dataset(wc.model),
-        reference=lambda wc: ladder_dataset(LADDER.reference),
+        reference=lambda wc: ladder_dataset(LADDER.baseline_of(wc.model)),
         table=res("ladder/speed_accuracy.nc"),
     output:
         png=report(res("ladder/compare_{model}.png"), category="ladder"),

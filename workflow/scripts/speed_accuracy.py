@@ -8,4 +8,4 @@ paths = snakemake.input.datasets
 datasets = {m: load_dataset(p) for m, p in zip(params.models, paths, strict=True)}
 write_ladder_products(datasets, params.reference, params.scenes, params.tolerance,
                       snakemake.output, params.descriptions, params.beds,
-                      params.convergence)
+                      params.convergence, params.baselines)

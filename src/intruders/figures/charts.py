@@ -205,6 +205,13 @@ def speed_accuracy_chart(table: xr.Dataset, front: Sequence[int],
     return fig
 
 
+def _baseline(table: xr.Dataset, model: str) -> str:
+    """What the ladder measured ``model`` against (older tables: the reference)."""
+    if "baseline" in table:
+        return str(table.baseline.sel(model=model).values)
+    return str(table.attrs.get("reference", "reference"))
+
+
 def reference_comparison(model_ds: xr.Dataset, reference_ds: xr.Dataset, table: xr.Dataset,
                          model: str, path_png: str | Path) -> plt.Figure:
     """Supplement: a model's ensemble-mean Δx(t), Δz(t) against the reference's (band: the
@@ -222,7 +229,7 @@ def reference_comparison(model_ds: xr.Dataset, reference_ds: xr.Dataset, table: 
                     mean = curve.mean("seed").values
                     if source == "reference":
                         _band(ax, ds.time.values, mean, curve.std("seed").values,
-                              f"{name} ({table.attrs.get('reference', 'reference')})",
+                              f"{name} ({_baseline(table, model)})",
                               COLORS[k], scale)
                     else:
                         ax.plot(ds.time.values, mean * scale, style, color=COLORS[k],

@@ -81,12 +81,17 @@ def scene_error_interval(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: 
 
 
 def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
-                         scenes: Iterable[str], beds: Mapping[str, str] | None = None
-                         ) -> xr.Dataset:
+                         scenes: Iterable[str], beds: Mapping[str, str] | None = None,
+                         baselines: Mapping[str, str] | None = None) -> xr.Dataset:
     """Error (model, scene, quantity), noise floor (scene, quantity) and cost (model); ``beds``
-    (model -> the model whose beds it releases on) says which rungs share the reference's beds,
-    so that only their error intervals are paired by seed (none, where it is not given)."""
+    (model -> the model whose beds it releases on) says which rungs share their baseline's beds,
+    so that only their error intervals are paired by seed (none, where it is not given).
+
+    ``baselines`` (rung -> model): what a rung is measured against where not the reference,
+    i.e. the reference's numerics at the rung's intruder (:meth:`LadderSection.baseline_of`);
+    its error, speed-up and steps ratio are then against that model."""
     beds = dict(beds or {})
+    base_of = {name: (baselines or {}).get(name, reference) for name in datasets}
     scenes = list(scenes)
     models = list(datasets)
     error = np.full((len(models), len(scenes), len(QUANTITIES)), np.nan)
@@ -112,9 +117,12 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
             per_step[i] = np.nanmin(ms), np.nanmax(ms)
         for j, scene in enumerate(scenes):
             for q, quantity in enumerate(QUANTITIES):
-                err, noise = scene_error(ds, datasets[reference], scene, quantity)
+                err, _ = scene_error(ds, datasets[base_of[name]], scene, quantity)
                 error[i, j, q] = err
-                floor[j, q] = noise
+    for j, scene in enumerate(scenes):
+        for q, quantity in enumerate(QUANTITIES):
+            floor[j, q] = scene_error(datasets[reference], datasets[reference], scene,
+                                      quantity)[1]
     table = xr.Dataset(
         {
             "nrmse": (("model", "scene", "quantity"), error,
@@ -131,6 +139,9 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
             "cpu_ms_per_step_high": ("model", per_step[:, 1], {
                 "units": "ms", "long_name": "most CPU per step among its runs"}),
             "ok_fraction": ("model", ok_fraction, {"long_name": "share of runs that ended ok"}),
+            "baseline": ("model", [base_of[m] for m in models], {
+                "long_name": "the model it is measured against: the reference, or the "
+                             "reference's numerics at its intruder"}),
         },
         coords={"model": models, "scene": scenes, "quantity": list(QUANTITIES)},
         attrs={"reference": reference},
@@ -139,21 +150,23 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     table["error"] = worst.assign_attrs(long_name="worst nRMSE over the ladder scenes, dx and dz")
     low, high = np.full(len(models), np.nan), np.full(len(models), np.nan)
     for i, name in enumerate(models):
-        if name == reference:
+        base = base_of[name]
+        if name == base:
             continue
-        shared = name in beds and beds.get(name) == beds.get(reference)
-        _, low[i], high[i] = worst_error(datasets[name], datasets[reference], scenes, shared,
+        shared = name in beds and beds.get(name) == beds.get(base)
+        _, low[i], high[i] = worst_error(datasets[name], datasets[base], scenes, shared,
                                          table.nrmse.sel(model=name, quantity=["dx", "dz"]).values)
     table["error_low"] = ("model", low, {"long_name": "90 % bootstrap low of the worst nRMSE "
                                          "(seeds resampled; the scene and quantity that set it)"})
     table["error_high"] = ("model", high, {"long_name": "90 % bootstrap high of the worst nRMSE"})
-    speedup = table.cpu_s_per_run.sel(model=reference) / table.cpu_s_per_run
-    table["speedup"] = speedup.assign_attrs(long_name="reference CPU per run / model CPU per run")
+    against = xr.DataArray([base_of[m] for m in models], dims="model")
+    speedup = table.cpu_s_per_run.sel(model=against).values / table.cpu_s_per_run
+    table["speedup"] = speedup.assign_attrs(long_name="baseline CPU per run / model CPU per run")
     # CPU per run is what the runs cost under the load they ran beside (on two shared cores the
     # same bed's step cost 3.6-8 ms); the steps ratio is the part of the gain no load changes
-    step_ratio = table.steps_per_run.sel(model=reference) / table.steps_per_run
+    step_ratio = table.steps_per_run.sel(model=against).values / table.steps_per_run
     table["step_speedup"] = step_ratio.assign_attrs(
-        long_name="reference steps per run / model steps per run (independent of the load)")
+        long_name="baseline steps per run / model steps per run (independent of the load)")
     return table
 
 
@@ -178,7 +191,9 @@ def select_model(table: xr.Dataset, tolerance: float,
     cannot decide, and if no model qualifies the answer is (None, "inconclusive: ...").  A table
     without intervals (older ones) can decide nothing: (None, "inconclusive").  With a scene of
     the ladder, that scene's own worst nRMSE on dx and dz is the point; the interval is the
-    model's overall one (no narrower per scene).  Models with failed runs never qualify.
+    model's overall one (no narrower per scene).  Models with failed runs never qualify, nor
+    rungs measured against another baseline than the reference (another intruder: they measure
+    numerics, but are not the reference's physics).
     """
     if scene is not None and scene in table.scene.values:
         errors = table.nrmse.sel(scene=scene, quantity=["dx", "dz"]).max("quantity")
@@ -189,8 +204,10 @@ def select_model(table: xr.Dataset, tolerance: float,
     if "error_high" not in table:
         return None, (f"inconclusive: the table holds no interval of {basis}, and a point "
                       "estimate against the tolerance decides nothing (re-run the ladder)")
-    ranked = sorted(table.model.values, key=lambda m: float(table.cpu_s_per_run.sel(model=m)))
     reference = table.attrs.get("reference")
+    physics = [m for m in table.model.values
+               if "baseline" not in table or str(table.baseline.sel(model=m).item()) == reference]
+    ranked = sorted(physics, key=lambda m: float(table.cpu_s_per_run.sel(model=m)))
     undecided = []
     for name in ranked:
         err = float(errors.sel(model=name))
@@ -213,7 +230,10 @@ def select_model(table: xr.Dataset, tolerance: float,
     if undecided:
         return None, (f"inconclusive: within {tolerance:g} by the point but not by the interval: "
                       + ", ".join(undecided) + "; more seeds decide")
-    best = str(table.model.values[int(np.nanargmin(errors.values))])
+    others = [m for m in ranked if str(m) != reference]
+    if not others:
+        return None, f"no rung of the reference's physics ({reference}) beside it is measured"
+    best = str(min(others, key=lambda m: float(errors.sel(model=m))))
     return None, (f"no model has {basis} within {tolerance:g}; the most accurate is {best} "
                   f"({float(errors.sel(model=best)):.3f})")
 

@@ -26,11 +26,15 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
                           scenes: Iterable[str], tolerance: float, out,  # noqa: ANN001
                           descriptions: Mapping[str, str] | None = None,
                           beds: Mapping[str, str] | None = None,
-                          convergence: Iterable[str] = ()) -> xr.Dataset:
+                          convergence: Iterable[str] = (),
+                          baselines: Mapping[str, str] | None = None) -> xr.Dataset:
     """The table (netCDF), the chart (PNG/PDF) and a markdown summary with the default's choice;
-    ``descriptions`` (model -> physics and numerics in one line) label the rungs; ``beds`` as in
-    :func:`speed_accuracy_table`; ``convergence`` names the rungs of the convergence table."""
-    table = speed_accuracy_table(datasets, reference, scenes, beds)
+    ``descriptions`` (model -> physics and numerics in one line) label the rungs; ``beds`` and
+    ``baselines`` as in :func:`speed_accuracy_table`; ``convergence`` names the rungs of the
+    convergence table."""
+    table = speed_accuracy_table(datasets, reference, scenes, beds, baselines)
+    against = {str(m): str(table.baseline.sel(model=m).item()) for m in table.model.values}
+    several = any(b != reference for b in against.values())
     # models with failed runs are not candidates: their error is that of the survivors only
     candidate_error = np.where(table.ok_fraction.values >= 1.0, table.error.values, np.nan)
     front = pareto_front(table.cpu_s_per_run.values, candidate_error)
@@ -60,16 +64,23 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
         table["description"] = ("model", [descriptions.get(str(m), "") for m in table.model.values])
     write_atomic(table, out.table)
     speed_accuracy_chart(table, front, out.png)
-    lines = [f"# Speed against accuracy (reference `{reference}`)", "",
-             "| model | CPU s per run | speed-up | steps per run | fewer steps | CPU ms per step "
-             "| particles | runs ok | nRMSE dx | nRMSE dz | nRMSE dθ "
-             "| worst dx/dz [90 % interval] | Pareto |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    lines = [f"# Speed against accuracy (reference `{reference}`)", ""]
+    if several:
+        lines += ["A rung whose intruder is not the reference's is measured against the "
+                  "reference's numerics at its intruder (the column *against*): its error, "
+                  "speed-up and steps ratio are its numerics', not the intruder's.  Only rungs "
+                  "measured against the reference can be the ladder's choice.", ""]
+    lines += ["| model | " + ("against | " if several else "")
+              + "CPU s per run | speed-up | steps per run | fewer steps | CPU ms per step "
+              "| particles | runs ok | nRMSE dx | nRMSE dz | nRMSE dθ "
+              "| worst dx/dz [90 % interval] | Pareto |",
+              "|" + " --- |" * (14 if several else 13)]
     for m in table.model.values:
         row = table.sel(model=m)
         mean = row.nrmse.mean("scene")
         lines.append(
-            f"| {m} | {float(row.cpu_s_per_run):.0f} | {float(row.speedup):.1f} | "
+            f"| {m} | " + (f"{against[str(m)]} | " if several else "")
+            + f"{float(row.cpu_s_per_run):.0f} | {float(row.speedup):.1f} | "
             f"{float(row.steps_per_run):.0f} | {float(row.step_speedup):.1f} | "
             f"{float(row.cpu_ms_per_step_low):.1f}-{float(row.cpu_ms_per_step_high):.1f} | "
             f"{float(row.particles):.0f} | {float(row.ok_fraction):.0%} | "

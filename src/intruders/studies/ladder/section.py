@@ -4,7 +4,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
@@ -33,6 +33,8 @@ class LadderSection:
     #: rungs that are another rung (their base: the one whose beds they share) with one numerical
     #: knob changed (the report's convergence table: is the base converged in its step and E?)
     convergence: tuple[str, ...] = ()
+    #: rung -> the model it is measured against, where not the reference (:meth:`baseline_of`)
+    baselines: Mapping[str, str] = field(default_factory=dict)
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> LadderSection:
@@ -68,7 +70,7 @@ class LadderSection:
                    context.seeds_of("ladder.seeds", section.get("seeds")),
                    float(section.get("default_tolerance", 0.1)),
                    str(section.get("table", DEFAULT_TABLE)), model_seeds,
-                   tuple(convergence))
+                   tuple(convergence), intruder_baselines(reference, models, context.models))
 
     @property
     def rungs(self) -> tuple[str, ...]:
@@ -77,6 +79,11 @@ class LadderSection:
 
     def derived_models(self) -> Mapping[str, Model]:
         return {}
+
+    def baseline_of(self, rung: str) -> str:
+        """The model a rung's error and speed-up are measured against (see
+        :func:`intruder_baselines`)."""
+        return self.baselines.get(rung, self.reference)
 
     def stand_in(self, model: str, models: Mapping[str, Model]) -> str | None:
         """The rung whose measured error speaks for ``model``: itself where on the ladder, else
@@ -106,3 +113,23 @@ class LadderSection:
             (*(f"{results}/ladder/speed_accuracy.{ext}" for ext in ("png", "pdf", "md")),
              *(f"{results}/ladder/compare_{m}.png" for m in self.models)),
             {reference: f"{self.reference}_dataset.nc"})
+
+
+def intruder_baselines(reference: str, rungs: Iterable[str],
+                       models: Mapping[str, Model]) -> dict[str, str]:
+    """Rung -> its baseline, for the rungs whose intruder is not the reference's: the rung of the
+    reference's numerics (grains, beds, contacts, step) with that rung's intruder, where the
+    ladder has one.  The ladder measures numerics: a rung at the experiment's intruder mass is
+    compared with the reference's numerics at that mass, not with a lighter reference, so that
+    its error is its numerics' and not the mass's.  A rung with no such baseline (the reference's
+    numerics at another intruder themselves, say) is measured against the reference."""
+    rungs = list(rungs)
+    out = {}
+    for rung in rungs:
+        if models[rung].shell == models[reference].shell:
+            continue
+        same = [b for b in rungs if b != rung and models[b].shell == models[rung].shell
+                and same_but_intruder(models[b], models[reference])]
+        if len(same) == 1:
+            out[rung] = same[0]
+    return out
