@@ -122,10 +122,12 @@ def test_the_ladder_gives_each_intruder_its_own_baseline(default_config):
 
     models = resolve_config(copy.deepcopy(default_config)).models
     rungs = ["slab_coarse_wide", "slab_coarse_wide_E5M_s8", "slab_coarse_wide_E5M_s8_m0p5",
-             "slab_coarse"]
+             "slab_coarse", "slab_coarse_shell6"]
     baselines = intruder_baselines("slab_coarse_wide_m0p5", rungs, models)
+    # the coarser clump is a numerics lever at the experiment's mass: measured at that mass
     assert baselines == {"slab_coarse_wide_E5M_s8": "slab_coarse_wide",
-                         "slab_coarse": "slab_coarse_wide"}
+                         "slab_coarse": "slab_coarse_wide",
+                         "slab_coarse_shell6": "slab_coarse_wide"}
     # no rung of the reference's numerics at the half mass: the half-mass rung has no baseline
     # but the reference
     assert intruder_baselines("slab_coarse_wide", rungs, models) == {}

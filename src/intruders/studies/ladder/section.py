@@ -5,7 +5,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, ClassVar
 
 from intruders.models import Model, same_but_intruder
@@ -117,19 +117,23 @@ class LadderSection:
 
 def intruder_baselines(reference: str, rungs: Iterable[str],
                        models: Mapping[str, Model]) -> dict[str, str]:
-    """Rung -> its baseline, for the rungs whose intruder is not the reference's: the rung of the
-    reference's numerics (grains, beds, contacts, step) with that rung's intruder, where the
-    ladder has one.  The ladder measures numerics: a rung at the experiment's intruder mass is
+    """Rung -> its baseline, for the rungs whose intruder mass is not the reference's: the rung
+    of the reference's numerics (grains, beds, contacts, step, clump) at that rung's mass, where
+    the ladder has one.  The ladder measures numerics: a rung at the experiment's intruder mass is
     compared with the reference's numerics at that mass, not with a lighter reference, so that
-    its error is its numerics' and not the mass's.  A rung with no such baseline (the reference's
-    numerics at another intruder themselves, say) is measured against the reference."""
+    its error is its numerics' (a coarser clump's included) and not the mass's.  A rung with no
+    such baseline (the reference's numerics at another mass themselves, say) is measured against
+    the reference."""
     rungs = list(rungs)
+    ref = models[reference]
     out = {}
     for rung in rungs:
-        if models[rung].shell == models[reference].shell:
+        mass = models[rung].shell.mass_factor
+        if mass == ref.shell.mass_factor:
             continue
-        same = [b for b in rungs if b != rung and models[b].shell == models[rung].shell
-                and same_but_intruder(models[b], models[reference])]
+        shell = replace(ref.shell, mass_factor=mass)
+        same = [b for b in rungs if b != rung and models[b].shell == shell
+                and same_but_intruder(models[b], ref)]
         if len(same) == 1:
             out[rung] = same[0]
     return out
