@@ -21,13 +21,24 @@ from pathlib import Path
 RESTORED = "restored (inputs/runs; CPU spent when made)"
 
 
+def _restored_last(results: Path, model: str, rule: str, tail: Path) -> bool:
+    """Whether the job's outputs came last from a restore: its restore log is newer than its
+    own log (a run released, kept and restored again by a later invocation reads as restored;
+    one restored and then released again, as released)."""
+    restore = results / "logs" / model / "restore" / tail
+    if not restore.exists():
+        return False
+    made = results / "logs" / model / rule / tail
+    return not made.exists() or restore.stat().st_mtime >= made.stat().st_mtime
+
+
 def job_rows(results: Path) -> list[tuple[str, str, float, float]]:
     """(model, rule, wall s, CPU s) of every job with a benchmark file under ``results``."""
     rows = []
     for path in sorted((results / "benchmarks").glob("*/*/**/*.tsv")):
         parts = path.relative_to(results / "benchmarks").parts
         model, rule = parts[:2]
-        if (results / "logs" / model / "restore" / Path(*parts[2:]).with_suffix(".log")).exists():
+        if _restored_last(results, model, rule, Path(*parts[2:]).with_suffix(".log")):
             rule = RESTORED
         with open(path) as handle:
             row = next(csv.DictReader(handle, delimiter="\t"))

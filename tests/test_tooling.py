@@ -33,3 +33,28 @@ def test_snakemake_report_holds_the_figures_and_the_claims_table(smoke_report):
     claims = base64.b64decode(encoded).decode()
     # a header and twelve claims; the smoke study's one seed decides none of them
     assert claims.count("<tr>") == 13 and "<b>inconclusive</b>" in claims
+
+
+def test_main_job_cost_tells_restored_runs_from_made_ones(root, tmp_path):
+    """The README's cost table counts only the CPU spent by the run itself: a job whose outputs
+    came last from a restore is listed apart, one released after a restore is counted."""
+    import importlib.util
+    import os
+
+    spec = importlib.util.spec_from_file_location("main_job_cost",
+                                                  root / "benchmarks/main_job_cost.py")
+    cost = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(cost)
+    histories = ((1, ("restore",)), (2, ("release", "restore")), (3, ("restore", "release")))
+    for seed, order in histories:
+        bench = tmp_path / f"benchmarks/m/release/twins/seed{seed}.tsv"
+        bench.parent.mkdir(parents=True, exist_ok=True)
+        bench.write_text("s\tcpu_time\n10\t100\n")
+        for k, rule in enumerate(order):
+            log = tmp_path / f"logs/m/{rule}/twins/seed{seed}.log"
+            log.parent.mkdir(parents=True, exist_ok=True)
+            log.write_text(rule)
+            os.utime(log, (1_000_000 + k, 1_000_000 + k))
+    rows = cost.job_rows(tmp_path)
+    assert [r[1] for r in rows] == [cost.RESTORED, cost.RESTORED, "release"]
+    assert "LAMMPS jobs run here: 1, 100 CPU s" in cost.cost_table(rows, None, 2)
