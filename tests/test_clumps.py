@@ -100,7 +100,8 @@ def test_markers_are_mirror_images_on_the_rim_nearest_the_mid_plane(spacing):
 
 
 def test_marker_theta_unwraps_through_half_turns_clockwise_positive():
-    from intruders.simulate.release import Placement, ReleaseState
+    from intruders.simulate.placement import Placement
+    from intruders.simulate.release import ReleaseState
 
     state = ReleaseState(Placement(0.3, [(0.0, 0.0)], [R], 0, 1), 10, 1.0, [])
     # a marker turning from +x towards -z (x right, z up): clockwise as seen with the wall left

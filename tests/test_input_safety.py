@@ -30,7 +30,8 @@ from intruders.kernel import lammps_input as li
 from intruders.kernel.simulation import Simulation
 from intruders.safety import UnsafeTextError, check_command, lammps_path
 from intruders.scenes import expand_scenes
-from intruders.simulate.release import release_run, scene_cell_width_m
+from intruders.simulate.placement import scene_cell_width_m
+from intruders.simulate.release import release_run
 
 
 def error_of(config: dict) -> ConfigError:

@@ -12,7 +12,7 @@ from intruders.config.checks import check_model
 from intruders.kernel.lammps_input import rigid_body_infile
 from intruders.models import Shell, model_identity
 from intruders.scenes import expand_scenes
-from intruders.simulate.release import modelled_scene
+from intruders.simulate.placement import modelled_scene
 from intruders.store.provenance import run_config_hash
 
 

@@ -10,7 +10,7 @@ import pytest
 from intruders.scenes import PAPER_INTRUDER, Scene, expand_scenes, overlapping_pairs
 from intruders.simulate.bed import plan_batch
 from intruders.simulate.bed_state import surface_profile
-from intruders.simulate.release import overlapping_grains
+from intruders.simulate.placement import overlapping_grains
 
 R = PAPER_INTRUDER["radius_m"]
 
@@ -118,7 +118,7 @@ def test_cut_cell_keeps_the_region_beyond_the_farthest_intruder_only():
     from dataclasses import replace
 
     from intruders.models import Model, Release
-    from intruders.simulate.release import grains_beyond, scene_cell_width_m
+    from intruders.simulate.placement import grains_beyond, scene_cell_width_m
 
     model = replace(Model(name="m"), release=Release(cut_beyond_m=0.175))
     single = expand_scenes("s", {"kind": "single", "x0_m": 0.0})[0]
