@@ -186,6 +186,14 @@ def test_fidelity_note_cites_the_calibration_and_the_ladder():
     assert f"0 of {len(TARGETS)}" in bad and "disagree: Single x0 = 0: final Δx;" in bad
     assert "not on the ladder" in fidelity_note("other", calibration, ladder)
     assert fidelity_note("other", None, None) == ""
+    # a rung at another intruder mass: its error is against the reference's numerics at it
+    ladder["baseline"] = ("model", ["good", "good_heavy"])
+    ladder["error_low"] = ("model", [np.nan, 0.05])
+    ladder["error_high"] = ("model", [np.nan, 0.25])
+    calibration.attrs["chosen"] = "good"
+    note = fidelity_note("cheap", calibration, ladder)
+    assert "Against `good_heavy`, the ladder's reference's numerics at its intruder" in note
+    assert "0.120 [0.050, 0.250] at 3.0x" in note
 
 
 def test_a_run_capped_while_moving_has_no_final_value():

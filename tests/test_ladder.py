@@ -392,6 +392,9 @@ def test_the_model_choice_table_gives_the_ladder_error_behind_each_choice(table)
     assert "`ref`: the reference itself" in text
     assert "The ladder's tolerance: 0.2" in text
     assert "not on the ladder" in model_choice_markdown([("twins", "good", "x")], None)
+    table["baseline"] = table.baseline.where(table.model != "good", "slow_bad")
+    text = model_choice_markdown([("twins", "good", "the study's models")], table)
+    assert "against `slow_bad` (the reference's numerics at its intruder)" in text
 
 
 def test_a_model_that_is_a_rung_but_for_its_intruder_reads_that_rungs_error(table,

@@ -205,10 +205,11 @@ def speed_accuracy_chart(table: xr.Dataset, front: Sequence[int],
     return fig
 
 
-def _baseline(table: xr.Dataset, model: str) -> str:
-    """What the ladder measured ``model`` against (older tables: the reference)."""
+def ladder_baseline(table: xr.Dataset, model: str) -> str:
+    """What the ladder's table measured ``model`` against (tables before baselines: the
+    reference)."""
     if "baseline" in table:
-        return str(table.baseline.sel(model=model).values)
+        return str(table.baseline.sel(model=model).item())
     return str(table.attrs.get("reference", "reference"))
 
 
@@ -229,7 +230,7 @@ def reference_comparison(model_ds: xr.Dataset, reference_ds: xr.Dataset, table: 
                     mean = curve.mean("seed").values
                     if source == "reference":
                         _band(ax, ds.time.values, mean, curve.std("seed").values,
-                              f"{name} ({_baseline(table, model)})",
+                              f"{name} ({ladder_baseline(table, model)})",
                               COLORS[k], scale)
                     else:
                         ax.plot(ds.time.values, mean * scale, style, color=COLORS[k],

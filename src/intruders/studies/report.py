@@ -12,6 +12,7 @@ from collections.abc import Mapping
 import xarray as xr
 
 from intruders.analysis.claim_parts import Claim, finals_per_scene
+from intruders.figures.charts import ladder_baseline
 from intruders.statistics import AGREES, DISAGREES
 from intruders.studies.calibration.analysis import TARGETS, verdicts
 
@@ -83,8 +84,13 @@ def fidelity_note(model: str, calibration: xr.Dataset | None,
                          "not measured.")
     if ladder is not None and model in ladder.model.values:
         row = ladder.sel(model=model)
-        lines.append(f"Against the ladder's reference `{ladder.attrs.get('reference', '')}`: "
-                     f"worst nRMSE of Δx, Δz {float(row.error):.3f} at "
+        reference = str(ladder.attrs.get("reference", ""))
+        base = ladder_baseline(ladder, model)
+        against = (f"the ladder's reference `{reference}`" if base == reference else
+                   f"`{base}`, the ladder's reference's numerics at its intruder (the reference: "
+                   f"`{reference}`)")
+        error = _with_interval(row) if "error_low" in row else f"{float(row.error):.3f}"
+        lines.append(f"Against {against}: worst nRMSE of Δx, Δz {error} at "
                      f"{float(row.speedup):.1f}x less CPU ({float(row.cpu_s_per_run):.0f} CPU s "
                      "per run; studies/ladder/speed_accuracy.md).")
     elif ladder is not None and stand_in in ladder.model.values:
@@ -164,8 +170,12 @@ def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset |
             row = ladder.sel(model=rung)
             said = f"`{model}`" if rung == model else \
                 f"`{model}` (its numerics: `{rung}`, the same but for the intruder's body)"
+            base = ladder_baseline(ladder, rung)
             if rung == reference:
                 errors.append(f"{said}: the reference itself")
+            elif base != reference:
+                errors.append(f"{said}: {_with_interval(row)} against `{base}` (the "
+                              "reference's numerics at its intruder)")
             else:
                 errors.append(f"{said}: {_with_interval(row)}")
             costs.append(f"{float(row.cpu_s_per_run):.0f}")
