@@ -50,13 +50,19 @@ ladder:
            # the whole cell's own rungs, on the reference's beds (paired; docs/models.md):
            # the others (8 steps, 20/10/5 MPa) join as their runs are kept
            slab_coarse_wide_E5M_s8,
+           # the half mass (the calibration's candidate, the main job's intruder): the reference's
+           # numerics at it, against the reference (what the mass itself changes), and the fast
+           # rung at it, against that (its numerics' error at the half mass: the main job's model)
+           slab_coarse_wide_m0p5, slab_coarse_wide_E5M_s8_m0p5,
            # grains 1.5x as large with the fastest numerics, on beds of its own (unpaired)
            slab_coarser_wide_E5M_s8]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
                 slab_coarse_E500M: 3, slab_coarse_shell6: 3, slab_coarse_wide_E5M_s8: 6,
-                slab_coarser_wide_E5M_s8: 3}
+                slab_coarser_wide_E5M_s8: 3,
+                # seeds 4-6 made from 2026-12-24 (cost set before: 9 x ~1 200 + 9 x ~475 CPU s)
+                slab_coarse_wide_m0p5: 5, slab_coarse_wide_E5M_s8_m0p5: 5}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
   # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]

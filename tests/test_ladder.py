@@ -406,10 +406,18 @@ def test_a_model_that_is_a_rung_but_for_its_intruder_reads_that_rungs_error(tabl
 
     study = resolve_config(default_config, check_engine=False)
     ladder = study.section("ladder")
+    # the half-mass rung is on the ladder itself (measured against the reference's numerics at
+    # the half mass); off it, the fast rung would speak for it
     assert ladder.stand_in("slab_coarse_wide_E5M_s8_m0p5", study.models) == \
+        "slab_coarse_wide_E5M_s8_m0p5"
+    off = dataclasses.replace(ladder, models=tuple(
+        m for m in ladder.models if m != "slab_coarse_wide_E5M_s8_m0p5"))
+    assert off.stand_in("slab_coarse_wide_E5M_s8_m0p5", study.models) == \
         "slab_coarse_wide_E5M_s8"
     assert ladder.stand_in("slab_coarse_wide_E5M_s8", study.models) == "slab_coarse_wide_E5M_s8"
     assert ladder.stand_in("slab_coarse_wide_E5M_s8_m0p5_mu0p8", study.models) is None
+    assert ladder.baseline_of("slab_coarse_wide_E5M_s8_m0p5") == "slab_coarse_wide_m0p5"
+    assert ladder.baseline_of("slab_coarse_wide_E5M_s8") == ladder.reference
     text = model_choice_markdown([("twins", "half", "the study's models")], table,
                                  {"half": "good"})
     good = table.sel(model="good")
