@@ -115,6 +115,26 @@ def test_a_rung_at_another_intruder_is_measured_against_its_own_baseline():
     assert select_model(mislabelled, 0.5)[0] == "heavy_fast"
 
 
+def test_the_summary_says_what_each_rung_is_measured_against(tmp_path):
+    from types import SimpleNamespace
+
+    from intruders.studies.ladder.products import write_ladder_products
+
+    datasets = {"light_ref": fake_dataset(0.7, 1000.0, noise=0.001),
+                "heavy_ref": fake_dataset(1.0, 1000.0, noise=0.001),
+                "heavy_fast": fake_dataset(1.0, 100.0, noise=0.001)}
+    out = SimpleNamespace(table=tmp_path / "t.nc", png=tmp_path / "t.png",
+                          summary=tmp_path / "t.md")
+    table = write_ladder_products(datasets, "light_ref", ["twins"], 0.2, out,
+                                  beds={m: "heavy_ref" for m in datasets},
+                                  convergence=["heavy_fast"],
+                                  baselines={"heavy_fast": "heavy_ref"})
+    text = out.summary.read_text()
+    assert "| model | against | CPU s per run |" in text
+    assert "| heavy_fast | heavy_ref | 100 |" in text
+    assert table.baseline.sel(model="heavy_ref").item() == "light_ref"
+
+
 def test_the_ladder_gives_each_intruder_its_own_baseline(default_config):
     """With the half mass as the reference, the experiment's-mass rungs are measured against
     the reference's numerics at the experiment's mass, the half-mass rung against the reference."""

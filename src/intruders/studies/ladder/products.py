@@ -33,8 +33,9 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     ``baselines`` as in :func:`speed_accuracy_table`; ``convergence`` names the rungs of the
     convergence table."""
     table = speed_accuracy_table(datasets, reference, scenes, beds, baselines)
-    against = {str(m): str(table.baseline.sel(model=m).item()) for m in table.model.values}
-    several = any(b != reference for b in against.values())
+    measured_against = {str(m): str(table.baseline.sel(model=m).item())
+                        for m in table.model.values}
+    several = any(b != reference for b in measured_against.values())
     # models with failed runs are not candidates: their error is that of the survivors only
     candidate_error = np.where(table.ok_fraction.values >= 1.0, table.error.values, np.nan)
     front = pareto_front(table.cpu_s_per_run.values, candidate_error)
@@ -79,7 +80,7 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
         row = table.sel(model=m)
         mean = row.nrmse.mean("scene")
         lines.append(
-            f"| {m} | " + (f"{against[str(m)]} | " if several else "")
+            f"| {m} | " + (f"{measured_against[str(m)]} | " if several else "")
             + f"{float(row.cpu_s_per_run):.0f} | {float(row.speedup):.1f} | "
             f"{float(row.steps_per_run):.0f} | {float(row.step_speedup):.1f} | "
             f"{float(row.cpu_ms_per_step_low):.1f}-{float(row.cpu_ms_per_step_high):.1f} | "
