@@ -130,6 +130,8 @@ def test_the_summary_says_what_each_rung_is_measured_against(tmp_path):
                                   convergence=["heavy_fast"],
                                   baselines={"heavy_fast": "heavy_ref"})
     text = out.summary.read_text()
+    assert "At `heavy_ref`'s intruder" in text and "**heavy_fast**: cheapest model" in text
+    assert table.attrs["chosen_model"] == "light_ref"
     assert "| model | against | CPU s per run |" in text
     assert "| heavy_fast | heavy_ref | 100 |" in text
     assert table.baseline.sel(model="heavy_ref").item() == "light_ref"

@@ -166,9 +166,14 @@ def describe(model: Model) -> str:
     cell = f"{model.container.width_m * 100:g} cm cell"
     if model.release.cut_beyond_m is not None:
         cell += f" cut {model.release.cut_beyond_m * 100:g} cm beyond"
+    body = ""
+    if model.dimension == 3:  # the intruder's clump and mass (2D ignores the shell)
+        body = f", clump spheres {model.shell.lattice_spacing_m * 1e3:g} mm"
+        if model.shell.mass_factor != 1.0:
+            body += f", intruder mass x{model.shell.mass_factor:g}"
     return (f"{model.dimension}D, mu {c.friction:g}, rolling {c.rolling_friction:g}, "
             f"E {c.youngs_modulus_Pa:.2g} Pa, dt {model.time_step_s * 1e6:.2g} us, grains "
-            f"{b.radius_min_m * 1e3:g}-{b.radius_max_m * 1e3:g} mm, {cell}")
+            f"{b.radius_min_m * 1e3:g}-{b.radius_max_m * 1e3:g} mm, {cell}{body}")
 
 
 #: bed keys that only a lattice bed reads: a pour's identity leaves them out, so that models

@@ -238,6 +238,26 @@ def select_model(table: xr.Dataset, tolerance: float,
                   f"({float(errors.sel(model=best)):.3f})")
 
 
+def baseline_choices(table: xr.Dataset, tolerance: float) -> dict[str, tuple[str | None, str]]:
+    """For each baseline other than the reference (the reference's numerics at another
+    intruder), :func:`select_model` among the rungs measured against it: which numerics that
+    intruder may run at.  Not the ladder's choice (that is of the reference's physics), but what
+    a calibration of the intruder on the ladder's numerics needs to know."""
+    if "baseline" not in table:
+        return {}
+    reference = table.attrs.get("reference")
+    bases = sorted({str(b) for b in table.baseline.values} - {reference})
+    out = {}
+    for base in bases:
+        members = [m for m in table.model.values
+                   if str(m) == base or str(table.baseline.sel(model=m).item()) == base]
+        sub = table.sel(model=members)
+        sub["baseline"] = ("model", [base] * len(members))
+        sub.attrs = {**table.attrs, "reference": base}
+        out[base] = select_model(sub, tolerance)
+    return out
+
+
 def _interval(row: xr.Dataset) -> str:
     """" [low, high]" of a model's worst nRMSE where the table has it, else nothing."""
     if "error_low" not in row or not np.isfinite(float(row.error_low)):

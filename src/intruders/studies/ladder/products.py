@@ -14,6 +14,7 @@ from intruders.simulate.trajectory import write_atomic
 from intruders.studies.ladder.analysis import (
     QUANTITIES,
     _interval,
+    baseline_choices,
     convergence_markdown,
     convergence_table,
     pareto_front,
@@ -44,6 +45,9 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     table.attrs["git_revisions"] = "; ".join(f"{m}: {r}" for m, r in provenance.items())
     choice, why = select_model(table, tolerance)
     table.attrs.update(default_tolerance=tolerance, chosen_model=choice or "", choice_reason=why)
+    at_baselines = baseline_choices(table, tolerance)
+    table.attrs["baseline_choices"] = "; ".join(f"{base}: {pick or 'none'} ({reason})"
+                                                for base, (pick, reason) in at_baselines.items())
     checks = convergence_table(datasets, table.scene.values, beds or {}, convergence, tolerance)
     verdicts = dict(zip(checks.rung.values, checks.verdict.values, strict=True))
     against = dict(zip(checks.rung.values, checks.against.values, strict=True))
@@ -112,6 +116,10 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     lines += ["", "Noise floor (mean over scenes): " + ", ".join(
         f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",
         f"Choice at tolerance {tolerance:g}: **{choice or 'none'}**: {why}."]
+    for base, (pick, reason) in at_baselines.items():
+        lines += ["", f"At `{base}`'s intruder (the rungs measured against it, by the same rule; "
+                  f"not the ladder's choice, which is of the reference's physics): "
+                  f"**{pick or 'none'}**: {reason}."]
     lines += convergence_markdown(checks, reference, tolerance, descriptions)
     write_text(out.summary, "\n".join(lines) + "\n")
     return table
