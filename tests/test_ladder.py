@@ -232,6 +232,11 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
         shell = study.models[mass.attrs["chosen"]].shell
     assert model.shell == shell
     assert same_but_intruder(model, rung), default
+    # where the ladder measures the default at its own intruder, the same rule picks it there
+    if default in table.model.values and str(table.baseline.sel(model=default).item()) != \
+            ladder["reference"]:
+        base = str(table.baseline.sel(model=default).item())
+        assert f"{base}: {default} (cheapest model" in table.attrs["baseline_choices"]
 
 
 def test_a_point_within_the_tolerance_but_not_its_interval_is_inconclusive(table):
