@@ -8,7 +8,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 import xarray as xr
 
-from intruders.figures.charts import speed_accuracy_chart
+from intruders.figures.charts import ladder_baseline, speed_accuracy_chart
 from intruders.files import write_text
 from intruders.simulate.trajectory import write_atomic
 from intruders.studies.ladder.analysis import (
@@ -34,8 +34,7 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     ``baselines`` as in :func:`speed_accuracy_table`; ``convergence`` names the rungs of the
     convergence table."""
     table = speed_accuracy_table(datasets, reference, scenes, beds, baselines)
-    measured_against = {str(m): str(table.baseline.sel(model=m).item())
-                        for m in table.model.values}
+    measured_against = {str(m): ladder_baseline(table, m) for m in table.model.values}
     several = any(b != reference for b in measured_against.values())
     # models with failed runs are not candidates: their error is that of the survivors only
     candidate_error = np.where(table.ok_fraction.values >= 1.0, table.error.values, np.nan)
