@@ -118,3 +118,63 @@ def test_the_slab_study_from_a_committed_dataset_and_kept_runs_is_the_published_
         expected = published.value.sel(model=WIDE, seed=[1, 3], quantity=ds.quantity).load()
     np.testing.assert_array_equal(ds.value.sel(model=WIDE, seed=[1, 3]).values, expected.values)
     assert f"{WIDE} ({committed}: {len(held)} runs)" in out.summary.read_text()
+
+
+def test_a_run_read_back_from_a_dataset_is_its_file(root):
+    """What the calibration reads of a run a dataset holds: samples to its end (the dataset pads
+    a shorter run to the longest), its intruders, the run's attributes; the final values and
+    the settle time of the file itself."""
+    from intruders.analysis.aggregate import run_of
+    from intruders.simulate.trajectory import final_values, is_final
+    from intruders.studies.calibration.analysis import settle_time_s
+
+    files = _kept_wide_runs(root)
+    dataset = aggregate_runs(files, WIDE)
+    assert len({xr.open_dataset(p).sizes["time"] for p in files}) > 1, "runs of several lengths"
+    for path in files:
+        with xr.open_dataset(path) as file:
+            file = file.load()
+        run = run_of(dataset, *_key(path))
+        assert run.sizes == file.sizes and list(run.intruder.values) == list(file.intruder.values)
+        np.testing.assert_array_equal(run.time.values, file.time.values)
+        np.testing.assert_array_equal(run.x_m.values, file.x_m.values)
+        for key in ("status", "stop_reason", "config_hash", "at_rest", "cpu_s", "seed", "scene"):
+            assert run.attrs[key] == file.attrs[key], key
+        assert is_final(run) == is_final(file)
+        for k in range(file.sizes["intruder"]):
+            assert final_values(run, k) == final_values(file, k)
+        if _key(path)[0] == "twins":
+            assert settle_time_s(run) == settle_time_s(file)
+
+
+def test_the_calibration_from_a_committed_dataset_is_the_one_from_its_files(root, default_config,
+                                                                            tmp_path):
+    """The whole cell's seed 3, once from its kept run files alone and once with the ladder
+    scenes read back from its committed dataset (whose runs the kept files made again, bit for
+    bit): every value the same."""
+    from intruders.studies.calibration.products import write_calibration_products
+
+    default_config["calibration"].update(candidates=[{"model": WIDE}], seeds=[3], chosen=WIDE)
+    study = resolve_config(default_config, check_engine=False)
+    asked = study.section("calibration").runs()[WIDE]
+    committed = str(root / study.committed_datasets[WIDE])
+    held = held_runs(committed, study.models[WIDE], study.scenes, asked)
+    kept = {}
+    for path in _kept_wide_runs(root):
+        target = tmp_path / WIDE / "runs" / path.parent.name / path.name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(path, target)
+        kept[_key(path)] = str(target)
+    assert held and all(run in kept for run in asked), "seed 3 keeps every run"
+
+    def table(name: str, paths: list[str], stand_ins: dict | None) -> xr.Dataset:
+        out = SimpleNamespace(**{k: tmp_path / f"{name}.{k}" for k in ("data", "png", "pdf")},
+                              summary=tmp_path / f"{name}.md")
+        return write_calibration_products(study, paths, out, stand_ins)
+
+    every = table("files", [kept[run] for run in asked], None)
+    mixed = table("mixed", [kept[run] for run in asked if run not in held],
+                  {WIDE: (committed, [list(run) for run in held])})
+    assert np.isfinite(every.value).sum() > 10
+    xr.testing.assert_identical(mixed.value, every.value)
+    assert mixed.attrs[f"{WIDE}_committed"] == f"{committed}: {len(held)} runs"

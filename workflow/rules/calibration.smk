@@ -1,5 +1,6 @@
-# The calibration: candidate reference models release the calibration scenes on their beds; the
-# table measures each against the paper's numbers.  Target: `snakemake --cores 2 calibration`.
+# The calibration: candidate reference models release the calibration scenes on their beds,
+# except the runs a committed dataset holds (`committed_datasets`: they stand in run by run);
+# the table measures each against the paper's numbers.  Target: `snakemake --cores 2 calibration`.
 # Its folder: `calibration`, or `calibration/<label>` for a screen of its own (calibration.label).
 
 CALIBRATION = RESOLVED_CONFIG.section("calibration")
@@ -9,6 +10,7 @@ CALIBRATION_DIR = CALIBRATION.folder if CALIBRATION else "calibration"
 rule calibration_table:
     input:
         runs=study_runs("calibration"),
+        committed=[path for path, _ in STAND_INS["calibration"].values()],
     output:
         data=res(f"{CALIBRATION_DIR}/calibration.nc"),
         png=report(res(f"{CALIBRATION_DIR}/calibration.png"), category="calibration"),
@@ -18,6 +20,8 @@ rule calibration_table:
         LAYOUT.log(f"{CALIBRATION_DIR}/table"),
     conda:
         "../../envs/analysis.yaml"
+    params:
+        stand_ins=STAND_INS["calibration"],
     script:
         "../scripts/calibration.py"
 

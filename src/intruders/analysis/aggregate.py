@@ -238,3 +238,38 @@ def attach_benchmarks(ds: xr.Dataset, run_paths: Iterable[str | Path],
                                  {"units": "s", "long_name": "CPU s of the release job "
                                   "(Snakemake benchmark cpu_time)"})
     return ds
+
+
+def run_of(ds: xr.Dataset, scene: str, seed: int) -> xr.Dataset:
+    """One run as its own file would read, recovered from an aggregated dataset: the samples up
+    to the run's end (``run_end_time_s``), its intruders, and the per-run attributes the dataset
+    keeps (``run_<key>``) with the model, scene and seed.
+
+    What a study that reads runs needs to take a committed dataset run by run
+    (:func:`intruders.store.committed.held_runs`).  A run file's other attributes (its bed's
+    packing among them) are not in an aggregated dataset, so not here.
+    """
+    cell = ds.sel(scene=scene, seed=seed)
+    labels = [str(label) for label in cell["intruder_label"].values]
+    keep = [k for k, label in enumerate(labels) if label]
+    end = float(cell["run_end_time_s"])
+    n_time = int(np.searchsorted(ds["time"].values, end, side="right")) if np.isfinite(end) else 0
+    cell = cell.isel(intruder=keep, time=slice(0, n_time))
+    names = [labels[k] for k in keep]
+    run = xr.Dataset(
+        {name: (("intruder", "time"), cell[name].values, ds[name].attrs) for name in VARIABLES},
+        coords={"intruder": names, "time": ("time", cell["time"].values, ds["time"].attrs),
+                **{name: ("intruder", cell[name].values, ds[name].attrs)
+                   for name in ("x0_m", "z0_m", "mass_kg")}})
+    attrs: dict[str, object] = {"model": ds.attrs["model"], "scene": scene, "seed": int(seed)}
+    for key in RUN_ATTRS_PER_RUN:
+        if f"run_{key}" not in ds:
+            continue
+        value = cell[f"run_{key}"].values.item()
+        if key in NUMERIC_RUN_ATTRS:
+            if np.isfinite(value):
+                attrs[key] = int(value) if key in ("steps", "particles", "at_rest") else value
+        elif str(value) not in ("", "nan"):
+            attrs[key] = str(value)
+    run.attrs.update(attrs)
+    return run

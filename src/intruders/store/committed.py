@@ -9,13 +9,15 @@ of two ways (:data:`STANDS_IN`):
 - **whole** (the ladder, :func:`mismatch`): only when every one of its runs has the hash the
   current model would give that run and it holds every run the study asks of the model (a rung
   asked for more seeds than were committed is re-run, not padded with fewer);
-- **run by run** (the slab study, :func:`held_runs`): each run the study asks that the dataset
-  holds with the current hash stands in for that run (:func:`intruders.analysis.aggregate.
-  combine_aggregates`), and the others are released.
+- **run by run** (the slab study and the calibration, :func:`held_runs`): each run the study
+  asks that the dataset holds with the current hash stands in for that run (the slab study:
+  :func:`intruders.analysis.aggregate.combine_aggregates`; the calibration reads it back as its
+  run, :func:`intruders.analysis.aggregate.run_of`), and the others are released.
 
 Otherwise the model has changed since (a physics key, a rest rule, a step) or the study has grown,
-and its runs are planned instead.  A study that reads its runs' files themselves (the calibration
-reads each run's bed packing, which an aggregated dataset does not keep) takes none.
+and its runs are planned instead.  The other studies take none (the sensitivity study reads each
+run's bed packing, which an aggregated dataset does not keep; the calibration takes its packing
+from the seed's run files).
 """
 
 from __future__ import annotations
@@ -82,7 +84,7 @@ def held_runs(path: str | Path, model: Model, scenes: dict[str, Any],
 
 
 #: how each study takes committed datasets (the others take none): "whole" or "runs"
-STANDS_IN = {"ladder": "whole", "slab_study": "runs"}
+STANDS_IN = {"ladder": "whole", "slab_study": "runs", "calibration": "runs"}
 
 
 def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]]]]:

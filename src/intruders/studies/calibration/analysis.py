@@ -127,11 +127,12 @@ def seed_values(runs: Mapping[str, xr.Dataset], model: Any) -> dict[str, float]:
     return values
 
 
-def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mapping[str, Any],
-                        seeds: list[int]) -> xr.Dataset:
+def calibration_dataset(runs: Mapping[str, Iterable[str | Path | xr.Dataset]],
+                        models: Mapping[str, Any], seeds: list[int]) -> xr.Dataset:
     """Per-seed values of every target in dims (candidate, target, seed), with the paper's.
 
-    ``runs`` maps a candidate model to its run files (any of the calibration scenes).
+    ``runs`` maps a candidate model to its run files (any of the calibration scenes), or to
+    runs already read (a committed dataset's, :func:`intruders.analysis.aggregate.run_of`).
     """
     candidates = list(runs)
     names = ([t.name for t in TARGETS] + [f"dtheta_{b}" for b in ROTATION]
@@ -145,7 +146,7 @@ def calibration_dataset(runs: Mapping[str, Iterable[str | Path]], models: Mappin
     for i, candidate in enumerate(candidates):
         by_seed: dict[int, dict[str, xr.Dataset]] = {seed: {} for seed in seeds}
         for path in runs[candidate]:
-            run = load_dataset(path)
+            run = path if isinstance(path, xr.Dataset) else load_dataset(path)
             seed = int(run.attrs["seed"])
             if seed in by_seed:
                 by_seed[seed][str(run.attrs["scene"])] = run

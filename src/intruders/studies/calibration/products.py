@@ -5,15 +5,16 @@ from __future__ import annotations
 
 import textwrap
 import warnings
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import xarray as xr
 
+from intruders.analysis.aggregate import run_of
 from intruders.figures.paper_figures import COLORS, plt, save
-from intruders.files import write_text
+from intruders.files import load_dataset, write_text
 from intruders.layout import parse_run
 from intruders.paper import RELATIVE_BAND
 from intruders.simulate.trajectory import write_atomic
@@ -22,17 +23,28 @@ from intruders.studies.calibration.analysis import TARGETS
 from intruders.studies.calibration.section import CalibrationSection
 
 
-def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out: Any) -> xr.Dataset:
+def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out: Any,
+                               stand_ins: Mapping[str, Any] | None = None) -> xr.Dataset:
     """The dataset (netCDF), the figure (PNG/PDF) and the markdown table of the calibration.
 
     ``run_paths`` are ``{results}/{model}/runs/{scene}/seed{seed}.nc``: grouped by model.
+    ``stand_ins`` maps a candidate to a committed dataset and the [scene, seed] runs it stands
+    in for (the workflow checked their hashes, :func:`intruders.store.committed.held_runs`):
+    each is read back as its run (:func:`intruders.analysis.aggregate.run_of`; such a run
+    carries no bed packing: its seed's packing is that of the seed's run files).
     """
     section: CalibrationSection = study.section("calibration")
-    runs: dict[str, list[str]] = {c: [] for c in section.candidates}
+    runs: dict[str, list[str | xr.Dataset]] = {c: [] for c in section.candidates}
     for path in run_paths:
         runs[parse_run(path)[0]].append(str(path))
+    stand_ins = dict(stand_ins or {})
+    for candidate, (committed, held) in stand_ins.items():
+        dataset = load_dataset(committed)
+        runs[candidate].extend(run_of(dataset, str(scene), int(seed)) for scene, seed in held)
     ds = calibration.calibration_dataset(runs, study.models, list(section.all_seeds))
     ds.attrs["chosen"] = section.chosen
+    for candidate, (committed, held) in stand_ins.items():
+        ds.attrs[f"{candidate}_committed"] = f"{committed}: {len(held)} runs"
     for candidate, base in section.paired_with.items():
         ds.attrs[f"{candidate}_paired_with"] = base
     write_atomic(ds, out.data)
