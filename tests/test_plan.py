@@ -83,19 +83,18 @@ def test_a_study_the_config_lacks_is_named(smoke, tmp_path):
 
 
 def test_committed_datasets_stand_in_where_a_study_takes_them(default_config, tmp_path):
-    """The repository's committed datasets cover the ladder's runs whole and the slab study's run
-    by run (those they hold), but not the same runs the calibration asks for: it reads run
-    files."""
+    """The repository's committed datasets cover the ladder's runs whole and the slab study's and
+    the calibration's run by run (those they hold; the others are released)."""
     out = plan(default_config, ["ladder", "calibration", "slab_study"], tmp_path / "results",
                tmp_path / "kept")
     assert out.wanted["ladder"] and not out.needed("ladder")
-    shared = set(out.wanted["ladder"]) & set(out.wanted["calibration"])
-    assert shared and shared <= set(out.needed("calibration"))
-    slab_needed = set(out.needed("slab_study"))
-    assert ("slab_coarse", "twins", 1) not in slab_needed  # held by the committed dataset
-    assert ("slab_coarse", "single_x0_11.25cm", 1) in slab_needed  # not a ladder scene
+    for study in ("slab_study", "calibration"):
+        needed = set(out.needed(study))
+        assert ("slab_coarse", "twins", 1) not in needed, study  # held by the committed dataset
+        assert ("slab_coarse", "single_x0_11.25cm", 1) in needed, study  # not a ladder scene
     # priced from the runs behind the committed datasets, which recorded their CPU
-    assert all(out.release_cpu[run][1].startswith("measured") for run in shared)
+    assert all(out.release_cpu[run][1].startswith("measured")
+               for run in set(out.needed("calibration")) if run[0] == "slab_coarse")
 
 
 def test_a_model_never_run_is_priced_at_a_run_of_the_same_numerics(smoke, tmp_path):
