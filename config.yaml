@@ -47,16 +47,15 @@ committed_datasets: {slab_coarse_wide: inputs/ladder/slab_coarse_wide_dataset.nc
 # calibration's chosen model: the tests tie the two); rungs on other beds are compared with it
 # unpaired
 ladder:
-  reference: slab_coarse_wide
+  reference: slab_coarse_wide_m0p5
   models: [slab_coarse, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M,
            slab_coarse_shell6,
-           # the whole cell's own rungs, on the reference's beds (paired; docs/models.md):
+           # the whole cell's own rungs, on the reference's beds (paired; docs/models.md): the
+           # fast numerics at the reference's intruder (the main job's model), and the
+           # experiment's mass (the reference until 2026-12-24) with the fast numerics at it,
+           # measured against it (their baseline: the same numerics question at the other mass);
            # the others (8 steps, 20/10/5 MPa) join as their runs are kept
-           slab_coarse_wide_E5M_s8,
-           # the half mass (the calibration's candidate, the main job's intruder): the reference's
-           # numerics at it, against the reference (what the mass itself changes), and the fast
-           # rung at it, against that (its numerics' error at the half mass: the main job's model)
-           slab_coarse_wide_m0p5, slab_coarse_wide_E5M_s8_m0p5,
+           slab_coarse_wide_E5M_s8_m0p5, slab_coarse_wide, slab_coarse_wide_E5M_s8,
            # grains 1.5x as large with the fastest numerics, on beds of its own (unpaired)
            slab_coarser_wide_E5M_s8]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
@@ -64,8 +63,8 @@ ladder:
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
                 slab_coarse_E500M: 3, slab_coarse_shell6: 3, slab_coarse_wide_E5M_s8: 6,
                 slab_coarser_wide_E5M_s8: 3,
-                # seeds 4-6 made from 2026-12-24 (cost set before: 9 x ~1 200 + 9 x ~475 CPU s)
-                slab_coarse_wide_m0p5: 5, slab_coarse_wide_E5M_s8_m0p5: 5}
+                # seeds 4-6 made 2026-12-24 (cost set before: 9 x ~1 200 + 9 x ~475 CPU s)
+                slab_coarse_wide_m0p5: 6, slab_coarse_wide_E5M_s8_m0p5: 6}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
   # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]
@@ -99,12 +98,18 @@ sensitivity:
 calibration:
   scenes: [single_x0_0cm, single_x0_11.25cm, twins, single_x0_4cm]
   seeds: 6
+  # the candidates whose runs are kept (inputs/runs, or a committed dataset's): the 25 cm cell,
+  # the whole cell at the experiment's mass, at half of it, and with grain friction 0.8; the
+  # restitution rung and the 2D model of the table of 2026-12-17 are in studies/archive/
   candidates:
     - {model: slab_coarse}
     - {model: slab_coarse_wide}
-    - {model: slab_coarse_e01, scenes: [twins, single_x0_4cm]}
-    - {model: 2d_stiff_deep, seeds: 3}
-  chosen: slab_coarse_wide
+    # the intruder at half the experiment's mass (the paper's DEM body: docs/calibration.md),
+    # the reference's numerics, on the whole cell's beds (paired); its first three seeds:
+    # studies/calibration/half_mass_reference
+    - {model: slab_coarse_wide_m0p5, paired_with: slab_coarse_wide}
+    - {model: slab_coarse_wide_mu0p8, seeds: [1, 3], paired_with: slab_coarse_wide}
+  chosen: slab_coarse_wide_m0p5
 
 # `snakemake --cores 2 slab`: 3D slab rungs beside the committed 2D reference and the paper;
 # a rung on another's beds is compared with it seed by seed (`against`, default the first rung)
@@ -113,6 +118,9 @@ slab_study:
   models: {slab_coarse: 6,
            # the slab's own checks: the whole cell (its own beds: unpaired), half the step, 10x E
            slab_coarse_wide: {seeds: 6, against: slab_coarse},
+           # the reference since 2026-12-24: the whole cell with the intruder at half the
+           # experiment's mass, on the whole cell's beds (paired); the paper's claims are checked on it
+           slab_coarse_wide_m0p5: {seeds: 6, against: slab_coarse_wide},
            # grain friction 0.8 in the whole cell, on its beds (paired)
            slab_coarse_wide_mu0p8: {seeds: [1, 3], against: slab_coarse_wide},
            slab_coarse_step24: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},

@@ -107,3 +107,21 @@ def test_a_published_calibration_screen_is_the_configured_one(root, name):
         ran = published.ran.sel(candidate=candidate)
         assert [int(s) for s in published.seed.values[ran.values]] == list(
             section.seeds_of(candidate)), candidate
+
+
+def test_one_published_value_per_model_scene_and_seed(root):
+    """Where the calibration and the slab study publish the same quantity of the same model and
+    seed, they publish one value: both read the same run (a committed dataset's where it holds
+    it, else the kept file), never two makings of one seed."""
+    with xr.open_dataset(root / "studies/calibration/calibration.nc") as calibration, \
+            xr.open_dataset(root / "studies/slab/slab.nc") as slab:
+        calibration, slab = calibration.load(), slab.load()
+    models = sorted(set(calibration.candidate.values) & set(slab.model.values))
+    quantities = sorted(set(calibration.target.values) & set(slab.quantity.values))
+    seeds = sorted(set(calibration.seed.values) & set(slab.seed.values))
+    assert models and len(quantities) >= 5 and seeds
+    for model in models:
+        ours = calibration.value.sel(candidate=model, target=quantities, seed=seeds)
+        theirs = slab.value.sel(model=model, quantity=quantities, seed=seeds)
+        both = np.isfinite(ours.values) & np.isfinite(theirs.values)
+        np.testing.assert_array_equal(ours.values[both], theirs.values[both], err_msg=model)
