@@ -443,8 +443,9 @@ def test_a_model_that_is_a_rung_but_for_its_intruder_reads_that_rungs_error(tabl
         "slab_coarse_wide_E5M_s8"
     assert ladder.stand_in("slab_coarse_wide_E5M_s8", study.models) == "slab_coarse_wide_E5M_s8"
     assert ladder.stand_in("slab_coarse_wide_E5M_s8_m0p5_mu0p8", study.models) is None
+    # each measured against the reference's numerics at its own intruder, whichever is the reference
     assert ladder.baseline_of("slab_coarse_wide_E5M_s8_m0p5") == "slab_coarse_wide_m0p5"
-    assert ladder.baseline_of("slab_coarse_wide_E5M_s8") == ladder.reference
+    assert ladder.baseline_of("slab_coarse_wide_E5M_s8") == "slab_coarse_wide"
     text = model_choice_markdown([("twins", "half", "the study's models")], table,
                                  {"half": "good"})
     good = table.sel(model="good")
