@@ -124,4 +124,7 @@ def test_one_published_value_per_model_scene_and_seed(root):
         ours = calibration.value.sel(candidate=model, target=quantities, seed=seeds)
         theirs = slab.value.sel(model=model, quantity=quantities, seed=seeds)
         both = np.isfinite(ours.values) & np.isfinite(theirs.values)
-        np.testing.assert_array_equal(ours.values[both], theirs.values[both], err_msg=model)
+        # the same run to the last bits (the two compute the twins' ratio in different orders:
+        # 1e-15 apart; two makings of one seed differ from the fifth digit)
+        np.testing.assert_allclose(ours.values[both], theirs.values[both], rtol=1e-12,
+                                   atol=0, err_msg=model)
