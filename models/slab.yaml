@@ -205,7 +205,12 @@ slab_coarse_wide_E5M_s8_m0p5_roll0p1:
     are not perfect spheres); on the reference's beds
   extends: slab_coarse_wide_E5M_s8_m0p5
   bed_from: slab_coarse_wide
-  contact: {rolling_friction: 0.1}
+  # the coefficient caps the torque at 0.1 x the normal force x the radius; the spring only has
+  # to reach that cap, and 100 N/m does within a micron of rolling for the contact forces under
+  # the bed (~1e-4 N), while its period for the smallest grain (0.27 ms) stays four times the
+  # Hertz contact time, so the step is unchanged.  (Without a spring it did nothing at all: its
+  # first runs gave the base's to the last digit; the config now refuses that.)
+  contact: {rolling_friction: 0.1, rolling_stiffness_N_m: 100.0}
 slab_coarse_wide_E5M_s8_m0p5_mu0p8:
   description: >-
     slab_coarse_wide_E5M_s8_m0p5 with grain friction 0.8 (grain-grain and grain-intruder) at

@@ -79,6 +79,18 @@ def test_non_positive_model_value(default_config, section, key):
     assert err.key == f"models.2d.{section + '.' if section else ''}{key}" and err.value == -1.0
 
 
+def test_a_rolling_coefficient_without_its_spring_is_refused(default_config):
+    """`rolling sds` with no stiffness exerts no torque: the coefficient would change nothing
+    (a 3D rung so configured gave its base's runs to the last digit)."""
+    contact = default_config["models"]["2d"].setdefault("contact", {})
+    contact.update(rolling_friction=0.1, rolling_stiffness_N_m=0.0)
+    err = error_of(default_config)
+    assert err.key == "models.2d.contact.rolling_stiffness_N_m" and err.value == 0.0
+    assert "no torque" in str(err)
+    contact.update(rolling_stiffness_N_m=-5.0)
+    assert error_of(default_config).key == "models.2d.contact.rolling_stiffness_N_m"
+
+
 @pytest.mark.parametrize("seeds", [0, -3, [1, 0], [1, 1.5], "three", [2, 2], True])
 def test_seeds_must_be_positive_integers(seeds):
     with pytest.raises(ConfigError) as info:

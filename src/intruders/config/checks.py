@@ -64,6 +64,23 @@ def positive(key: str, value: Any) -> None:
         raise ConfigError(key, value, "must be finite")
 
 
+def _check_rolling(key: str, model: Model) -> None:
+    """``rolling sds``'s torque is its spring's, capped by the coefficient times the normal
+    force: a coefficient without a spring would leave every run as it was (measured: a 3D rung
+    at coefficient 0.1 and no stiffness gave the base's runs to the last digit)."""
+    c = model.contact
+    for name in ("rolling_stiffness_N_m", "rolling_damping_N_s_m", "rolling_friction"):
+        value = getattr(c, name)
+        if not isinstance(value, (int, float)) or isinstance(value, bool) or value < 0 \
+                or not math.isfinite(value):
+            raise ConfigError(f"{key}.contact.{name}", value, "must be a non-negative number")
+    if c.rolling_friction > 0 and not c.rolling_stiffness_N_m > 0:
+        raise ConfigError(f"{key}.contact.rolling_stiffness_N_m", c.rolling_stiffness_N_m,
+                          f"must be positive where contact.rolling_friction is "
+                          f"({c.rolling_friction:g}): rolling sds without a spring exerts no "
+                          "torque, so the coefficient would change nothing")
+
+
 def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None,
                 step_set_by: tuple[str, Any] | None = None) -> None:
     """Semantic checks of one model; ``installed`` are the engine's styles (None skips);
@@ -113,6 +130,7 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
         raise ConfigError(f"{key}.contact.normal_model", model.contact.normal_model,
                           f"unknown normal contact model (known: {NORMAL_MODELS})")
     _check_contact_form(key, model)
+    _check_rolling(key, model)
     if model.engine.suffix is not None and model.engine.suffix not in ENGINE_SUFFIXES:
         raise ConfigError(f"{key}.engine.suffix", model.engine.suffix,
                           f"must be one of {ENGINE_SUFFIXES} or null")
