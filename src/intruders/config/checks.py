@@ -70,10 +70,8 @@ def _check_rolling(key: str, model: Model) -> None:
     at coefficient 0.1 and no stiffness gave the base's runs to the last digit)."""
     c = model.contact
     for name in ("rolling_stiffness_N_m", "rolling_damping_N_s_m", "rolling_friction"):
-        value = getattr(c, name)
-        if not isinstance(value, (int, float)) or isinstance(value, bool) or value < 0 \
-                or not math.isfinite(value):
-            raise ConfigError(f"{key}.contact.{name}", value, "must be a non-negative number")
+        number_in_range(f"{key}.contact.{name}", getattr(c, name), 0.0, math.inf,
+                        "must be a non-negative number", high_open=True)
     if c.rolling_friction > 0 and not c.rolling_stiffness_N_m > 0:
         raise ConfigError(f"{key}.contact.rolling_stiffness_N_m", c.rolling_stiffness_N_m,
                           f"must be positive where contact.rolling_friction is "
