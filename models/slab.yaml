@@ -218,3 +218,14 @@ slab_coarse_wide_E5M_s8_m0p5_mu0p8:
   extends: slab_coarse_wide_E5M_s8_m0p5
   bed_from: slab_coarse_wide
   contact: {friction: 0.8}
+# The frontier past the fast rung (issue: a release five to eight times cheaper): softer still at
+# the same 8 steps per contact.  The Hertz contact time goes as E^-2/5, so 2 MPa takes 2.5^0.4 =
+# 1.44x fewer steps than 5 MPa (5.6x fewer than the reference); the overlaps grow as E^-2/5 too
+# (the fast rung's ladder scenes reach 6-12 % of a grain's radius: ~9-17 % expected, under the
+# 25 % guard; its 4x drop reached 23 %, which this rung would not hold)
+slab_coarse_wide_E2M_s8_m0p5:
+  description: >-
+    slab_coarse_wide_E5M_s8_m0p5 at E = 2 MPa (8 steps per contact), on the reference's beds
+  extends: slab_coarse_wide_E5M_s8_m0p5
+  bed_from: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 2.0e+6}
