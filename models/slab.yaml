@@ -229,3 +229,16 @@ slab_coarse_wide_E2M_s8_m0p5:
   extends: slab_coarse_wide_E5M_s8_m0p5
   bed_from: slab_coarse_wide
   contact: {youngs_modulus_Pa: 2.0e+6}
+# The settling's own lever (issue: the 1.45x overshoot): the half-mass intruder sinks at a nearly
+# steady 0.2-0.4 m/s after 0.03 s of free fall, a drag that grows with speed, where the paper's
+# sink nearly all the way within 0.2 s.  The reference's collisions rebound at 0.235 (tsuji with
+# e = 0.1; docs/physics.md); expanded polystyrene beads rebound at roughly 0.5-0.8, and the paper's
+# own gamma_n gives 0.7 for the coarse mean pair under its Kn.  A true head-on 0.7 (damping
+# coeff_restitution), on the reference's beds, paired with slab_coarse_wide_E5M_s8_m0p5
+slab_coarse_wide_E5M_s8_m0p5_e07:
+  description: >-
+    slab_coarse_wide_E5M_s8_m0p5 with a head-on restitution of 0.7 (damping coeff_restitution)
+    at release; on the reference's beds
+  extends: slab_coarse_wide_E5M_s8_m0p5
+  bed_from: slab_coarse_wide
+  contact: {damping: coeff_restitution, restitution: 0.7}
