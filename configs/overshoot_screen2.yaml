@@ -5,6 +5,9 @@
 # `publish_calibration` (studies/calibration/overshoot_screen2/)
 # Cost, set before the runs: 4 scenes x 3 seeds x 2 candidates = 24 releases at ~450 CPU s
 # (~3 CPU-hours); the half-mass rung's 12 runs are the first stage's (committed).
+# Added 2026-12-24 before its runs: a head-on restitution of 0.7 (the sink is a speed-limited
+# drag, docs/calibration.md), on the twins only, the settle time's scene: 3 releases at ~500 CPU s;
+# its other scenes only if it moves the settle time toward the paper.
 # (The study section is required; its seed is one the screen does not release, since a study's
 # first seed keeps snapshots and would release a committed run again.)
 seeds: [6]
@@ -27,4 +30,7 @@ calibration:
     - {model: slab_coarse_wide_E5M_s8_m0p5_roll0p1, paired_with: slab_coarse_wide_E5M_s8_m0p5}
     # grain friction 0.8: moved the 25 cm cell's depths into the band (studies/sensitivity)
     - {model: slab_coarse_wide_E5M_s8_m0p5_mu0p8, paired_with: slab_coarse_wide_E5M_s8_m0p5}
+    # collisions that rebound at 0.7 (the reference's: 0.235): the drag's speed dependence
+    - {model: slab_coarse_wide_E5M_s8_m0p5_e07, scenes: [twins],
+       paired_with: slab_coarse_wide_E5M_s8_m0p5}
   chosen: slab_coarse_wide_E5M_s8_m0p5
