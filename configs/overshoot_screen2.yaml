@@ -8,6 +8,11 @@
 # Added 2026-12-24 before its runs: a head-on restitution of 0.7 (the sink is a speed-limited
 # drag, docs/calibration.md), on the twins only, the settle time's scene: 3 releases at ~500 CPU s;
 # its other scenes only if it moves the settle time toward the paper.
+# Cut 2026-12-24, said plainly: the rolling and grain-friction candidates stop at the twins and
+# Single(4 cm), 3 seeds each (12 of their 24 releases; ~5 000 CPU s not spent).  The stage asks
+# for the settling, which those two scenes carry; on them rolling 0.1 already turns CMTwin's Δx,
+# which the base meets, to disagree (the screen's rule then rejects the lever whatever the other
+# scenes say), and grain friction 0.8 lengthens the settling in all three seeds (paired).
 # (The study section is required; its seed is one the screen does not release, since a study's
 # first seed keeps snapshots and would release a committed run again.)
 seeds: [6]
@@ -27,9 +32,11 @@ calibration:
   candidates:
     - {model: slab_coarse_wide_E5M_s8_m0p5}
     # rolling resistance: the beads are not perfect spheres
-    - {model: slab_coarse_wide_E5M_s8_m0p5_roll0p1, paired_with: slab_coarse_wide_E5M_s8_m0p5}
+    - {model: slab_coarse_wide_E5M_s8_m0p5_roll0p1, scenes: [twins, single_x0_4cm],
+       paired_with: slab_coarse_wide_E5M_s8_m0p5}
     # grain friction 0.8: moved the 25 cm cell's depths into the band (studies/sensitivity)
-    - {model: slab_coarse_wide_E5M_s8_m0p5_mu0p8, paired_with: slab_coarse_wide_E5M_s8_m0p5}
+    - {model: slab_coarse_wide_E5M_s8_m0p5_mu0p8, scenes: [twins, single_x0_4cm],
+       paired_with: slab_coarse_wide_E5M_s8_m0p5}
     # collisions that rebound at 0.7 (the reference's: 0.235): the drag's speed dependence
     - {model: slab_coarse_wide_E5M_s8_m0p5_e07, scenes: [twins],
        paired_with: slab_coarse_wide_E5M_s8_m0p5}
