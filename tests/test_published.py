@@ -88,7 +88,7 @@ def test_the_published_ladder_holds_its_rungs_and_nothing_else(default_config, r
     assert {p.name for p in (root / "studies/ladder").iterdir()} == expected
 
 
-@pytest.mark.parametrize("name", ["overshoot_screen", "half_mass_reference"])
+@pytest.mark.parametrize("name", ["overshoot_screen", "overshoot_screen2", "half_mass_reference"])
 def test_a_published_calibration_screen_is_the_configured_one(root, name):
     """`studies/calibration/<label>/` is what `configs/<name>.yaml` asks: its candidates, its
     pairings, every candidate's seeds, from a clean revision."""
