@@ -12,7 +12,12 @@ import xarray as xr
 from intruders.config import ConfigError, resolve_config
 from intruders.config.auto_models import with_auto_models
 from intruders.models import same_but_intruder
-from intruders.studies.ladder.analysis import pareto_front, select_model, speed_accuracy_table
+from intruders.studies.ladder.analysis import (
+    pareto_front,
+    select_model,
+    select_model_for_scenes,
+    speed_accuracy_table,
+)
 from intruders.studies.stability.analysis import normalised_rmse
 
 TIME = np.linspace(0.0, 0.5, 51)
@@ -199,14 +204,31 @@ def test_reference_comparison_figure_is_drawn_as_png_and_pdf(table, tmp_path):
     assert (tmp_path / "compare.pdf").exists()
 
 
+def test_a_rung_stopped_on_a_guard_in_a_scene_gives_way_to_the_next_qualified(table):
+    """The cheapest qualified rung, stopped on a guard in a scene the ladder does not measure,
+    is passed over for the next qualified one (or the reference), and the reason says so."""
+    pick, _ = select_model(table, 0.2)
+    assert pick is not None and pick != table.attrs["reference"]
+    after, why = select_model_for_scenes(table, 0.2, {pick})
+    assert after != pick and after is not None
+    assert f"not {pick}" in why and "stopped on a guard" in why
+    assert select_model_for_scenes(table, 0.2) == select_model(table, 0.2)
+
+
+def _status(run) -> str:
+    with xr.open_dataset(run) as ds:
+        return str(ds.attrs.get("status", ""))
+
+
 def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_config, root):
     """The ladder's reference is the one the committed calibration table picks (the candidate
     with most of the paper's targets met at rest), the committed ladder table was made against
-    it, and the default study runs 3D in the whole cell on the ladder's numerics: its pick, or
-    where the data cannot decide yet (inconclusive: more seeds decide) the rung within the
-    tolerance by its point; the intruder's mass is the one the published confirmation at the
-    reference's numerics picks (``studies/calibration/half_mass_reference``).  Re-publish the
-    ladder and the calibration after changing either."""
+    it, and the default study runs 3D in the whole cell on the ladder's numerics: its pick among
+    the rungs that hold every scene of the main job (no committed run of one stopped on a
+    guard), or where the data cannot decide yet (inconclusive: more seeds decide) the rung
+    within the tolerance by its point; the intruder's mass is the one the published
+    confirmation at the reference's numerics picks (``studies/calibration/half_mass_reference``).
+    Re-publish the ladder and the calibration after changing either."""
     ladder = default_config["ladder"]
     with xr.open_dataset(root / "studies/calibration/calibration.nc") as calibration:
         assert calibration.attrs["chosen"] == ladder["reference"]
@@ -217,9 +239,15 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     assert table.attrs["reference"] == ladder["reference"]
     assert set(table.model.values) == {ladder["reference"], *ladder["models"]}
     assert "error_high" in table  # decided by intervals
-    pick, why = select_model(table, ladder["default_tolerance"])
     study = resolve_config(default_config, check_engine=False)
     (default,) = default_config["study"]["models"]
+    # a rung that a committed run of one of the main job's scenes shows stopped on a guard
+    # (the 2 MPa rung's 4x drop and vertical quartet: overlap) cannot be the main job's model
+    scenes = {scene for scene, _ in study.default_runs(default)}
+    stopped = {str(m) for m in table.model.values for scene in scenes
+               for run in (root / "inputs/runs" / str(m) / scene).glob("seed*.nc")
+               if _status(run) != "ok"}
+    pick, why = select_model_for_scenes(table, ladder["default_tolerance"], stopped)
     if pick is None:
         assert why.startswith("inconclusive") and "more seeds decide" in why, why
         (pick,) = [m for m in table.model.values if f"{m} (" in why]
