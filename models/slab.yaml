@@ -242,3 +242,15 @@ slab_coarse_wide_E5M_s8_m0p5_e07:
   extends: slab_coarse_wide_E5M_s8_m0p5
   bed_from: slab_coarse_wide
   contact: {damping: coeff_restitution, restitution: 0.7}
+# The frontier one step further (issue: a release five to eight times cheaper): 1 MPa at 8 steps
+# per contact, 2^0.4 = 1.32x fewer steps than 2 MPa (about 7.2x fewer than the reference).  The
+# 2 MPa rung's ladder scenes reached 8-16 % of a grain's radius (six seeds each), and an impact's
+# Hertz overlap grows as E^-2/5: ~11-21 % expected here, under the 25 % guard, with little margin
+# for the worst; its ladder scenes only (the 2 MPa rung already stops in the 4x drop and the
+# vertical quartet)
+slab_coarse_wide_E1M_s8_m0p5:
+  description: >-
+    slab_coarse_wide_E5M_s8_m0p5 at E = 1 MPa (8 steps per contact), on the reference's beds
+  extends: slab_coarse_wide_E5M_s8_m0p5
+  bed_from: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 1.0e+6}
