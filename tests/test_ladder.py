@@ -12,6 +12,7 @@ import xarray as xr
 from intruders.config import ConfigError, resolve_config
 from intruders.config.auto_models import with_auto_models
 from intruders.models import same_but_intruder
+from intruders.store.committed import stopped_models
 from intruders.studies.ladder.analysis import (
     pareto_front,
     select_model,
@@ -244,9 +245,12 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     # a rung that a committed run of one of the main job's scenes shows stopped on a guard
     # (the 2 MPa rung's 4x drop and vertical quartet: overlap) cannot be the main job's model
     scenes = {scene for scene, _ in study.default_runs(default)}
-    stopped = {str(m) for m in table.model.values for scene in scenes
-               for run in (root / "inputs/runs" / str(m) / scene).glob("seed*.nc")
-               if _status(run) != "ok"}
+    runs = {(m.parent.parent.name, m.parent.name, int(m.stem[4:])): m
+            for m in (root / "inputs/runs").glob("*/*/seed*.nc")}
+    stopped = stopped_models(runs, scenes) & {str(m) for m in table.model.values}
+    assert stopped == {str(m) for m in table.model.values for scene in scenes
+                       for run in (root / "inputs/runs" / str(m) / scene).glob("seed*.nc")
+                       if _status(run) != "ok"}
     pick, why = select_model_for_scenes(table, ladder["default_tolerance"], stopped)
     if pick is None:
         assert why.startswith("inconclusive") and "more seeds decide" in why, why
@@ -447,6 +451,13 @@ def test_the_model_choice_table_gives_the_ladder_error_behind_each_choice(table)
     assert "`ref`: the reference itself" in text
     assert "The ladder's tolerance: 0.2" in text
     assert "not on the ladder" in model_choice_markdown([("twins", "good", "x")], None)
+    assert "Among the rungs that hold every scene" not in text
+    pick, _ = select_model(table, 0.2)
+    text = model_choice_markdown([("twins", "good", "the study's models")], table,
+                                 stopped=[pick, "not_a_rung"])
+    after, why = select_model_for_scenes(table, 0.2, [pick])
+    assert (f"Among the rungs that hold every scene of this study (a committed run of one of "
+            f"its scenes stopped on a guard in {pick}): `{after}`, {why}.") in text
     table["baseline"] = table.baseline.where(table.model != "good", "slow_bad")
     text = model_choice_markdown([("twins", "good", "the study's models")], table)
     assert "against `slow_bad` (the reference's numerics at its intruder)" in text

@@ -36,5 +36,6 @@ rule model_choice:
             for scene in RESOLVED_CONFIG.study_scenes
         ],
         stand_ins=LADDER_STAND_INS,
+        stopped=sorted(stopped_models(COMMITTED_RUNS, RESOLVED_CONFIG.study_scenes)),
     script:
         "../scripts/model_choice.py"

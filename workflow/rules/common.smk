@@ -24,6 +24,7 @@ from intruders.store.committed import (  # noqa: E402
     committed_runs,
     mismatch,
     stand_ins,
+    stopped_models,
 )
 from intruders.config import ConfigError, config_hash, resolve_config  # noqa: E402
 from intruders.files import CorruptInputError, netcdf_problem  # noqa: E402

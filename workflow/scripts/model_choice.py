@@ -5,4 +5,5 @@ from intruders.studies.report import model_choice_markdown
 
 ladder = load_dataset(snakemake.input.ladder[0]) if snakemake.input.ladder else None
 write_text(snakemake.output[0], model_choice_markdown(list(snakemake.params.rows), ladder,
-                                                     dict(snakemake.params.stand_ins)))
+                                                     dict(snakemake.params.stand_ins),
+                                                     list(snakemake.params.stopped)))

@@ -25,7 +25,7 @@ from __future__ import annotations
 import functools
 import json
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -122,7 +122,14 @@ RUN_FILE = re.compile(r"seed[0-9]+\.nc")
 
 
 def run_attrs(path: str | Path) -> dict[str, Any]:
-    """A run file's attributes (opened for them alone)."""
+    """A run file's attributes (opened for them alone; once per process while the file is
+    unchanged: the workflow reads every committed run's attributes more than once at start)."""
+    stat = Path(path).stat()
+    return dict(_attrs_of(str(path), stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=4096)
+def _attrs_of(path: str, _mtime_ns: int, _size: int) -> dict[str, Any]:
     import xarray as xr  # noqa: PLC0415  (only where runs are committed)
 
     with xr.open_dataset(path) as ds:
@@ -167,6 +174,15 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
         if path is not None:
             stale.append(f"{path}: the default study draws its particles (snapshots)")
     return usable, stale
+
+
+def stopped_models(runs: Mapping[tuple[str, str, int], Path], scenes: Iterable[str]) -> set[str]:
+    """Models that a committed run of one of ``scenes`` shows stopped on a guard (its status not
+    ``ok``, e.g. ``overlap``): such a rung cannot run those scenes, whatever the ladder says of it
+    on its own (:func:`intruders.studies.ladder.analysis.select_model_for_scenes`)."""
+    wanted = set(scenes)
+    return {model for (model, scene, _), path in runs.items()
+            if scene in wanted and str(run_attrs(path).get("status", "")) != "ok"}
 
 
 # --- committed beds ---------------------------------------------------------------------------

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import html
 import re
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 
 import xarray as xr
 
@@ -15,6 +15,7 @@ from intruders.analysis.claim_parts import Claim, finals_per_scene
 from intruders.figures.charts import ladder_baseline
 from intruders.statistics import AGREES, DISAGREES
 from intruders.studies.calibration.analysis import TARGETS, verdicts
+from intruders.studies.ladder.analysis import select_model_for_scenes
 
 
 def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
@@ -146,13 +147,19 @@ def _with_interval(row: xr.Dataset) -> str:
             f"{float(row.error_high):.3f}]")
 
 
+def _named(model: object) -> str:
+    return f"`{model}`, " if model else ""
+
+
 def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset | None,
-                          stand_ins: Mapping[str, str] | None = None) -> str:
+                          stand_ins: Mapping[str, str] | None = None,
+                          stopped: Iterable[str] = ()) -> str:
     """``results/model_choice.md``: which model runs each scene and why, with what the ladder
     measured of that model against its reference (worst nRMSE of Δx, Δz [90 % interval], the
     tolerance's verdict, CPU s per run): the error behind each choice; for a model off the ladder
     that equals a rung but for the intruder's body (``stand_ins``), that rung's; else a plain
-    "not on the ladder"."""
+    "not on the ladder".  ``stopped``: rungs a committed run of one of the study's scenes shows
+    stopped on a guard; the closing line then names the rung that holds every scene too."""
     stand_ins = dict(stand_ins or {})
     reference = str(ladder.attrs.get("reference", "")) if ladder is not None else ""
     lines = [f"| scene | model | why | error against the ladder's reference `{reference}` "
@@ -183,5 +190,12 @@ def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset |
     tolerance = ladder.attrs.get("default_tolerance") if ladder is not None else None
     if tolerance is not None:
         lines += ["", f"The ladder's tolerance: {float(tolerance):g} (set before its data); its "
-                  f"choice: {ladder.attrs.get('choice_reason', '')} (studies/ladder/)."]
+                  f"choice: {_named(ladder.attrs.get('chosen_model'))}"
+                  f"{ladder.attrs.get('choice_reason', '')} (studies/ladder/)."]
+        stopped = sorted(set(stopped) & {str(m) for m in ladder.model.values})
+        if stopped:
+            pick, why = select_model_for_scenes(ladder, float(tolerance), stopped)
+            lines += ["", f"Among the rungs that hold every scene of this study (a committed run "
+                      f"of one of its scenes stopped on a guard in {', '.join(stopped)}): "
+                      f"`{pick}`, {why}."]
     return "\n".join(lines) + "\n"
