@@ -189,6 +189,29 @@ def test_scene_with_model_auto_takes_the_ladder_choice(default_config, table, tm
     assert model == "2dn_ref" and "no model cheaper" in why
 
 
+def test_model_auto_passes_over_a_rung_a_committed_run_shows_stopped_in_that_scene(
+        default_config, table, tmp_path):
+    """A committed run of the scene that stopped on a guard (``overlap``) rules its rung out for
+    that scene only: auto takes the next qualified rung there, and says why."""
+    path = tmp_path / "table.nc"
+    renamed = table.assign_coords(model=["2dn_ref", "2dn", "2dn_soft", "2dn_coarse_step"])
+    renamed.attrs["reference"] = "2dn_ref"
+    renamed["baseline"] = ("model", ["2dn_ref"] * 4)
+    renamed.to_netcdf(path)
+    pick, _ = select_model(renamed, 0.2, "twins")
+    stopped = tmp_path / "runs" / str(pick) / "twins" / "seed1.nc"
+    stopped.parent.mkdir(parents=True)
+    xr.Dataset(attrs={"status": "overlap", "model": str(pick)}).to_netcdf(stopped)
+    default_config.update(committed_runs=str(tmp_path / "runs"))
+    default_config["ladder"]["table"] = str(path)
+    for scene in ("twins", "rigid_twin"):
+        default_config["scenes"][scene].update(model="auto", tolerance=0.2)
+    study = resolve_config(with_auto_models(default_config), check_engine=False)
+    twins, why = study.scene_models["twins"]
+    assert twins != pick and f"not {pick}" in why and "stopped on a guard" in why
+    assert study.scene_models["rigid_twin"][0] == pick
+
+
 def test_model_auto_without_a_ladder_table_is_a_clear_error(default_config, tmp_path):
     default_config["ladder"]["table"] = str(tmp_path / "missing.nc")
     default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)

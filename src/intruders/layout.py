@@ -13,6 +13,9 @@ from pathlib import Path
 
 #: the results folder when the config names none
 DEFAULT_RESULTS = "results"
+#: where finished runs are committed in the repository when ``committed_runs`` names no other
+#: folder (``<model>/<scene>/seed<N>.nc``: intruders.store.committed)
+COMMITTED_RUNS_DIR = "inputs/runs"
 
 
 @dataclass(frozen=True)

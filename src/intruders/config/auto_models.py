@@ -1,7 +1,8 @@
 """``model: auto``: the ladder's pick for a scene, read from its table before a study loads.
 
 Loading a study (:func:`intruders.config.resolve_config`) reads no file; the ladder's published
-table is the one input a config takes from disk, so it is read here and its picks handed over in
+table (with the committed runs' statuses: a rung stopped on a guard in a scene is not picked for
+it) is the one input a config takes from disk, so it is read here and its picks handed over in
 the config as ``resolved_scene_models`` (the workflow's Snakefile and
 :func:`intruders.config.read_study_config` call :func:`with_auto_models`).
 """
@@ -13,8 +14,9 @@ from typing import Any
 
 from intruders.config.checks import ConfigError
 from intruders.files import load_dataset
+from intruders.layout import COMMITTED_RUNS_DIR
 from intruders.scenes import expand_scenes
-from intruders.studies.ladder.analysis import select_model
+from intruders.studies.ladder.analysis import select_model_for_scenes
 from intruders.studies.ladder.section import DEFAULT_TABLE
 
 #: the config key the picks are handed over in: {scene: {"model": name, "reason": text}}
@@ -33,15 +35,34 @@ def with_auto_models(config: dict[str, Any], root: str | Path = ".") -> dict[str
         raise ConfigError(f"scenes.{next(iter(wanted))}.model", "auto",
                           f"needs the ladder's table {table_path}: run `snakemake ladder`")
     table = load_dataset(table_path)
+    runs_dir = str(config.get("committed_runs", COMMITTED_RUNS_DIR))
     picks: dict[str, dict[str, str]] = {}
     for entry, spec in wanted.items():
         tolerance = spec.get("tolerance")
         if tolerance is None:
             raise ConfigError(f"scenes.{entry}.tolerance", None, "model: auto needs one")
         for scene in expand_scenes(entry, spec):
-            pick, why = select_model(table, float(tolerance), scene.name)
+            stopped = stopped_rungs(Path(root) / runs_dir, table, scene.name)
+            pick, why = select_model_for_scenes(table, float(tolerance), stopped, scene.name)
             if pick is None:
                 raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
             picks[scene.name] = {"model": pick,
                                  "reason": f"auto at tolerance {float(tolerance):g}: {why}"}
     return {**config, RESOLVED_KEY: picks}
+
+
+def stopped_rungs(runs_dir: Path, table: Any, scene: str) -> set[str]:
+    """The ladder's rungs that a committed run of ``scene`` shows stopped on a guard (its status
+    not ``ok``): ``auto`` passes them over for that scene, since the ladder measures its own
+    scenes only and a softer rung may overlap past the guard in a heavier one.  Read before the
+    models load, so a run made by an earlier version of the rung counts too (the cautious side)."""
+    return {str(rung) for rung in table.model.values
+            for path in sorted((runs_dir / str(rung) / scene).glob("seed*.nc"))
+            if _status(path) != "ok"}
+
+
+def _status(path: Path) -> str:
+    import xarray as xr  # noqa: PLC0415  (only where a committed run of the scene exists)
+
+    with xr.open_dataset(path) as run:
+        return str(run.attrs.get("status", ""))

@@ -30,7 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from intruders.files import copy_file
-from intruders.layout import DEFAULT_RESULTS, Layout, parse_run
+from intruders.layout import COMMITTED_RUNS_DIR, DEFAULT_RESULTS, Layout, parse_run
 from intruders.models import Model
 from intruders.store.provenance import bed_hash, run_config_hash
 
@@ -116,8 +116,6 @@ def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]
 # (:func:`intruders.store.provenance.run_provenance`): the file is then what the release would
 # write.
 
-#: where committed runs live unless ``committed_runs`` says otherwise (relative to the repository)
-COMMITTED_RUNS_DIR = "inputs/runs"
 RUN_FILE = re.compile(r"seed[0-9]+\.nc")
 
 

@@ -238,16 +238,16 @@ def select_model(table: xr.Dataset, tolerance: float,
                   f"({float(errors.sel(model=best)):.3f})")
 
 
-def select_model_for_scenes(table: xr.Dataset, tolerance: float,
-                            stopped: Iterable[str] = ()) -> tuple[str | None, str]:
+def select_model_for_scenes(table: xr.Dataset, tolerance: float, stopped: Iterable[str] = (),
+                            scene: str | None = None) -> tuple[str | None, str]:
     """:func:`select_model` among the rungs that hold every scene asked of them: ``stopped``
     names rungs that a run of one of those scenes stopped on a guard (classified not ``ok``,
     e.g. ``overlap``).  The ladder measures its own scenes only; a softer rung that qualifies
     there may still overlap past the guard in a heavier scene (a drop), and then the next
-    qualified rung is the one that can run them all."""
+    qualified rung is the one that can run them all.  ``scene``: as :func:`select_model`'s."""
     stopped = {str(m) for m in stopped} - {str(table.attrs.get("reference"))}
     keep = [m for m in table.model.values if str(m) not in stopped]
-    pick, why = select_model(table.sel(model=keep), tolerance)
+    pick, why = select_model(table.sel(model=keep), tolerance, scene)
     if stopped:
         why += f" (not {', '.join(sorted(stopped))}: a scene asked of it stopped on a guard)"
     return pick, why
