@@ -60,9 +60,10 @@ ladder:
            slab_coarse_wide_E5M_s8_m0p5, slab_coarse_wide, slab_coarse_wide_E5M_s8,
            # grains 1.5x as large with the fastest numerics, on beds of its own (unpaired)
            slab_coarser_wide_E5M_s8,
-           # the frontier past the fast rung: 2 MPa at the half mass (5.4x fewer steps; its
-           # ladder scenes only: the drops' overlaps would pass the guard, docs/models.md)
-           slab_coarse_wide_E2M_s8_m0p5]
+           # the frontier past the fast rung: 2 and 1 MPa at the half mass (5.4x and 7.2x
+           # fewer steps; their ladder scenes only: the 4x drop and the vertical quartet stop
+           # on the overlap guard, docs/models.md)
+           slab_coarse_wide_E2M_s8_m0p5, slab_coarse_wide_E1M_s8_m0p5]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
@@ -70,8 +71,8 @@ ladder:
                 slab_coarser_wide_E5M_s8: 3,
                 # seeds 4-6 made 2026-12-24 (cost set before: 9 x ~1 200 + 9 x ~475 CPU s)
                 slab_coarse_wide_m0p5: 6, slab_coarse_wide_E5M_s8_m0p5: 6,
-                # made 2026-12-24 (cost set before: 18 x ~330 CPU s)
-                slab_coarse_wide_E2M_s8_m0p5: 6}
+                # made 2026-12-24 (cost set before: 18 x ~330 and 18 x ~300 CPU s)
+                slab_coarse_wide_E2M_s8_m0p5: 6, slab_coarse_wide_E1M_s8_m0p5: 6}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
   # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]
