@@ -254,3 +254,15 @@ slab_coarse_wide_E1M_s8_m0p5:
   extends: slab_coarse_wide_E5M_s8_m0p5
   bed_from: slab_coarse_wide
   contact: {youngs_modulus_Pa: 1.0e+6}
+# Beds on the fast rung's own terms (issue: a release five to eight times cheaper): the whole
+# cell's bed relaxed at 1 MPa and 8 steps per contact instead of the reference's 50 MPa at 12.
+# The lattice fall runs at 5 MPa for every model (bed.fall_youngs_modulus_Pa) but at the model's
+# steps per contact (8 here, 1.5x fewer steps than the reference's 12), so the poured bed of a
+# seed is not the reference's grain for grain: its cost and its packing, seed for seed.
+slab_coarse_wide_E1M_s8:
+  description: >-
+    slab_coarse_wide at E = 1 MPa and 8 steps per contact, on beds of its own (relaxed at its
+    own numerics: what a bed costs there)
+  extends: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 1.0e+6}
+  steps_per_contact: 8
