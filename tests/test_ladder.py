@@ -11,8 +11,9 @@ import xarray as xr
 
 from intruders.config import ConfigError, resolve_config
 from intruders.config.auto_models import with_auto_models
+from intruders.files import netcdf_attrs
 from intruders.models import same_but_intruder
-from intruders.store.committed import stopped_models
+from intruders.store.committed import committed_runs, stopped_models
 from intruders.studies.ladder.analysis import (
     pareto_front,
     select_model,
@@ -239,11 +240,6 @@ def test_a_rung_stopped_on_a_guard_in_a_scene_gives_way_to_the_next_qualified(ta
     assert select_model_for_scenes(table, 0.2) == select_model(table, 0.2)
 
 
-def _status(run) -> str:
-    with xr.open_dataset(run) as ds:
-        return str(ds.attrs.get("status", ""))
-
-
 def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_config, root):
     """The ladder's reference is the one the committed calibration table picks (the candidate
     with most of the paper's targets met at rest), the committed ladder table was made against
@@ -268,12 +264,11 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     # a rung that a committed run of one of the main job's scenes shows stopped on a guard
     # (the 2 MPa rung's 4x drop and vertical quartet: overlap) cannot be the main job's model
     scenes = {scene for scene, _ in study.default_runs(default)}
-    runs = {(m.parent.parent.name, m.parent.name, int(m.stem[4:])): m
-            for m in (root / "inputs/runs").glob("*/*/seed*.nc")}
+    runs, _ = committed_runs(root / "inputs/runs", study.models, study.scenes)  # as the workflow
     stopped = stopped_models(runs, scenes) & {str(m) for m in table.model.values}
     assert stopped == {str(m) for m in table.model.values for scene in scenes
                        for run in (root / "inputs/runs" / str(m) / scene).glob("seed*.nc")
-                       if _status(run) != "ok"}
+                       if str(netcdf_attrs(run).get("status", "")) != "ok"}
     pick, why = select_model_for_scenes(table, ladder["default_tolerance"], stopped)
     if pick is None:
         assert why.startswith("inconclusive") and "more seeds decide" in why, why

@@ -10,6 +10,7 @@ Writers: :func:`replacing` (the one helper; the others use it), :func:`write_tex
 from __future__ import annotations
 
 import csv
+import functools
 import json
 import os
 import shutil
@@ -120,6 +121,22 @@ def load_dataset(path: str | Path) -> xr.Dataset:
         return xr.load_dataset(path)
     except (OSError, ValueError, RuntimeError, KeyError, IndexError) as error:
         raise CorruptInputError(path, f"not a readable netCDF file ({error})") from None
+
+
+def netcdf_attrs(path: str | Path) -> dict[str, Any]:
+    """A netCDF file's global attributes, the file opened for them alone; read once per process
+    while the file is unchanged (the workflow reads every committed run's attributes more than
+    once at start)."""
+    stat = Path(path).stat()
+    return dict(_attrs_of(str(path), stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=4096)
+def _attrs_of(path: str, _mtime_ns: int, _size: int) -> dict[str, Any]:
+    import xarray as xr  # noqa: PLC0415  (keep this module importable without xarray loaded)
+
+    with xr.open_dataset(path) as ds:
+        return dict(ds.attrs)
 
 
 def netcdf_problem(path: str | Path) -> str | None:

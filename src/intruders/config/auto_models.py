@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from intruders.config.checks import ConfigError
-from intruders.files import load_dataset
+from intruders.files import load_dataset, netcdf_attrs
 from intruders.layout import COMMITTED_RUNS_DIR
 from intruders.scenes import expand_scenes
 from intruders.studies.ladder.analysis import select_model_for_scenes
@@ -58,11 +58,5 @@ def stopped_rungs(runs_dir: Path, table: Any, scene: str) -> set[str]:
     models load, so a run made by an earlier version of the rung counts too (the cautious side)."""
     return {str(rung) for rung in table.model.values
             for path in sorted((runs_dir / str(rung) / scene).glob("seed*.nc"))
-            if _status(path) != "ok"}
+            if str(netcdf_attrs(path).get("status", "")) != "ok"}
 
-
-def _status(path: Path) -> str:
-    import xarray as xr  # noqa: PLC0415  (only where a committed run of the scene exists)
-
-    with xr.open_dataset(path) as run:
-        return str(run.attrs.get("status", ""))

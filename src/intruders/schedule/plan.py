@@ -32,6 +32,7 @@ from statistics import fmean
 from typing import Any
 
 from intruders.config import read_study_config, resolve_config
+from intruders.files import netcdf_attrs
 from intruders.kernel.restart import restart_root
 from intruders.layout import Layout
 from intruders.schedule.cluster import estimate_cpu_s
@@ -40,7 +41,6 @@ from intruders.store.committed import (
     COMMITTED_RUNS_DIR,
     committed_beds,
     committed_runs,
-    run_attrs,
     stand_ins,
 )
 
@@ -49,7 +49,7 @@ Run = tuple[str, str, int]  # (model, scene, seed)
 
 def _cpu_of_run(path: Path) -> float | None:
     try:
-        return float(run_attrs(path)["cpu_s"])
+        return float(netcdf_attrs(path)["cpu_s"])
     except (OSError, ValueError, KeyError):
         return None
 

@@ -29,7 +29,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-from intruders.files import copy_file
+from intruders.files import copy_file, netcdf_attrs
 from intruders.layout import COMMITTED_RUNS_DIR, DEFAULT_RESULTS, Layout, parse_run
 from intruders.models import Model
 from intruders.store.provenance import bed_hash, run_config_hash
@@ -119,21 +119,6 @@ def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]
 RUN_FILE = re.compile(r"seed[0-9]+\.nc")
 
 
-def run_attrs(path: str | Path) -> dict[str, Any]:
-    """A run file's attributes (opened for them alone; once per process while the file is
-    unchanged: the workflow reads every committed run's attributes more than once at start)."""
-    stat = Path(path).stat()
-    return dict(_attrs_of(str(path), stat.st_mtime_ns, stat.st_size))
-
-
-@functools.lru_cache(maxsize=4096)
-def _attrs_of(path: str, _mtime_ns: int, _size: int) -> dict[str, Any]:
-    import xarray as xr  # noqa: PLC0415  (only where runs are committed)
-
-    with xr.open_dataset(path) as ds:
-        return dict(ds.attrs)
-
-
 def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict[str, Any],
                    drawn: Iterable[tuple[str, str, int]] = ()
                    ) -> tuple[dict[tuple[str, str, int], Path], list[str]]:
@@ -149,7 +134,7 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
             continue
         model_name, scene_name, seed = path.parts[-3], path.parts[-2], int(path.stem[4:])
         try:
-            attrs = run_attrs(path)
+            attrs = netcdf_attrs(path)
         except (OSError, ValueError) as error:  # truncated or not netCDF
             stale.append(f"{path} cannot be read: {str(error).splitlines()[0]}")
             continue
@@ -180,7 +165,7 @@ def stopped_models(runs: Mapping[tuple[str, str, int], Path], scenes: Iterable[s
     on its own (:func:`intruders.studies.ladder.analysis.select_model_for_scenes`)."""
     wanted = set(scenes)
     return {model for (model, scene, _), path in runs.items()
-            if scene in wanted and str(run_attrs(path).get("status", "")) != "ok"}
+            if scene in wanted and str(netcdf_attrs(path).get("status", "")) != "ok"}
 
 
 # --- committed beds ---------------------------------------------------------------------------
