@@ -71,8 +71,10 @@ ladder:
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
                 slab_coarse_E500M: 3, slab_coarse_shell6: 3, slab_coarse_wide_E5M_s8: 6,
                 slab_coarser_wide_E5M_s8: 3,
-                # seeds 4-6 made 2026-12-24 (cost set before: 9 x ~1 200 + 9 x ~475 CPU s)
-                slab_coarse_wide_m0p5: 6, slab_coarse_wide_E5M_s8_m0p5: 6,
+                # seeds 4-6 made 2026-12-24 (cost set before: 9 x ~1 200 + 9 x ~475 CPU s);
+                # the reference's 7-10 the same day (the calibration's ten seeds); a rung is
+                # compared with it on the seeds both have
+                slab_coarse_wide_m0p5: 10, slab_coarse_wide_E5M_s8_m0p5: 6,
                 # made 2026-12-24 (cost set before: 18 x ~330 and 18 x ~300 CPU s)
                 slab_coarse_wide_E2M_s8_m0p5: 6, slab_coarse_wide_E1M_s8_m0p5: 6}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
@@ -115,9 +117,10 @@ calibration:
     - {model: slab_coarse}
     - {model: slab_coarse_wide}
     # the intruder at half the experiment's mass (the paper's DEM body: docs/calibration.md),
-    # the reference's numerics, on the whole cell's beds (paired); its first three seeds:
-    # studies/calibration/half_mass_reference
-    - {model: slab_coarse_wide_m0p5, paired_with: slab_coarse_wide}
+    # the reference's numerics, on the whole cell's beds (paired on the six seeds both have); its
+    # first three seeds: studies/calibration/half_mass_reference; ten seeds, the paper's
+    # repetitions (seeds 7-10 made 2026-12-24, cost set before: 4 beds and 16 x ~1 300 CPU s)
+    - {model: slab_coarse_wide_m0p5, seeds: 10, paired_with: slab_coarse_wide}
     - {model: slab_coarse_wide_mu0p8, seeds: [1, 3], paired_with: slab_coarse_wide}
   chosen: slab_coarse_wide_m0p5
 
@@ -130,7 +133,7 @@ slab_study:
            slab_coarse_wide: {seeds: 6, against: slab_coarse},
            # the reference since 2026-12-24: the whole cell with the intruder at half the
            # experiment's mass, on the whole cell's beds (paired); the paper's claims are checked on it
-           slab_coarse_wide_m0p5: {seeds: 6, against: slab_coarse_wide},
+           slab_coarse_wide_m0p5: {seeds: 10, against: slab_coarse_wide},
            # grain friction 0.8 in the whole cell, on its beds (paired)
            slab_coarse_wide_mu0p8: {seeds: [1, 3], against: slab_coarse_wide},
            slab_coarse_step24: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},

@@ -143,8 +143,9 @@ def test_candidates_release_their_own_scenes(default_config):
 def test_a_candidate_may_release_at_its_own_seeds(default_config):
     config = copy.deepcopy(default_config)
     config["calibration"]["seeds"] = [1, 2]
+    for candidate in config["calibration"]["candidates"][1:]:
+        candidate.pop("seeds", None)
     config["calibration"]["candidates"][0]["seeds"] = 4
-    config["calibration"]["candidates"][1].pop("seeds", None)
     study = resolve_config(config, check_engine=False)
     section = study.section("calibration")
     first, second = list(section.candidates)[:2]

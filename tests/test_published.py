@@ -12,6 +12,7 @@ import xarray as xr
 
 from intruders.config import config_hash, resolve_config
 from intruders.models import model_identity
+from intruders.paper import REPETITIONS
 
 
 def test_the_published_slab_study_is_the_configured_one(default_config, root):
@@ -88,15 +89,11 @@ def test_the_published_ladder_holds_its_rungs_and_nothing_else(default_config, r
     assert {p.name for p in (root / "studies/ladder").iterdir()} == expected
 
 
-@pytest.mark.parametrize("name", ["overshoot_screen", "overshoot_screen2", "half_mass_reference"])
-def test_a_published_calibration_screen_is_the_configured_one(root, name):
-    """`studies/calibration/<label>/` is what `configs/<name>.yaml` asks: its candidates, its
-    pairings, every candidate's seeds, from a clean revision."""
-    from intruders.config import read_study_config
-
-    config = read_study_config(root / f"configs/{name}.yaml", root)
+def _published_calibration(config: dict, root) -> tuple[object, xr.Dataset]:
+    """(the config's calibration section, its published table), checked to be the configured
+    one: its candidates, its pairings, every candidate's seeds, from a clean revision."""
     section = resolve_config(config, check_engine=False).section("calibration")
-    with xr.open_dataset(root / "studies/calibration" / section.label / "calibration.nc") as ds:
+    with xr.open_dataset(root / "studies" / section.folder / "calibration.nc") as ds:
         published = ds.load()
     assert "dirty" not in published.attrs["publish_git_revision"]
     assert list(published.candidate.values) == list(section.candidates)
@@ -107,6 +104,24 @@ def test_a_published_calibration_screen_is_the_configured_one(root, name):
         ran = published.ran.sel(candidate=candidate)
         assert [int(s) for s in published.seed.values[ran.values]] == list(
             section.seeds_of(candidate)), candidate
+    return section, published
+
+
+@pytest.mark.parametrize("name", ["overshoot_screen", "overshoot_screen2", "half_mass_reference"])
+def test_a_published_calibration_screen_is_the_configured_one(root, name):
+    """`studies/calibration/<label>/` is what `configs/<name>.yaml` asks."""
+    from intruders.config import read_study_config
+
+    _published_calibration(read_study_config(root / f"configs/{name}.yaml", root), root)
+
+
+def test_the_published_calibration_is_the_configured_one_with_the_papers_repetitions(
+        default_config, root):
+    """`studies/calibration/` is what config.yaml asks, and the chosen reference has every
+    target measured at as many seeds as the paper repeated each configuration."""
+    section, published = _published_calibration(default_config, root)
+    measured = np.isfinite(published.value.sel(candidate=section.chosen)).sum("seed")
+    assert int(measured.min()) >= REPETITIONS, measured.to_series().to_dict()
 
 
 def test_one_published_value_per_model_scene_and_seed(root):

@@ -27,6 +27,11 @@ CELL_THICKNESS_M = 0.053
 #: needs (5.6e-7 s there) is out of reach here, so the slab runs softer and extrapolates
 PAPER_YOUNGS_MODULUS_PA = 5.0e9
 
+#: how many times the paper repeated each configuration: its experiments' curves average 10
+#: measurements (main text, figure captions), its DEM's 10 simulations with different random
+#: seeds for the particle generation (supplement)
+REPETITIONS = 10
+
 MAIN_TEXT = "main text"
 FIGURE = "figure"
 SUPPLEMENT = "supplement"
