@@ -399,6 +399,27 @@ def test_error_intervals_are_paired_only_on_the_references_beds():
     assert widths[0] < 0.5 * widths[1]
 
 
+def test_a_rung_on_the_references_beds_is_measured_on_the_seeds_both_have():
+    """More seeds of the reference (beds the rung has not run) change neither the rung's error
+    nor its interval: they would add the beds' scatter to a numerics error.  On other beds every
+    seed of each side counts, so there the extra seed does move the error."""
+    reference = fake_dataset(1.0, 1000.0, noise=0.002)
+    follows = reference.copy(deep=True)
+    follows["dx_m"] = reference.dx_m + 0.003
+    odd_bed = reference.isel(seed=[0]).assign_coords(seed=[4])
+    odd_bed["dx_m"] = odd_bed.dx_m * 3.0  # a fourth bed that pushes three times as far
+    more = xr.concat([reference, odd_bed], "seed", data_vars="minimal")
+
+    def row(ref, beds):
+        table = speed_accuracy_table({"ref": ref, "rung": follows}, "ref", ["twins"], beds=beds)
+        return [float(table[v].sel(model="rung")) for v in ("error", "error_low", "error_high")]
+
+    shared = {"ref": "ref", "rung": "ref"}
+    assert row(more, shared) == pytest.approx(row(reference, shared))
+    apart = {"ref": "ref", "rung": "rung"}
+    assert row(more, apart)[0] > 1.5 * row(reference, apart)[0]
+
+
 def test_the_convergence_verdict_is_the_interval_against_the_tolerance():
     from intruders.studies.ladder.analysis import convergence_verdict
 

@@ -2,7 +2,8 @@
 
 Error: for each model, scene and quantity q in (dx, dz, dtheta), the normalised RMSE of the model's
 ensemble-mean q(t) against the reference's, over the reference's time span, divided by the largest
-|q| of the reference (the paper's supplement), averaged over the scene's intruders.  Noise floor:
+|q| of the reference (the paper's supplement), averaged over the scene's intruders; a rung on its
+baseline's beds is compared on the seeds both have (:func:`on_shared_seeds`).  Noise floor:
 the same measure expected from seed-to-seed scatter alone, sqrt(mean_t(std_ref^2) * 2 / n_seeds)
 over the same scale, i.e. what two independent n-seed ensembles of the reference would differ by.
 Cost: CPU seconds per release run, measured in the release process itself (``time.process_time``,
@@ -62,6 +63,16 @@ def scene_error(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
     return nrmse(mod, ref), float(np.mean(floors))
 
 
+def on_shared_seeds(model_ds: xr.Dataset, base_ds: xr.Dataset) -> tuple[xr.Dataset, xr.Dataset]:
+    """Both datasets on the seeds they both have, in the base's order: a rung on its base's beds
+    is compared bed by bed, so a seed only one of them ran (a base with more seeds, or a rung
+    with seeds of its own) would add the beds' scatter to a numerics error, and make a rung look
+    worse as its base gains seeds."""
+    mine = set(model_ds.seed.values.tolist())
+    common = [s for s in base_ds.seed.values.tolist() if s in mine]
+    return model_ds.sel(seed=common), base_ds.sel(seed=common)
+
+
 def scene_error_interval(model_ds: xr.Dataset, reference_ds: xr.Dataset, scene: str,
                          quantity: str, resamples: int = 2000,
                          shared_beds: bool = False) -> tuple[float, float, float]:
@@ -115,10 +126,12 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
             ms = 1e3 * ds["run_cpu_s"].sel(scene=scenes).values / run_steps
         if np.isfinite(ms).any():
             per_step[i] = np.nanmin(ms), np.nanmax(ms)
+        mine, base_ds = ds, datasets[base_of[name]]
+        if _shares_beds(name, base_of[name], beds):
+            mine, base_ds = on_shared_seeds(mine, base_ds)
         for j, scene in enumerate(scenes):
             for q, quantity in enumerate(QUANTITIES):
-                err, _ = scene_error(ds, datasets[base_of[name]], scene, quantity)
-                error[i, j, q] = err
+                error[i, j, q] = scene_error(mine, base_ds, scene, quantity)[0]
     for j, scene in enumerate(scenes):
         for q, quantity in enumerate(QUANTITIES):
             floor[j, q] = scene_error(datasets[reference], datasets[reference], scene,
@@ -153,8 +166,11 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
         base = base_of[name]
         if name == base:
             continue
-        shared = name in beds and beds.get(name) == beds.get(base)
-        _, low[i], high[i] = worst_error(datasets[name], datasets[base], scenes, shared,
+        shared = _shares_beds(name, base, beds)
+        mine, base_ds = datasets[name], datasets[base]
+        if shared:
+            mine, base_ds = on_shared_seeds(mine, base_ds)
+        _, low[i], high[i] = worst_error(mine, base_ds, scenes, shared,
                                          table.nrmse.sel(model=name, quantity=["dx", "dz"]).values)
     table["error_low"] = ("model", low, {"long_name": "90 % bootstrap low of the worst nRMSE "
                                          "(seeds resampled; the scene and quantity that set it)"})
@@ -168,6 +184,11 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     table["step_speedup"] = step_ratio.assign_attrs(
         long_name="baseline steps per run / model steps per run (independent of the load)")
     return table
+
+
+def _shares_beds(name: str, base: str, beds: Mapping[str, str]) -> bool:
+    """Whether a rung releases on its base's beds (``beds``: model -> whose beds it uses)."""
+    return name in beds and beds.get(name) == beds.get(base)
 
 
 def pareto_front(cost: np.ndarray, error: np.ndarray) -> list[int]:
@@ -325,11 +346,12 @@ def convergence_table(datasets: Mapping[str, xr.Dataset], scenes: Iterable[str],
     seed: the worst nRMSE (dx, dz), its interval and the verdict (:func:`convergence_verdict`)."""
     scenes, convergence = list(scenes), list(convergence)
     base = [beds[name] for name in convergence]
-    per_scene = np.array([scene_errors(datasets[name], datasets[b], scenes)
-                          for name, b in zip(convergence, base, strict=True)]).reshape(
-                              len(convergence), len(scenes), 2)
-    rows = [worst_error(datasets[name], datasets[b], scenes, True, errors)
-            for name, b, errors in zip(convergence, base, per_scene, strict=True)]
+    pairs = [on_shared_seeds(datasets[name], datasets[b])
+             for name, b in zip(convergence, base, strict=True)]
+    per_scene = np.array([scene_errors(mine, theirs, scenes) for mine, theirs in pairs]
+                         ).reshape(len(convergence), len(scenes), 2)
+    rows = [worst_error(mine, theirs, scenes, True, errors)
+            for (mine, theirs), errors in zip(pairs, per_scene, strict=True)]
     return xr.Dataset({
         "against": ("rung", base, {"long_name": "the rung whose beds it shares (its base)"}),
         "worst_nrmse": ("rung", [r[0] for r in rows], {"long_name": "worst nRMSE against the "
