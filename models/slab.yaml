@@ -266,3 +266,19 @@ slab_coarse_wide_E1M_s8:
   extends: slab_coarse_wide
   contact: {youngs_modulus_Pa: 1.0e+6}
   steps_per_contact: 8
+# The paper's stated DEM constants read in LAMMPS's SI semantics (docs/physics.md, "What the
+# paper's stated DEM constants describe"): Kn = 3.6e5 is 4/3 E* of E = 0.496 MPa at nu = 2/7;
+# gamma_n = 6.8e6 1/(m s) through gran/hertz/history, which this project sets from the
+# restitution of the mean grain pair at the match speed: 0.703 there gives gamma_n = 6.8e6 (the
+# supplement's e = 0.1 does not follow from its gamma_n under either reading).  At the
+# reference's 12 steps per contact the step is ~13.7 us; gamma_t is gamma_n (the paper: half).
+# A calibration candidate, on the reference's beds with the reference's (half-mass) intruder:
+# configs/paper_constants.yaml.
+slab_coarse_wide_paper_si_m0p5:
+  description: >-
+    the reference (slab_coarse_wide_m0p5) with the paper's DEM constants read in SI: E = 0.496
+    MPa, gran/hertz/history, gamma_n 6.8e6 1/(m s); on the reference's beds
+  extends: slab_coarse_wide_m0p5
+  bed_from: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 4.96e+5, pair_style: hertz/history, damping: coeff_restitution,
+            restitution: 0.703}
