@@ -107,7 +107,8 @@ def _published_calibration(config: dict, root) -> tuple[object, xr.Dataset]:
     return section, published
 
 
-@pytest.mark.parametrize("name", ["overshoot_screen", "overshoot_screen2", "half_mass_reference"])
+@pytest.mark.parametrize("name", ["overshoot_screen", "overshoot_screen2", "half_mass_reference",
+                                  "paper_constants"])
 def test_a_published_calibration_screen_is_the_configured_one(root, name):
     """`studies/calibration/<label>/` is what `configs/<name>.yaml` asks."""
     from intruders.config import read_study_config
