@@ -141,6 +141,40 @@ def test_publishing_refuses_a_dirty_checkout(tmp_path):
     git_revision.cache_clear()
 
 
+def test_a_publication_in_parts_tolerates_only_what_its_earlier_parts_wrote(tmp_path):
+    """`snakemake publish` writes one part's files under studies/ before the next part checks
+    the tree: a change is tolerated where a marker of this commit lists the file with its
+    current hash, and nowhere else (another file, the file edited since, a marker of another
+    commit)."""
+    from intruders.store.provenance import (
+        DirtyTreeError,
+        clean_revision,
+        earlier_parts,
+        file_sha256,
+        git_revision,
+    )
+
+    repo = _committed_repo(tmp_path / "repo", "one\n")
+    head = git_revision(str(repo))
+    markers = tmp_path / "published"
+    markers.mkdir()
+    (repo / "a.txt").write_text("published\n")
+    git_revision.cache_clear()
+    with pytest.raises(DirtyTreeError):
+        clean_revision(repo, package_dir=repo, published=earlier_parts(markers, repo))
+    line = f"{file_sha256(repo / 'a.txt')}  a.txt\n"
+    (markers / "other.txt").write_text(f"revision {'0' * 40}\n{line}")
+    with pytest.raises(DirtyTreeError):  # a marker of another commit counts for nothing
+        clean_revision(repo, package_dir=repo, published=earlier_parts(markers, repo))
+    (markers / "ladder.txt").write_text(f"revision {head}\n{line}")
+    assert clean_revision(repo, package_dir=repo, published=earlier_parts(markers, repo)) == head
+    (repo / "a.txt").write_text("edited after publishing\n")
+    git_revision.cache_clear()
+    with pytest.raises(DirtyTreeError):
+        clean_revision(repo, package_dir=repo, published=earlier_parts(markers, repo))
+    git_revision.cache_clear()
+
+
 def test_a_package_imported_from_another_checkout_is_named_and_refused(tmp_path):
     from intruders.store.provenance import (
         DirtyTreeError,

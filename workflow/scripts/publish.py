@@ -5,13 +5,16 @@ from pathlib import Path
 from intruders.files import copy_file, load_dataset, prune, write_text
 from intruders.layout import Layout
 from intruders.simulate.trajectory import write_atomic
-from intruders.store.provenance import clean_revision
+from intruders.store.provenance import clean_revision, earlier_parts, file_sha256
 
 inp, params = snakemake.input, snakemake.params
+marker = Path(snakemake.output[0])
+# a dirty checkout is refused (the record must say exactly what produced it), except for files
+# that another part of this publication wrote from the same commit, unchanged since
+checkout = snakemake.scriptdir + "/../.."
+revision = clean_revision(checkout, published=earlier_parts(marker.parent, checkout))
 provenance = {"produced_by": "intruders workflow (snakemake publish)",
-              "publish_config_hash": params.config_hash,
-              # a dirty checkout is refused: the record must say exactly what produced it
-              "publish_git_revision": clean_revision(snakemake.scriptdir + "/../..")}
+              "publish_config_hash": params.config_hash, "publish_git_revision": revision}
 target = Path(params.target)
 # mirror: keep the layout under results_dir (the study); else flat
 mirror = getattr(params, "mirror", False)
@@ -46,4 +49,5 @@ for source in inp.files:
         written.append(path.with_suffix(".pdf"))
 if not mirror:  # a flat publication owns its folder's files: drop what it no longer makes
     prune(target, written)
-write_text(snakemake.output[0], "\n".join(str(p) for p in written) + "\n")
+write_text(marker, f"revision {revision}\n"
+           + "".join(f"{file_sha256(p)}  {p}\n" for p in written))

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import functools
+import hashlib
 import subprocess
+from collections.abc import Mapping
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any
@@ -49,11 +51,48 @@ class DirtyTreeError(RuntimeError):
     """Publishing from a checkout with uncommitted changes: the record could not be reproduced."""
 
 
-def clean_revision(where: str | Path = ".", package_dir: str | Path = PACKAGE_DIR) -> str:
+def file_sha256(path: str | Path) -> str:
+    """A file's SHA-256 (hex): what a publication manifest records of each file it wrote."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def changed_files(where: str | Path) -> list[str]:
+    """Tracked files of the checkout that differ from its commit (paths relative to its root)."""
+    out = subprocess.run(["git", "-C", str(where), "status", "--porcelain", "-uno"],
+                         capture_output=True, text=True, check=True).stdout
+    return [line[3:].split(" -> ")[-1] for line in out.splitlines() if line.strip()]
+
+
+def earlier_parts(markers_dir: str | Path, where: str | Path = ".") -> dict[str, str]:
+    """{path: SHA-256} of the files the publication markers in ``markers_dir`` (``<results>/
+    published/<part>.txt``: a ``revision`` line, then ``sha256  path`` per file written) say
+    were published from the checkout's current commit; markers of other commits count for
+    nothing."""
+    head = git_revision(str(where)).removesuffix("-dirty")
+    files: dict[str, str] = {}
+    for marker in sorted(Path(markers_dir).glob("*.txt")):
+        lines = marker.read_text().splitlines()
+        if not lines or lines[0] != f"revision {head}":
+            continue
+        for line in lines[1:]:
+            sha, _, path = line.partition("  ")
+            files[path] = sha
+    return files
+
+
+def clean_revision(where: str | Path = ".", package_dir: str | Path = PACKAGE_DIR,
+                   published: Mapping[str, str] | None = None) -> str:
     """The checkout's commit, or :class:`DirtyTreeError`: a published study must come from a
     clean revision (tracked files as committed), so that its ``publish_git_revision`` says
-    exactly what produced it."""
+    exactly what produced it.  ``published`` (path under the checkout -> SHA-256): files an
+    earlier part of the same publication wrote from this commit (``snakemake publish`` runs
+    every part in one go); a change is tolerated only where the file is still exactly that."""
     revision = code_revision(where, package_dir)
+    if published and revision.endswith("-dirty") and "+package:" not in revision:
+        unexplained = [path for path in changed_files(where)
+                       if published.get(path) != file_sha256(Path(where, path))]
+        if not unexplained:
+            revision = revision.removesuffix("-dirty")
     if "-dirty" in revision or "+package:" in revision or revision == "unknown":
         raise DirtyTreeError(
             f"refusing to publish from {where}: revision {revision}; commit (or stash) the "
