@@ -1,7 +1,9 @@
 # Publishing: copy small products the charts need into studies/ (committed).  Each netCDF gains
 # the revision and the config hash that produced it; figures and tables are copied beside it.
 # `snakemake publish` runs every study's part and the default study's; each part also runs alone,
-# from its own results (`snakemake publish_ladder`, ...).
+# from its own results (`snakemake publish_ladder`, ...).  A part refuses a modified checkout,
+# except for the files an earlier part wrote from the same commit, unchanged since (each marker,
+# results/published/<part>.txt, lists its commit and every file it wrote with its SHA-256).
 # The destinations are in the source tree and deliberately not outputs (Snakemake would delete
 # committed files before a run); they are Paths, not path strings, for that reason.
 
