@@ -22,9 +22,7 @@ def git_revision(where: str = ".") -> str:
     try:
         rev = subprocess.run(["git", "-C", where, "rev-parse", "HEAD"], capture_output=True,
                              text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", where, "status", "--porcelain", "-uno"],
-                               capture_output=True, text=True, check=True).stdout.strip()
-        return rev + ("-dirty" if dirty else "")
+        return rev + ("-dirty" if changed_files(where) else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
 

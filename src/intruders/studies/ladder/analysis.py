@@ -113,6 +113,9 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     steps = np.full(len(models), np.nan)
     per_step = np.full((len(models), 2), np.nan)
     ok_fraction = np.full(len(models), np.nan)
+    # each rung beside its baseline, on the seeds both have where they share beds
+    compared = {name: _compared(datasets[name], datasets[base_of[name]],
+                                _shares_beds(name, base_of[name], beds)) for name in models}
     for i, name in enumerate(models):
         ds = datasets[name]
         ok_fraction[i] = float((ds.run_status.sel(scene=scenes) == "ok").mean())
@@ -126,9 +129,7 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
             ms = 1e3 * ds["run_cpu_s"].sel(scene=scenes).values / run_steps
         if np.isfinite(ms).any():
             per_step[i] = np.nanmin(ms), np.nanmax(ms)
-        mine, base_ds = ds, datasets[base_of[name]]
-        if _shares_beds(name, base_of[name], beds):
-            mine, base_ds = on_shared_seeds(mine, base_ds)
+        mine, base_ds = compared[name]
         for j, scene in enumerate(scenes):
             for q, quantity in enumerate(QUANTITIES):
                 error[i, j, q] = scene_error(mine, base_ds, scene, quantity)[0]
@@ -166,11 +167,8 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
         base = base_of[name]
         if name == base:
             continue
-        shared = _shares_beds(name, base, beds)
-        mine, base_ds = datasets[name], datasets[base]
-        if shared:
-            mine, base_ds = on_shared_seeds(mine, base_ds)
-        _, low[i], high[i] = worst_error(mine, base_ds, scenes, shared,
+        mine, base_ds = compared[name]
+        _, low[i], high[i] = worst_error(mine, base_ds, scenes, _shares_beds(name, base, beds),
                                          table.nrmse.sel(model=name, quantity=["dx", "dz"]).values)
     table["error_low"] = ("model", low, {"long_name": "90 % bootstrap low of the worst nRMSE "
                                          "(seeds resampled; the scene and quantity that set it)"})
@@ -184,6 +182,12 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     table["step_speedup"] = step_ratio.assign_attrs(
         long_name="baseline steps per run / model steps per run (independent of the load)")
     return table
+
+
+def _compared(model_ds: xr.Dataset, base_ds: xr.Dataset, shared_beds: bool
+              ) -> tuple[xr.Dataset, xr.Dataset]:
+    """A rung and its baseline as compared: on the seeds both have where they share beds."""
+    return on_shared_seeds(model_ds, base_ds) if shared_beds else (model_ds, base_ds)
 
 
 def _shares_beds(name: str, base: str, beds: Mapping[str, str]) -> bool:
