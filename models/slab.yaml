@@ -282,3 +282,26 @@ slab_coarse_wide_paper_si_m0p5:
   bed_from: slab_coarse_wide
   contact: {youngs_modulus_Pa: 4.96e+5, pair_style: hertz/history, damping: coeff_restitution,
             restitution: 0.703}
+# The compiled contact kernel (intruders.kernel.native: pair intruders/granular, the same forces
+# and torques as pair granular to round-off by test): the reference and the ladder's whole-cell
+# rungs on it, each on the reference's beds; only the engine differs from the model it extends.
+slab_coarse_wide_m0p5_kernel:
+  description: "the reference (slab_coarse_wide_m0p5) on the compiled contact kernel"
+  extends: slab_coarse_wide_m0p5
+  bed_from: slab_coarse_wide
+  engine: {kernel: compiled}
+slab_coarse_wide_E5M_s8_m0p5_kernel:
+  description: "slab_coarse_wide_E5M_s8_m0p5 on the compiled contact kernel"
+  extends: slab_coarse_wide_E5M_s8_m0p5
+  bed_from: slab_coarse_wide
+  engine: {kernel: compiled}
+slab_coarse_wide_E2M_s8_m0p5_kernel:
+  description: "slab_coarse_wide_E2M_s8_m0p5 on the compiled contact kernel"
+  extends: slab_coarse_wide_E2M_s8_m0p5
+  bed_from: slab_coarse_wide
+  engine: {kernel: compiled}
+slab_coarse_wide_E1M_s8_m0p5_kernel:
+  description: "slab_coarse_wide_E1M_s8_m0p5 on the compiled contact kernel"
+  extends: slab_coarse_wide_E1M_s8_m0p5
+  bed_from: slab_coarse_wide
+  engine: {kernel: compiled}

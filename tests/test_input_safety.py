@@ -215,7 +215,7 @@ def test_every_lammps_command_of_the_configs_is_one_safe_line(root, config_path)
         path = str(results / name / "beds" / "seed1" / "relaxed.data")
         commands = (li.box_commands(model) + li.interaction_commands(model)
                     + li.read_bed_commands(model, path) + li.write_bed_commands(path)
-                    + li.read_restart_commands(path) + li.snapshot_commands(path)
+                    + li.read_restart_commands(model, path) + li.snapshot_commands(path)
                     + li.dump_commands(path, 10)
                     + li.grain_commands(model, 1, np.array([0.01]), np.array([0.02]),
                                         np.array([0.002]),

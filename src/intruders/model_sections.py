@@ -23,6 +23,9 @@ DAMPING_MODELS = ("tsuji", "coeff_restitution")
 #: (``gran/hertz/history``, the same springs, Pair 1.65x as fast;
 #: :mod:`intruders.kernel.contact_law`)
 PAIR_STYLES = ("granular", "hertz/history")
+#: what evaluates ``pair granular``'s law: LAMMPS itself, or the compiled kernel
+#: (:mod:`intruders.kernel.native`: the same forces to round-off, faster)
+KERNELS = ("lammps", "compiled")
 
 BED_METHODS = ("pour", "lattice")
 
@@ -275,6 +278,11 @@ class Engine:
     neighbor_skin_m: float = 0.001
     #: accelerator style suffix (omp, opt, intel, gpu, kk) or null
     suffix: str | None = None
+    #: what evaluates the contact law of ``contact.pair_style: granular``: ``lammps`` (pair
+    #: granular) or ``compiled`` (the project's kernel, pair intruders/granular: the same forces
+    #: and torques to round-off for hertz/material with tsuji or coeff_restitution damping and
+    #: mindlin friction, no rolling; :mod:`intruders.kernel.native`)
+    kernel: str = "lammps"
 
 
 @dataclass(frozen=True)

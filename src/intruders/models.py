@@ -32,6 +32,7 @@ from typing import Any
 from intruders.model_sections import (  # noqa: F401  (re-exported: a model and its sections)
     BED_METHODS,
     DAMPING_MODELS,
+    KERNELS,
     MAX_REST_LEAVE_OUT_FRACTION,
     NORMAL_MODELS,
     PAIR_STYLES,
@@ -207,6 +208,8 @@ def model_dict(model: Model) -> dict[str, Any]:
         data["shell"].pop("mass_factor")
     if not data["release"]["plate_forces"]:
         data["release"].pop("plate_forces")
+    if data["engine"]["kernel"] == "lammps":
+        data["engine"].pop("kernel")
     if model.bed.method == "pour":
         for key in LATTICE_KEYS:
             data["bed"].pop(key, None)

@@ -298,6 +298,7 @@ properties:
           properties:
             neighbor_skin_m: {$ref: "#/definitions/positive"}
             suffix: {type: [string, "null"]}
+            kernel: {enum: [lammps, compiled]}
         restart:
           description: restart files of relax and release (cost only, never physics)
           type: object

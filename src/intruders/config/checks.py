@@ -12,11 +12,14 @@ from pathlib import Path
 from typing import Any
 
 from intruders.kernel.clumps import largest_shell_spacing_m
+from intruders.kernel.engine import lammps_version
 from intruders.kernel.lammps_input import required_styles
+from intruders.kernel.native import KernelUnavailableError, library_path
 from intruders.kernel.step_bounds import StepRefused, check_time_step
 from intruders.models import (
     BED_METHODS,
     DAMPING_MODELS,
+    KERNELS,
     MAX_REST_LEAVE_OUT_FRACTION,
     NORMAL_MODELS,
     PAIR_STYLES,
@@ -132,6 +135,7 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
     if model.engine.suffix is not None and model.engine.suffix not in ENGINE_SUFFIXES:
         raise ConfigError(f"{key}.engine.suffix", model.engine.suffix,
                           f"must be one of {ENGINE_SUFFIXES} or null")
+    _check_kernel(key, model)
     _check_cross_keys(model)
     if b.method == "lattice":
         if model.dimension != 3:
@@ -152,6 +156,12 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
         where, value = step_set_by or ("time_step_s", model.time_step_s)
         raise ConfigError(f"{key}.{where}", value, str(refused).partition(": ")[2]) from None
     if installed is not None:
+        if model.engine.kernel == "compiled":
+            try:
+                library_path(lammps_version())
+            except KernelUnavailableError as missing:
+                raise ConfigError(f"{key}.engine.kernel", model.engine.kernel,
+                                  str(missing)) from None
         for category, style in required_styles(model):
             if style not in installed.get(category, frozenset()):
                 culprit = "engine.suffix" if model.engine.suffix else "dimension"
@@ -159,6 +169,28 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
                 raise ConfigError(f"{key}.{culprit}", value,
                                   f"needs {category} style '{style}', which the installed "
                                   "LAMMPS lacks")
+
+
+def _check_kernel(key: str, model: Model) -> None:
+    """The compiled kernel is asked only for the law it holds (:mod:`intruders.kernel.native`)."""
+    e, c = model.engine, model.contact
+    if e.kernel not in KERNELS:
+        raise ConfigError(f"{key}.engine.kernel", e.kernel, f"must be one of {KERNELS}")
+    if e.kernel != "compiled":
+        return
+    why = "the compiled kernel holds hertz/material, tsuji or coeff_restitution, mindlin only"
+    if c.pair_style != "granular":
+        raise ConfigError(f"{key}.contact.pair_style", c.pair_style,
+                          "must be granular with engine.kernel compiled (it stands in for pair "
+                          "granular)")
+    if c.normal_model != "hertz/material":
+        raise ConfigError(f"{key}.contact.normal_model", c.normal_model, f"not compiled: {why}")
+    if c.rolling_friction > 0:
+        raise ConfigError(f"{key}.contact.rolling_friction", c.rolling_friction,
+                          f"must be 0 with engine.kernel compiled: {why}")
+    if e.suffix is not None:
+        raise ConfigError(f"{key}.engine.suffix", e.suffix,
+                          "must be null with engine.kernel compiled (the kernel has no variant)")
 
 
 def _check_cross_keys(model: Model) -> None:

@@ -17,8 +17,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from intruders.kernel import native
 from intruders.kernel.clumps import cylinder_clump
 from intruders.kernel.contact_law import hertz_history
+from intruders.kernel.engine import lammps_version
 from intruders.models import GRAVITY_M_S2, Model
 from intruders.safety import ENGINE_SUFFIXES, UnsafeTextError, lammps_path
 
@@ -35,10 +37,12 @@ def _styled(model: Model, style: str) -> str:
 
 
 def required_styles(model: Model) -> list[tuple[str, str]]:
-    """Engine styles this model's input uses, as (category, style) pairs."""
-    styles = [
-        ("atom", "sphere"),
-        ("pair", _styled(model, _pair_style_name(model))),
+    """Engine styles this model's input uses, as (category, style) pairs (the compiled kernel's
+    pair style comes with its plugin, not with the engine: :func:`kernel_commands`)."""
+    styles = [("atom", "sphere")]
+    if model.engine.kernel != "compiled":
+        styles.append(("pair", _styled(model, _pair_style_name(model))))
+    styles += [
         ("fix", "wall/gran"),
         ("fix", "gravity"),
         ("fix", _styled(model, "nve/sphere")),
@@ -52,7 +56,17 @@ def required_styles(model: Model) -> list[tuple[str, str]]:
 
 
 def _pair_style_name(model: Model) -> str:
-    return "granular" if model.contact.pair_style == "granular" else "gran/hertz/history"
+    if model.contact.pair_style != "granular":
+        return "gran/hertz/history"
+    return native.PAIR_STYLE if model.engine.kernel == "compiled" else "granular"
+
+
+def kernel_commands(model: Model) -> list[str]:
+    """Load the compiled kernel where the model runs on it (``engine.kernel: compiled``): first
+    in every stage, before a box, a data file or a restart names its styles."""
+    if model.engine.kernel != "compiled":
+        return []
+    return [f"plugin load {lammps_path(str(native.library_path(lammps_version())))}"]
 
 
 def _rolling_args(model: Model) -> str:
@@ -86,7 +100,9 @@ def pair_commands(model: Model) -> list[str]:
     if model.contact.pair_style == "hertz/history":  # its coefficients are the style's arguments
         return [f"pair_style {_styled(model, 'gran/hertz/history')} {contact_args(model)}",
                 "pair_coeff * *"]
-    return [f"pair_style {_styled(model, 'granular')}",
+    # the compiled kernel takes pair granular's arguments for the law it holds
+    style = native.PAIR_STYLE if model.engine.kernel == "compiled" else _styled(model, "granular")
+    return [f"pair_style {style}",
             f"pair_coeff * * {contact_args(model)}", *_intruder_pair_commands(model)]
 
 
@@ -118,6 +134,7 @@ def preamble_commands(model: Model) -> list[str]:
     # grains splashed above the container are not lost; the walls and floor are fixed.
     boundary = "f fm p" if model.dimension == 2 else "f f fm"
     return [
+        *kernel_commands(model),
         "units si",
         f"dimension {model.dimension}",
         "atom_style sphere",
@@ -176,11 +193,11 @@ def read_bed_commands(model: Model, data_path: str) -> list[str]:
     return preamble_commands(model) + [f"read_data {lammps_path(data_path)}"]
 
 
-def read_restart_commands(restart_path: str) -> list[str]:
+def read_restart_commands(model: Model, restart_path: str) -> list[str]:
     """Load a restart written by ``write_restart``: box, atoms, groups, pair coefficients and
     per-atom contact history come from the file.  ``newton`` does not (the input script's
     setting wins, and its default is on), so it is set as every stage sets it."""
-    return ["newton off", f"read_restart {lammps_path(restart_path)}"]
+    return [*kernel_commands(model), "newton off", f"read_restart {lammps_path(restart_path)}"]
 
 
 def write_bed_commands(data_path: str) -> list[str]:

@@ -329,7 +329,7 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
                            "steps_run": 0, "engine_cpu_s": 0.0}
         else:
             saved = checkpoint.state
-            sim.commands(read_restart_commands(str(checkpoint.restart_file))
+            sim.commands(read_restart_commands(model, str(checkpoint.restart_file))
                          + interaction_commands(model))
             sim.setup_from_restart(checkpoint.forces(), disc=model.dimension == 2)
             sim.steps_run = saved["steps_run"]

@@ -159,7 +159,7 @@ def _resume(sim: Simulation, model: Model, scene: Scene, width: float,
     ``.rigid`` file) the bodies; computes, variables and fixes are re-created in their order."""
     state = ReleaseState.from_json(checkpoint.state)
     n = len(state.placed.centers)
-    sim.commands(read_restart_commands(str(checkpoint.restart_file))
+    sim.commands(read_restart_commands(model, str(checkpoint.restart_file))
                  + interaction_commands(model, width))
     sim.commands(intruder_observer_commands(model, n))
     bodies = rigid_bodies(model, n, scene.rigid)
