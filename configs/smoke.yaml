@@ -46,6 +46,10 @@ models:
     extends: tiny_slab
     bed_from: tiny_slab
     shell: {filled: true}
+  tiny_slab_kernel:               # the same on the compiled contact kernel: a paired release
+    extends: tiny_slab
+    bed_from: tiny_slab
+    engine: {kernel: compiled}
 
 ladder:
   reference: tiny_ref

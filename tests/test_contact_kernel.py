@@ -1,7 +1,8 @@
 """The compiled contact kernel equals ``pair granular`` contact by contact, and keeps its history.
 
 A small 3D bed is poured once and saved as a data file; two engines read it, one on ``pair
-granular`` and one on the kernel (``pair intruders/granular``), add a rigid clump intruder (its
+granular`` and LAMMPS's walls, one on the kernel (``pair intruders/granular``, ``fix
+intruders/walls``), add a rigid clump intruder (its
 contacts use the body's whole mass, and its own friction through ``pair_coeff * 2``), drop it
 into the bed and run in chunks of 50 steps, the kernel's engine given the other's positions and
 velocities after each (so the packing's chaos cannot amplify round-off: over 250-step chunks it
@@ -28,6 +29,7 @@ from intruders.kernel.engine import lammps_version, open_lammps
 #: the reference's law as the project writes it (lammps_input.contact_args), E softened
 LAW = ("hertz/material 5e6 0.1 0.2857142857 tangential mindlin NULL 1.0 0.5 damping tsuji")
 INTRUDER_LAW = LAW.replace("1.0 0.5 damping", "1.0 0.3 damping")
+WALL_LAW = LAW.replace("1.0 0.5 damping", "1.0 0.4 damping")
 ROUND_OFF = 1e-12
 
 
@@ -39,14 +41,23 @@ def library():
         pytest.fail(f"the kernel must be built by the install: {missing}")
 
 
+def _walls(style: str) -> list[str]:
+    """The cell's walls: LAMMPS's fix wall/gran beside pair granular, the kernel's own fix
+    beside the kernel (as intruders.kernel.lammps_input writes them)."""
+    if style == "granular":
+        return [f"fix walls all wall/gran granular {WALL_LAW} xplane 0 0.06",
+                f"fix plates all wall/gran granular {WALL_LAW} yplane 0 0.03",
+                f"fix floor all wall/gran granular {WALL_LAW} zplane 0 NULL"]
+    return [f"fix walls all {native.WALLS_FIX_STYLE} {WALL_LAW} xplane 0 0.06 yplane 0 0.03 "
+            "zplane 0 NULL"]
+
+
 def _physics(style: str, law: str = LAW) -> list[str]:
     # a thin skin: lists are rebuilt (and atoms sorted) inside the runs, not only at their setup
     return ["neighbor 0.0002 multi", "comm_modify mode multi vel yes",
             "neigh_modify delay 0 every 1 check yes", f"pair_style {style}",
             f"pair_coeff * * {law}", f"pair_coeff * 2 {INTRUDER_LAW}",
-            f"fix walls all wall/gran granular {LAW} xplane 0 0.06",
-            f"fix plates all wall/gran granular {LAW} yplane 0 0.03",
-            f"fix floor all wall/gran granular {LAW} zplane 0 NULL",
+            *_walls(style),
             "fix gravity all gravity 9.81 vector 0 0 -1", "timestep 2e-6", "thermo 1000000",
             "atom_modify sort 100 0.01"]
 

@@ -230,6 +230,7 @@ def slab_results(root, tmp_path_factory, snakemake_cmd, clean_env):
     out = tmp_path_factory.mktemp("slab")
     targets = [f"{out}/tiny_slab/runs/{scene}/seed1.nc" for scene in ("twins", "rigid_twin")]
     targets.append(f"{out}/tiny_slab_filled/runs/twins/seed1.nc")
+    targets.append(f"{out}/tiny_slab_kernel/runs/twins/seed1.nc")
     result = subprocess.run(
         snakemake_cmd + ["--cores", "2", "--configfile", TINY, "--config", f"results_dir={out}",
                          "--", *targets],
@@ -254,6 +255,24 @@ def test_slab_twins_are_rigid_clumps_that_sink_and_turn(slab_results):
                                axis=1)
     assert np.abs(ds.theta_rad.values).max() > 0.01
     assert np.allclose(ds.theta_rad.values, trapezoid, atol=0.1 * np.abs(trapezoid).max())
+
+
+def test_the_compiled_kernel_releases_as_pair_granular_does(slab_results):
+    """A paired release on one bed: the kernel's forces equal pair granular's to round-off
+    (tests/test_contact_kernel.py), so its trajectory may differ only as the packing's chaos
+    amplifies round-off, within the limits docs/restarts.md sets for a resumed run: 1e-8 m for
+    4 ms, 2.5 cm to the end."""
+    granular = xr.open_dataset(slab_results / "tiny_slab/runs/twins/seed1.nc")
+    kernel = xr.open_dataset(slab_results / "tiny_slab_kernel/runs/twins/seed1.nc")
+    assert kernel.attrs["status"] == "ok", kernel.attrs["status_detail"]
+    assert "pair_style intruders/granular" in (
+        slab_results / "logs/tiny_slab_kernel/release/twins/seed1.in").read_text()
+    assert np.array_equal(granular.time.values, kernel.time.values)
+    early = granular.time.values <= 0.004
+    for name in ("x_m", "z_m"):
+        difference = np.abs(granular[name].values - kernel[name].values)
+        assert difference[:, early].max() < 1e-8, name
+        assert difference.max() < 0.025, name
 
 
 class _Crash(Exception):

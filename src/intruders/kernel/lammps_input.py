@@ -43,7 +43,7 @@ def required_styles(model: Model) -> list[tuple[str, str]]:
     if model.engine.kernel != "compiled":
         styles.append(("pair", _styled(model, _pair_style_name(model))))
     styles += [
-        ("fix", "wall/gran"),
+        *([] if _kernel_walls(model) else [("fix", "wall/gran")]),
         ("fix", "gravity"),
         ("fix", _styled(model, "nve/sphere")),
         ("fix", "ave/time"),
@@ -104,6 +104,11 @@ def pair_commands(model: Model) -> list[str]:
     style = native.PAIR_STYLE if model.engine.kernel == "compiled" else _styled(model, "granular")
     return [f"pair_style {style}",
             f"pair_coeff * * {contact_args(model)}", *_intruder_pair_commands(model)]
+
+
+def _kernel_walls(model: Model) -> bool:
+    """Whether the kernel's own wall fix stands in for ``fix wall/gran`` (:func:`wall_commands`)."""
+    return model.engine.kernel == "compiled" and not model.release.plate_forces
 
 
 def wall_style(model: Model) -> str:
@@ -213,25 +218,15 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
     ``neighbor multi`` keeps the neighbour search cheap despite intruders ten times the grains.
     ``width_m`` puts the right wall nearer than the container's (a release's cut cell).
     """
-    c = model.container
-    width_m = c.width_m if width_m is None else width_m
-    wall = wall_style(model)
+    width_m = model.container.width_m if width_m is None else width_m
     down = "0 -1 0" if model.dimension == 2 else "0 0 -1"
     commands = [
         f"neighbor {model.engine.neighbor_skin_m:.8g} multi",
         "comm_modify mode multi vel yes",
         "neigh_modify delay 0 every 1 check yes",
         *pair_commands(model),
-        f"fix side_walls all wall/gran {wall} xplane 0 {width_m:.8g}",
     ]
-    if model.dimension == 2:
-        commands.append(f"fix floor all wall/gran {wall} yplane 0 NULL")
-    else:
-        # ``contacts``: each atom's plate force as a per-atom array (release.plate_forces)
-        contacts = " contacts" if model.release.plate_forces else ""
-        commands.append(
-            f"fix plates all wall/gran {wall} yplane 0 {c.thickness_m:.8g}{contacts}")
-        commands.append(f"fix floor all wall/gran {wall} zplane 0 NULL")
+    commands += wall_commands(model, width_m)
     disc = " disc" if model.dimension == 2 else ""
     commands += [
         f"fix gravity all gravity {GRAVITY_M_S2} vector {down}",
@@ -249,6 +244,29 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
         "thermo_modify lost warn norm no flush yes",
     ]
     return commands
+
+
+def wall_commands(model: Model, width_m: float) -> list[str]:
+    """The side walls (x = 0 and ``width_m``), the floor and in 3D the front and back plates.
+
+    On the compiled kernel one fix holds every wall pair (the same forces as the ``wall/gran``
+    fixes, by test); ``wall/gran`` stays where the plates' per-atom forces are recorded
+    (``release.plate_forces``: its ``contacts`` array).
+    """
+    c = model.container
+    if _kernel_walls(model):
+        vertical = ("yplane 0 NULL" if model.dimension == 2
+                    else f"yplane 0 {c.thickness_m:.8g} zplane 0 NULL")
+        return [f"fix walls all {native.WALLS_FIX_STYLE} {_wall_args(model)} "
+                f"xplane 0 {width_m:.8g} {vertical}"]
+    wall = wall_style(model)
+    commands = [f"fix side_walls all wall/gran {wall} xplane 0 {width_m:.8g}"]
+    if model.dimension == 2:
+        return [*commands, f"fix floor all wall/gran {wall} yplane 0 NULL"]
+    # ``contacts``: each atom's plate force as a per-atom array (release.plate_forces)
+    contacts = " contacts" if model.release.plate_forces else ""
+    return [*commands, f"fix plates all wall/gran {wall} yplane 0 {c.thickness_m:.8g}{contacts}",
+            f"fix floor all wall/gran {wall} zplane 0 NULL"]
 
 
 def fall_damping_commands(model: Model, seed: int) -> list[str]:

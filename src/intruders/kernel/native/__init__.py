@@ -24,6 +24,8 @@ from intruders.kernel.native.build import HERE, LIBRARY_STEM, record_path, sourc
 #: the pair style the kernel registers, and its companion fix
 PAIR_STYLE = "intruders/granular"
 HISTORY_FIX_STYLE = "intruders/history"
+#: the kernel's walls: every flat wall pair of the cell in one fix, the same law
+WALLS_FIX_STYLE = "intruders/walls"
 
 
 class KernelUnavailableError(RuntimeError):

@@ -21,8 +21,10 @@ import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-SOURCES = ("pair_intruders_granular.cpp", "fix_intruders_history.cpp", "plugin.cpp")
-HEADERS = ("pair_intruders_granular.h", "fix_intruders_history.h", "plugin_abi.h")
+SOURCES = ("pair_intruders_granular.cpp", "fix_intruders_history.cpp", "fix_intruders_walls.cpp",
+           "plugin.cpp")
+HEADERS = ("pair_intruders_granular.h", "fix_intruders_history.h", "fix_intruders_walls.h",
+           "contact_law.h", "plugin_abi.h")
 #: the library's file name stem and the record written beside it
 LIBRARY_STEM = "_contact_kernel"
 RECORD_SUFFIX = ".json"
@@ -94,7 +96,9 @@ def compile_kernel(library: Path, compiler: str | None = None) -> dict[str, obje
     library = Path(library)
     library.parent.mkdir(parents=True, exist_ok=True)
     partial = library.with_name(library.name + ".partial")
-    command = [cxx, "-std=c++17", "-O3", "-fPIC", "-shared", "-DLAMMPS_SMALLBIG",
+    # -fno-math-errno: sqrt as one instruction (no errno to set); results are unchanged
+    command = [cxx, "-std=c++17", "-O3", "-fno-math-errno", "-fPIC", "-shared",
+               "-DLAMMPS_SMALLBIG",
                f"-DINTRUDERS_LAMMPS_NUMERIC_VERSION={version}",
                f"-I{lammps_include_dir()}", f"-I{mpi_include_dir()}",
                "-o", str(partial), *[str(HERE / name) for name in SOURCES]]

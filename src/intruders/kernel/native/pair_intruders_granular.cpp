@@ -15,6 +15,8 @@
 // project's tests hold every force and torque equal to pair granular's to round-off.
 #include "pair_intruders_granular.h"
 
+#include "contact_law.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -32,36 +34,13 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using namespace IntrudersKernel;
 
 namespace {
 constexpr double FOUR_THIRDS = 4.0 / 3.0;
 constexpr double SQRT_THREE_HALVES = 1.22474487139158894067;
 constexpr double TWO_SQRT_FIVE_SIXTHS = 1.82574185835055380345;
 constexpr double PI = 3.14159265358979323846;
-// a tangential displacement with a normal component below this share of the Coulomb force is
-// left unrotated (as LAMMPS's granular models do)
-constexpr double ROTATION_EPSILON = 1e-10;
-
-inline double dot(const double *a, const double *b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline double length(const double *a)
-{
-  return std::sqrt(dot(a, a));
-}
-
-// turn v into the plane normal to the unit vector n, keeping its length
-inline void rotate_into_plane(double *v, const double *n)
-{
-  const double along = dot(v, n);
-  const double before = length(v);
-  for (int k = 0; k < 3; k++) v[k] -= along * n[k];
-  const double after = length(v);
-  const double scale = after > 0 ? before / after : 0.0;
-  for (int k = 0; k < 3; k++) v[k] *= scale;
-}
-
 double effective_youngs(double e1, double e2, double nu1, double nu2)
 {
   return 1 / ((1 - nu1 * nu1) / e1 + (1 - nu2 * nu2) / e2);
@@ -455,7 +434,7 @@ void PairIntrudersGranular::compute(int eflag, int vflag)
       double *xi_shear = &shear[3 * p];
 
       const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = dot(dx, dx);
+      const double rsq = dot3(dx, dx);
       const double radj = radius[j];
       const double radsum = radi + radj;
       if (rsq >= radsum * radsum) {
@@ -466,72 +445,28 @@ void PairIntrudersGranular::compute(int eflag, int vflag)
       touching[p] = 1;
       const int jtype = type[j];
 
-      const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
-      const double delta = radsum - r;
-      const double reff = radi * radj / radsum;
-      const double nx[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
-
-      const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      const double vnnr = dot(vr, nx);
-      const double vt[3] = {vr[0] - vnnr * nx[0], vr[1] - vnnr * nx[1], vr[2] - vnnr * nx[2]};
-      const double wr[3] = {radi * omega[i][0] + radj * omega[j][0],
-                            radi * omega[i][1] + radj * omega[j][1],
-                            radi * omega[i][2] + radj * omega[j][2]};
-      const double vtr[3] = {vt[0] - (wr[1] * nx[2] - wr[2] * nx[1]),
-                             vt[1] - (wr[2] * nx[0] - wr[0] * nx[2]),
-                             vt[2] - (wr[0] * nx[1] - wr[1] * nx[0])};
-
       double mi = rmass[i], mj = rmass[j];
       if (fix_rigid) {
         if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
         if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
       }
-      double meff = mi * mj / (mi + mj);
+      // one division for 1/r, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j)
+      const double r = std::sqrt(rsq);
+      const double msum = mi + mj;
+      const double inverse = 1.0 / (r * radsum * msum);
+      const double rinv = radsum * msum * inverse;
+      const double reff = radi * radj * (r * msum * inverse);
+      double meff = mi * mj * (r * radsum * inverse);
       if (mask[i] & freeze_group_bit) meff = mj;
       if (mask[j] & freeze_group_bit) meff = mi;
 
-      // normal: Hertz and its damping
-      const double a = std::sqrt(delta * reff);
-      const double f_normal = kn[itype][jtype] * a * delta;
-      double root = 0.0;
-      if (delta > 0.0) root = MAX(0.0, meff * f_normal / delta);
-      const double eta = damp[itype][jtype] * std::sqrt(root);
-      const double f_ntot = f_normal - eta * vnnr;
-      const double f_scrit = std::fabs(f_ntot) * mu[itype][jtype];
-
-      // tangential: Mindlin spring on the kept displacement, its damping, the Coulomb cap
-      const double k_scaled = kt[itype][jtype] * a;
-      const double eta_t = xt[itype][jtype] * eta;
-      if (history_update) {
-        const double along = dot(xi_shear, nx);
-        if (std::fabs(along) * k_scaled > ROTATION_EPSILON * f_scrit)
-          rotate_into_plane(xi_shear, nx);
-        for (int k = 0; k < 3; k++) xi_shear[k] += dt * vtr[k];
-      }
-      double fs[3], fdamp[3];
-      for (int k = 0; k < 3; k++) {
-        fs[k] = -k_scaled * xi_shear[k];
-        fdamp[k] = -eta_t * vtr[k];
-        fs[k] += fdamp[k];
-      }
-      const double magfs = length(fs);
-      if (magfs > f_scrit) {
-        if (length(xi_shear) != 0.0) {
-          const double scale = f_scrit / magfs;
-          for (int k = 0; k < 3; k++) {
-            fs[k] *= scale;
-            xi_shear[k] = (fs[k] - fdamp[k]) * (-1.0 / k_scaled);
-          }
-        } else {
-          fs[0] = fs[1] = fs[2] = 0.0;
-        }
-      }
-
-      double forces[3] = {f_ntot * nx[0] + fs[0], f_ntot * nx[1] + fs[1], f_ntot * nx[2] + fs[2]};
+      const Law law = {kn[itype][jtype], kt[itype][jtype], damp[itype][jtype], xt[itype][jtype],
+                       mu[itype][jtype]};
+      double forces[3], tq[3];
+      const double delta =
+          contact_force(law, dx, r, rinv, radi, radj, radsum, reff, v[i], v[j], omega[i],
+                        omega[j], meff, xi_shear, history_update, dt, forces, tq);
       // -(n x F_t), at each sphere's distance to the contact point
-      const double tq[3] = {-(nx[1] * fs[2] - nx[2] * fs[1]), -(nx[2] * fs[0] - nx[0] * fs[2]),
-                            -(nx[0] * fs[1] - nx[1] * fs[0])};
       const double arm_i = (radi - 0.5 * delta) * factor_lj;
       const double arm_j = (radj - 0.5 * delta) * factor_lj;
       for (int k = 0; k < 3; k++) forces[k] *= factor_lj;

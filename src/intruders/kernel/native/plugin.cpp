@@ -1,5 +1,6 @@
 // Registers pair_style intruders/granular and fix intruders/history with a running LAMMPS.
 #include "fix_intruders_history.h"
+#include "fix_intruders_walls.h"
 #include "lammps.h"
 #include "error.h"
 #include "pair_intruders_granular.h"
@@ -19,6 +20,11 @@ static Pair *create_pair(LAMMPS *lmp)
 static Fix *create_fix(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixIntrudersHistory(lmp, argc, argv);
+}
+
+static Fix *create_walls(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixIntrudersWalls(lmp, argc, argv);
 }
 
 extern "C" int intruders_kernel_built_for()
@@ -51,5 +57,10 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc)
   plugin.info = "per-atom contact history of pair intruders/granular";
   plugin.creator.v2 = (intruders_factory2 *) &create_fix;
   plugin.handle = handle;
+  (*reg)(&plugin, lmp);
+
+  plugin.name = "intruders/walls";
+  plugin.info = "the cell's flat walls with the kernel's contact law";
+  plugin.creator.v2 = (intruders_factory2 *) &create_walls;
   (*reg)(&plugin, lmp);
 }
