@@ -203,6 +203,7 @@ COMMAND_WORDS = {
     "create_atoms", "set", "group", "delete_atoms", "run", "dump", "dump_modify", "write_dump",
     "thermo", "thermo_style", "thermo_modify", "velocity", "atom_modify", "suffix",
     "partition", "processors", "special_bonds", "print",
+    "plugin",  # only ever `plugin load <the package's own kernel>` (engine.kernel: compiled)
 }
 
 
