@@ -6,7 +6,7 @@
 seeds: 3                  # N means seeds 1..N; or a list, e.g. [3, 7]
 
 study:                    # the models and scenes of the default study
-  models: [slab_coarse_wide_E5M_s8_m0p5]
+  models: [slab_coarse_wide_E5M_s8_m0p5_kernel]
   scenes: [single, twins, rigid_twin, quartet_horizontal, quartet_vertical, drop_1x, drop_4x]
 
 # the model catalogue: each file maps model names to models (a model may `extends:` another)
