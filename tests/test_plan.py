@@ -77,6 +77,26 @@ def test_a_kept_bed_is_not_made_again_and_prices_the_beds_to_make(smoke, tmp_pat
     assert out.beds == {("tiny", 2): (18.0, "measured (mean of 1)")}
 
 
+def test_from_scratch_restores_no_committed_run_nor_bed(smoke, tmp_path):
+    """``from_scratch``: what a study costs from nothing (the committed run and bed of the two
+    tests above are there, and ignored; a run already in the results still counts as made)."""
+    results, kept = tmp_path / "results", tmp_path / "kept"
+    _run_file(kept / "tiny/single_x0_0cm/seed1.nc", smoke, "single_x0_0cm", 1, 30.0)
+    kept_bed = tmp_path / "beds/tiny/seed1"
+    (kept_bed / "relax_chunks").mkdir(parents=True)
+    (kept_bed / "relaxed.data").write_text("")
+    model = resolve_config(smoke, check_engine=False).models["tiny"]
+    (kept_bed / "bed_state.json").write_text(json.dumps(
+        {"model": "tiny", "seed": 1, "status": "ok", "bed_hash": bed_hash(model), "cpu_s": 6.0}))
+    config = {**smoke, "committed_beds": str(tmp_path / "beds")}
+    assert len(plan(config, ["study"], results, kept).to_make()) == 9
+    assert len(plan(config, ["study"], results, kept).beds) == 1
+    for switch in (True, "true"):  # "true": as Snakemake's --config hands it over
+        out = plan({**config, "from_scratch": switch}, ["study"], results, kept)
+        assert len(out.to_make()) == 10
+        assert set(out.beds) == {("tiny", 1), ("tiny", 2)}
+
+
 def test_a_study_the_config_lacks_is_named(smoke, tmp_path):
     with pytest.raises(SystemExit, match="no study 'slab_study'"):
         plan(smoke, ["slab_study"], tmp_path, tmp_path)

@@ -79,11 +79,16 @@ def study_scenes_of(model):
 # committed runs (intruders.store.committed) copied back instead of released: each only while its hash
 # is the current model's, and not where the default study draws its particles (a committed run has no
 # snapshots); the others are said once and released
-COMMITTED_RUNS, STALE_RUNS = committed_runs(
-    config.get("committed_runs", COMMITTED_RUNS_DIR),
-    RESOLVED_CONFIG.models,
-    RESOLVED_CONFIG.scenes,
-    RESOLVED_CONFIG.snapshot_runs,
+# (none with ``from_scratch``: every run and bed is made again)
+COMMITTED_RUNS, STALE_RUNS = (
+    ({}, [])
+    if RESOLVED_CONFIG.from_scratch
+    else committed_runs(
+        config.get("committed_runs", COMMITTED_RUNS_DIR),
+        RESOLVED_CONFIG.models,
+        RESOLVED_CONFIG.scenes,
+        RESOLVED_CONFIG.snapshot_runs,
+    )
 )
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
@@ -91,8 +96,10 @@ for _line in STALE_RUNS:
 # committed beds (intruders.store.committed) read instead of prepared again (by the releases, the bed
 # history and figure): each only while its bed hash is the current model's; the others are said
 # once and prepared
-COMMITTED_BEDS, STALE_BEDS = committed_beds(
-    config.get("committed_beds", COMMITTED_BEDS_DIR), RESOLVED_CONFIG.models
+COMMITTED_BEDS, STALE_BEDS = (
+    ({}, [])
+    if RESOLVED_CONFIG.from_scratch
+    else committed_beds(config.get("committed_beds", COMMITTED_BEDS_DIR), RESOLVED_CONFIG.models)
 )
 for _line in STALE_BEDS:
     print(f"committed bed not used: {_line}", file=sys.stderr)

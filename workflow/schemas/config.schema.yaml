@@ -26,6 +26,14 @@ properties:
       them): a release reads a committed bed instead of its bed being prepared again while the bed
       hash its state records is the current model's (not for the default study's models).
     type: string
+  from_scratch:
+    description: >-
+      Ignore every committed run and bed (committed_runs, committed_beds): each release and bed
+      is made again, e.g. to measure what the main job costs from nothing (`--config
+      from_scratch=true`; default false).  The committed datasets and the published tables that
+      other studies stand on (the ladder's, which chooses models) stay.
+    # Snakemake hands `--config` values over as text
+    enum: [true, false, "true", "false"]
   committed_datasets:
     description: >-
       Model -> a committed aggregated dataset of its runs (under inputs/; provenance in its

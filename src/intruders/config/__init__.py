@@ -55,6 +55,8 @@ class ResolvedConfig:
     #: committed aggregated datasets that stand in for a model's costly runs (model -> path),
     #: each run only while it is the current model's (:mod:`intruders.store.committed`)
     committed_datasets: dict[str, str] = field(default_factory=dict)
+    #: ``from_scratch``: no committed run or bed stands in for a release or a bed
+    from_scratch: bool = False
 
     @property
     def models_in_use(self) -> tuple[str, ...]:
@@ -315,8 +317,9 @@ def resolve_config(config: dict[str, Any], check_engine: bool = True) -> Resolve
     for name in committed:
         if name not in models:
             raise ConfigError(f"committed_datasets.{name}", committed[name], "names no model")
+    from_scratch = config.get("from_scratch", False) in (True, "true")
     return ResolvedConfig(models, scenes, seeds, study_models, tuple(study_scenes), scene_models,
-                 sections, committed)
+                          sections, committed, from_scratch)
 
 
 def _check_bed_sharing(models: dict[str, Model]) -> None:

@@ -159,8 +159,9 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
     study = resolve_config(config, check_engine=False)
     layout = Layout(str(results)) if results else Layout.of(config)
-    held_runs, _ = committed_runs(committed or config.get("committed_runs", COMMITTED_RUNS_DIR),
-                                  study.models, study.scenes, study.snapshot_runs)
+    held_runs, _ = ({}, []) if study.from_scratch else committed_runs(
+        committed or config.get("committed_runs", COMMITTED_RUNS_DIR), study.models, study.scenes,
+        study.snapshot_runs)
     out = Plan(committed=held_runs)
     for key in keys:
         if key == "study":
@@ -205,7 +206,8 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
             out.release_cpu[run] = (estimate_cpu_s("release", study.models[model],
                                                    study.scenes[scene]),
                                     "estimate (to t_max at the cluster's rate: high)")
-    kept_beds, _ = committed_beds(config.get("committed_beds", COMMITTED_BEDS_DIR), study.models)
+    kept_beds, _ = ({}, []) if study.from_scratch else committed_beds(
+        config.get("committed_beds", COMMITTED_BEDS_DIR), study.models)
     for model, _, seed in out.to_make():
         owner = study.models[model].bed_model
         bed_dir = layout.beds_dir(owner)
