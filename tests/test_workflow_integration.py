@@ -279,16 +279,20 @@ class _Crash(Exception):
     """Stands for a kill right after the first restart was written."""
 
 
+@pytest.mark.parametrize("model_name", ["tiny_slab", "tiny_slab_kernel"])
 def test_slab_release_resumed_from_a_restart_continues_theta(slab_results, tmp_path,
-                                                             monkeypatch):
+                                                             monkeypatch, model_name):
     """3D theta comes from marker atoms and the unwrapped angle saved with each restart: a run
-    stopped after its first restart and run again resumes the angle where it stood."""
+    stopped after its first restart and run again resumes the angle where it stood.  On the
+    compiled kernel its contact and wall history are in the restart too: its intruders go on
+    within 1e-8 m for 4 ms, the bound docs/restarts.md sets for a resumed 2D run (pair granular's
+    own 3D resume drifts by 1.3e-7 m in 2 ms here, its setup's rescaling of the history)."""
     from intruders.config import read_study_config, resolve_config
     from intruders.kernel.restart import RestartStore
     from intruders.simulate.release import release_run
 
     study = resolve_config(read_study_config(TINY), check_engine=False)
-    model, scene = study.models["tiny_slab"], study.scenes["twins"]
+    model, scene = study.models[model_name], study.scenes["twins"]
     bed = slab_results / "tiny_slab/beds/seed1/relaxed.data"
     release_run(model, scene, 1, bed, tmp_path / "whole.nc", restarts=False)
     saved = RestartStore.save
@@ -311,6 +315,11 @@ def test_slab_release_resumed_from_a_restart_continues_theta(slab_results, tmp_p
     # measured 1.3e-7 m in x and 4.5e-6 rad at this sample, 2 ms on), so the bound is 1e-4 rad
     assert np.allclose(whole.theta_rad[:, at + 1], resumed.theta_rad[:, at + 1], atol=1e-4)
     assert np.abs(whole.theta_rad.values).max() > 0.01
+    if model.engine.kernel == "compiled":
+        soon = whole.time.values <= whole.time.values[at] + 0.004
+        for name in ("x_m", "z_m"):
+            drift = np.abs(whole[name].values - resumed[name].values)[:, soon].max()
+            assert drift < 1e-8, (name, drift)
 
 
 def test_slab_rigid_twin_keeps_its_shape_and_turns_as_one(slab_results):
