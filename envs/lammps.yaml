@@ -4,7 +4,9 @@
 # that `srun -n N` starts N ranks that talk through the cluster's PMI.  Where the main Snakemake
 # process has no engine of its own, the styles are not checked up front: a missing one stops the
 # first job with LAMMPS's message.  The `intruders` package itself comes from the repository's
-# src/ (the workflow puts it on PYTHONPATH).
+# src/ (the workflow puts it on PYTHONPATH).  A model on the compiled contact kernel
+# (engine.kernel: compiled) needs it built once in this env: `python -m intruders.kernel.native
+# build` (a C++ compiler and LAMMPS's headers in <env>/include/lammps; docs/cluster.md).
 channels:
   - conda-forge
   - nodefaults
