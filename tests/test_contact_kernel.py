@@ -184,3 +184,33 @@ def test_stale_sources_are_refused(library, monkeypatch):
     monkeypatch.setattr(native, "sources_digest", lambda: "0" * 64)
     with pytest.raises(native.KernelUnavailableError, match="other sources"):
         native.library_path(lammps_version())
+
+
+@pytest.mark.parametrize("damping", ["tsuji", "coeff_restitution"])
+def test_one_contact_of_each_damping_equals_pair_granular(library, damping):
+    """Two grains pressed together, sliding and rolling against each other, and one on the
+    floor: both damping forms, every component, after 50 steps of history."""
+    law = LAW.replace("damping tsuji", f"damping {damping}")
+    forces = {}
+    for style in ("granular", native.PAIR_STYLE):
+        lmp = open_lammps(None)
+        walls = (f"fix floor all wall/gran granular {law} zplane 0 NULL" if style == "granular"
+                 else f"fix floor all {native.WALLS_FIX_STYLE} {law} zplane 0 NULL")
+        for command in [*_preamble(library), "region box block -0.02 0.02 -0.02 0.02 0 0.04",
+                        "create_box 1 box", "create_atoms 1 single 0 0 0.00249 units box",
+                        "create_atoms 1 single 0.00497 0.0003 0.00249 units box",
+                        "set atom * diameter 0.005", "set atom * density 14",
+                        "neighbor 0.001 bin", "comm_modify vel yes",
+                        f"pair_style {style}", f"pair_coeff * * {law}", walls,
+                        "fix integrate all nve/sphere", "timestep 1e-6",
+                        "velocity all set 0 0 0 units box", "set atom 2 omega 3 -2 5",
+                        "group two id 2", "velocity two set -0.002 0.005 0.0 units box",
+                        "fix gravity all gravity 9.81 vector 0 0 -1", "run 50"]:
+            lmp.command(command)
+        forces[style] = _state(lmp)
+        lmp.close()
+    a, b = forces["granular"], forces[native.PAIR_STYLE]
+    assert np.linalg.norm(a["x"][1] - a["x"][0]) < 0.005  # still in contact (radius sum 5 mm)
+    for name in ("f", "torque"):
+        assert np.abs(a[name]).max() > 0
+        assert np.abs(a[name] - b[name]).max() <= ROUND_OFF * np.abs(a[name]).max(), name

@@ -22,9 +22,9 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 SOURCES = ("pair_intruders_granular.cpp", "fix_intruders_history.cpp", "fix_intruders_walls.cpp",
-           "plugin.cpp")
+           "law_arguments.cpp", "plugin.cpp")
 HEADERS = ("pair_intruders_granular.h", "fix_intruders_history.h", "fix_intruders_walls.h",
-           "contact_law.h", "plugin_abi.h")
+           "contact_law.h", "law_arguments.h", "body_masses.h", "plugin_abi.h")
 #: the library's file name stem and the record written beside it
 LIBRARY_STEM = "_contact_kernel"
 RECORD_SUFFIX = ".json"

@@ -7,6 +7,9 @@
 // tangential displacement per atom and wall pair.  Walls are at rest.
 #include "fix_intruders_walls.h"
 
+#include "body_masses.h"
+#include "law_arguments.h"
+
 #include "atom.h"
 #include "error.h"
 #include "memory.h"
@@ -25,78 +28,40 @@ using namespace IntrudersKernel;
 namespace {
 constexpr double NO_WALL = 1.0e300;
 constexpr double FOUR_THIRDS = 4.0 / 3.0;
-constexpr double PI = 3.14159265358979323846;
-constexpr double SQRT_THREE_HALVES = 1.22474487139158894067;
-constexpr double TWO_SQRT_FIVE_SIXTHS = 1.82574185835055380345;
 }    // namespace
 
 FixIntrudersWalls::FixIntrudersWalls(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), naxes(0), dt(0.0), shear(nullptr), fix_rigid(nullptr),
     mass_rigid(nullptr), nmax_rigid(0)
 {
-  if (narg < 6 || strcmp(arg[3], "hertz/material") != 0)
-    error->all(FLERR, "fix intruders/walls: the normal model must be hertz/material E e nu");
-  const double e_mod = utils::numeric(FLERR, arg[4], false, lmp);
-  const double cor = utils::numeric(FLERR, arg[5], false, lmp);
-  const double nu = utils::numeric(FLERR, arg[6], false, lmp);
-  double k_t = -2.0;
-  law.xt = law.mu = 0.0;
-  bool tsuji = true;
-  int iarg = 7;
+  const LawArguments given = parse_law(lmp, narg, arg, 3, "fix intruders/walls", true);
+  const double e_mod = given.youngs_Pa, nu = given.poisson;
+  int iarg = given.next;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "tangential") == 0) {
-      if (iarg + 5 > narg || strcmp(arg[iarg + 1], "mindlin") != 0)
-        error->all(FLERR, "fix intruders/walls: tangential must be mindlin KT|NULL XT MU");
-      k_t = strcmp(arg[iarg + 2], "NULL") == 0 ? -1.0
-                                                : utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      law.xt = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-      law.mu = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-      iarg += 5;
-    } else if (strcmp(arg[iarg], "damping") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "fix intruders/walls: damping needs a model");
-      if (strcmp(arg[iarg + 1], "tsuji") == 0)
-        tsuji = true;
-      else if (strcmp(arg[iarg + 1], "coeff_restitution") == 0)
-        tsuji = false;
-      else
-        error->all(FLERR, "fix intruders/walls: damping {} is not compiled in", arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "xplane") == 0 || strcmp(arg[iarg], "yplane") == 0 ||
-               strcmp(arg[iarg], "zplane") == 0) {
-      if (iarg + 3 > narg) error->all(FLERR, "fix intruders/walls: a plane needs LO HI");
-      if (naxes == MAX_AXES) error->all(FLERR, "fix intruders/walls: at most three planes");
-      axis[naxes] = arg[iarg][0] - 'x';
-      lo[naxes] = strcmp(arg[iarg + 1], "NULL") == 0
-          ? -NO_WALL
-          : utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      hi[naxes] = strcmp(arg[iarg + 2], "NULL") == 0
-          ? NO_WALL
-          : utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      naxes++;
-      iarg += 3;
-    } else {
+    if (iarg + 3 > narg) error->all(FLERR, "fix intruders/walls: a plane needs LO HI");
+    if (naxes == MAX_AXES) error->all(FLERR, "fix intruders/walls: at most three planes");
+    if (strcmp(arg[iarg], "xplane") != 0 && strcmp(arg[iarg], "yplane") != 0 &&
+        strcmp(arg[iarg], "zplane") != 0)
       error->all(FLERR, "fix intruders/walls: keyword {} is not compiled in", arg[iarg]);
-    }
+    axis[naxes] = arg[iarg][0] - 'x';
+    lo[naxes] = strcmp(arg[iarg + 1], "NULL") == 0
+        ? -NO_WALL
+        : utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    hi[naxes] = strcmp(arg[iarg + 2], "NULL") == 0
+        ? NO_WALL
+        : utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+    naxes++;
+    iarg += 3;
   }
-  if (k_t == -2.0) error->all(FLERR, "fix intruders/walls: tangential mindlin is required");
   if (naxes == 0) error->all(FLERR, "fix intruders/walls: no plane given");
-  if (e_mod <= 0.0 || cor <= 0.0 || cor > 1.0 || law.xt < 0.0 || law.mu < 0.0)
-    error->all(FLERR, "fix intruders/walls: illegal coefficients");
   // a wall's stiffness as LAMMPS mixes one material with a rigid flat: E / (2 (1 - nu^2)) and
   // E / (4 (2 - nu) (1 + nu))
   law.kn = FOUR_THIRDS * (e_mod / (2 * (1 - nu * nu)));
-  law.kt = k_t == -1.0 ? 8.0 * (e_mod / (4.0 * (2 - nu) * (1 + nu))) : k_t;
-  if (tsuji) {
-    const double c2 = cor * cor, c3 = c2 * cor, c4 = c2 * c2, c5 = c4 * cor, c6 = c3 * c3;
-    double beta = 1.2728 - 4.2783 * cor + 11.087 * c2;
-    beta += -22.348 * c3 + 27.467 * c4;
-    beta += -18.022 * c5 + 4.8218 * c6;
-    law.damp = beta;
-  } else {
-    const double log_cor = std::log(cor);
-    law.damp = -SQRT_THREE_HALVES * TWO_SQRT_FIVE_SIXTHS * log_cor /
-        std::sqrt(PI * PI + log_cor * log_cor);
-  }
+  law.kt = given.kt_given == -1.0 ? 8.0 * (e_mod / (4.0 * (2 - nu) * (1 + nu)))
+                                  : given.kt_given;
+  law.damp = damping_coefficient(given.damping, given.restitution);
+  law.xt = given.xt;
+  law.mu = given.mu;
 
   restart_peratom = 1;
   create_attribute = 1;
@@ -146,18 +111,8 @@ void FixIntrudersWalls::post_force(int)
 {
   const bool history_update = update->setupflag == 0;
 
-  if (neighbor->ago == 0 && fix_rigid) {
-    int unused;
-    auto body = (int *) fix_rigid->extract("body", unused);
-    auto mass_body = (double *) fix_rigid->extract("masstotal", unused);
-    if (atom->nmax > nmax_rigid) {
-      memory->destroy(mass_rigid);
-      nmax_rigid = atom->nmax;
-      memory->create(mass_rigid, nmax_rigid, "intruders/walls:mass_rigid");
-    }
-    for (int i = 0; i < atom->nlocal; i++)
-      mass_rigid[i] = body[i] >= 0 ? mass_body[body[i]] : 0.0;
-  }
+  if (neighbor->ago == 0 && fix_rigid)
+    refresh_body_masses(atom, memory, fix_rigid, mass_rigid, nmax_rigid);
 
   double **x = atom->x;
   double **v = atom->v;

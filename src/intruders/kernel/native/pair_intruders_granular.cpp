@@ -16,6 +16,8 @@
 #include "pair_intruders_granular.h"
 
 #include "contact_law.h"
+#include "body_masses.h"
+#include "law_arguments.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -38,9 +40,6 @@ using namespace IntrudersKernel;
 
 namespace {
 constexpr double FOUR_THIRDS = 4.0 / 3.0;
-constexpr double SQRT_THREE_HALVES = 1.22474487139158894067;
-constexpr double TWO_SQRT_FIVE_SIXTHS = 1.82574185835055380345;
-constexpr double PI = 3.14159265358979323846;
 double effective_youngs(double e1, double e2, double nu1, double nu2)
 {
   return 1 / ((1 - nu1 * nu1) / e1 + (1 - nu2 * nu2) / e2);
@@ -135,39 +134,9 @@ void PairIntrudersGranular::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  if (narg < 6 || strcmp(arg[2], "hertz/material") != 0)
-    error->all(FLERR, "pair intruders/granular: the normal model must be hertz/material E e nu");
-  const double e_mod = utils::numeric(FLERR, arg[3], false, lmp);
-  const double e_rest = utils::numeric(FLERR, arg[4], false, lmp);
-  const double nu = utils::numeric(FLERR, arg[5], false, lmp);
-  double k_t = -2.0, x_t = 0.0, friction = 0.0;
-  int kind = TSUJI;
-  int iarg = 6;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "tangential") == 0) {
-      if (iarg + 5 > narg || strcmp(arg[iarg + 1], "mindlin") != 0)
-        error->all(FLERR, "pair intruders/granular: tangential must be mindlin KT|NULL XT MU");
-      k_t = strcmp(arg[iarg + 2], "NULL") == 0 ? -1.0
-                                                : utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      x_t = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-      friction = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-      iarg += 5;
-    } else if (strcmp(arg[iarg], "damping") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "pair intruders/granular: damping needs a model");
-      if (strcmp(arg[iarg + 1], "tsuji") == 0)
-        kind = TSUJI;
-      else if (strcmp(arg[iarg + 1], "coeff_restitution") == 0)
-        kind = COEFF_RESTITUTION;
-      else
-        error->all(FLERR, "pair intruders/granular: damping {} is not compiled in", arg[iarg + 1]);
-      iarg += 2;
-    } else {
-      error->all(FLERR, "pair intruders/granular: keyword {} is not compiled in", arg[iarg]);
-    }
-  }
-  if (k_t == -2.0) error->all(FLERR, "pair intruders/granular: tangential mindlin is required");
-  if (e_mod <= 0.0 || e_rest <= 0.0 || e_rest > 1.0 || x_t < 0.0 || friction < 0.0)
-    error->all(FLERR, "pair intruders/granular: illegal coefficients");
+  const LawArguments law = parse_law(lmp, narg, arg, 2, "pair intruders/granular", false);
+  const double e_mod = law.youngs_Pa, e_rest = law.restitution, nu = law.poisson;
+  const double k_t = law.kt_given;
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -176,33 +145,18 @@ void PairIntrudersGranular::coeff(int narg, char **arg)
       restitution[i][j] = e_rest;
       poisson[i][j] = nu;
       kt_given[i][j] = k_t;
-      xt[i][j] = x_t;
-      mu[i][j] = friction;
-      damping_kind[i][j] = kind;
+      xt[i][j] = law.xt;
+      mu[i][j] = law.mu;
+      damping_kind[i][j] = law.damping;
       // as given for this pair: one material on both sides
       kn[i][j] = FOUR_THIRDS * effective_youngs(e_mod, e_mod, nu, nu);
       kt[i][j] = k_t == -1.0 ? 8.0 * effective_shear(e_mod, e_mod, nu, nu) : k_t;
-      damp[i][j] = damping_coefficient(kind, e_rest);
+      damp[i][j] = damping_coefficient(law.damping, e_rest);
       setflag[i][j] = 1;
       count++;
     }
   }
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
-}
-
-double PairIntrudersGranular::damping_coefficient(int kind, double cor) const
-{
-  if (kind == TSUJI) {
-    // Tsuji's fit of the damping to the restitution (Marshall 2009, eq. 53), as LAMMPS 22 Jul
-    // 2025 applies it (no effective-mass factor: its head-on restitution for e = 0.1 is 0.235)
-    const double c2 = cor * cor, c3 = c2 * cor, c4 = c2 * c2, c5 = c4 * cor, c6 = c3 * c3;
-    double beta = 1.2728 - 4.2783 * cor + 11.087 * c2;
-    beta += -22.348 * c3 + 27.467 * c4;
-    beta += -18.022 * c5 + 4.8218 * c6;
-    return beta;
-  }
-  const double log_cor = std::log(cor);
-  return -SQRT_THREE_HALVES * TWO_SQRT_FIVE_SIXTHS * log_cor / std::sqrt(PI * PI + log_cor * log_cor);
 }
 
 void PairIntrudersGranular::init_style()
@@ -388,16 +342,7 @@ void PairIntrudersGranular::compute(int eflag, int vflag)
 
   // a rigid body's whole mass for each of its atoms, refreshed with each new list
   if (fix_rigid && neighbor->ago == 0) {
-    int unused;
-    auto body = (int *) fix_rigid->extract("body", unused);
-    auto mass_body = (double *) fix_rigid->extract("masstotal", unused);
-    if (atom->nmax > nmax) {
-      memory->destroy(mass_rigid);
-      nmax = atom->nmax;
-      memory->create(mass_rigid, nmax, "pair:mass_rigid");
-    }
-    for (int i = 0; i < atom->nlocal; i++)
-      mass_rigid[i] = body[i] >= 0 ? mass_body[body[i]] : 0.0;
+    refresh_body_masses(atom, memory, fix_rigid, mass_rigid, nmax);
     comm->forward_comm(this);
   }
 

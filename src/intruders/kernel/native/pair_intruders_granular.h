@@ -32,9 +32,7 @@ class PairIntrudersGranular : public Pair {
   static constexpr const char *HISTORY_FIX_ID = "INTRUDERS_CONTACT_HISTORY";
 
  private:
-  enum { TSUJI = 0, COEFF_RESTITUTION = 1 };
   void allocate();
-  double damping_coefficient(int kind, double restitution) const;
 
   // per type pair: as given (E Pa, restitution, Poisson ratio, tangential kt or -1 for NULL,
   // tangential damping ratio, friction, damping kind), and derived (Hertz k, Mindlin kt, damping)
