@@ -214,3 +214,23 @@ def test_one_contact_of_each_damping_equals_pair_granular(library, damping):
     for name in ("f", "torque"):
         assert np.abs(a[name]).max() > 0
         assert np.abs(a[name] - b[name]).max() <= ROUND_OFF * np.abs(a[name]).max(), name
+
+
+def test_an_unbuilt_kernel_stops_only_a_config_that_releases_on_it(root, monkeypatch):
+    """Without the kernel (no compiler at install), the catalogue's kernel models stop nothing
+    until a config releases one: then one error names the model and why."""
+    from intruders.config import read_study_config, resolve_config
+    from intruders.config.checks import ConfigError
+
+    def missing(version):
+        raise native.KernelUnavailableError("the compiled contact kernel is not built")
+
+    monkeypatch.setattr("intruders.config.checks.library_path", missing)
+    config = read_study_config(root / "config.yaml", root)
+    config["study"] = {**config["study"], "models": ["slab_coarse_wide_E5M_s8_m0p5"]}
+    config["ladder"] = {**config["ladder"], "models": [
+        m for m in config["ladder"]["models"] if not m.endswith("_kernel")]}
+    resolve_config(config)  # the default study on pair granular: fine
+    config["study"] = {**config["study"], "models": ["slab_coarse_wide_E5M_s8_m0p5_kernel"]}
+    with pytest.raises(ConfigError, match="slab_coarse_wide_E5M_s8_m0p5_kernel.engine.kernel"):
+        resolve_config(config)

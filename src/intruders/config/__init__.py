@@ -17,6 +17,7 @@ from intruders.config.checks import (
     ConfigError,
     ConfigFileError,
     check_config_values,
+    check_kernel_built,
     check_model,
     check_name,
     check_scene,
@@ -318,8 +319,12 @@ def resolve_config(config: dict[str, Any], check_engine: bool = True) -> Resolve
         if name not in models:
             raise ConfigError(f"committed_datasets.{name}", committed[name], "names no model")
     from_scratch = config.get("from_scratch", False) in (True, "true")
-    return ResolvedConfig(models, scenes, seeds, study_models, tuple(study_scenes), scene_models,
-                          sections, committed, from_scratch)
+    resolved = ResolvedConfig(models, scenes, seeds, study_models, tuple(study_scenes),
+                              scene_models, sections, committed, from_scratch)
+    if installed is not None:
+        for name in resolved.models_released:
+            check_kernel_built(models[name])
+    return resolved
 
 
 def _check_bed_sharing(models: dict[str, Model]) -> None:

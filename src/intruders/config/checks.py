@@ -156,12 +156,6 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
         where, value = step_set_by or ("time_step_s", model.time_step_s)
         raise ConfigError(f"{key}.{where}", value, str(refused).partition(": ")[2]) from None
     if installed is not None:
-        if model.engine.kernel == "compiled":
-            try:
-                library_path(lammps_version())
-            except KernelUnavailableError as missing:
-                raise ConfigError(f"{key}.engine.kernel", model.engine.kernel,
-                                  str(missing)) from None
         for category, style in required_styles(model):
             if style not in installed.get(category, frozenset()):
                 culprit = "engine.suffix" if model.engine.suffix else "dimension"
@@ -169,6 +163,19 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
                 raise ConfigError(f"{key}.{culprit}", value,
                                   f"needs {category} style '{style}', which the installed "
                                   "LAMMPS lacks")
+
+
+def check_kernel_built(model: Model) -> None:
+    """A model released on the compiled kernel needs it built for the installed LAMMPS from the
+    present sources (checked for the models a config releases: a catalogue's kernel models cost
+    nothing where none runs)."""
+    if model.engine.kernel != "compiled":
+        return
+    try:
+        library_path(lammps_version())
+    except KernelUnavailableError as missing:
+        raise ConfigError(f"models.{model.name}.engine.kernel", model.engine.kernel,
+                          str(missing)) from None
 
 
 def _check_kernel(key: str, model: Model) -> None:
