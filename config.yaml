@@ -65,7 +65,9 @@ ladder:
            # the frontier past the fast rung: 2 and 1 MPa at the half mass (5.4x and 7.2x
            # fewer steps; their ladder scenes only: the 4x drop and the vertical quartet stop
            # on the overlap guard, docs/models.md)
-           slab_coarse_wide_E2M_s8_m0p5, slab_coarse_wide_E1M_s8_m0p5]
+           slab_coarse_wide_E2M_s8_m0p5, slab_coarse_wide_E1M_s8_m0p5,
+           # the main job's rung on the compiled kernel (its runs: the main job's, seeds 1-3)
+           slab_coarse_wide_E5M_s8_m0p5_kernel]
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
@@ -76,7 +78,8 @@ ladder:
                 # compared with it on the seeds both have
                 slab_coarse_wide_m0p5: 10, slab_coarse_wide_E5M_s8_m0p5: 6,
                 # made 2026-12-24 (cost set before: 18 x ~330 and 18 x ~300 CPU s)
-                slab_coarse_wide_E2M_s8_m0p5: 6, slab_coarse_wide_E1M_s8_m0p5: 6}
+                slab_coarse_wide_E2M_s8_m0p5: 6, slab_coarse_wide_E1M_s8_m0p5: 6,
+                slab_coarse_wide_E5M_s8_m0p5_kernel: 3}
   # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
   # convergence table
   convergence: [slab_coarse_step24, slab_coarse_E500M]
