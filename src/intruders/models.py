@@ -172,9 +172,10 @@ def describe(model: Model) -> str:
         body = f", clump spheres {model.shell.lattice_spacing_m * 1e3:g} mm"
         if model.shell.mass_factor != 1.0:
             body += f", intruder mass x{model.shell.mass_factor:g}"
+    engine = ", compiled kernel" if model.engine.kernel == "compiled" else ""
     return (f"{model.dimension}D, mu {c.friction:g}, rolling {c.rolling_friction:g}, "
             f"E {c.youngs_modulus_Pa:.2g} Pa, dt {model.time_step_s * 1e6:.2g} us, grains "
-            f"{b.radius_min_m * 1e3:g}-{b.radius_max_m * 1e3:g} mm, {cell}{body}")
+            f"{b.radius_min_m * 1e3:g}-{b.radius_max_m * 1e3:g} mm, {cell}{body}{engine}")
 
 
 #: bed keys that only a lattice bed reads: a pour's identity leaves them out, so that models
