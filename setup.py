@@ -44,7 +44,7 @@ class BuildKernel(build_ext):
 
 setup(
     ext_modules=[Extension("intruders.kernel.native._contact_kernel",
-                           sources=[str(p.relative_to(NATIVE.parents[3]))
-                                    for p in sorted(NATIVE.glob("*.cpp"))])],
+                           sources=[f"src/intruders/kernel/native/{name}"
+                                    for name in _builder().SOURCES])],
     cmdclass={"build_ext": BuildKernel},
 )

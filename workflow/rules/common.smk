@@ -17,12 +17,9 @@ from importlib.util import find_spec  # noqa: E402
 from intruders.schedule.cluster import Sizing  # noqa: E402
 
 from intruders.store.committed import (  # noqa: E402
-    COMMITTED_BEDS_DIR,
-    COMMITTED_RUNS_DIR,
     STANDS_IN,
-    committed_beds,
-    committed_runs,
     mismatch,
+    restored,
     stand_ins,
     stopped_models,
 )
@@ -80,27 +77,13 @@ def study_scenes_of(model):
 # is the current model's, and not where the default study draws its particles (a committed run has no
 # snapshots); the others are said once and released
 # (none with ``from_scratch``: every run and bed is made again)
-COMMITTED_RUNS, STALE_RUNS = (
-    ({}, [])
-    if RESOLVED_CONFIG.from_scratch
-    else committed_runs(
-        config.get("committed_runs", COMMITTED_RUNS_DIR),
-        RESOLVED_CONFIG.models,
-        RESOLVED_CONFIG.scenes,
-        RESOLVED_CONFIG.snapshot_runs,
-    )
-)
+(COMMITTED_RUNS, STALE_RUNS), (COMMITTED_BEDS, STALE_BEDS) = restored(config, RESOLVED_CONFIG)
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
 
 # committed beds (intruders.store.committed) read instead of prepared again (by the releases, the bed
 # history and figure): each only while its bed hash is the current model's; the others are said
 # once and prepared
-COMMITTED_BEDS, STALE_BEDS = (
-    ({}, [])
-    if RESOLVED_CONFIG.from_scratch
-    else committed_beds(config.get("committed_beds", COMMITTED_BEDS_DIR), RESOLVED_CONFIG.models)
-)
 for _line in STALE_BEDS:
     print(f"committed bed not used: {_line}", file=sys.stderr)
 

@@ -101,8 +101,7 @@ def pair_commands(model: Model) -> list[str]:
         return [f"pair_style {_styled(model, 'gran/hertz/history')} {contact_args(model)}",
                 "pair_coeff * *"]
     # the compiled kernel takes pair granular's arguments for the law it holds
-    style = native.PAIR_STYLE if model.engine.kernel == "compiled" else _styled(model, "granular")
-    return [f"pair_style {style}",
+    return [f"pair_style {_styled(model, _pair_style_name(model))}",
             f"pair_coeff * * {contact_args(model)}", *_intruder_pair_commands(model)]
 
 

@@ -36,13 +36,7 @@ from intruders.files import netcdf_attrs
 from intruders.kernel.restart import restart_root
 from intruders.layout import Layout
 from intruders.schedule.cluster import estimate_cpu_s
-from intruders.store.committed import (
-    COMMITTED_BEDS_DIR,
-    COMMITTED_RUNS_DIR,
-    committed_beds,
-    committed_runs,
-    stand_ins,
-)
+from intruders.store.committed import restored, stand_ins
 
 Run = tuple[str, str, int]  # (model, scene, seed)
 
@@ -159,9 +153,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
     study = resolve_config(config, check_engine=False)
     layout = Layout(str(results)) if results else Layout.of(config)
-    held_runs, _ = ({}, []) if study.from_scratch else committed_runs(
-        committed or config.get("committed_runs", COMMITTED_RUNS_DIR), study.models, study.scenes,
-        study.snapshot_runs)
+    (held_runs, _), (kept_beds, _) = restored(config, study, committed)
     out = Plan(committed=held_runs)
     for key in keys:
         if key == "study":
@@ -206,8 +198,6 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
             out.release_cpu[run] = (estimate_cpu_s("release", study.models[model],
                                                    study.scenes[scene]),
                                     "estimate (to t_max at the cluster's rate: high)")
-    kept_beds, _ = ({}, []) if study.from_scratch else committed_beds(
-        config.get("committed_beds", COMMITTED_BEDS_DIR), study.models)
     for model, _, seed in out.to_make():
         owner = study.models[model].bed_model
         bed_dir = layout.beds_dir(owner)

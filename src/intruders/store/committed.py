@@ -217,6 +217,22 @@ def committed_beds(directory: str | Path, models: dict[str, Model]
     return usable, stale
 
 
+
+def restored(config: Mapping[str, Any], study: Any, runs_dir: str | Path | None = None
+             ) -> tuple[tuple[dict[tuple[str, str, int], Path], list[str]],
+                        tuple[dict[tuple[str, int], Path], list[str]]]:
+    """The committed runs and beds that stand in for the releases and beds of ``study`` (the
+    ``ResolvedConfig`` of ``config``), each with its lines of those that do not
+    (:func:`committed_runs`, :func:`committed_beds`): none with ``from_scratch``.  ``runs_dir``
+    overrides ``committed_runs``.  The workflow and the planner both take them from here."""
+    if study.from_scratch:
+        return ({}, []), ({}, [])
+    runs = committed_runs(runs_dir or config.get("committed_runs", COMMITTED_RUNS_DIR),
+                          study.models, study.scenes, study.snapshot_runs)
+    beds = committed_beds(config.get("committed_beds", COMMITTED_BEDS_DIR), study.models)
+    return runs, beds
+
+
 def keep_beds(results_dir: str | Path, models: Iterable[str],
               directory: str | Path = COMMITTED_BEDS_DIR) -> list[Path]:
     """Copy every relaxed bed of ``models`` that ended at rest and records its bed hash from

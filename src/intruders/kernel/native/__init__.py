@@ -21,9 +21,8 @@ from pathlib import Path
 
 from intruders.kernel.native.build import HERE, LIBRARY_STEM, record_path, sources_digest
 
-#: the pair style the kernel registers, and its companion fix
+#: the pair style the kernel registers (its companion fix, ``intruders/history``, it adds itself)
 PAIR_STYLE = "intruders/granular"
-HISTORY_FIX_STYLE = "intruders/history"
 #: the kernel's walls: every flat wall pair of the cell in one fix, the same law
 WALLS_FIX_STYLE = "intruders/walls"
 
@@ -74,9 +73,3 @@ def library_path(lammps_version: str | int) -> Path:
     raise KernelUnavailableError("; ".join(problems) + ": rebuild with `pip install -e .` or "
                                  "`python -m intruders.kernel.native build`")
 
-
-def build_id(lammps_version: str | int) -> str:
-    """What identifies the kernel a run used: the sources' digest and the LAMMPS it was built for
-    (recorded in run provenance)."""
-    record = kernel_record(library_path(lammps_version))
-    return f"{record['sources_sha256'][:16]}@lammps{record['lammps_version']}"
