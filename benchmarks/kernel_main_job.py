@@ -61,10 +61,13 @@ def report(kernel_dir: Path, base_dir: Path) -> str:
              "| CPU per simulated s, ratio | status (granular, kernel) |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
     rates_base, rates_kernel, finals = [], [], {}
+    total = [0.0, 0.0]  # CPU s of the shared runs: pair granular's, the kernel's
     for scene, seed in shared:
         a, b = xr.open_dataset(base[(scene, seed)]), xr.open_dataset(kernel[(scene, seed)])
         rates_base.append(_rate(a))
         rates_kernel.append(_rate(b))
+        total[0] += float(a.attrs["cpu_s"])
+        total[1] += float(b.attrs["cpu_s"])
         sim = [int(d.attrs["steps"]) * float(d.attrs["time_step_s"]) for d in (a, b)]
         lines.append(f"| {scene} | {seed} | {float(a.attrs['cpu_s']):.0f} | "
                      f"{float(b.attrs['cpu_s']):.0f} | {sim[0]:.3f}, {sim[1]:.3f} | "
@@ -75,8 +78,6 @@ def report(kernel_dir: Path, base_dir: Path) -> str:
         for label, fa in final_a.items():
             finals.setdefault((scene, label), []).append((seed, fa, final_b[label]))
     ratio = paired_ratio(rates_base, rates_kernel)
-    total = (sum(float(xr.open_dataset(base[r]).attrs["cpu_s"]) for r in shared),
-             sum(float(xr.open_dataset(kernel[r]).attrs["cpu_s"]) for r in shared))
     lines += ["", f"CPU per simulated second, pair granular over kernel: **{ratio.mean:.2f}** "
               f"[{ratio.low:.2f}, {ratio.high:.2f}] (mean of {ratio.n} per-run ratios, 90 % t "
               f"interval); CPU of the {len(shared)} runs: {total[0]:.0f} s against "

@@ -104,6 +104,16 @@ __attribute__((always_inline)) inline double contact_force(
   return delta;
 }
 
+// add a contact's force (times sign: -1 for the partner j) and its torque at lever arm ``arm``
+inline void add_contact(double *f, double *torque, const double *forces, double sign,
+                        const double *tq, double arm)
+{
+  for (int k = 0; k < 3; k++) {
+    f[k] += sign * forces[k];
+    torque[k] += arm * tq[k];
+  }
+}
+
 }    // namespace IntrudersKernel
 
 #endif

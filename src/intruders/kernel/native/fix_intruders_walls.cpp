@@ -147,12 +147,7 @@ void FixIntrudersWalls::post_force(int)
       const double r = std::sqrt(rsq);
       contact_force(law, dx, r, 1.0 / r, radi, 0.0, radi, radi, v[i], at_rest, omega[i], at_rest,
                     meff, xi_shear, history_update, dt, forces, tq);
-      f[i][0] += forces[0];
-      f[i][1] += forces[1];
-      f[i][2] += forces[2];
-      torque[i][0] += radi * tq[0];
-      torque[i][1] += radi * tq[1];
-      torque[i][2] += radi * tq[2];
+      add_contact(f[i], torque[i], forces, 1.0, tq, radi);
     }
   }
 }

@@ -416,20 +416,8 @@ void PairIntrudersGranular::compute(int eflag, int vflag)
       const double arm_j = (radj - 0.5 * delta) * factor_lj;
       for (int k = 0; k < 3; k++) forces[k] *= factor_lj;
 
-      f[i][0] += forces[0];
-      f[i][1] += forces[1];
-      f[i][2] += forces[2];
-      torque[i][0] += arm_i * tq[0];
-      torque[i][1] += arm_i * tq[1];
-      torque[i][2] += arm_i * tq[2];
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= forces[0];
-        f[j][1] -= forces[1];
-        f[j][2] -= forces[2];
-        torque[j][0] += arm_j * tq[0];
-        torque[j][1] += arm_j * tq[1];
-        torque[j][2] += arm_j * tq[2];
-      }
+      add_contact(f[i], torque[i], forces, 1.0, tq, arm_i);
+      if (newton_pair || j < nlocal) add_contact(f[j], torque[j], forces, -1.0, tq, arm_j);
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, forces[0], forces[1], forces[2], dx[0],
                      dx[1], dx[2]);
