@@ -222,3 +222,45 @@ def test_at_the_last_frame_every_ok_run_counts_with_its_value_then():
     markdown = report_markdown(growing, evaluate(growing), "", evaluate(growing, 0.25))
     assert "## At the paper's last frame (t = 0.25 s)" in markdown
     assert "quartet_horizontal 0/3" in markdown  # no final value: all capped while moving
+
+
+def test_an_open_comparator_is_judged_under_each_reading_and_the_text_picks_the_verdict():
+    """Claim 11 against the column's centre (the reading the text supports) and against the 4x
+    drop; here the drop is shallower than the 4x drop but deeper than the column, so the two
+    readings part and the verdict is the column's, whichever agrees."""
+    column = {"dx": [[0.08 + b] * 4 for b in BED], "dz": [[-0.20 + b] * 4 for b in BED]}
+    drop_1x = {"dx": [[0.03 + b] for b in BED], "dz": [[-0.25 + b] for b in BED]}
+    drop_4x = {"dx": [[0.06 + b] for b in BED], "dz": [[-0.40 + b] for b in BED]}
+    ds = scenes_dataset({"quartet_vertical": column, "drop_1x": drop_1x, "drop_4x": drop_4x},
+                        dict.fromkeys(("quartet_vertical", "drop_1x", "drop_4x"), 0.475))
+    c = claim_11(ds)
+    judged = {r.comparator: (r.verdict, r.used) for r in c.readings}
+    assert judged == {"the column's centre": ("disagrees", True),
+                      "the 4x drop": ("agrees", False)}
+    assert c.verdict == "disagrees" and "significantly smaller" in c.quote
+    report = report_markdown(ds, [c], figures=False)
+    assert "## Where the paper leaves the comparator open" in report
+    assert "against the 4x drop: **agrees**;" in report
+
+
+def test_claim_12_reads_the_column_as_its_centre_and_judges_its_lowest_intruder_too():
+    # the lowest intruder (started lowest) is pushed far; the others barely: the centre 0.065
+    per_intruder = [0.14, 0.05, 0.04, 0.03]
+    column = {"dx": [[v + b for v in per_intruder] for b in BED],
+              "dz": [[-0.25 + b] * 4 for b in BED]}
+    drop = {"dx": [[0.09 + b] for b in BED], "dz": [[-0.45 + b] for b in BED]}
+    ds = scenes_dataset({"quartet_vertical": column, "drop_4x": drop},
+                        {"quartet_vertical": 0.475, "drop_4x": 0.475})
+    ds["run_stop_reason"] = ds.run_stop_reason.astype("<U16")
+    ds["run_stop_reason"].loc[{"scene": "drop_4x"}] = ["bottom"] * 3
+    ds["z0_m"] = (("scene", "seed", "intruder"),
+                  np.tile([[0.37, 0.445, 0.52, 0.595]], (2, 3, 1)))
+    c = claim_12(ds)
+    judged = {r.comparator: (r.verdict, r.used) for r in c.readings}
+    assert judged == {"the column's centre": ("disagrees", True),
+                      "the column's lowest intruder": ("agrees", False)}
+    assert c.verdict == "disagrees"
+    # started in the other order, the lowest is the last: the reading follows z0, not the index
+    ds["z0_m"] = ds.z0_m[..., ::-1].values * xr.ones_like(ds.z0_m)
+    (lowest,) = [r for r in claim_12(ds).readings if not r.used]
+    assert "the column's lowest intruder 3.00" in lowest.measured

@@ -14,7 +14,7 @@ from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
 from intruders import paper
 from intruders.figures.charts import place_labels, speed_accuracy_chart, stability_map
-from intruders.figures.paper_figures import _band, plt, twins_time_series, x0_sweep
+from intruders.figures.paper_figures import _band, plt, run_ends, twins_time_series, x0_sweep
 from intruders.figures.particles import bed_render, cm_axes
 from intruders.files import load_dataset
 
@@ -86,11 +86,14 @@ def test_fig4_carries_the_papers_numbers_from_the_paper_module(study, tmp_path):
     legend = " ".join(_legend_texts(fig))
     single = paper.number("single_x0_0cm_dx")
     assert f"paper: {single.description}, {single.text()}" in legend
-    markers = [line for line in fig.axes[1].lines if line.get_marker() == "D"]
+    # the paper's finals stand in the strip beside the time axis, at no invented time
+    curves, strip = fig.axes[1], fig.axes[2]
+    assert not [line for line in curves.lines if line.get_marker() in ("D", "s")]
+    markers = [line for line in strip.lines if line.get_marker() == "D"]
     assert any(np.isclose(m.get_ydata()[0], single.value * 100) for m in markers)
     # CMTwin's and Single(4 cm)'s numbers are the paper's words combined (6 cm, 1 cm): drawn as
     # such, squares labelled derived, never as 6 times the model's own Single(4 cm)
-    derived = [line for line in fig.axes[1].lines if line.get_marker() == "s"]
+    derived = [line for line in strip.lines if line.get_marker() == "s"]
     for name in ("cmtwin_dx", "single_x0_4cm_dx"):
         number = paper.number(name)
         assert f"paper (derived): {number.description}" in legend
@@ -102,6 +105,26 @@ def test_fig4_carries_the_papers_numbers_from_the_paper_module(study, tmp_path):
     assert all("(n = 3)" in t for t in _legend_texts(fig) if not t.startswith("paper"))
     colors = {line.get_label().split(" (n")[0]: line.get_color() for line in fig.axes[1].lines}
     assert colors["CMTwin"] != colors["Single x0=0cm"]
+
+
+def test_the_band_is_the_verdicts_interval_and_the_legends_lie_below_the_curves(study, tmp_path):
+    """The band of a curve is its mean's 90 % t interval, the one the claims judge by (at the
+    last sample it is the final's seed_estimate), and every legend sits under its panel."""
+    from intruders.statistics import seed_estimate
+
+    fig = twins_time_series(study, "dx", tmp_path / "fig4_dx.png")
+    near = study.dx_m.sel(scene="twins").isel(intruder=0).where(
+        study.run_status.sel(scene="twins") == "ok")
+    near = near.sel(time=slice(None, run_ends(study, "twins")[1])).values
+    upper = [seed_estimate(near[:, k]).high for k in range(near.shape[1])]
+    lower = [seed_estimate(near[:, k]).low for k in range(near.shape[1])]
+    band = fig.axes[0].collections[0].get_paths()[0].vertices[:, 1] / 100
+    assert band.max() == pytest.approx(max(upper), rel=1e-6, abs=1e-9)
+    assert band.min() == pytest.approx(min(lower), rel=1e-6, abs=1e-9)
+    renderer = _renderer(fig)
+    for ax in fig.axes[:2]:
+        legend, box = ax.get_legend(), ax.get_window_extent(renderer)
+        assert legend.get_window_extent(renderer).y1 < box.y0
 
 
 def test_a_curve_whose_runs_were_capped_while_moving_says_so(root, tmp_path):

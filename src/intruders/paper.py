@@ -123,6 +123,16 @@ NUMBERS: tuple[Stated, ...] = (
 )
 BY_NAME: dict[str, Stated] = {n.name: n for n in NUMBERS}
 
+#: the two sentences on the drops whose comparator the paper leaves open (main text, the vertical
+#: quartet's paragraph, Fig. 7): claims 12 and 11 quote them and judge each reading
+DROP_4X_SENTENCE = ("If we release a single intruder from a height of 11.25 cm (corresponding to "
+                    "the initial position of the common center of mass of the vertical quartet) "
+                    "with 4 times the intruder density, it manages to touch the bottom of the "
+                    "cell with a much smaller lateral displacement than the system of the 4 "
+                    "vertical intruders.")
+DROP_1X_SENTENCE = ("The same simulation, with the experimental density, reports a significantly "
+                    "smaller vertical penetration and horizontal separation from the wall.")
+
 #: NearTwin is "almost frozen" while FarTwin moves between these times, s (main text, Fig. 5(a))
 NEAR_FROZEN_S: tuple[float, float] = (0.04, 0.10)
 #: the DEM snapshots of the quartets, s (captions of Figs. 6 and 7)

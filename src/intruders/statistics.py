@@ -51,6 +51,14 @@ def t_quantile(df: int) -> float:
     return t_low + w * (t_up - t_low)
 
 
+def interval_half_width(std: float | np.ndarray, n: int) -> float | np.ndarray:
+    """Half the 90 % t interval of a mean of ``n`` seeds with seed std ``std`` (ddof 1): the one
+    rule of every verdict and every figure's band; NaN below two seeds."""
+    if n < 2:
+        return np.full_like(np.asarray(std, dtype=float), math.nan)[()]
+    return t_quantile(n - 1) * np.asarray(std, dtype=float)[()] / math.sqrt(n)
+
+
 @dataclass(frozen=True)
 class Estimate:
     """A seed mean with its spread and 90 % interval (NaN bounds: fewer than two seeds)."""
@@ -87,7 +95,7 @@ def seed_estimate(values: Iterable[float]) -> Estimate:
     if n == 1:
         return Estimate(mean, math.nan, 1, math.nan, math.nan)
     std = float(x.std(ddof=1))
-    half = t_quantile(n - 1) * std / math.sqrt(n)
+    half = float(interval_half_width(std, n))
     return Estimate(mean, std, n, mean - half, mean + half)
 
 

@@ -19,6 +19,17 @@ SAME_CELL_M = 1e-6
 BARELY: tuple[float, float] = (-BARELY_M, BARELY_M)
 
 
+@dataclass(frozen=True)
+class Reading:
+    """One reading of a sentence whose comparator the paper leaves open: what it compares with,
+    why the text does (``used``) or does not make it the claim's verdict, and its own verdict."""
+    comparator: str
+    why: str
+    measured: str
+    verdict: str
+    used: bool
+
+
 @dataclass
 class Claim:
     number: int
@@ -29,6 +40,21 @@ class Claim:
     figure: str
     #: None: final values at rest; else the time (s) the values were read at (:func:`at_frame`)
     frame_s: float | None = None
+    #: the paper's sentence, quoted, where its comparator is open; then every reading judged
+    quote: str = ""
+    readings: tuple[Reading, ...] = ()
+
+
+def with_readings(claim: Claim, quote: str, readings: tuple[Reading, ...]) -> Claim:
+    """``claim`` judged under each reading of ``quote``: its measured text holds every reading's,
+    its verdict is the one reading the text supports (``used``; chosen from the paper's words
+    before the data, never by which agrees)."""
+    (used,) = [r for r in readings if r.used]
+    claim.quote, claim.readings, claim.verdict = quote, readings, used.verdict
+    marks = {True: " (the verdict's reading)", False: ""}
+    claim.measured = "; ".join(f"against {r.comparator}{marks[r.used]}: {r.measured} => "
+                               f"{r.verdict}" for r in readings)
+    return claim
 
 
 #: the attribute :func:`at_frame` sets: claims read at this time (s) instead of at rest

@@ -10,12 +10,15 @@ import xarray as xr
 from intruders.analysis.claim_parts import (
     FRAME_ATTR,
     Claim,
+    Reading,
     across_scenes,
     cm_text,
     final_of,
     has_ok_runs,
     seed_cm,
+    with_readings,
 )
+from intruders.paper import DROP_1X_SENTENCE, DROP_4X_SENTENCE
 from intruders.statistics import (
     AGREES,
     DISAGREES,
@@ -77,25 +80,46 @@ def claim_8(ds: xr.Dataset) -> Claim:
     return c
 
 
+#: why the readings of claims 11 and 12 that their verdicts use compare with the column's centre
+#: (chosen from the paper's words, before any data: :data:`intruders.paper.DROP_4X_SENTENCE`)
+SYSTEM_WHY = ("the sentence names 'the system of the 4 vertical intruders': the four together, "
+              "whose displacement is their centre of mass's, and the drop starts at that "
+              "centre's height as the column's control")
+CARRIED_WHY = ("'the same simulation' changes only the density of the previous sentence's "
+               "drop, so its comparator carries over: the column ('the system of the 4 vertical "
+               "intruders'), whose control both drops are")
+NEAREST_WHY = ("the nearest antecedent, the 4x drop: grammatical, but it compares two controls "
+               "and says nothing of the column the paragraph is about")
+LOWEST_WHY = ("the column's lower end, 'very strongly repelled' (abstract), which the "
+              "paragraph's next sentences explain; but the sentence names the system, not its end")
+
+
 def claim_11(ds: xr.Dataset) -> Claim:
-    """The 1x drop from the column's CM height moves less than the column's centre: paired
-    drop − column of final Δx below 0 and of final Δz above 0 (shallower); same cell only."""
+    """The 1x drop from the column's CM height is shallower and nearer the wall than its
+    comparator, which the paper leaves open (:data:`intruders.paper.DROP_1X_SENTENCE`): the
+    column's centre (the verdict's reading) or the 4x drop; paired drop − comparator of final Δx
+    below 0 and of final Δz above 0 (shallower); same cell only."""
     c = Claim(11, "A single intruder dropped from the vertical quartet's CM height (11.25 cm), "
-              "at the experimental density, moves less sideways and sinks less than the quartet.",
-              "Δx_drop < Δx_CM(vertical), |Δz_drop| < |Δz_CM(vertical)| (main text)", "",
-              "not measured", "snapshots_quartet_vertical.png")
+              "at the experimental density, moves less sideways and sinks less.",
+              f"'{DROP_1X_SENTENCE}' Read: Δx_drop < Δx_CM(vertical), |Δz_drop| < "
+              "|Δz_CM(vertical)| (main text)", "", "not measured", "snapshots_quartet_vertical.png")
     if not has_ok_runs(ds, "drop_1x", "quartet_vertical"):
         return c
-    dx, vx = final_of(ds, "drop_1x", "dx_m"), final_of(ds, "quartet_vertical", "cm_dx_m", None)
-    dz, vz = final_of(ds, "drop_1x", "dz_m"), final_of(ds, "quartet_vertical", "cm_dz_m", None)
-    less_x, less_z = paired_difference(dx, vx), paired_difference(dz, vz)
-    parts = across_scenes(ds, ("drop_1x", "quartet_vertical"), (less_x, NEGATIVE),
-                          (less_z, POSITIVE))
-    c.measured = (f"Δx: drop {seed_cm(dx)}, column CM {seed_cm(vx)}, "
-                  f"drop − column {cm_text(less_x)}: {parts[0]}; Δz: drop {seed_cm(dz)}, "
-                  f"column CM {seed_cm(vz)}, drop − column {cm_text(less_z)}: {parts[1]}")
-    c.verdict = combine(parts)
-    return c
+    dx, dz = final_of(ds, "drop_1x", "dx_m"), final_of(ds, "drop_1x", "dz_m")
+    comparators = [("the column's centre", "quartet_vertical", None, CARRIED_WHY, True)]
+    if has_ok_runs(ds, "drop_4x"):
+        comparators.append(("the 4x drop", "drop_4x", 0, NEAREST_WHY, False))
+    readings = []
+    for name, scene, intruder, why, used in comparators:
+        other_x = final_of(ds, scene, "cm_dx_m" if intruder is None else "dx_m", intruder)
+        other_z = final_of(ds, scene, "cm_dz_m" if intruder is None else "dz_m", intruder)
+        less_x, less_z = paired_difference(dx, other_x), paired_difference(dz, other_z)
+        parts = across_scenes(ds, ("drop_1x", scene), (less_x, NEGATIVE), (less_z, POSITIVE))
+        readings.append(Reading(
+            name, why, f"Δx: drop {seed_cm(dx)}, {name} {seed_cm(other_x)}, difference "
+            f"{cm_text(less_x)}: {parts[0]}; Δz: drop {seed_cm(dz)}, {name} {seed_cm(other_z)}, "
+            f"difference {cm_text(less_z)}: {parts[1]}", combine(parts), used))
+    return with_readings(c, DROP_1X_SENTENCE, tuple(readings))
 
 
 def reached_bottom(ds: xr.Dataset, scene: str) -> tuple[int, int, str]:
@@ -112,26 +136,41 @@ def reached_bottom(ds: xr.Dataset, scene: str) -> tuple[int, int, str]:
     return hits, runs, AGREES if hits == runs else DISAGREES if hits == 0 else INCONCLUSIVE
 
 
+def lowest_intruder(ds: xr.Dataset, scene: str) -> int:
+    """The index of a scene's intruder that starts lowest (the column's lower end)."""
+    return int(ds.z0_m.sel(scene=scene).mean("seed").argmin("intruder"))
+
+
 def claim_12(ds: xr.Dataset) -> Claim:
     """The 4x-dense drop reaches the floor (every run: :func:`reached_bottom`) with less sideways
-    motion than the column's centre (paired drop − column of final Δx below 0; the paper's
-    "much smaller" has no number, so the test is the sign); same cell only."""
+    motion than the column (paired drop − column of final Δx below 0; the paper's "much smaller"
+    has no number, so the test is the sign); which part of the column the paper leaves open
+    (:data:`intruders.paper.DROP_4X_SENTENCE`): its centre (the verdict's reading) or its lowest
+    intruder; same cell only."""
     c = Claim(12, "A single intruder of 4 times the density, dropped from the vertical quartet's "
               "CM height (11.25 cm), touches the bottom of the cell with a much smaller lateral "
               "displacement than the quartet.",
-              "reaches the floor; Δx_drop(4x) < Δx_CM(vertical) (main text)", "",
-              "not measured", "snapshots_quartet_vertical.png")
+              f"'{DROP_4X_SENTENCE}' Read: reaches the floor; Δx_drop(4x) < Δx_CM(vertical) "
+              "(main text)", "", "not measured", "snapshots_quartet_vertical.png")
     if not has_ok_runs(ds, "drop_4x"):
         return c
     hits, runs, bottom = reached_bottom(ds, "drop_4x")
-    parts = [bottom]
-    c.measured = f"reached the floor in {hits} of {runs} runs: {bottom}"
-    if has_ok_runs(ds, "quartet_vertical"):
-        dx = final_of(ds, "drop_4x", "dx_m")
-        vx = final_of(ds, "quartet_vertical", "cm_dx_m", None)
-        less = paired_difference(dx, vx)
-        parts += across_scenes(ds, ("drop_4x", "quartet_vertical"), (less, NEGATIVE))
-        c.measured += (f"; Δx: drop {seed_cm(dx)}, column CM "
-                       f"{seed_cm(vx)}, drop − column {cm_text(less)}: {parts[1]}")
-    c.verdict = combine(parts)
-    return c
+    c.measured, c.verdict = f"reached the floor in {hits} of {runs} runs: {bottom}", bottom
+    if not has_ok_runs(ds, "quartet_vertical"):
+        return c
+    dx = final_of(ds, "drop_4x", "dx_m")
+    comparators = [("the column's centre", final_of(ds, "quartet_vertical", "cm_dx_m", None),
+                    SYSTEM_WHY, True)]
+    if "z0_m" in ds:
+        lowest = lowest_intruder(ds, "quartet_vertical")
+        comparators.append(("the column's lowest intruder",
+                            final_of(ds, "quartet_vertical", "dx_m", lowest), LOWEST_WHY, False))
+    readings = []
+    for name, other, why, used in comparators:
+        less = paired_difference(dx, other)
+        (part,) = across_scenes(ds, ("drop_4x", "quartet_vertical"), (less, NEGATIVE))
+        readings.append(Reading(
+            name, why, f"reached the floor in {hits} of {runs} runs: {bottom}; Δx: drop "
+            f"{seed_cm(dx)}, {name} {seed_cm(other)}, difference {cm_text(less)}: {part}",
+            combine([bottom, part]), used))
+    return with_readings(c, DROP_4X_SENTENCE, tuple(readings))

@@ -2,15 +2,17 @@
 
 Naming follows the paper: NearTwin and FarTwin (the twins), CMTwin (their common centre of mass),
 RTwin (the rigid twin), Single (one intruder at a given x0).  Curves are ensemble means over the
-seeds whose runs ended ok, with a band of one seed-to-seed standard deviation; every legend says
-how many runs a curve averages.
+seeds whose runs ended ok, with the band of the mean's 90 % t interval, the interval every
+verdict uses (:func:`intruders.statistics.interval_half_width`); every legend says how many runs a
+curve averages, and legends sit below the panels, off the curves.
 
 Held values: a run's positions are held at their last value after its end (``run_end_time_s``).
 A curve is solid while every run it averages was still running, dashed from the first run's end
 to the last one's (some of its runs held), and not drawn after the last run's end (all held).
 
 The paper's stated numbers (:mod:`intruders.paper`, nowhere else) are open diamonds with the
-paper's band as a bar; the figure's foot says where the paper states each.  Numbers derived from
+paper's band as a bar, in a strip beside the time axis (they are finals, which the paper states
+at no time); the figure's foot says where the paper states each.  Numbers derived from
 the paper's words (CMTwin ≈ 6 cm and Single(4 cm) ≈ 1 cm, from "6 times" and "a difference of
 nearly 5 cm") are open squares, labelled derived, in the figures whose claim uses them; a
 number is never drawn as a multiple of the model's own value.  Particle figures:
@@ -21,7 +23,6 @@ number is never drawn as a multiple of the model's own value.  Particle figures:
 from __future__ import annotations
 
 import textwrap
-import warnings
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -35,6 +36,7 @@ import xarray as xr  # noqa: E402
 from intruders import paper  # noqa: E402
 from intruders.files import save_figure  # noqa: E402
 from intruders.simulate.trajectory import final_mask  # noqa: E402
+from intruders.statistics import interval_half_width, seed_estimate  # noqa: E402
 
 COLORS = ["black", "tab:red", "tab:blue", "tab:green", "tab:purple", "tab:orange"]
 QUANTITY = {"dx": ("dx_m", 100.0, "Δx (cm)"), "dz": ("dz_m", 100.0, "Δz (cm)"),
@@ -92,11 +94,12 @@ def run_ends(ds: xr.Dataset, scene: str) -> tuple[float, float]:
     return (float(ends.min()), float(ends.max())) if ends.size else (last, last)
 
 
-def _band(ax: plt.Axes, t: np.ndarray, mean: np.ndarray, std: np.ndarray, label: str,
+def _band(ax: plt.Axes, t: np.ndarray, mean: np.ndarray, half_width: np.ndarray, label: str,
           color: str, scale: float, ends: tuple[float, float] | None = None,
           style: str = "-", moving: bool = False) -> None:
-    """Mean and ±std band: solid up to ``ends[0]``, dashed (thin) to ``ends[1]``, then nothing;
-    with ``moving`` (some runs capped while moving) an open triangle at its end."""
+    """Mean and its ± ``half_width`` band: solid up to ``ends[0]``, dashed (thin) to
+    ``ends[1]``, then nothing; with ``moving`` (some runs capped while moving) an open triangle
+    at its end."""
     first, last = ends if ends is not None else (t[-1], t[-1])
     measured, held = t <= first, (t >= first) & (t <= last)
     if moving and (t <= last).any():
@@ -106,9 +109,14 @@ def _band(ax: plt.Axes, t: np.ndarray, mean: np.ndarray, std: np.ndarray, label:
     if held.sum() > 1 and last > first:
         ax.plot(t[held], mean[held] * scale, "--", color=color, lw=0.8)
     shown = t <= last
-    if np.isfinite(std[shown]).any():
-        ax.fill_between(t[shown], (mean - std)[shown] * scale, (mean + std)[shown] * scale,
-                        color=color, alpha=0.18, lw=0)
+    if np.isfinite(half_width[shown]).any():
+        ax.fill_between(t[shown], (mean - half_width)[shown] * scale,
+                        (mean + half_width)[shown] * scale, color=color, alpha=0.18, lw=0)
+
+
+def interval_of(ds: xr.Dataset, scene: str, std: xr.DataArray) -> np.ndarray:
+    """The 90 % t half width of a scene's mean curve from its seed std over its ok runs."""
+    return interval_half_width(std.values, ok_runs(ds, scene))
 
 
 def _labels(ds: xr.Dataset, scene: str) -> list[str]:
@@ -158,15 +166,41 @@ def foot(fig: plt.Figure, lines: Sequence[str]) -> None:
     fig.tight_layout(rect=(0, min(0.015 + line_height * rows, 0.45), 1, 1))
 
 
-def _finish(fig: plt.Figure, axes: Sequence[plt.Axes], ds: xr.Dataset, ylabel: str) -> None:
+def legend_below(ax: plt.Axes, extra: Sequence[plt.Axes] = (), below: float = 0.16) -> None:
+    """The panel's legend (with the entries of ``extra`` axes) below it, off every curve;
+    ``below``: its top under the axes' bottom, in axes heights (clear of the tick labels)."""
+    handles, labels = ax.get_legend_handles_labels()
+    for other in extra:
+        more = other.get_legend_handles_labels()
+        handles, labels = handles + more[0], labels + more[1]
+    if handles:
+        ax.legend(handles, labels, frameon=False, fontsize=7, loc="upper left",
+                  bbox_to_anchor=(0.0, -below), ncol=1)
+
+
+def _finish(fig: plt.Figure, axes: Sequence[plt.Axes], ds: xr.Dataset, ylabel: str,
+            strip: plt.Axes | None = None) -> None:
     for ax, tag in zip(axes, "abcdef", strict=False):
         ax.set_xlabel("t (s)")
         ax.axhline(0, color="0.85", lw=0.8)
-        ax.legend(frameon=False, fontsize=7)
+        legend_below(ax, [strip] if strip is not None and ax is axes[-1] else [])
         ax.set_title(f"({tag})", loc="left", fontsize=9)
     axes[0].set_ylabel(ylabel)
-    fig.suptitle(f"model {ds.attrs.get('model', '')}: mean ± std over the seeds' ok runs "
-                 f"({_seeds(ds)}; n in the legends)", fontsize=9)
+    fig.suptitle(f"model {ds.attrs.get('model', '')}: mean over the seeds' ok runs, band: its "
+                 f"90 % t interval ({_seeds(ds)}; n in the legends)", fontsize=9)
+
+
+def paper_strip(strip: plt.Axes, markers: int) -> None:
+    """The narrow panel right of (b), on its y axis, for the paper's finals: the paper states
+    them at no time, so they stand off the time axis, one column each (none: no panel)."""
+    if not markers:
+        strip.set_axis_off()
+        return
+    strip.set_xlim(-0.7, max(markers, 1) - 0.3)
+    strip.set_xticks([])
+    strip.tick_params(labelleft=False)
+    strip.set_title("paper,\nfinal", fontsize=7)
+    strip.axhline(0, color="0.85", lw=0.8)
 
 
 def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path, twins: str = "twins",
@@ -175,20 +209,20 @@ def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path, twins
     with the paper's final numbers where it states one (Single x0 = 0; CMTwin ≈ 6 × Single)."""
     name, scale, ylabel = QUANTITY[quantity]
     t = ds.time.values
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.6), sharey=True)
+    fig, (ax_a, ax_b, strip) = plt.subplots(1, 3, figsize=(10.6, 5.8), sharey=True,
+                                            gridspec_kw={"width_ratios": (1, 1, 0.09)})
     tw = ds.sel(scene=twins)
     ends = run_ends(ds, twins)
     moving = moving_at_cap(ds, twins) > 0
     for k, label in enumerate(_labels(ds, twins)):
         _band(ax_a, t, tw[f"{name}_mean"].isel(intruder=k).values,
-              tw[f"{name}_std"].isel(intruder=k).values, count_label(ds, twins, label),
-              COLORS[k], scale, ends, moving=moving)
+              interval_of(ds, twins, tw[f"{name}_std"].isel(intruder=k)),
+              count_label(ds, twins, label), COLORS[k], scale, ends, moving=moving)
     cm_label = "CMTwin" if quantity != "dtheta" else "twins' mean"
-    _band(ax_b, t, tw[f"cm_{name}_mean"].values, tw[f"cm_{name}_std"].values,
+    _band(ax_b, t, tw[f"cm_{name}_mean"].values, interval_of(ds, twins, tw[f"cm_{name}_std"]),
           count_label(ds, twins, cm_label), CM_STYLE[0], scale, ends, CM_STYLE[1],
           moving=moving)
-    last = max(ends[1], *(run_ends(ds, s)[1] for s in singles if _has(ds, s)))
-    sources: list[str] = []
+    numbers: list[tuple[paper.Stated, str]] = []
     for single in singles:
         if not _has(ds, single):
             continue
@@ -196,19 +230,22 @@ def twins_time_series(ds: xr.Dataset, quantity: str, path_png: str | Path, twins
         sub = ds.sel(scene=single)
         gap_cm = single.split("_x0_")[-1]
         _band(ax_b, t, sub[f"{name}_mean"].isel(intruder=0).values,
-              sub[f"{name}_std"].isel(intruder=0).values,
+              interval_of(ds, single, sub[f"{name}_std"].isel(intruder=0)),
               count_label(ds, single, f"Single x0={gap_cm}"), color, scale,
               run_ends(ds, single), style, moving=moving_at_cap(ds, single) > 0)
         number = stated(f"{single}_{quantity}", derived=True)
         if number is not None:
-            sources.append(paper_number(ax_b, last * 1.03, number, scale, color))
+            numbers.append((number, color))
     cm_number = stated(f"cmtwin_{quantity}", derived=True)
     if cm_number is not None:
-        sources.append(paper_number(ax_b, last * 1.06, cm_number, scale, CM_STYLE[0]))
-    _finish(fig, (ax_a, ax_b), ds, ylabel)
-    notes = ["Paper's numbers (open diamonds; squares: derived from its words; bar: the band "
-             "that counts as agreeing), from "
-             "intruders.paper: " + "; ".join(sources) + "." if sources else
+        numbers.append((cm_number, CM_STYLE[0]))
+    sources = [paper_number(strip, column, number, scale, color)
+               for column, (number, color) in enumerate(numbers)]
+    paper_strip(strip, len(numbers))
+    _finish(fig, (ax_a, ax_b), ds, ylabel, strip)
+    notes = ["Paper's numbers (right strip: finals, which the paper states at no time; open "
+             "diamonds; squares: derived from its words; bar: the band that counts as "
+             "agreeing), from intruders.paper: " + "; ".join(sources) + "." if sources else
              "The paper states no number for this figure."]
     foot(fig, [*notes, HELD_NOTE])
     save(fig, path_png)
@@ -252,13 +289,21 @@ def trajectories(ds: xr.Dataset, path_png: str | Path, twins: str = "twins",
         ax.set_ylabel("Δz (cm)")
         ax.set_xlim(left=0)
         ax.set_aspect("equal", adjustable="datalim")
-        ax.legend(frameon=False, fontsize=8)
+        legend_below(ax)
         ax.set_title(tag, loc="left", fontsize=9)
     fig.suptitle(f"model {ds.attrs.get('model', '')}: mean centre paths over the seeds' ok runs "
                  f"({_seeds(ds)}), to the last run's end; equal aspect", fontsize=9)
     fig.tight_layout()
     save(fig, path_png)
     return fig
+
+
+def seed_means(values: np.ndarray, scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """(mean, 90 % t half width) of each row's finite values (one row per point, one value per
+    seed), scaled: the verdicts' estimate (:func:`intruders.statistics.seed_estimate`)."""
+    estimates = [seed_estimate(row) for row in values]
+    return (np.array([e.mean for e in estimates]) * scale,
+            np.array([e.high - e.mean for e in estimates]) * scale)
 
 
 def x0_sweep(ds: xr.Dataset, path_png: str | Path,
@@ -274,35 +319,29 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
     x0 = np.array([float(s.removeprefix(prefix).removesuffix("cm")) for s in scenes])
     order = np.argsort(x0)
     final = final_mask(ds)
-    fig, (ax_x, ax_z) = plt.subplots(1, 2, figsize=(10, 4.4))
+    fig, (ax_x, ax_z) = plt.subplots(1, 2, figsize=(10, 5.8))
     sources: list[str] = []
     for ax, quantity, label in ((ax_x, "dx", "Δx (cm)"), (ax_z, "dz", "Δz (cm)")):
         var, scale, _ = QUANTITY[quantity]
         values = np.array([ds.sel(scene=s)[var].isel(intruder=0, time=-1)
                            .where(final.sel(scene=s)).values for s in scenes])
         counts = np.isfinite(values).sum(axis=1)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)  # a point with no final run: NaN
-            mean = np.nanmean(values, axis=1) * scale
-            std = np.nanstd(values, axis=1, ddof=1) * scale
-        # points, not a line: each x0 is its own ensemble; one run has no spread (hollow)
+        mean, half = seed_means(values, scale)
+        # points, not a line: each x0 is its own ensemble; one run has no interval (hollow)
         several = order[counts[order] >= 2]
         single_run = order[counts[order] == 1]
         if several.size:
-            ax.errorbar(x0[several], mean[several], yerr=std[several], fmt="o", color="black",
-                        capsize=3, label="this model, final (at rest): mean ± seed std")
+            ax.errorbar(x0[several], mean[several], yerr=half[several], fmt="o", color="black",
+                        capsize=3, label="this model, final (at rest): mean [90 % t interval]")
         if single_run.size:
             ax.plot(x0[single_run], mean[single_run], "o", color="black", mfc="white",
-                    label="this model, final: one run (no spread)")
+                    label="this model, final: one run (no interval)")
         frame = paper.SNAPSHOT_TIMES_S[-1]
         if ds.sizes["time"] and float(ds.time[-1]) >= frame - 1e-6:
             then = np.array([ds.sel(scene=s)[var].isel(intruder=0).sel(time=frame, method="nearest")
                              .where(ds.run_status.sel(scene=s) == "ok").values for s in scenes])
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", RuntimeWarning)
-                then_mean = np.nanmean(then, axis=1) * scale
-                then_std = np.nanstd(then, axis=1, ddof=1) * scale
-            ax.errorbar(x0[order] - 0.3, then_mean[order], yerr=np.nan_to_num(then_std[order]),
+            then_mean, then_half = seed_means(then, scale)
+            ax.errorbar(x0[order] - 0.3, then_mean[order], yerr=np.nan_to_num(then_half[order]),
                         fmt="o", color="0.5", mfc="white", capsize=3,
                         label=f"this model at {frame:g} s, every ok run (moving or not)")
         ticks = []
@@ -328,10 +367,10 @@ def x0_sweep(ds: xr.Dataset, path_png: str | Path,
         ax.set_xlabel("x0 (cm); below it: final runs n, cell width")
         ax.set_ylabel(label)
         ax.axhline(0, color="0.85", lw=0.8)
-        ax.legend(frameon=False, fontsize=7)
-    fig.suptitle(f"single intruder x0 sweep, model {ds.attrs.get('model', '')} "
-                 f"({_seeds(ds)}; n: runs ending at rest or at the bottom; cell: "
-                 "the cell width of the point's runs)", fontsize=9)
+        legend_below(ax, below=0.45)
+    fig.suptitle(textwrap.fill(f"single intruder x0 sweep, model {ds.attrs.get('model', '')} "
+                               f"({_seeds(ds)}; n: runs ending at rest or at the bottom; cell: "
+                               "the cell width of the point's runs)", 120), fontsize=9)
     foot(fig, ["Paper's numbers (red open diamonds beside their x0, squares where derived from "
                "its words; bar: the band that counts as agreeing), from intruders.paper: "
                + "; ".join(sources) + "."])

@@ -43,6 +43,7 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
         cells = [str(c.number), c.statement, c.paper, c.measured or "—", f"**{c.verdict}**",
                  *([c.figure] if figures else [])]
         lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
+    lines += open_comparators(claims)
     failed = [(str(s), int(k)) for s in ds.scene.values for k in ds.seed.values
               if str(ds.run_status.sel(scene=s, seed=k).values) not in ("ok", "nan", "")]
     lines += ["", f"Runs not ok: {failed if failed else 'none'}.", "",
@@ -62,6 +63,20 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
     if wall_note:
         lines += ["", wall_note]
     return "\n".join(lines) + "\n"
+
+
+def open_comparators(claims: Iterable[Claim]) -> list[str]:
+    """Per claim whose sentence leaves its comparator open: the sentence, each reading with why
+    the text does or does not make it the verdict's, and its verdict."""
+    lines = []
+    for c in claims:
+        if not c.readings:
+            continue
+        lines += ["", f"Claim {c.number}, \"{c.quote}\"  Its readings:"]
+        lines += [f"- against {r.comparator}: **{r.verdict}**"
+                  f"{' (the verdict this claim takes)' if r.used else ''}; {r.why}."
+                  for r in c.readings]
+    return ["", "## Where the paper leaves the comparator open", *lines] if lines else []
 
 
 def fidelity_note(model: str, calibration: xr.Dataset | None,
