@@ -26,7 +26,7 @@ Physics choices made here (see also ``docs/physics.md``):
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import MISSING, Field, asdict, dataclass, field, fields, replace
 from typing import Any
 
 from intruders.model_sections import (  # noqa: F401  (re-exported: a model and its sections)
@@ -193,24 +193,59 @@ def same_but_intruder(model: Model, other: Model) -> bool:
             and model.bed_model == other.bed_model)
 
 
+#: the keys every identity held when identities took their present rule (2026-12-25): these, and
+#: any other key only where the model sets it off its default.  A key added since (a new knob)
+#: therefore moves no existing identity, so no committed run or bed is planned again.
+BASELINE_IDENTITY_KEYS = frozenset({
+    "name", "dimension", "time_step_s", "bed_from", "enforce_step_bound",
+    "container.width_m", "container.height_m", "container.thickness_m",
+    "bed.fill_height_m", "bed.radius_min_m", "bed.radius_max_m", "bed.density_kg_m3",
+    "bed.packing_fraction_3d", "bed.packing_fraction_2d", "bed.radius_mode_m",
+    "bed.batch_band_height_m", "bed.batch_area_fraction", "bed.batch_gap_m", "bed.batch_settle_s",
+    "bed.max_batches", "bed.method", "bed.lattice_gap_m", "bed.fall_youngs_modulus_Pa",
+    "bed.fall_friction", "bed.fall_damping_time_s", "bed.fall_rest_rms_speed_m_s",
+    "bed.fall_max_s",
+    "contact.youngs_modulus_Pa", "contact.poisson_ratio", "contact.restitution",
+    "contact.friction", "contact.wall_friction", "contact.normal_model",
+    "contact.rolling_stiffness_N_m", "contact.rolling_damping_N_s_m", "contact.rolling_friction",
+    "contact.intruder_friction",
+    "relax.chunk_s", "relax.rest_rms_speed_m_s", "relax.max_chunks",
+    "release.t_max_s", "release.sample_interval_s", "release.stop_at_rest",
+    "release.rest_displacement_m", "release.rest_hold_s", "release.t_min_s",
+    "release.max_overlap_fraction", "release.snapshot_times_s", "release.movie_interval_s",
+    "release.max_cpu_s", "release.cut_beyond_m", "release.bottom_gap_m",
+    "shell.lattice_spacing_m", "shell.filled",
+    "engine.neighbor_skin_m", "engine.suffix",
+})
+
+
+def _default(spec: Field) -> Any:
+    """A dataclass field's default (MISSING where it has none)."""
+    if spec.default_factory is not MISSING:
+        return asdict(spec.default_factory())
+    return spec.default
+
+
 def model_dict(model: Model) -> dict[str, Any]:
-    """The model as a dict, less the bed keys its preparation method does not read."""
+    """The model as a dict: the :data:`BASELINE_IDENTITY_KEYS`, every other key the model sets
+    off its default, less the keys its choices do not read (a pour's lattice keys,
+    ``damping_match_speed_m_s`` but under ``hertz/history``)."""
     data = asdict(model)
-    contact = data["contact"]
-    # keys added after models were run: left out at their defaults (identities kept)
-    if contact["damping"] == "tsuji":
-        contact.pop("damping")
-    if contact["pair_style"] == "granular":
-        contact.pop("pair_style")
-        contact.pop("damping_match_speed_m_s")
-    if data["relax"]["rest_leave_out_fastest_fraction"] == 0.0:
-        data["relax"].pop("rest_leave_out_fastest_fraction")
-    if data["shell"]["mass_factor"] == 1.0:
-        data["shell"].pop("mass_factor")
-    if not data["release"]["plate_forces"]:
-        data["release"].pop("plate_forces")
-    if data["engine"]["kernel"] == "lammps":
-        data["engine"].pop("kernel")
+    for spec in fields(Model):
+        section = _SECTIONS.get(spec.name)
+        if section is None:
+            if spec.name not in BASELINE_IDENTITY_KEYS and data[spec.name] == _default(spec):
+                data.pop(spec.name)
+            continue
+        for key in fields(section):
+            path = f"{spec.name}.{key.name}"
+            if path not in BASELINE_IDENTITY_KEYS and data[spec.name][key.name] == _default(key):
+                data[spec.name].pop(key.name)
+    # hertz/history reads its match speed: it enters with the style, even at its default
+    if model.contact.pair_style == "granular":
+        data["contact"].pop("damping_match_speed_m_s", None)
+    else:
+        data["contact"]["damping_match_speed_m_s"] = model.contact.damping_match_speed_m_s
     if model.bed.method == "pour":
         for key in LATTICE_KEYS:
             data["bed"].pop(key, None)
