@@ -133,6 +133,17 @@ def step_for(model: Model, steps_per_contact: float) -> float:
     return step_bounds(model).limiting_time_s / float(steps_per_contact)
 
 
+def step_like(model: Model, base: Model) -> float:
+    """The step that takes of ``model``'s shortest resolved time the share ``base``'s step takes
+    of its own, s: ``base``'s step exactly when the two times are equal.  The sensitivity
+    study's points use it instead of :func:`step_for` at the base's steps per contact, which
+    would move the last bit of their steps (a ratio of the base's own step), and so the
+    identities of the runs they made.  The three derivations of a step live here: this,
+    :func:`step_for` and :func:`fall_model`'s."""
+    ratio = step_bounds(model).limiting_time_s / step_bounds(base).limiting_time_s
+    return base.time_step_s * ratio
+
+
 class StepRefused(ValueError):
     """The time step is beyond the hard bound: the run would not be trustworthy."""
 

@@ -8,7 +8,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any, ClassVar
 
-from intruders.kernel.step_bounds import step_bounds
+from intruders.kernel.step_bounds import step_like
 from intruders.models import _SECTIONS, Model, deep_merge, model_from_dict
 from intruders.studies.base import Context, Publication, Runs
 from intruders.studies.sensitivity.analysis import check_knob, knob_points
@@ -32,7 +32,6 @@ class SensitivitySection:
         base_name = section.get("base_model")
         base = context.model("sensitivity.base_model", base_name)
         base_data = context.resolved_dict(base_name)
-        base_limit = step_bounds(base).limiting_time_s
         points: dict[str, tuple[str, Any]] = {base_name: ("base", None)}
         made: dict[str, Model] = {}
         for name, key, value in knob_points(section):
@@ -47,12 +46,8 @@ class SensitivitySection:
             else:
                 data["bed_from"] = base.bed_model
             model = model_from_dict(name, data)
-            # the base's steps per contact: the step follows the contact time, exactly the
-            # base's step when the knob leaves the contact time alone (a ratio of the base's own
-            # step, not steps_per_contact resolved again: that would move the last bit of the
-            # points' steps, and so the identities of the runs they made)
-            ratio = step_bounds(model).limiting_time_s / base_limit
-            model = replace(model, time_step_s=base.time_step_s * ratio)
+            # the base's steps per contact: the step follows the contact time
+            model = replace(model, time_step_s=step_like(model, base))
             context.check_model(model)
             if name in context.models:
                 raise context.error(f"sensitivity.knobs.{key}", value,
