@@ -1,17 +1,13 @@
-# The default study: what `snakemake --cores 2` runs.  Units are SI; every key is checked (the
-# schema in workflow/schemas and intruders.config) before any job starts; every key, its unit,
-# default and meaning: docs/configuration.md.  Why the models and studies are as they are:
-# docs/models.md and the published reports under studies/.
+# The default study: what `snakemake --cores 2` runs.  SI units; every key is checked before any
+# job starts; each key's unit, default and meaning: docs/configuration.md; why: docs/models.md.
 
 seeds: 3                  # N means seeds 1..N; or a list, e.g. [3, 7]
-
 study:                    # the models and scenes of the default study
   models: [slab_coarse_wide_E5M_s8_m0p5_kernel]
   scenes: [single, twins, rigid_twin, quartet_horizontal, quartet_vertical, drop_1x, drop_4x]
 
 # the model catalogue: each file maps model names to models (a model may `extends:` another)
 model_files: [models/2d.yaml, models/ladder_2dn.yaml, models/slab.yaml]
-
 scenes:                   # what is released; add your own here, no code needed
   single:                 # x0 sweep: one scene per value, named single_x0_<x0>cm
     {kind: single, x0_m: [0.0, 0.02, 0.04, 0.075, 0.1125]}
@@ -28,62 +24,45 @@ scenes:                   # what is released; add your own here, no code needed
   drop_4x:                # the same with 4x the intruder density, on stiff contacts
     {kind: single, x0_m: 0.0, height_m: 0.1125, density_factor: 4.0, labels: [Drop4x]}
 
-# committed datasets of costly runs (provenance in their attributes): each run stands in for its
-# release while its hash is the current model's; the ladder takes a model's whole, the slab study
-# run by run
-committed_datasets: {slab_coarse_wide: inputs/ladder/slab_coarse_wide_dataset.nc,
-                     slab_coarse: inputs/ladder/slab_coarse_dataset.nc,
-                     2d_stiff_deep: inputs/ladder/2d_stiff_deep_dataset.nc,
-                     slab_coarse_step24: inputs/ladder/slab_coarse_step24_dataset.nc,
-                     slab_coarse_E500M: inputs/ladder/slab_coarse_E500M_dataset.nc,
-                     slab_coarse_shell6: inputs/ladder/slab_coarse_shell6_dataset.nc,
-                     slab_coarse_wide_E5M_s8: inputs/ladder/slab_coarse_wide_E5M_s8_dataset.nc,
-                     slab_coarser_wide_E5M_s8: inputs/ladder/slab_coarser_wide_E5M_s8_dataset.nc,
-                     slab_coarse_wide_m0p5: inputs/ladder/slab_coarse_wide_m0p5_dataset.nc,
-                     slab_coarse_wide_E5M_s8_m0p5:
-                       inputs/ladder/slab_coarse_wide_E5M_s8_m0p5_dataset.nc,
-                     slab_coarse_wide_E2M_s8_m0p5:
-                       inputs/ladder/slab_coarse_wide_E2M_s8_m0p5_dataset.nc,
-                     slab_coarse_wide_E1M_s8_m0p5:
-                       inputs/ladder/slab_coarse_wide_E1M_s8_m0p5_dataset.nc,
-                     slab_coarse_wide_E5M_s8_m0p5_kernel:
-                       inputs/ladder/slab_coarse_wide_E5M_s8_m0p5_kernel_dataset.nc}
+# committed datasets of costly runs (inputs/README.md): each run stands in for its release while
+# its hash is the current model's
+committed_datasets:
+  slab_coarse_wide: inputs/ladder/slab_coarse_wide_dataset.nc
+  slab_coarse: inputs/ladder/slab_coarse_dataset.nc
+  2d_stiff_deep: inputs/ladder/2d_stiff_deep_dataset.nc
+  slab_coarse_step24: inputs/ladder/slab_coarse_step24_dataset.nc
+  slab_coarse_E500M: inputs/ladder/slab_coarse_E500M_dataset.nc
+  slab_coarse_shell6: inputs/ladder/slab_coarse_shell6_dataset.nc
+  slab_coarse_wide_E5M_s8: inputs/ladder/slab_coarse_wide_E5M_s8_dataset.nc
+  slab_coarser_wide_E5M_s8: inputs/ladder/slab_coarser_wide_E5M_s8_dataset.nc
+  slab_coarse_wide_m0p5: inputs/ladder/slab_coarse_wide_m0p5_dataset.nc
+  slab_coarse_wide_E5M_s8_m0p5: inputs/ladder/slab_coarse_wide_E5M_s8_m0p5_dataset.nc
+  slab_coarse_wide_E2M_s8_m0p5: inputs/ladder/slab_coarse_wide_E2M_s8_m0p5_dataset.nc
+  slab_coarse_wide_E1M_s8_m0p5: inputs/ladder/slab_coarse_wide_E1M_s8_m0p5_dataset.nc
+  slab_coarse_wide_E5M_s8_m0p5_kernel: inputs/ladder/slab_coarse_wide_E5M_s8_m0p5_kernel_dataset.nc
 
 # `snakemake --cores 2 ladder`: each rung's cost against its error from the reference (the
-# calibration's chosen model: the tests tie the two); rungs on other beds are compared with it
-# unpaired
+# calibration's chosen model); rungs on other beds are compared with it unpaired
 ladder:
   reference: slab_coarse_wide_m0p5
   models: [slab_coarse, 2d_stiff_deep, slab_coarse_step24, slab_coarse_E500M,
            slab_coarse_shell6,
-           # the whole cell's own rungs, on the reference's beds (paired; docs/models.md): the
-           # fast numerics at the reference's intruder (the main job's model), and the
-           # experiment's mass (the reference until 2026-12-24) with the fast numerics at it,
-           # measured against it (their baseline: the same numerics question at the other mass);
-           # the others (8 steps, 20/10/5 MPa) join as their runs are kept
+           # the whole cell's rungs on the reference's beds (paired; docs/models.md); the
+           # experiment's mass with its fast numerics, measured against it
            slab_coarse_wide_E5M_s8_m0p5, slab_coarse_wide, slab_coarse_wide_E5M_s8,
-           # grains 1.5x as large with the fastest numerics, on beds of its own (unpaired)
-           slab_coarser_wide_E5M_s8,
-           # the frontier past the fast rung: 2 and 1 MPa at the half mass (5.4x and 7.2x
-           # fewer steps; their ladder scenes only: the 4x drop and the vertical quartet stop
-           # on the overlap guard, docs/models.md)
-           slab_coarse_wide_E2M_s8_m0p5, slab_coarse_wide_E1M_s8_m0p5,
-           # the main job's rung on the compiled kernel (its runs: the main job's, seeds 1-3)
-           slab_coarse_wide_E5M_s8_m0p5_kernel]
+           slab_coarser_wide_E5M_s8,  # grains 1.5x as large, its own beds (unpaired)
+           slab_coarse_wide_E2M_s8_m0p5, slab_coarse_wide_E1M_s8_m0p5,  # the frontier
+           slab_coarse_wide_E5M_s8_m0p5_kernel]  # the main job's rung on the compiled kernel
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
                 slab_coarse_E500M: 3, slab_coarse_shell6: 3, slab_coarse_wide_E5M_s8: 6,
                 slab_coarser_wide_E5M_s8: 3,
-                # seeds 4-6 made 2026-12-24 (cost set before: 9 x ~1 200 + 9 x ~475 CPU s);
-                # the reference's 7-10 the same day (the calibration's ten seeds); a rung is
-                # compared with it on the seeds both have
+                # a rung is compared with the reference on the seeds both have
                 slab_coarse_wide_m0p5: 10, slab_coarse_wide_E5M_s8_m0p5: 6,
-                # made 2026-12-24 (cost set before: 18 x ~330 and 18 x ~300 CPU s)
                 slab_coarse_wide_E2M_s8_m0p5: 6, slab_coarse_wide_E1M_s8_m0p5: 6,
                 slab_coarse_wide_E5M_s8_m0p5_kernel: 3}
-  # a rung with one numerical knob changed, paired with the rung whose beds it shares: the
-  # convergence table
+  # rungs with one numerical knob changed, paired with the rung whose beds they share
   convergence: [slab_coarse_step24, slab_coarse_E500M]
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
 
@@ -95,13 +74,10 @@ stability:
   youngs_modulus_Pa: [5.0e+6, 5.0e+7, 5.0e+8]
   steps_per_contact: [20, 10, 5, 3, 2]
   t_max_s: 0.15
-  # the cheapest 3D rung at its own stiffness: its step (12 per contact), 8 (added after 5, 3.5
-  # and 2 all lost atoms: where between 12 and 5 it fails), 5, the paper's 3.5, 2
-  also:
+  also:                   # the cheapest 3D rung at its own stiffness, down to the paper's 3.5
     - {base_model: slab_coarse, youngs_modulus_Pa: [5.0e+7], steps_per_contact: [12, 8, 5, 3.5, 2]}
 
-# `snakemake --cores 2 sensitivity`: one knob at a time around base_model, on its beds (paired);
-# around the 25 cm slab (half the whole cell's cost per run): what moves the singles' depth
+# `snakemake --cores 2 sensitivity`: one knob at a time around base_model, on its beds (paired)
 sensitivity:
   base_model: slab_coarse
   scenes: [single_x0_0cm, single_x0_11.25cm]
@@ -110,22 +86,15 @@ sensitivity:
     - {key: contact.friction, values: [0.8]}       # grain friction: the 2D calibration's step
     - {key: contact.wall_friction, values: [0.2]}  # the plates' and walls' hold on the bed
 
-# `snakemake --cores 2 calibration`: candidate references against the paper's numbers; the 3D
-# slab rungs and the main job's 2D model (each candidate at its own seeds where given)
+# `snakemake --cores 2 calibration`: candidate references against the paper's numbers (each
+# candidate at its own seeds where given)
 calibration:
   scenes: [single_x0_0cm, single_x0_11.25cm, twins, single_x0_4cm]
   seeds: 6
-  # the candidates whose runs are kept (inputs/runs, or a committed dataset's): the 25 cm cell,
-  # the whole cell at the experiment's mass, at half of it, and with grain friction 0.8; the
-  # restitution rung and the 2D model of the table of 2026-12-17 are in studies/archive/
-  candidates:
+  candidates:               # those whose runs are kept (inputs/)
     - {model: slab_coarse}
     - {model: slab_coarse_wide}
-    # the intruder at half the experiment's mass (the paper's DEM body: docs/calibration.md),
-    # the reference's numerics, on the whole cell's beds (paired on the six seeds both have); its
-    # first three seeds: studies/calibration/half_mass_reference; ten seeds, the paper's
-    # repetitions (seeds 7-10 made 2026-12-24, cost set before: 4 beds and 16 x ~1 300 CPU s)
-    - {model: slab_coarse_wide_m0p5, seeds: 10, paired_with: slab_coarse_wide}
+    - {model: slab_coarse_wide_m0p5, seeds: 10, paired_with: slab_coarse_wide}  # half the mass
     - {model: slab_coarse_wide_mu0p8, seeds: [1, 3], paired_with: slab_coarse_wide}
   chosen: slab_coarse_wide_m0p5
 
@@ -136,17 +105,16 @@ slab_study:
   models: {slab_coarse: 6,
            # the slab's own checks: the whole cell (its own beds: unpaired), half the step, 10x E
            slab_coarse_wide: {seeds: 6, against: slab_coarse},
-           # the reference since 2026-12-24: the whole cell with the intruder at half the
-           # experiment's mass, on the whole cell's beds (paired); the paper's claims are checked on it
+           # the reference: the paper's claims are checked on it
            slab_coarse_wide_m0p5: {seeds: 10, against: slab_coarse_wide},
-           # grain friction 0.8 in the whole cell, on its beds (paired)
+           # grain friction 0.8 in the whole cell (paired)
            slab_coarse_wide_mu0p8: {seeds: [1, 3], against: slab_coarse_wide},
            slab_coarse_step24: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            slab_coarse_E500M: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
            # a 4x coarser clump (the intruder's surface; a speed lever)
            slab_coarse_shell6: {seeds: 3, scenes: [twins, single_x0_4cm, single_x0_0cm]},
-           # the paper's grains (radius 1-3.25 mm): does the coarse slab's depth come from its grains?
+           # the paper's grains (radius 1-3.25 mm)
            slab: {seeds: [1, 2], scenes: [single_x0_0cm], against: slab_coarse}}
-  # the 2D side: the main job's model until 2026-12-23, from its archived study (clean, 3 seeds)
+  # the 2D side: the former main job's model, from its archived study (clean, 3 seeds)
   reference_2d: {model: 2d_stiff_deep,
                  dataset: studies/archive/default_2d_stiff_deep_2026-12-16/2d_stiff_deep/dataset.nc}
