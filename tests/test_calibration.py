@@ -18,6 +18,7 @@ from intruders.studies.calibration.analysis import (
     paired_changes,
     settle_time_s,
     summary_markdown,
+    target_estimate,
     verdicts,
 )
 
@@ -81,11 +82,35 @@ def test_targets_are_measured_per_seed_and_judged(tmp_path):
     assert verdicts(ds, "deep")["single_x0_0cm_dx"] == "disagrees"
     assert best_candidate(ds) == "good"
     text = summary_markdown(ds, "good")
-    assert "| Single x0 = 0: final Δz | -14 cm ± 30% (figure) | -14.00 ± 0.00 cm [-14.00, " \
+    # each target says where it comes from: the predecessor's video, the paper's own words
+    assert "| Single x0 = 0: final Δz | -14 cm ± 30% (figure) | read off the predecessor " \
+           "paper's video; the paper states no number | -14.00 ± 0.00 cm [-14.00, " \
            "-14.00] ✓ | -22.00 ± 0.00 cm [-22.00, -22.00] ✗ |" in text
-    assert "| Single x0 = 0: final Δx | 5 cm ± 30% (main text) | 5.30 ± 0.14 cm [4.67, 5.93] ✓ " \
-           "| 7.30 ± 0.14 cm [6.67, 7.93] ✗ |" in text
+    assert "| Single x0 = 0: final Δx | 5 cm ± 30% (main text) | the paper's experiment, main " \
+           "text | 5.30 ± 0.14 cm [4.67, 5.93] ✓ | 7.30 ± 0.14 cm [6.67, 7.93] ✗ |" in text
+    assert "| CMTwin final Δx | 6 cm ± 30% (main text) | derived from the paper's words" in text
     assert "2/2 seeds; **agrees**" in text
+
+
+def test_the_sink_race_is_read_at_0p2s_and_the_ratio_is_a_ratio_of_means(tmp_path):
+    """The twins' centre and Single(4 cm) both sink to their depth by 0.25 s on a ramp, so at
+    0.2 s the centre is 80 % of -11 cm down and the single 80 % of -14 cm: a 2.4 cm gap, beyond
+    'little difference' (±1 cm).  The ratio is mean CMTwin Δx over mean Single(4 cm) Δx, which
+    differs from the mean of per-seed ratios when the seeds differ."""
+    runs = {"good": _candidate(tmp_path, "good", 0.05, -0.14)}
+    model = Model(name="m", dimension=2)
+    ds = calibration_dataset(runs, {"good": model}, [1, 2])
+    race = ds.value.sel(candidate="good", target="sink_race_0p2s").values
+    assert race == pytest.approx([0.8 * (-0.11 + 0.14)] * 2)
+    assert verdicts(ds, "good")["sink_race_0p2s"] == "disagrees"
+    # seeds whose ratios are 2 and 8 (mean 5) but whose means give 0.10 / 0.03
+    ds["value"].loc[{"candidate": "good", "target": "cmtwin_dx"}] = [0.04, 0.16]
+    ds["value"].loc[{"candidate": "good", "target": "single_x0_4cm_dx"}] = [0.02, 0.04]
+    ds["value"].loc[{"candidate": "good", "target": "twin_single_dx_ratio"}] = [2.0, 4.0]
+    estimate = target_estimate(ds, "good", "twin_single_dx_ratio")
+    assert estimate.mean == pytest.approx(0.20 / 0.06)
+    assert estimate.low <= estimate.mean <= estimate.high
+    assert "3.33 [" in summary_markdown(ds, "good")
 
 
 def test_a_failed_run_is_not_measured(tmp_path):

@@ -40,6 +40,9 @@ SUPPLEMENT = "supplement"
 #: would weigh pi/6 of the cylinder's, about 0.13 kg, unless the mass was set: docs/physics.md)
 EXPERIMENT = "experiment"
 DEM = "DEM"
+#: what a number is (``Stated.origin``): the paper's own words, a number derived by combining
+#: them, or one read off the predecessor paper's video (the paper states none)
+STATED, DERIVED, PREDECESSOR_VIDEO = "stated", "derived", "predecessor's video"
 
 
 @dataclass(frozen=True)
@@ -58,6 +61,18 @@ class Stated:
     half_width: float | None = None
     #: measured in the experiments or in the paper's DEM (:data:`EXPERIMENT`, :data:`DEM`)
     measured_in: str = EXPERIMENT
+    #: :data:`STATED`, :data:`DERIVED` or :data:`PREDECESSOR_VIDEO`
+    origin: str = STATED
+
+    @property
+    def provenance(self) -> str:
+        """Where the number comes from, for a table: e.g. "the paper's DEM, main text" or
+        "derived from the paper's words (main text)"."""
+        if self.origin == DERIVED:
+            return f"derived from the paper's words ({self.source})"
+        if self.origin == PREDECESSOR_VIDEO:
+            return "read off the predecessor paper's video; the paper states no number"
+        return f"the paper's {'DEM' if self.measured_in == DEM else 'experiment'}, {self.source}"
 
     @property
     def allowed(self) -> float:
@@ -99,7 +114,8 @@ NUMBERS: tuple[Stated, ...] = (
            "intruder, when released at x0 = 0 cm'"),
     Stated("single_x0_0cm_dz", "Single x0 = 0: final Δz", -0.14, "m", FIGURE,
            "approximate: read off the predecessor experiment's video (Díaz et al., PRL 125, "
-           "078002, 2020) and Fig. 5(b); the paper states no number"),
+           "078002, 2020) and Fig. 5(b); the paper states no number",
+           origin=PREDECESSOR_VIDEO),
     Stated("single_x0_11.25cm_dx", "Single x0 = 11.25 cm: final Δx (barely any: ±1 cm)", 0.0,
            "m", MAIN_TEXT, "'barely any lateral displacement' (the DEM quartet's section)",
            half_width=BARELY_M, measured_in=DEM),
@@ -109,15 +125,24 @@ NUMBERS: tuple[Stated, ...] = (
     Stated("twin_single_dx_ratio", "CMTwin final Δx / Single(x0 = 4 cm) final Δx", 6.0, "1",
            MAIN_TEXT, "'approximately 6 times larger than that for Single' (Fig. 4(b))"),
     Stated("cmtwin_dx", "CMTwin final Δx", 0.06, "m", MAIN_TEXT,
-           "derived: 6 times Single(4 cm) and 'a difference of nearly 5 cm' give 6 cm"),
+           "derived: 6 times Single(4 cm) and 'a difference of nearly 5 cm' give 6 cm",
+           origin=DERIVED),
     Stated("single_x0_4cm_dx", "Single x0 = 4 cm: final Δx", 0.01, "m", MAIN_TEXT,
-           "derived: CMTwin's 6 cm over the ratio 6 gives 1 cm ('hardly feels the wall')"),
+           "derived: CMTwin's 6 cm over the ratio 6 gives 1 cm ('hardly feels the wall')",
+           origin=DERIVED),
     Stated("rtwin_cmtwin_dx_ratio", "RTwin final Δx / CMTwin final Δx", 1.0, "1", MAIN_TEXT,
            "'the center of mass of RTwin is horizontally repelled approximately the same amount "
            "as CMTwin' (a DEM simulation)", measured_in=DEM),
     Stated("twins_settle_time", "twins stop sinking: time CMTwin reaches 90 % of its final Δz",
            0.2, "s", MAIN_TEXT, "'after which [0.2 s] the twins basically stop moving "
            "downwards' (Fig. 5(b))"),
+    Stated("sink_race_0p2s", "the sink race: CMTwin Δz − Single(x0 = 4 cm) Δz at 0.2 s "
+           "(little difference: ±1 cm)", 0.0, "m", MAIN_TEXT,
+           "'before 0.2 s, there is little difference in the sink process between CMTwin and "
+           "Single' (Fig. 5(b)); Single read as Single(4 cm), released where CMTwin's centre "
+           "starts (the figure shows Single(0) too), and 'little difference' as the ±1 cm of "
+           "'barely any' (set 2026-12-25, when the reference's gap was known: 4.4 cm)",
+           half_width=BARELY_M),
     Stated("packing_3d_equivalent", "bed packing (2D: the 3D packing of equal weight per area)",
            0.65, "1", SUPPLEMENT, "'a packing fraction of 0.65 ± 0.01'", half_width=0.01),
 )

@@ -80,7 +80,8 @@ class Estimate:
         suffix = f" {unit}" if unit else ""
         if not self.has_interval:
             return f"{self.mean * scale:.{digits}f}{suffix} (1 seed: no interval)"
-        return (f"{self.mean * scale:.{digits}f} ± {self.std * scale:.{digits}f}{suffix} "
+        spread = f" ± {self.std * scale:.{digits}f}" if math.isfinite(self.std) else ""
+        return (f"{self.mean * scale:.{digits}f}{spread}{suffix} "
                 f"[{self.low * scale:.{digits}f}, {self.high * scale:.{digits}f}]")
 
 
@@ -288,3 +289,18 @@ def nrmse_interval(model: np.ndarray, model_time: np.ndarray, reference: np.ndar
                      if n_mod >= 2 else (math.nan, math.nan))
     return everything, low, high
 
+
+def ratio_of_means(a: Sequence[float], b: Sequence[float], resamples: int = 2000,
+                   seed: int = 0) -> Estimate:
+    """mean(a) / mean(b) over the seeds where both are measured, with the percentile bootstrap
+    90 % interval of seeds drawn jointly (paired: a seed's bed is in both); no std (the estimate
+    is not a seed mean).  The estimator of a paper that averages its curves over repetitions and
+    then divides, rather than averaging per-repetition ratios."""
+    a, b = common_seeds(a, b)
+    a, b = a[np.isfinite(a)], b[np.isfinite(b)]
+    if a.size == 0 or float(b.mean()) == 0:
+        return Estimate(math.nan, math.nan, int(a.size), math.nan, math.nan)
+    low, high = bootstrap_interval(
+        lambda k: float(a[k].mean() / b[k].mean()) if b[k].mean() != 0 else math.nan,
+        a.size, resamples, seed)
+    return Estimate(float(a.mean() / b.mean()), math.nan, int(a.size), low, high)

@@ -129,7 +129,7 @@ def _has(ds: xr.Dataset, scene: str) -> bool:
 
 def is_derived(number: paper.Stated) -> bool:
     """Whether the number is the paper's words combined by us, not a number it states."""
-    return number.where.startswith("derived")
+    return number.origin == paper.DERIVED
 
 
 def stated(name: str, derived: bool = False) -> paper.Stated | None:

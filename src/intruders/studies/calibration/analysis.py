@@ -40,6 +40,7 @@ from intruders.statistics import (
     Estimate,
     change_from_base,
     combine,
+    ratio_of_means,
     seed_estimate,
     verdict,
 )
@@ -50,13 +51,19 @@ TARGET_SCENES: dict[str, tuple[str, ...]] = {
     "single_x0_4cm_dx": ("single_x0_4cm",),
     "single_x0_11.25cm_dx": ("single_x0_11.25cm",), "single_x0_11.25cm_dz": ("single_x0_11.25cm",),
     "cmtwin_dx": ("twins",), "twin_single_dx_ratio": ("twins", "single_x0_4cm"),
-    "twins_settle_time": ("twins",), "packing_3d_equivalent": ()}
+    "twins_settle_time": ("twins",), "sink_race_0p2s": ("twins", "single_x0_4cm"),
+    "packing_3d_equivalent": ()}
 TARGETS: tuple[Stated, ...] = tuple(number(name) for name in TARGET_SCENES)
 BY_NAME = {t.name: t for t in TARGETS}
 #: the settling signal beside the settle time: the share of its final depth the twins' centre
 #: has sunk at this time (s; the paper: nearly all of it by 0.2 s); not a banded target
 EARLY_TIME_S = 0.2
 EARLY_DEPTH = "twins_dz_fraction_at_0p2s"
+#: the time of the sink race (s): the paper's "before 0.2 s, there is little difference"
+SINK_RACE_TIME_S = 0.2
+#: a target judged as a ratio of seed means (the paper averages its curves over its
+#: repetitions, then compares them), not as the mean of per-seed ratios: (numerator, denominator)
+RATIO_OF_MEANS = {"twin_single_dx_ratio": ("cmtwin_dx", "single_x0_4cm_dx")}
 #: a miss (distance from the paper's number over the band's half-width) counts at most this much
 MISS_CAP = 10.0
 #: the rotation bodies, their scene and intruder index
@@ -85,6 +92,12 @@ def packing_3d_equivalent(run: xr.Dataset, model: Any) -> float:
     return measured / model.bed.packing_fraction_2d * model.bed.packing_fraction_3d
 
 
+def reached(run: xr.Dataset | None, time_s: float) -> bool:
+    """A run that ended ok at or after ``time_s`` (its value then is measured, at rest or not)."""
+    return (run is not None and run.attrs.get("status") == "ok"
+            and float(run.time[-1]) >= time_s - 1e-9)
+
+
 def _ok(run: xr.Dataset | None) -> bool:
     """A run with final values: ended ok and at rest
     (:func:`intruders.simulate.trajectory.is_final`)."""
@@ -104,6 +117,10 @@ def seed_values(runs: Mapping[str, xr.Dataset], model: Any) -> dict[str, float]:
     values[EARLY_DEPTH] = nan
     if _ok(single4):
         values["single_x0_4cm_dx"] = final_values(single4)["dx"]
+    if reached(twins, SINK_RACE_TIME_S) and reached(single4, SINK_RACE_TIME_S):
+        at = {"time": SINK_RACE_TIME_S, "method": "nearest"}
+        values["sink_race_0p2s"] = float(_cm_series(twins, "z").sel(**at)
+                                         - _cm_series(single4, "z").sel(**at))
     if _ok(twins):
         values["twins_settle_time"] = settle_time_s(twins)
         values["cmtwin_dx"] = float(_cm_series(twins, "x").isel(time=-1))
@@ -207,10 +224,19 @@ def _seeds(ds: xr.Dataset, candidate: str, target: str) -> np.ndarray:
     return ds.value.sel(candidate=candidate, target=target).values
 
 
+def target_estimate(ds: xr.Dataset, candidate: str, target: str) -> Estimate:
+    """A target's estimate for a candidate: its seed mean with the 90 % t interval, or for a
+    :data:`RATIO_OF_MEANS` target the ratio of the seed means with its paired bootstrap
+    interval (a table made before a part was kept falls back to the per-seed values)."""
+    if target in RATIO_OF_MEANS and all(p in ds.target.values for p in RATIO_OF_MEANS[target]):
+        top, bottom = RATIO_OF_MEANS[target]
+        return ratio_of_means(_seeds(ds, candidate, top), _seeds(ds, candidate, bottom))
+    return seed_estimate(_seeds(ds, candidate, target))
+
+
 def verdicts(ds: xr.Dataset, candidate: str) -> dict[str, str]:
-    """Each target's verdict for a candidate: its seeds' interval against the paper's band."""
-    return {t.name: verdict(seed_estimate(_seeds(ds, candidate, t.name)), t.band)
-            for t in TARGETS}
+    """Each target's verdict for a candidate: its interval against the paper's band."""
+    return {t.name: verdict(target_estimate(ds, candidate, t.name), t.band) for t in TARGETS}
 
 
 def rotation_verdict(ds: xr.Dataset, candidate: str) -> str:
@@ -226,8 +252,7 @@ def score(ds: xr.Dataset, candidate: str) -> tuple[int, int, float]:
     judged = verdicts(ds, candidate)
     miss = 0.0
     for t in TARGETS:
-        values = _seeds(ds, candidate, t.name)
-        mean = float(np.nanmean(values)) if np.isfinite(values).any() else math.nan
+        mean = target_estimate(ds, candidate, t.name).mean
         miss += min(abs(mean - t.value) / t.allowed, MISS_CAP) if math.isfinite(mean) else MISS_CAP
     return (sum(v == AGREES for v in judged.values()),
             sum(v == DISAGREES for v in judged.values()), miss)
@@ -283,7 +308,7 @@ def _fmt(target: str, mean: float, std: float) -> str:
 
 def _cell(ds: xr.Dataset, candidate: str, target: Stated) -> str:
     """Mean ± seed std [90 % interval] and the verdict's mark."""
-    estimate = seed_estimate(_seeds(ds, candidate, target.name))
+    estimate = target_estimate(ds, candidate, target.name)
     if estimate.n == 0:
         return "not measured"
     scale, _, digits = display_unit(target.name)
@@ -303,14 +328,19 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
              "interval lies inside the paper's band (±30 % unless the paper gives one), ✗ wholly "
              "outside, ? inconclusive (the interval straddles an edge of the band, or one seed).  "
              f"Chosen reference: `{chosen}`; the best by targets agreeing: "
-             f"`{best_candidate(ds)}`.", "",
-             "| target | paper | " + " | ".join(f"`{c}`" for c in candidates) + " |",
-             "| --- | --- |" + " --- |" * len(candidates)]
+             f"`{best_candidate(ds)}`.  The ratio CMTwin / Single(4 cm) is the ratio of the seed "
+             "means [paired bootstrap 90 % interval], the paper's estimator (it averages curves "
+             "over its repetitions), not the mean of per-seed ratios (the table's rule until "
+             "2026-12-25).  The sink race is read at "
+             f"{SINK_RACE_TIME_S:g} s on every ok run, at rest or not.", "",
+             "| target | paper | source | " + " | ".join(f"`{c}`" for c in candidates) + " |",
+             "| --- | --- | --- |" + " --- |" * len(candidates)]
     for target in TARGETS:
         cells = [_cell(ds, c, target) for c in candidates]
-        lines.append(f"| {target.description} | {target.text()} | " + " | ".join(cells) + " |")
+        lines.append(f"| {target.description} | {target.text()} | {target.provenance} | "
+                     + " | ".join(cells) + " |")
     scores = {c: score(ds, c) for c in candidates}
-    lines.append("| agrees / disagrees | | " + " | ".join(
+    lines.append("| agrees / disagrees | | | " + " | ".join(
         f"{scores[c][0]}/{len(TARGETS)} / {scores[c][1]} (miss {scores[c][2]:.1f})"
         for c in candidates) + " |")
     lines += ["", "## Rotation (final Δθ, rad, clockwise +; the paper: both twins clockwise, "
