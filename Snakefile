@@ -4,12 +4,11 @@
 
 import sys
 
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 sys.path.insert(0, f"{workflow.basedir}/src")
-from intruders.config import ConfigError, merge_model_files, read_config_file  # noqa: E402
-from intruders.config.auto_models import with_auto_models  # noqa: E402
+from intruders.config import ConfigError, read_config_file, workflow_config  # noqa: E402
 
 # Every config file through the project's own loader first: a YAML alias (a "billion laughs"
 # would hang the schema's message), a duplicate key, a file that is not text, each named with its
@@ -30,20 +29,15 @@ if not workflow.overwrite_configfiles:
     configfile: "config.yaml"
 
 
-try:  # the model catalogue that config.yaml names (model_files) joins the config's models
-    _merged = merge_model_files(config, workflow.basedir)
+# The model catalogue that config.yaml names (model_files) merged, the schema checked (one line
+# naming the key and the value), the ladder's pick for every `model: auto` scene: the function
+# `python -m intruders.config FILE` checks a file with (the rules' common.smk then resolves it)
+try:
+    _prepared = workflow_config(config, workflow.basedir)
 except ConfigError as error:
     raise SystemExit(f"\n{error}\n")
 config.clear()
-config.update(_merged)
-
-
-validate(config, "workflow/schemas/config.schema.yaml")
-
-try:  # `model: auto`: the ladder's pick, from its table (loading the study reads no file)
-    config.update(with_auto_models(dict(config), workflow.basedir))
-except ConfigError as error:
-    raise SystemExit(f"\n{error}\n")
+config.update(_prepared)
 
 
 report: "workflow/report/workflow.rst"

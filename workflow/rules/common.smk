@@ -12,7 +12,6 @@ sys.path.insert(0, SRC)
 os.environ.update(PYTHONPATH=os.pathsep.join(filter(None, [SRC, os.getenv("PYTHONPATH")])))
 
 from dataclasses import asdict  # noqa: E402
-from importlib.util import find_spec  # noqa: E402
 
 from intruders.schedule.cluster import Sizing  # noqa: E402
 
@@ -35,7 +34,7 @@ from intruders.studies.ladder.section import DEFAULT_TABLE  # noqa: E402
 try:
     # the engine's styles are checked where it is importable: under --sdm conda it may live in
     # the jobs' environment only (envs/lammps.yaml), and a missing style stops the first job
-    RESOLVED_CONFIG = resolve_config(config, check_engine=find_spec("lammps") is not None)
+    RESOLVED_CONFIG = resolve_config(config)
 except (ConfigError, CorruptInputError) as error:
     raise SystemExit(f"\n{error}\n")
 

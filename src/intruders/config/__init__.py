@@ -1,21 +1,21 @@
 """Reading a configuration and resolving it: every model, scene, seed and study section, checked.
 
-``snakemake.utils.validate`` checks types and structure against ``workflow/schemas``; while
-resolving, this module runs the checks a schema cannot make (:mod:`intruders.config.checks`:
-geometry, engine capabilities), which raise one :class:`ConfigError` naming the offending key and
-value, before any job starts.
+:func:`workflow_config` (:mod:`intruders.config.loading`) checks types and structure against
+``workflow/schemas``; while resolving, this module runs the checks a schema cannot make
+(:mod:`intruders.config.checks`: geometry, engine capabilities).  Each fault raises one
+:class:`ConfigError` naming the offending key and value, before any job starts.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from pathlib import Path
+from importlib.util import find_spec
 from typing import Any
 
-from intruders.config.auto_models import RESOLVED_KEY, with_auto_models
+from intruders.config.auto_models import RESOLVED_KEY
 from intruders.config.checks import (
     ConfigError,
-    ConfigFileError,
+    ConfigFileError,  # noqa: F401  (the tools catch it here)
     check_config_values,
     check_kernel_built,
     check_model,
@@ -24,16 +24,24 @@ from intruders.config.checks import (
     check_snapshot_times,
     positive,
 )
+from intruders.config.loading import (  # noqa: F401  (read here by the workflow and the tools)
+    REPO_ROOT,
+    SCHEMA,
+    check_schema,
+    merge_model_files,
+    read_config_file,
+    read_study_config,
+    workflow_config,
+)
 from intruders.hashing import config_hash  # noqa: F401  (the workflow's rules import it here)
 from intruders.kernel.engine import installed_styles
 from intruders.kernel.step_bounds import step_for
 from intruders.models import (
     Model,
-    deep_merge,
     model_from_dict,
     resolve_model_dict,
 )
-from intruders.safety import SCENE_NAME, path_problem
+from intruders.safety import SCENE_NAME
 from intruders.scenes import SNAPSHOT_SCENES, Scene, expand_scenes
 from intruders.studies import SECTIONS, Runs, StudySection
 
@@ -116,116 +124,6 @@ class ResolvedConfig:
         return sorted(seeds)
 
 
-def _strict_loader() -> type:
-    """A YAML SafeLoader that refuses aliases and duplicate keys, each at its line.
-
-    Aliases: nine levels of nine aliases ("billion laughs") load as shared references but
-    expand to 9^9 values wherever the config is walked or printed (jsonschema's message does);
-    a config has no need of them (a model reuses another with ``extends:``).  Duplicate keys:
-    YAML keeps the last silently, so ``seeds: 1`` then ``seeds: 2`` would run seed 2 alone."""
-    import yaml  # noqa: PLC0415
-
-    class StrictLoader(yaml.SafeLoader):
-        def compose_node(self, parent: Any, index: Any) -> Any:
-            if self.check_event(yaml.AliasEvent):
-                event = self.peek_event()
-                error = yaml.composer.ComposerError(
-                    None, None, f"an alias (*{event.anchor}): a config takes no YAML aliases "
-                    "(write the value out, or let a model `extends:` another)", event.start_mark)
-                error.refused = True
-                raise error
-            return super().compose_node(parent, index)
-
-        def construct_mapping(self, node: Any, deep: bool = False) -> Any:
-            first: dict[Any, Any] = {}
-            for key_node, _ in node.value:
-                key = self.construct_object(key_node, deep=True)
-                try:
-                    seen = first.get(key)
-                except TypeError:  # an unhashable key: SafeLoader's own error names it
-                    break
-                if seen is not None:
-                    error = yaml.constructor.ConstructorError(
-                        None, None, f"duplicate key {key!r} (first at line {seen.line + 1}): "
-                        "YAML would keep the last one silently", key_node.start_mark)
-                    error.refused = True
-                    raise error
-                first[key] = key_node.start_mark
-            return super().construct_mapping(node, deep)
-
-    return StrictLoader
-
-
-def read_config_file(path: str | Path) -> dict[str, Any]:
-    """A YAML config file as a dict, or :class:`ConfigError` naming the file and the line.
-
-    Snakemake's own loader says only "not valid JSON or YAML", and takes aliases and duplicate
-    keys; the Snakefile reads ``config.yaml`` and every ``--configfile`` through this first
-    (:func:`_strict_loader`), so that a fault is found with where it is.
-    """
-    import yaml  # noqa: PLC0415  (the package's simulation side does not need it)
-
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise ConfigFileError(path, "", f"cannot be read as a text file ({error.__class__.__name__}"
-                              f": {getattr(error, 'strerror', None) or error})") from None
-    try:
-        data = yaml.load(text, Loader=_strict_loader())  # noqa: S506  (a SafeLoader)
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "somewhere"
-        problem = getattr(error, "problem", None) or str(error)
-        kind = "refused" if getattr(error, "refused", False) else "YAML syntax error"
-        raise ConfigFileError(path, where, f"{kind}: {problem}") from None
-    if data is None:
-        raise ConfigFileError(path, "", "the file is empty (a config maps keys to values)")
-    if not isinstance(data, dict):
-        raise ConfigFileError(path, "line 1", f"a config maps keys to values at its top level, "
-                              f"this file holds a {type(data).__name__}")
-    return data
-
-
-#: the repository: where ``model_files`` paths are read from (the workflow's base directory)
-REPO_ROOT = Path(__file__).resolve().parents[3]
-
-
-def merge_model_files(config: dict[str, Any], root: str | Path = REPO_ROOT) -> dict[str, Any]:
-    """The config with the model catalogue of ``model_files`` merged into ``models``.
-
-    ``config.yaml`` names the catalogue (``model_files``: YAML files of ``name: model``, paths
-    under ``root``) so that it says what to run in a page; models given in the config itself
-    (``models``, e.g. from ``--config``) are merged over the catalogue's, key by key.  A model
-    named in two files, or a file that is not a mapping, stops with the file's name.
-    """
-    files = config.get("model_files") or []
-    if not isinstance(files, list):
-        raise ConfigError("model_files", files, "must be a list of paths")
-    catalogue: dict[str, Any] = {}
-    where: dict[str, str] = {}
-    for path in files:
-        why = path_problem(path)
-        if why:
-            raise ConfigError("model_files", path, why)
-        for name, spec in read_config_file(Path(root) / path).items():
-            if name in catalogue:
-                raise ConfigError(f"models.{name}", path, f"already defined in {where[name]}")
-            catalogue[name], where[name] = spec, path
-    for name, spec in (config.get("models") or {}).items():
-        base = catalogue.get(name)
-        catalogue[name] = (deep_merge(base, spec) if isinstance(base, dict)
-                           and isinstance(spec, dict) else spec)
-    merged = {k: v for k, v in config.items() if k != "model_files"}
-    merged["models"] = catalogue
-    return merged
-
-
-def read_study_config(path: str | Path, root: str | Path = REPO_ROOT) -> dict[str, Any]:
-    """A config file read as the workflow reads it: checked YAML, catalogue merged, and the
-    ladder's pick for every ``model: auto`` scene (its table read here, not in loading)."""
-    return with_auto_models(merge_model_files(read_config_file(path), root), root)
-
-
 def parse_seeds(value: Any) -> tuple[int, ...]:
     """``seeds: N`` means 1..N; a list gives the seeds themselves.  All must be positive ints."""
     if isinstance(value, bool):
@@ -244,8 +142,14 @@ def parse_seeds(value: Any) -> tuple[int, ...]:
     raise ConfigError("seeds", value, "must be a positive integer or a list of them")
 
 
-def resolve_config(config: dict[str, Any], check_engine: bool = True) -> ResolvedConfig:
-    """Resolve and check the whole configuration; raise :class:`ConfigError` on the first fault."""
+def resolve_config(config: dict[str, Any], check_engine: bool | None = None) -> ResolvedConfig:
+    """Resolve and check the whole configuration; raise :class:`ConfigError` on the first fault.
+
+    ``check_engine``: check the engine's styles and the compiled kernel; None, wherever LAMMPS is
+    importable (under ``--sdm conda`` it may live in the jobs' environment only, and a missing
+    style then stops the first job): what the workflow and ``python -m intruders.config`` do."""
+    if check_engine is None:
+        check_engine = find_spec("lammps") is not None
     check_config_values(config)
     seeds = parse_seeds(config.get("seeds", 1))
     raw_models: dict[str, dict[str, Any]] = config.get("models", {})
