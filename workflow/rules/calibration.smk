@@ -26,6 +26,9 @@ rule calibration_table:
         "../scripts/calibration.py"
 
 
-rule calibration:
+# the study's target (`snakemake calibration`), named by its section (intruders.studies)
+rule:
+    name:
+        STUDY_TARGETS["calibration"]
     input:
         res(f"{CALIBRATION_DIR}/calibration.png"),

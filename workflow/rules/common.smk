@@ -28,7 +28,7 @@ from intruders.layout import Layout  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
 from intruders.scenes import SNAPSHOT_SCENES  # noqa: E402
 from intruders.store.provenance import bed_hash  # noqa: E402
-from intruders.studies import SECTIONS  # noqa: E402
+from intruders.studies import SECTIONS, TARGETS as STUDY_TARGETS  # noqa: E402
 from intruders.studies.ladder.section import DEFAULT_TABLE  # noqa: E402
 
 try:

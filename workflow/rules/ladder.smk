@@ -61,7 +61,10 @@ rule figure_reference_comparison:
         "../scripts/figure_reference_comparison.py"
 
 
-rule ladder:
+# the study's target (`snakemake ladder`), named by its section (intruders.studies)
+rule:
+    name:
+        STUDY_TARGETS["ladder"]
     input:
         res("ladder/speed_accuracy.png") if LADDER else [],
         [res(f"ladder/compare_{m}.png") for m in LADDER.models] if LADDER else [],

@@ -19,7 +19,10 @@ rule sensitivity_table:
         "../scripts/sensitivity.py"
 
 
-rule sensitivity:
+# the study's target (`snakemake sensitivity`), named by its section (intruders.studies)
+rule:
+    name:
+        STUDY_TARGETS["sensitivity"]
     input:
         beds_for(RESOLVED_CONFIG.study_runs("sensitivity")),
         [

@@ -29,6 +29,9 @@ rule slab_table:
         "../scripts/slab_study.py"
 
 
-rule slab:
+# the study's target (`snakemake slab`), named by its section (intruders.studies)
+rule:
+    name:
+        STUDY_TARGETS["slab_study"]
     input:
         res("slab/slab.png"),

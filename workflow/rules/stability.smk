@@ -25,7 +25,10 @@ rule stability_map:
         "../scripts/stability_map.py"
 
 
-rule stability:
+# the study's target (`snakemake stability`), named by its section (intruders.studies)
+rule:
+    name:
+        STUDY_TARGETS["stability"]
     input:
         [
             res(f"stability/{base}/stability_map.png")

@@ -18,5 +18,7 @@ from intruders.studies.stability.section import StabilitySection
 
 SECTIONS: tuple[type[StudySection], ...] = (LadderSection, SensitivitySection,
                                             CalibrationSection, SlabSection, StabilitySection)
+#: config section -> the Snakemake target that makes it (the rules take their names from it)
+TARGETS: dict[str, str] = {kind.key: kind.target for kind in SECTIONS}
 
-__all__ = ["SECTIONS", "Publication", "Runs", "StudySection"]
+__all__ = ["SECTIONS", "TARGETS", "Publication", "Runs", "StudySection"]

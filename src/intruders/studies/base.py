@@ -88,6 +88,8 @@ class StudySection(Protocol):
 
     #: the config key of its section
     key: ClassVar[str]
+    #: the Snakemake target that makes it (``snakemake slab``): its rule's name and the planner's
+    target: ClassVar[str]
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> StudySection:
