@@ -33,7 +33,9 @@ def test_nothing_made_everything_to_make_at_the_estimate(smoke, tmp_path):
     assert len(out.to_make()) == 10  # five scenes, two seeds
     assert all(source.startswith("estimate") and cpu > 0
                for cpu, source in out.release_cpu.values())
-    assert out.beds == {("tiny", 1): (None, "unmeasured"), ("tiny", 2): (None, "unmeasured")}
+    # no bed of a 2D model measured anywhere (the repository's committed beds are 3D)
+    assert set(out.beds) == {("tiny", 1), ("tiny", 2)}
+    assert all(source.startswith("estimate") and cpu > 0 for cpu, source in out.beds.values())
     assert "Releases to make: 10" in out.markdown()
 
 
@@ -143,3 +145,93 @@ def test_a_committed_run_whose_particles_the_study_draws_is_still_to_make(smoke,
     todo = out.to_make()
     assert ("tiny", "twins", 1) in todo and ("tiny", "twins", 2) not in todo
     assert out.release_cpu[("tiny", "twins", 1)] == (50.0, "measured (mean of 1)")
+
+
+def _bed(folder, grains, cpu_s):
+    folder.mkdir(parents=True)
+    (folder / "relaxed.data").write_text("")
+    (folder / "poured.json").write_text(json.dumps({"cpu_s": cpu_s / 3}))
+    (folder / "bed_state.json").write_text(json.dumps({"grain_count": grains,
+                                                      "cpu_s": 2 * cpu_s / 3}))
+
+
+def test_a_bed_of_a_model_never_measured_is_priced_per_grain_from_other_models(smoke, tmp_path):
+    """A model with beds of its own and none measured: the CPU per grain of other models' beds
+    of its dimension times its grains, said so; a 3D bed does not price a 2D one."""
+    smoke["models"]["tiny_wide"] = {"extends": "tiny",
+                                    "container": {"width_m": 0.30, "height_m": 0.40}}
+    smoke["study"] = {"models": ["tiny_wide"], "scenes": ["twins"]}
+    results = tmp_path / "results"
+    _bed(results / "tiny_slab/beds/seed1", 2000, 9000.0)  # 3D: not the kin of a 2D bed
+    out = plan(smoke, [], results, tmp_path / "kept")
+    assert all(source.startswith("estimate (") for _, source in out.beds.values())
+    _bed(results / "tiny/beds/seed1", 500, 30.0)
+    _bed(results / "tiny/beds/seed2", 500, 10.0)
+    out = plan(smoke, [], results, tmp_path / "kept")
+    grains = resolve_config(smoke, check_engine=False).models["tiny_wide"].target_grain_count()
+    assert grains > 500  # the wider cell holds more grains than tiny's, and costs more
+    for seed in (1, 2):
+        cpu, source = out.beds[("tiny_wide", seed)]
+        assert cpu == pytest.approx(20.0 / 500 * grains)
+        assert source == ("estimated from 2 measured beds of other models "
+                          f"(tiny's mean CPU per grain x {grains} grains)")
+    assert ("tiny_wide seed 1, tiny_wide seed 2: estimated from 2 measured beds of other models"
+            in out.markdown())
+    assert "unmeasured" not in out.markdown()
+
+
+def test_the_planner_takes_snakemakes_targets(default_config, tmp_path):
+    """``slab`` makes the ``slab_study`` section; no target is the default study (``all``);
+    ``publish``, it and every study; a section's name still works."""
+    def keys(*targets):
+        return list(plan(default_config, list(targets), tmp_path, tmp_path).wanted)
+
+    sections = list(resolve_config(default_config, check_engine=False).sections)
+    assert keys("slab") == keys("slab_study") == ["slab_study"]
+    assert keys() == keys("all") == keys("study") == ["study"]
+    assert keys("publish") == ["study", *sections] and len(sections) == 5
+    with pytest.raises(SystemExit, match="no target 'slabs': the planner takes all, publish"):
+        keys("slabs")
+
+
+def test_every_target_the_planner_takes_is_a_rule_of_the_workflow(root, snakemake_cmd,
+                                                                  clean_env):
+    import subprocess
+
+    from intruders.schedule.plan import DEFAULT_TARGET, PUBLISH_TARGET
+    from intruders.studies import TARGETS
+
+    result = subprocess.run(snakemake_cmd + ["--list-rules"], cwd=root, capture_output=True,
+                            text=True, env=clean_env, timeout=300)
+    assert result.returncode == 0, result.stderr[-2000:]
+    rules = set(result.stdout.split())
+    assert {DEFAULT_TARGET, PUBLISH_TARGET, *TARGETS.values()} <= rules
+
+
+def test_config_on_the_command_line_is_merged_as_snakemakes(root, tmp_path, capsys):
+    """``--config seeds=2`` prices what a config file with ``seeds: 2`` prices; a bad key is one
+    line naming it; ``--help`` is the whole description."""
+    from intruders.schedule.plan import main
+
+    where = ["--results", str(tmp_path / "r"), "--committed", str(tmp_path / "k")]
+    smoke = str(root / "configs/smoke.yaml")
+    assert main(["--configfile", smoke, *where]) == 0
+    one_seed = capsys.readouterr().out
+    assert main(["--configfile", smoke, *where, "--config", "seeds=2", "study={scenes: [twins]}"]
+                ) == 0
+    overridden = capsys.readouterr().out
+    edited = tmp_path / "two.yaml"
+    edited.write_text((root / "configs/smoke.yaml").read_text().replace(
+        "seeds: 1", "seeds: 2").replace("scenes: [single, twins, triplet, rigid_twin]",
+                                        "scenes: [twins]"))
+    assert main(["--configfile", str(edited), *where]) == 0
+    assert overridden == capsys.readouterr().out != one_seed
+    assert "Releases to make: 2," in overridden and "Releases to make: 5," in one_seed
+    assert main(["--configfile", smoke, *where, "--config", "seedz=2"]) == 1
+    assert capsys.readouterr().err.startswith("config error: seedz = 2: unknown key")
+    with pytest.raises(SystemExit) as done:
+        main(["--help"])
+    assert done.value.code == 0
+    shown = " ".join(capsys.readouterr().out.split())
+    assert "an estimate to plan with, not a benchmark." in shown  # the docstring's last line
+    assert "TARGET Snakemake targets: all (the default), publish, ladder," in shown

@@ -2,11 +2,14 @@
 the committed runs hold, and their CPU seconds, before any job starts.
 
 The results folder may not outlive a session (docs/restarts.md), and a 3D release costs
-400-9 000 CPU s, so a study is planned like money: ``python -m intruders.schedule.plan slab_study
-calibration`` lists, per model, the runs each study asks for, how many are already made (in
-``results_dir``) or committed (``committed_runs``, :mod:`intruders.store.committed`; for the
-ladder and the slab study also the committed datasets, ``committed_datasets``: the ladder's
-whole, the slab study's run by run), and the CPU the rest will take:
+400-9 000 CPU s, so a study is planned like money: ``python -m intruders.schedule.plan slab
+calibration`` takes Snakemake's targets (none, or ``all``: the default study, what ``snakemake``
+alone makes; ``publish``: every study; a config section's name, ``study`` for the default, too)
+and ``--config KEY=VALUE`` as Snakemake does.  It lists, per study (config section) and model,
+the runs asked for, how many are already made (in ``results_dir``) or committed
+(``committed_runs``, :mod:`intruders.store.committed`; for the ladder and the slab study also the
+committed datasets, ``committed_datasets``: the ladder's whole, the slab study's run by run), and
+the CPU the rest will take:
 
 - a release: the mean ``cpu_s`` of the made or committed runs of the same model and scene (and of
   the runs behind the committed datasets, which record theirs), else of the model's
@@ -14,7 +17,9 @@ whole, the slab study's run by run), and the CPU the rest will take:
   rate, no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
 - a bed (prepare + relax, for each (bed model, seed) a run to make needs and neither the results
   nor the committed beds, ``committed_beds``, hold): the mean of the model's measured beds, made or
-  committed (``poured.json``, ``bed_state.json``), else unmeasured.
+  committed (``poured.json``, ``bed_state.json``); else the mean CPU per grain of the measured beds
+  of other models of its dimension (made or committed, whatever their hash) times its grains;
+  else the particle-steps estimate.
 
 Measured CPU depends on what ran beside a job (two single-rank jobs on two cores are slower than
 one alone) and on the machine (a run records its ``host_cpu``; one machine here ran a core at half
@@ -25,18 +30,20 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from statistics import fmean
 from typing import Any
 
-from intruders.config import read_study_config, resolve_config
+from intruders.config import ConfigError, read_study_config, resolve_config
 from intruders.files import netcdf_attrs
 from intruders.kernel.restart import restart_root
 from intruders.layout import Layout
 from intruders.schedule.cluster import estimate_cpu_s
-from intruders.store.committed import restored, stand_ins
+from intruders.store.committed import COMMITTED_BEDS_DIR, restored, stand_ins
+from intruders.studies import TARGETS
 
 Run = tuple[str, str, int]  # (model, scene, seed)
 
@@ -76,6 +83,43 @@ def _cpu_of_bed(bed_dir: Path) -> float | None:
         return None
 
 
+def _measured_beds(layout: Layout, committed_beds: str | Path) -> dict[str, list[float]]:
+    """CPU s per grain of every measured bed, made or committed (whatever its hash: a cost, not a
+    result), by the model that made it."""
+    per_grain: dict[str, dict[str, float]] = {}
+    folders = [*sorted(Path(layout.root).glob("*/beds/seed*")),
+               *sorted(Path(committed_beds).glob("*/seed*"))]
+    for folder in folders:
+        model = folder.parent.parent.name if folder.parent.name == "beds" else folder.parent.name
+        cpu = _cpu_of_bed(folder)
+        try:
+            grains = int(json.loads((folder / "bed_state.json").read_text())["grain_count"])
+        except (OSError, ValueError, KeyError):
+            continue
+        if cpu is not None and grains > 0:  # a bed both made and committed counts once
+            per_grain.setdefault(model, {}).setdefault(folder.name, cpu / grains)
+    return {model: list(seeds.values()) for model, seeds in per_grain.items()}
+
+
+def _bed_estimate(models: dict[str, Any], owner: str, measured: dict[str, list[float]]
+                  ) -> tuple[float, str]:
+    """A bed of a model none of whose beds was measured: the CPU per grain of other models' beds
+    of its dimension (each model's beds averaged, then the models) times its grains; where none
+    was measured, the particle-steps estimate of both its jobs."""
+    mine = models[owner]
+    kin = {m: cpus for m, cpus in measured.items()
+           if m != owner and m in models and models[m].dimension == mine.dimension}
+    grains = mine.target_grain_count()
+    if kin:
+        beds = sum(len(cpus) for cpus in kin.values())
+        whose = f"{len(kin)} models'" if len(kin) > 1 else f"{next(iter(kin))}'s"
+        return (fmean(fmean(cpus) for cpus in kin.values()) * grains,
+                f"estimated from {beds} measured bed{'s' * (beds > 1)} of other models "
+                f"({whose} mean CPU per grain x {grains} grains)")
+    return (estimate_cpu_s("prepare_bed", mine) + estimate_cpu_s("relax", mine),
+            "estimate (its particle-steps at the cluster's rate: high)")
+
+
 @dataclass
 class Plan:
     """The runs asked for, where each already is, and what the rest costs (CPU s)."""
@@ -86,7 +130,7 @@ class Plan:
     #: by study key: runs a committed dataset stands in for there (the ladder, the slab study)
     stand_in: dict[str, set[Run]] = field(default_factory=dict)
     release_cpu: dict[Run, tuple[float, str]] = field(default_factory=dict)
-    beds: dict[tuple[str, int], tuple[float | None, str]] = field(default_factory=dict)
+    beds: dict[tuple[str, int], tuple[float, str]] = field(default_factory=dict)
     #: runs to make that left a restart: the simulated time (s) they resume from
     in_flight: dict[Run, float] = field(default_factory=dict)
 
@@ -121,16 +165,19 @@ class Plan:
                 lines.append(f"| {key} | {model} | {len(mine)} | {made} | {held} | {len(todo)} "
                              f"| {resuming} | {cpu:.0f} | {sources} |")
         release = sum(self.release_cpu[r][0] for r in self.to_make())
-        bed_cpu = [c for c, _ in self.beds.values() if c is not None]
-        unmeasured = [f"{m} seed {s}" for (m, s), (c, _) in self.beds.items() if c is None]
+        bed_cpu = sum(c for c, _ in self.beds.values())
+        # beds priced from another model's or the estimate, named with how
+        priced: dict[str, list[str]] = {}
+        for (m, seed), (_, source) in self.beds.items():
+            if not source.startswith("measured"):
+                priced.setdefault(source, []).append(f"{m} seed {seed}")
+        how = "".join(f"; {', '.join(beds)}: {source}" for source, beds in priced.items())
         resuming = (f" {len(self.in_flight)} of them resume from a restart (at "
                     + ", ".join(f"{t:.3g}" for t in self.in_flight.values())
                     + " s simulated), priced whole." if self.in_flight else "")
         lines += ["", f"Releases to make: {len(self.to_make())}, about {release:.0f} CPU s."
                   + resuming,
-                  f"Beds to make: {len(self.beds)}, about {sum(bed_cpu):.0f} CPU s"
-                  + (f" plus {len(unmeasured)} unmeasured ({', '.join(unmeasured)})"
-                     if unmeasured else "") + "."]
+                  f"Beds to make: {len(self.beds)}, about {bed_cpu:.0f} CPU s{how}."]
         return "\n".join(lines) + "\n"
 
 
@@ -148,20 +195,46 @@ def _same_numerics(models: dict[str, Any], model: str, measured: set[str]) -> st
     return None
 
 
-def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None = None,
-         committed: str | Path | None = None) -> Plan:
-    """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
+#: the workflow's targets that are no study's own rule: the default (``rule all``) and ``publish``
+DEFAULT_TARGET, PUBLISH_TARGET = "all", "publish"
+
+
+def study_keys(targets: Iterable[str], configured: Iterable[str]) -> list[str]:
+    """The config sections (``study``: the default study) that Snakemake targets make, each once:
+    none or ``all``, the default study; ``publish``, it and every configured study; a study's
+    target (:data:`intruders.studies.TARGETS`, ``slab`` for ``slab_study``) or its section."""
+    configured = list(configured)
+    by_target = {TARGETS[key]: key for key in TARGETS}
+    keys: list[str] = []
+    for target in list(targets) or [DEFAULT_TARGET]:
+        if target in (DEFAULT_TARGET, "study"):
+            keys.append("study")
+        elif target == PUBLISH_TARGET:
+            keys += ["study", *configured]
+        elif (key := by_target.get(target, target)) in configured:
+            keys.append(key)
+        elif key in TARGETS:
+            raise SystemExit(f"no study {key!r} configured (target {TARGETS[key]}): this config "
+                             f"has {', '.join(['study', *configured])}")
+        else:
+            names = [DEFAULT_TARGET, PUBLISH_TARGET, *(TARGETS[k] for k in configured)]
+            raise SystemExit(f"no target {target!r}: the planner takes {', '.join(names)} (or "
+                             "a config section's name)")
+    return list(dict.fromkeys(keys))
+
+
+def plan(config: dict[str, Any], targets: Iterable[str] = (),
+         results: str | Path | None = None, committed: str | Path | None = None) -> Plan:
+    """The plan of what the Snakemake ``targets`` make (:func:`study_keys`)."""
     study = resolve_config(config, check_engine=False)
     layout = Layout(str(results)) if results else Layout.of(config)
     (held_runs, _), (kept_beds, _) = restored(config, study, committed)
     out = Plan(committed=held_runs)
-    for key in keys:
+    for key in study_keys(targets, study.sections):
         if key == "study":
             runs = {m: study.default_runs(m) for m in study.models_in_use}
-        elif key in study.sections:
-            runs = study.study_runs(key)
         else:
-            raise SystemExit(f"no study {key!r} configured (study, {', '.join(study.sections)})")
+            runs = study.study_runs(key)
         out.wanted[key] = [(m, scene, seed) for m, pairs in runs.items() for scene, seed in pairs]
         out.stand_in[key] = {(model, scene, seed) for model, (_, held)
                              in stand_ins(study, key).items() for scene, seed in held}
@@ -198,6 +271,7 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
             out.release_cpu[run] = (estimate_cpu_s("release", study.models[model],
                                                    study.scenes[scene]),
                                     "estimate (to t_max at the cluster's rate: high)")
+    measured_beds: dict[str, list[float]] | None = None  # read where a bed needs them
     for model, _, seed in out.to_make():
         owner = study.models[model].bed_model
         bed_dir = layout.beds_dir(owner)
@@ -207,20 +281,44 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
         made = [*sorted(bed_dir.glob("seed*")),
                 *(folder for (m, _), folder in sorted(kept_beds.items()) if m == owner)]
         cpus = [c for d in made if (c := _cpu_of_bed(d)) is not None]
-        out.beds[(owner, seed)] = ((fmean(cpus), f"measured (mean of {len(cpus)})") if cpus
-                                   else (None, "unmeasured"))
+        if cpus:
+            out.beds[(owner, seed)] = (fmean(cpus), f"measured (mean of {len(cpus)})")
+        else:
+            if measured_beds is None:
+                measured_beds = _measured_beds(
+                    layout, config.get("committed_beds", COMMITTED_BEDS_DIR))
+            out.beds[(owner, seed)] = _bed_estimate(study.models, owner, measured_beds)
     return out
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("studies", nargs="+", help="config sections (study: the default study)")
-    parser.add_argument("--configfile", default="config.yaml")
+    from snakemake.cli import parse_config  # noqa: PLC0415  (Snakemake's own --config parsing)
+
+    parser = argparse.ArgumentParser(prog="python -m intruders.schedule.plan", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("targets", nargs="*", metavar="TARGET",
+                        help=f"Snakemake targets: {DEFAULT_TARGET} (the default), "
+                             f"{PUBLISH_TARGET}, {', '.join(TARGETS.values())}; or config "
+                             "sections (study: the default study)")
+    parser.add_argument("--configfile", default="config.yaml",
+                        help="the config file (default config.yaml; one given stands alone)")
+    parser.add_argument("--config", nargs="+", action="extend", default=[], metavar="KEY=VALUE",
+                        help="merged over the config file and parsed as Snakemake's --config "
+                             "(e.g. seeds=10; targets go before it)")
     parser.add_argument("--results", help="the results folder (default: results_dir)")
     parser.add_argument("--committed", help="the committed runs (default: committed_runs)")
     args = parser.parse_args(argv)
-    config = read_study_config(args.configfile)
-    print(plan(config, args.studies, args.results, args.committed).markdown(), end="")
+    try:
+        overrides = parse_config(args.config)
+    except ValueError as error:
+        parser.error(f"--config {' '.join(args.config)}: {error}")
+    try:
+        config = read_study_config(args.configfile, overrides=overrides)
+        out = plan(config, args.targets, args.results, args.committed)
+    except ConfigError as error:
+        print(error, file=sys.stderr)
+        return 1
+    print(out.markdown(), end="")
     return 0
 
 
