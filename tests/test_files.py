@@ -19,7 +19,7 @@ from intruders.files import (
     write_netcdf,
 )
 from intruders.kernel.restart import RestartStore, restart_root
-from intruders.simulate.progress import Progress
+from intruders.simulate.progress import Progress, terminal_line
 
 DATA = """LAMMPS data file via write_data
 
@@ -111,6 +111,25 @@ def test_progress_reports_every_tenth_and_on_a_wall_clock():
     slow = Progress(lines.append, "relax", 1.0, every_wall_s=5.0, clock=lambda: now[0])
     now[0] += 6.0
     assert slow.update(0.01, steps=10) is not None  # a slow run still speaks up
+
+
+def test_the_terminal_hears_a_release_at_most_every_30_wall_seconds():
+    """Updated every wall second for 100 s: the terminal gets a line at 10 s (not before: a short
+    job stays quiet), then one per 30 s, each with the simulated time, rate and ETA to t_max; the
+    log's lines are those it had without a terminal."""
+    said, log, plain, now = [], [], [], [0.0]
+    progress = Progress(log.append, "release twins", 1.0, "s simulated", clock=lambda: now[0],
+                        terminal=said.append, terminal_label="release tiny twins seed 1")
+    alone = Progress(plain.append, "release twins", 1.0, "s simulated", clock=lambda: now[0])
+    for k in range(1, 101):
+        now[0] += 1.0
+        progress.update(k / 200, steps=k * 250)
+        alone.update(k / 200, steps=k * 250)
+    assert len(said) == 4 and log == plain  # at 10, 40, 70 and 100 s
+    assert said[0] == ("release tiny twins seed 1: t = 0.05 of 1 s simulated (5 %), 0.005 "
+                       "simulated s per wall s, ETA to t_max 0:03:10")
+    assert said[-1].startswith("release tiny twins seed 1: t = 0.5 of 1 s simulated (50 %)")
+    assert terminal_line("x", 0.0, 1.0, 0.0).endswith("ETA to t_max ?")  # no rate yet
 
 
 def _committed_repo(path, text):

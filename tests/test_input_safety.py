@@ -146,6 +146,19 @@ def test_dry_run_stops_on_a_results_dir_that_would_run_a_command(root, tmp_path,
     assert not canary.exists() and not (tmp_path / "r").exists()
 
 
+def test_a_note_is_one_line_of_the_log_as_written_and_runs_nothing(tmp_path):
+    """A note (progress, a resume) is a comment LAMMPS echoes once; a ``print`` was echoed, then
+    printed: each line twice.  Quotes, ``$`` and ``#`` in it are text, not input."""
+    log = tmp_path / "note.log"
+    text = 'progress release "twins": 0.1 of 1 s ($x # not a variable)'
+    with Simulation(log) as sim:
+        sim.note(text)
+    lines = log.read_text().splitlines()
+    assert lines.count(f"# {text}") == 1 and sum(text in line for line in lines) == 1
+    assert not any(line.startswith("print") for line in lines)
+    assert log.with_suffix(".in").read_text() == f"# {text}\n"
+
+
 def test_the_engine_refuses_two_commands_in_one(tmp_path):
     canary = tmp_path / "pwned"
     with Simulation(None) as sim, pytest.raises(UnsafeTextError):

@@ -7,6 +7,7 @@ a killed and resumed job tells the whole story.
 
 from __future__ import annotations
 
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -87,15 +88,22 @@ class Simulation:
         self.engine_cpu_s += time.process_time() - start
 
     def note(self, text: str) -> None:
-        """A line in the LAMMPS log (progress, resume notices); the input records it as a
-        comment."""
+        """A line in the LAMMPS log (progress, resume notices), once: a comment, which LAMMPS
+        echoes into its log as it is (a ``print`` was echoed and then printed: every line twice);
+        the input records it as the same comment."""
         if not parallel.is_root():
-            return  # when to report is each rank's own clock: rank 0 alone prints, as it logs
+            return  # when to report is each rank's own clock: rank 0 alone writes, as it logs
+        comment = check_command(f"# {text}")
         if self._script:
             with self._script.open("a") as handle:
-                handle.write(f"# {text}\n")
-        quoted = text.replace('"', "'")  # a quote in a note cannot close the print's quotes
-        self.lmp.command(check_command(f'print """{quoted}"""'))
+                handle.write(f"{comment}\n")
+        self.lmp.command(comment)
+
+    @staticmethod
+    def tell(text: str) -> None:
+        """A line on the terminal: stderr, which Snakemake shows (rank 0 alone, as for notes)."""
+        if parallel.is_root():
+            print(text, file=sys.stderr, flush=True)
 
     def forces(self) -> dict[str, np.ndarray]:
         """Force and torque on every atom, by id: what the next step's first half-kick uses and a

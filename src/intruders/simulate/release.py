@@ -236,7 +236,9 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         sign = clockwise_sign(model)
         unit = "s simulated at most" if rel.stop_at_rest else "s simulated"
         progress = Progress(sim.note, f"release {scene.name}", rel.t_max_s, unit,
-                            done=state.steps * model.time_step_s, steps=sim.steps_run)
+                            done=state.steps * model.time_step_s, steps=sim.steps_run,
+                            terminal=sim.tell,
+                            terminal_label=f"release {model.name} {scene.name} seed {seed}")
         if checkpoint is not None:
             progress.resumed()
         sampling = checkpoint is None  # a resumed run has its last sample already
