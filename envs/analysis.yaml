@@ -7,6 +7,7 @@ channels:
 dependencies:
   - python=3.11
   - numpy>=1.26
+  - scipy>=1.15
   - xarray>=2024.1
   - netcdf4>=1.6
   - matplotlib-base>=3.8

@@ -16,6 +16,7 @@ dependencies:
   - mpich
   - mpi4py
   - numpy>=1.26
+  - scipy>=1.15
   - xarray>=2024.1
   - netcdf4>=1.6
   - pyyaml>=6

@@ -19,6 +19,7 @@ from intruders.statistics import (
     paired_ratio,
     seed_estimate,
     t_quantile,
+    unpaired_difference,
     verdict,
 )
 from intruders.studies.ladder.analysis import scene_error
@@ -33,12 +34,28 @@ def test_t_interval_matches_a_hand_computed_one():
     assert e.text() == "3.00 ± 1.58 [1.49, 4.51]"
 
 
-def test_t_quantiles_between_the_table_and_the_normal():
-    assert t_quantile(1) == pytest.approx(6.313752)
-    assert t_quantile(35) == pytest.approx(1.689572, abs=1e-4)  # not tabulated
-    assert t_quantile(10_000) == pytest.approx(1.644854, abs=1e-3)
+def test_t_quantiles_are_students_at_every_df():
+    # published tables' 0.95 quantiles (6 digits); 35 was interpolated in 1/df before scipy
+    for df, table in ((1, 6.313752), (4, 2.131847), (9, 1.833113), (35, 1.689572)):
+        assert t_quantile(df) == pytest.approx(table, abs=5e-7)
+    assert t_quantile(10_000) == pytest.approx(1.644854, abs=1e-3)  # towards the normal
     with pytest.raises(ValueError):
         t_quantile(0)
+
+
+def test_welch_interval_takes_the_degrees_of_freedom_rounded_down():
+    """Welch by hand: v = s²/n per side, df = (vx + vy)² / (vx²/(nx-1) + vy²/(ny-1)); the
+    interval is t(0.95, floor(df)) × sqrt(vx + vy) either side of the difference of means."""
+    x, y = np.array([1.0, 2.0, 3.0, 4.0]), np.array([2.0, 6.0, 4.0, 9.0, 1.0])
+    vx, vy = x.var(ddof=1) / x.size, y.var(ddof=1) / y.size
+    df = (vx + vy) ** 2 / (vx**2 / (x.size - 1) + vy**2 / (y.size - 1))
+    assert 5 < df < 6
+    e = unpaired_difference(x, y)
+    half = e.high - e.mean
+    assert e.mean == pytest.approx(x.mean() - y.mean())
+    assert e.std == pytest.approx(math.sqrt(vx + vy))
+    assert half == pytest.approx(t_quantile(5) * math.sqrt(vx + vy))
+    assert half > t_quantile(df) * math.sqrt(vx + vy)  # the fraction would be narrower
 
 
 def test_failed_seeds_drop_out_and_one_seed_has_no_interval():
@@ -108,6 +125,19 @@ def test_bootstrap_is_deterministic_and_brackets_the_mean():
     assert first == bootstrap_interval(mean, values.size, seed=3)
     assert first[0] < values.mean() < first[1]
     assert all(math.isnan(v) for v in bootstrap_interval(mean, 1))
+
+
+def test_bootstrap_drops_a_draw_that_has_no_value():
+    """A draw of the failed seed alone has no mean: it is left out, not allowed to make the
+    interval NaN."""
+    values = np.array([np.nan, 1.0, 3.0])
+
+    def mean(k: np.ndarray) -> float:
+        kept = values[k][np.isfinite(values[k])]
+        return float(kept.mean()) if kept.size else math.nan
+
+    low, high = bootstrap_interval(mean, values.size, resamples=500, seed=1)
+    assert 1.0 <= low < high <= 3.0
 
 
 def test_nrmse_interval_of_a_paired_ensemble():

@@ -4,8 +4,8 @@ and the one rule that turns an interval and a band into a verdict.
 Seeds are the replicates: each seed pours its own bed, and every scene of a model releases on
 that seed's bed, so two scenes (or two models on shared beds) are compared seed by seed
 (:func:`paired_difference`), which removes the bed's share of the scatter.  Intervals are 90 %
-(:data:`LEVEL`) two-sided Student-t intervals of the mean (spread: seed std with ddof 1); the
-t quantiles are tabulated (:data:`T_95`) so nothing beyond numpy is needed.
+(:data:`LEVEL`) two-sided Student-t intervals of the mean (spread: seed std with ddof 1), by
+``scipy.stats``: the quantiles, the one-sample and Welch intervals and the bootstrap's draws.
 """
 
 from __future__ import annotations
@@ -16,19 +16,10 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import stats
 
 #: two-sided confidence level of every interval
 LEVEL = 0.90
-#: Student-t 0.95 quantiles (two-sided 90 %) by degrees of freedom; beyond 30 interpolated in
-#: 1/df towards the normal 1.644854
-T_95: dict[int, float] = {
-    1: 6.313752, 2: 2.919986, 3: 2.353363, 4: 2.131847, 5: 2.015048, 6: 1.943180,
-    7: 1.894579, 8: 1.859548, 9: 1.833113, 10: 1.812461, 11: 1.795885, 12: 1.782288,
-    13: 1.770933, 14: 1.761310, 15: 1.753050, 16: 1.745884, 17: 1.739607, 18: 1.734064,
-    19: 1.729133, 20: 1.724718, 21: 1.720743, 22: 1.717144, 23: 1.713872, 24: 1.710882,
-    25: 1.708141, 26: 1.705618, 27: 1.703288, 28: 1.701131, 29: 1.699127, 30: 1.697261,
-    40: 1.683851, 60: 1.670649, 120: 1.657651}
-Z_95 = 1.644854
 
 AGREES, DISAGREES, INCONCLUSIVE = "agrees", "disagrees", "inconclusive"
 NOT_MEASURED, NOT_COMPARABLE = "not measured", "not comparable"
@@ -37,18 +28,12 @@ POSITIVE: tuple[float, float] = (0.0, math.inf)
 NEGATIVE: tuple[float, float] = (-math.inf, 0.0)
 
 
-def t_quantile(df: int) -> float:
-    """The 0.95 quantile of Student's t with ``df`` degrees of freedom (df >= 1)."""
+def t_quantile(df: float) -> float:
+    """The upper quantile of Student's t with ``df`` degrees of freedom (df >= 1) that bounds a
+    two-sided :data:`LEVEL` interval (0.95 for 90 %)."""
     if df < 1:
         raise ValueError(f"a t interval needs at least 1 degree of freedom, not {df}")
-    if df in T_95:
-        return T_95[df]
-    known = sorted(T_95) + [math.inf]
-    upper = next(k for k in known if k > df)
-    lower = max(k for k in known if k < df)
-    t_low, t_up = T_95[lower], T_95.get(upper, Z_95)
-    w = (1 / lower - 1 / df) / (1 / lower - (0.0 if math.isinf(upper) else 1 / upper))
-    return t_low + w * (t_up - t_low)
+    return float(stats.t.ppf((1 + LEVEL) / 2, df))
 
 
 def interval_half_width(std: float | np.ndarray, n: int) -> float | np.ndarray:
@@ -110,9 +95,11 @@ def paired_difference(a: Sequence[float], b: Sequence[float]) -> Estimate:
 
 def unpaired_difference(a: Sequence[float], b: Sequence[float]) -> Estimate:
     """The difference of the seed means a − b of two independent ensembles (rungs on their own
-    beds, nothing shared to cancel), with Welch's 90 % t interval (Welch-Satterthwaite degrees
-    of freedom).  ``std`` is the difference's standard error, ``n`` the finite values of both;
-    fewer than two on either side: no interval."""
+    beds, nothing shared to cancel), with Welch's 90 % t interval: the Welch-Satterthwaite degrees
+    of freedom of ``scipy.stats.ttest_ind`` (unequal variances), rounded down, the conservative
+    side, as the published intervals were made (scipy's own interval keeps the fraction, which
+    moves some published bounds by 0.01).  ``std`` is the difference's standard error, ``n`` the
+    finite values of both; fewer than two on either side: no interval."""
     x = np.asarray(a, dtype=float)
     y = np.asarray(b, dtype=float)
     x, y = x[np.isfinite(x)], y[np.isfinite(y)]
@@ -121,12 +108,11 @@ def unpaired_difference(a: Sequence[float], b: Sequence[float]) -> Estimate:
     mean = float(x.mean() - y.mean())
     if x.size < 2 or y.size < 2:
         return Estimate(mean, math.nan, int(x.size + y.size), math.nan, math.nan)
-    vx, vy = x.var(ddof=1) / x.size, y.var(ddof=1) / y.size
-    se = math.sqrt(vx + vy)
+    se = math.sqrt(x.var(ddof=1) / x.size + y.var(ddof=1) / y.size)
     if se == 0.0:
         return Estimate(mean, 0.0, int(x.size + y.size), mean, mean)
-    df = (vx + vy) ** 2 / (vx**2 / (x.size - 1) + vy**2 / (y.size - 1))
-    half = t_quantile(max(1, int(math.floor(df)))) * se  # floor: the conservative side
+    df = float(stats.ttest_ind(x, y, equal_var=False).df)
+    half = t_quantile(max(1, math.floor(df))) * se
     return Estimate(mean, se, int(x.size + y.size), mean - half, mean + half)
 
 
@@ -229,11 +215,19 @@ def nrmse(model: np.ndarray, reference: np.ndarray) -> float:
 def bootstrap_interval(statistic: Callable[[np.ndarray], float], n: int,
                        resamples: int = 2000, seed: int = 0) -> tuple[float, float]:
     """Percentile 90 % interval of ``statistic(indices)`` over seed indices drawn with
-    replacement from ``range(n)``; the RNG is seeded, so the interval is reproducible."""
+    replacement from ``range(n)``; the RNG is seeded, so the interval is reproducible.
+
+    ``scipy.stats.bootstrap`` draws the indices (one resample of ``n`` a row, from one seeded
+    generator); the percentiles are taken here, over the finite draws only: a draw of failed
+    runs alone has no value, where scipy's own interval would be NaN."""
     if n < 2:
         return math.nan, math.nan
-    rng = np.random.default_rng(seed)
-    draws = np.array([statistic(rng.integers(0, n, n)) for _ in range(resamples)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # scipy's warning on a NaN draw: dropped below
+        draws = stats.bootstrap((np.arange(n),), lambda k: statistic(np.asarray(k, dtype=int)),
+                                n_resamples=resamples, vectorized=False, method="percentile",
+                                confidence_level=LEVEL, rng=np.random.default_rng(seed)
+                                ).bootstrap_distribution
     draws = draws[np.isfinite(draws)]
     if draws.size == 0:
         return math.nan, math.nan
