@@ -111,7 +111,9 @@ def unpaired_difference(a: Sequence[float], b: Sequence[float]) -> Estimate:
     se = math.sqrt(x.var(ddof=1) / x.size + y.var(ddof=1) / y.size)
     if se == 0.0:
         return Estimate(mean, 0.0, int(x.size + y.size), mean, mean)
-    df = float(stats.ttest_ind(x, y, equal_var=False).df)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # nearly equal values: its t, not df
+        df = float(stats.ttest_ind(x, y, equal_var=False).df)
     half = t_quantile(max(1, math.floor(df))) * se
     return Estimate(mean, se, int(x.size + y.size), mean - half, mean + half)
 
