@@ -35,8 +35,9 @@ for source in inp.netcdf:
     ds = load_dataset(source)
     ds.attrs.update(provenance)
     for name in ds.data_vars:  # committed copies are compressed (lossless)
-        if ds[name].dtype.kind == "f":
-            ds[name].encoding = {"zlib": True, "complevel": 5}
+        if ds[name].dtype.kind == "f":  # a count stays the integer it was stored as
+            stored = {k: v for k, v in ds[name].encoding.items() if k in ("dtype", "_FillValue")}
+            ds[name].encoding = {**stored, "zlib": True, "complevel": 5}
     write_atomic(ds, destination(source))
     written.append(destination(source))
 for source in inp.files:

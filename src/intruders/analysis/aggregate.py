@@ -5,7 +5,11 @@ rest, at the bottom, or at t_max) are held at their final values up to the longe
 velocities are NaN after its end (``run_end_time_s``; ``run_at_rest`` says whether it ended at
 rest); a failed run is padded with NaN and its ``status`` says why.
 Derived: displacements from the start (dx, dz, dtheta), the common centre of mass of each scene's
-intruders, and ensemble mean and standard deviation over seeds (NaN-aware).
+intruders, and ensemble mean and standard deviation over seeds (NaN-aware).  CF-1.10
+(:mod:`intruders.simulate.cf`): ``run_id`` (scene, seed) is the trajectory id; counts and
+``run_at_rest`` are stored as integers and read back as floats with NaN for a missing run, as
+the older float files read; ``run_resumed_at_s`` is a float (older files: a string, read by
+:func:`resumed_at`).
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.files import benchmark_cpu_s, load_dataset
+from intruders.simulate import cf
 from intruders.simulate.trajectory import VARIABLES
 
 RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", "particles",
@@ -24,7 +29,48 @@ RUN_ATTRS_PER_RUN = ("status", "stop_reason", "cpu_s", "engine_cpu_s", "steps", 
                      "at_rest", "trailing_motion_m", "git_revision", "resumed_at_s",
                      "host_cpu")
 NUMERIC_RUN_ATTRS = ("cpu_s", "engine_cpu_s", "steps", "particles", "surface_height_m",
-                     "cell_width_m", "at_rest", "trailing_motion_m")
+                     "cell_width_m", "at_rest", "trailing_motion_m", "resumed_at_s")
+#: the per-run attributes stored as integers (:data:`intruders.simulate.cf.COUNT`)
+COUNT_RUN_ATTRS = ("steps", "particles", "at_rest")
+#: each per-run variable's CF attributes (``run_<key>``)
+RUN_ATTRS_CF: dict[str, dict[str, object]] = {
+    "status": {"long_name": "the run's status: ok, or the failure that stopped it"},
+    "stop_reason": {"long_name": "why the run stopped (rest, bottom, t_max, or failure)"},
+    "cpu_s": {"units": "s", "long_name": "CPU seconds of the release run"},
+    "engine_cpu_s": {"units": "s", "long_name": "CPU seconds spent in LAMMPS during the run"},
+    "steps": {"units": "1", "long_name": "time steps the release ran"},
+    "particles": {"units": "1", "long_name": "atoms the release simulated (grains and "
+                  "the intruders' spheres)"},
+    "config_hash": {"long_name": "hash of the model identity, scene and seed that made the run"},
+    "surface_height_m": {"units": "m", "long_name": "height of the bed's surface at release"},
+    "cell_width_m": {"units": "m", "long_name": "width of the cell the run used (the "
+                     "container, or its cut at release)"},
+    "step_verdict": {"long_name": "the time step's verdict against the contact time"},
+    "at_rest": {"long_name": "1: the intruders were at rest when the run ended (the release's "
+                "rest rule), 0: still moving", **cf.FLAG, "flag_meanings": "moving at_rest"},
+    "trailing_motion_m": {"units": "m", "long_name": "largest excursion of an intruder's "
+                          "centre or rim over the rest window before the run's end"},
+    "git_revision": {"long_name": "revision of the code the run was made at"},
+    "resumed_at_s": {"units": "s", "long_name": "simulated time the run was first resumed at "
+                     "from a restart (NaN: made in one process)"},
+    "host_cpu": {"long_name": "CPU model of the machine that made the run"},
+}
+
+
+def resumed_at(value: object) -> float:
+    """``resumed_at_s`` as a number: a run file's or an older dataset's blank-separated times
+    (the first; "" or "nan": NaN), or a newer dataset's float."""
+    if isinstance(value, str | bytes):
+        words = (value.decode() if isinstance(value, bytes) else value).split()
+        return float(words[0]) if words else np.nan
+    return float(value)
+
+
+def _number(key: str, value: object) -> float:
+    """A per-run attribute as the dataset's float (NaN: a run written before the attribute)."""
+    if key == "resumed_at_s":
+        return resumed_at(value)
+    return np.nan if value == "" else float(value)
 
 
 #: what is held at its last value after an ok run's end (positions); the rest is NaN there
@@ -103,17 +149,14 @@ def aggregate_runs(paths: Iterable[str | Path], model: str) -> xr.Dataset:
     for key in RUN_ATTRS_PER_RUN:
         values = per_run[key]
         if key in NUMERIC_RUN_ATTRS:
-            values = np.where(values == "", np.nan, values)  # a run written before the attr
-            ds[f"run_{key}"] = (("scene", "seed"), values.astype(float))
+            numbers = np.vectorize(lambda v, k=key: _number(k, v), otypes=[float])(values)
+            ds[f"run_{key}"] = (("scene", "seed"), numbers)
         else:
             ds[f"run_{key}"] = (("scene", "seed"), values.astype(str))
     ds["run_end_time_s"] = (("scene", "seed"), end_time, {
         "units": "s", "long_name": "time of the run's last sample: later positions are held "
         "at their last value (ok runs), later velocities are NaN"})
-    ds["run_cpu_s"].attrs.update(units="s", long_name="CPU seconds of the release run")
-    ds["run_cell_width_m"].attrs.update(units="m", long_name="width of the cell the run used "
-                                        "(the container, or its cut at release)")
-    return add_derived(ds)
+    return describe(add_derived(ds))
 
 
 #: per-run variables of an aggregated dataset besides the trajectories (scene, seed[, intruder])
@@ -177,11 +220,12 @@ def combine_aggregates(parts: Sequence[tuple[xr.Dataset, Collection[tuple[str, i
             for name, values in per_run.items():
                 if name in ds:
                     values[i, j, ...] = _fit(cell[name].values, values.shape[2:])
-            for name, values in (*text.items(), *numeric.items()):
+            for name, values in text.items():
+                # a dataset made before the attribute: as a run file's
+                values[i, j] = cell[name].values if name in ds else ""
+            for name, values in numeric.items():
                 if name in ds:
-                    values[i, j] = cell[name].values
-                elif name in text:  # a dataset made before the attribute: as a run file's
-                    values[i, j] = ""
+                    values[i, j] = _number(name[4:], cell[name].values.item())
             labels[i, :n] = ds["intruder_label"].sel(scene=scene).values
     dims = ("scene", "seed", "intruder", "time")
     out = xr.Dataset(
@@ -199,7 +243,7 @@ def combine_aggregates(parts: Sequence[tuple[xr.Dataset, Collection[tuple[str, i
         out[name] = (("scene", "seed"), values.astype(str))
     for name, values in numeric.items():
         out[name] = (("scene", "seed"), values, longest[name].attrs if name in longest else {})
-    return add_derived(out)
+    return describe(add_derived(out))
 
 
 def add_derived(ds: xr.Dataset) -> xr.Dataset:
@@ -213,16 +257,40 @@ def add_derived(ds: xr.Dataset) -> xr.Dataset:
     for name in ("x_m", "z_m", "dx_m", "dz_m"):
         cm = (ds[name].fillna(0.0) * weights).sum("intruder") / total
         ds[f"cm_{name}"] = cm.assign_attrs(units="m",
-                                           long_name=f"common centre of mass: {name}")
+                                           long_name=f"common centre of mass: {name}",
+                                           cell_methods="intruder: mean (weighted by mass_kg)")
     ds["cm_dtheta_rad"] = ds.dtheta_rad.mean("intruder").assign_attrs(
-        units="rad", long_name="rotation averaged over the scene's intruders")
+        units="rad", long_name="rotation averaged over the scene's intruders",
+        cell_methods="intruder: mean")
     for name in ("dx_m", "dz_m", "dtheta_rad", "cm_dx_m", "cm_dz_m", "cm_dtheta_rad"):
         ok = ds[name].where(ds.run_status == "ok")
+        before = ds[name].attrs.get("cell_methods", "")
         ds[f"{name}_mean"] = ok.mean("seed").assign_attrs(
-            units=ds[name].attrs.get("units", ""), long_name=f"ensemble mean of {name}")
+            units=ds[name].attrs.get("units", ""), long_name=f"ensemble mean of {name}",
+            cell_methods=f"{before} {cf.MEAN} (runs with run_status ok)".strip())
         ds[f"{name}_std"] = ok.std("seed", ddof=1).assign_attrs(
-            units=ds[name].attrs.get("units", ""), long_name=f"seed-to-seed std of {name}")
+            units=ds[name].attrs.get("units", ""), long_name=f"seed-to-seed std of {name}",
+            cell_methods=f"{before} {cf.STD} (ddof 1, runs with run_status ok)".strip())
     return ds
+
+
+def describe(ds: xr.Dataset) -> xr.Dataset:
+    """The aggregated dataset's CF attributes (:mod:`intruders.simulate.cf`): its coordinates',
+    the per-run variables' (:data:`RUN_ATTRS_CF`), the trajectory id ``run_id`` (scene, seed)
+    and the integer storage of counts and flags."""
+    model = str(ds.attrs.get("model", ""))
+    ds["run_id"] = (("scene", "seed"), np.array(
+        [[cf.run_id(model, str(sc), int(se)) for se in ds.seed.values] for sc in ds.scene.values],
+        dtype=str).reshape(ds.sizes["scene"], ds.sizes["seed"]), cf.run_id_attrs())
+    cf.describe(ds, {
+        "scene": {"long_name": "scene: what is released (the intruders and where they start)"},
+        "seed": {"long_name": "seed of the bed's preparation (the replicate)"},
+        "intruder": {"long_name": "intruder index within its scene (its label: intruder_label)"},
+        "time": cf.TIME,
+        "intruder_label": {"long_name": "intruder label within its scene (empty: the scene has "
+                                        "fewer intruders)"},
+        **{f"run_{key}": attrs for key, attrs in RUN_ATTRS_CF.items()}})
+    return cf.as_count(ds, *(f"run_{key}" for key in COUNT_RUN_ATTRS))
 
 
 def attach_benchmarks(ds: xr.Dataset, run_paths: Iterable[str | Path],
@@ -266,9 +334,13 @@ def run_of(ds: xr.Dataset, scene: str, seed: int) -> xr.Dataset:
         if f"run_{key}" not in ds:
             continue
         value = cell[f"run_{key}"].values.item()
-        if key in NUMERIC_RUN_ATTRS:
+        if key == "resumed_at_s":  # as its run file says it: blank-separated times, or none
+            value = resumed_at(value)
             if np.isfinite(value):
-                attrs[key] = int(value) if key in ("steps", "particles", "at_rest") else value
+                attrs[key] = f"{value:.6g}"
+        elif key in NUMERIC_RUN_ATTRS:
+            if np.isfinite(value):
+                attrs[key] = int(value) if key in COUNT_RUN_ATTRS else value
         elif str(value) not in ("", "nan"):
             attrs[key] = str(value)
     run.attrs.update(attrs)

@@ -237,6 +237,8 @@ def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa
     """Relaxation records of all beds: rms speed per chunk (dims seed, chunk) and bed states."""
     import xarray as xr  # noqa: PLC0415  (the relaxing jobs need no xarray; only this record)
 
+    from intruders.simulate import cf  # noqa: PLC0415  (nor the CF rules)
+
     states = [read_json(p) for p in state_paths]
     seeds = [s["seed"] for s in states]
     by_seed: dict[int, list[dict]] = {s: [] for s in seeds}
@@ -265,4 +267,22 @@ def bed_history_dataset(chunk_paths: list[str], state_paths: list[str]):  # noqa
                    {"units": "m"})
     ds["chunk_count"] = ("seed", np.array([s["chunks"] for s in states], dtype=int))
     ds["status"] = ("seed", np.array([s["status"] for s in states], dtype=str))
-    return ds
+    surface = "height of the bed's surface grains"
+    cf.describe(ds, {
+        "seed": {"long_name": "seed of the bed's preparation"},
+        "chunk": {"long_name": "relaxation chunk, from 1"},
+        "grain_count": {"units": "1", "long_name": "grains in the relaxed bed"},
+        "surface_height_m": {"units": "m", "long_name": "height of the relaxed bed's surface"},
+        "packing_fraction": {"units": "1", "long_name": "area (2D) or volume (3D) fraction "
+                             "of the bed"},
+        "cpu_s": {"units": "s", "long_name": "CPU seconds of the bed's preparation"},
+        "surface_height_std_m": {"long_name": f"std of the {surface}"},
+        "surface_height_min_m": {"long_name": f"lowest {surface}"},
+        "surface_height_max_m": {"long_name": f"highest {surface}"},
+        "radius_mean_m": {"long_name": "mean grain radius"},
+        "radius_std_m": {"long_name": "std of the grain radii"},
+        **{f"radius_p{p}_m": {"long_name": f"grain radius at the {p}th percentile"}
+           for p in (10, 50, 90)},
+        "chunk_count": {"long_name": "relaxation chunks the bed took"},
+        "status": {"long_name": "the bed's status"}})
+    return cf.as_count(ds, "grain_count")

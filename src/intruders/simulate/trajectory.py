@@ -1,4 +1,5 @@
-"""One run's trajectory as a self-describing netCDF file (CF-style units and long names).
+"""One run's trajectory as a self-describing netCDF file (CF-1.10: :mod:`intruders.simulate.cf`;
+the run is the trajectory, ``run_id`` its identifier).
 
 Angles: ``theta_rad`` is the rotation about the intruder's axis since release, clockwise positive
 as seen with the near wall on the left (the paper's "normal" rotation is clockwise).
@@ -15,7 +16,7 @@ import xarray as xr
 
 from intruders.files import write_netcdf
 from intruders.models import Release
-from intruders.simulate import rest
+from intruders.simulate import cf, rest
 
 VARIABLES: dict[str, tuple[str, str]] = {
     "x_m": ("m", "horizontal position of the intruder centre, from the near wall"),
@@ -39,7 +40,8 @@ PLATE_VARIABLES: dict[str, tuple[str, str]] = {
 def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.ndarray],
                 x0_m: np.ndarray, z0_m: np.ndarray, mass_kg: np.ndarray,
                 attrs: dict[str, Any], radius_m: np.ndarray | None = None) -> xr.Dataset:
-    """Assemble a run's Dataset with dims (intruder, time)."""
+    """Assemble a run's Dataset with dims (intruder, time); ``attrs`` name its model, scene and
+    seed (its ``run_id``)."""
     data_vars = {}
     described = {**VARIABLES, **{k: v for k, v in PLATE_VARIABLES.items() if k in samples}}
     for name, (units, long_name) in described.items():
@@ -50,9 +52,9 @@ def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.nda
     ds = xr.Dataset(
         data_vars,
         coords={
-            "time": ("time", np.asarray(time_s, dtype=float),
-                     {"units": "s", "long_name": "time since release", "standard_name": "time"}),
-            "intruder": ("intruder", np.array(labels, dtype=object)),
+            "time": ("time", np.asarray(time_s, dtype=float), cf.TIME),
+            "intruder": ("intruder", np.array(labels, dtype=object),
+                         {"long_name": "intruder label within its scene"}),
             "x0_m": ("intruder", np.asarray(x0_m, float),
                      {"units": "m", "long_name": "initial centre x"}),
             "z0_m": ("intruder", np.asarray(z0_m, float),
@@ -60,8 +62,10 @@ def run_dataset(time_s: np.ndarray, labels: list[str], samples: dict[str, np.nda
             "mass_kg": ("intruder", np.asarray(mass_kg, float),
                         {"units": "kg", "long_name": "intruder mass"}),
         },
-        attrs={"featureType": "trajectory", "Conventions": "CF-1.10", **attrs},
+        attrs={"featureType": "trajectory", "Conventions": cf.CONVENTIONS, **attrs},
     )
+    ds["run_id"] = ((), cf.run_id(attrs["model"], attrs["scene"], attrs["seed"]),
+                    cf.run_id_attrs())
     if radius_m is not None:
         ds = ds.assign_coords(radius_m=("intruder", np.asarray(radius_m, float),
                                         {"units": "m", "long_name": "intruder radius"}))

@@ -17,6 +17,7 @@ from intruders.figures.paper_figures import COLORS, plt, save
 from intruders.files import load_dataset, write_text
 from intruders.layout import parse_run
 from intruders.paper import RELATIVE_BAND
+from intruders.simulate import cf
 from intruders.simulate.trajectory import write_atomic
 from intruders.studies.calibration import analysis as calibration
 from intruders.studies.calibration.analysis import TARGETS
@@ -47,10 +48,27 @@ def write_calibration_products(study: Any, run_paths: Iterable[str | Path], out:
         ds.attrs[f"{candidate}_committed"] = f"{committed}: {len(held)} runs"
     for candidate, base in section.paired_with.items():
         ds.attrs[f"{candidate}_paired_with"] = base
-    write_atomic(ds, out.data)
+    write_atomic(describe(ds), out.data)
     calibration_figure(ds, out.png)
     write_text(out.summary, calibration.summary_markdown(ds, section.chosen))
     return ds
+
+
+def describe(ds: xr.Dataset) -> xr.Dataset:
+    """The calibration dataset's CF attributes (:mod:`intruders.simulate.cf`); a target's value
+    is in the target's own unit (CF has no per-entry units): ``unit`` names it."""
+    in_unit = {"ancillary_variables": "unit", "comment": "each target in its own unit (unit)"}
+    return cf.describe(ds, {
+        "candidate": {"long_name": "candidate reference model"},
+        "target": {"long_name": "the paper's number measured (or a check beside them)"},
+        "seed": {"long_name": "seed of the bed's preparation (the replicate)"},
+        "value": in_unit, "paper": {"long_name": "the paper's value", **in_unit},
+        "band_low": {"long_name": "low end of the band the value must lie in", **in_unit},
+        "band_high": {"long_name": "high end of the band the value must lie in", **in_unit},
+        "unit": {"long_name": "the target's unit (SI; 1: dimensionless)"},
+        "mean": {"long_name": "seed mean of value", "cell_methods": cf.MEAN, **in_unit},
+        "std": {"long_name": "seed-to-seed std of value", "cell_methods": f"{cf.STD} (ddof 1)",
+                **in_unit}})
 
 
 def _seed_panel(ax: plt.Axes, x: np.ndarray, candidates: list[str], values: np.ndarray,

@@ -19,6 +19,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 import xarray as xr
 
+from intruders.simulate.cf import CONVENTIONS
 from intruders.statistics import hold_interp, nrmse, nrmse_interval
 
 QUANTITIES = ("dx", "dz", "dtheta")
@@ -140,28 +141,37 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
     table = xr.Dataset(
         {
             "nrmse": (("model", "scene", "quantity"), error,
-                      {"long_name": "normalised RMSE of the ensemble mean against the reference"}),
+                      {"units": "1", "long_name": "normalised RMSE of the ensemble mean "
+                       "against the reference"}),
             "noise_floor": (("scene", "quantity"), floor,
-                            {"long_name": "nRMSE expected from seed-to-seed scatter alone"}),
+                            {"units": "1",
+                             "long_name": "nRMSE expected from seed-to-seed scatter alone"}),
             "cpu_s_per_run": ("model", cost, {"units": "s", "long_name": "CPU s per release"}),
             "benchmark_cpu_s_per_run": ("model", bench_cost, {
                 "units": "s", "long_name": "CPU s per release job, Snakemake benchmark"}),
-            "particles": ("model", particles, {"long_name": "mean particle count of a run"}),
-            "steps_per_run": ("model", steps, {"long_name": "mean time steps of a release"}),
+            "particles": ("model", particles, {"units": "1",
+                                               "long_name": "mean particle count of a run"}),
+            "steps_per_run": ("model", steps, {"units": "1",
+                                               "long_name": "mean time steps of a release"}),
             "cpu_ms_per_step_low": ("model", per_step[:, 0], {
                 "units": "ms", "long_name": "least CPU per step among its runs"}),
             "cpu_ms_per_step_high": ("model", per_step[:, 1], {
                 "units": "ms", "long_name": "most CPU per step among its runs"}),
-            "ok_fraction": ("model", ok_fraction, {"long_name": "share of runs that ended ok"}),
+            "ok_fraction": ("model", ok_fraction, {"units": "1",
+                                                   "long_name": "share of runs that ended ok"}),
             "baseline": ("model", [base_of[m] for m in models], {
                 "long_name": "the model it is measured against: the reference, or the "
                              "reference's numerics at its intruder"}),
         },
-        coords={"model": models, "scene": scenes, "quantity": list(QUANTITIES)},
-        attrs={"reference": reference},
+        coords={"model": ("model", models, {"long_name": "rung of the ladder (a model)"}),
+                "scene": ("scene", scenes, {"long_name": "ladder scene"}),
+                "quantity": ("quantity", list(QUANTITIES),
+                             {"long_name": "compared displacement: dx, dz or dtheta"})},
+        attrs={"reference": reference, "Conventions": CONVENTIONS},
     )
     worst = table.nrmse.sel(quantity=["dx", "dz"]).max(["scene", "quantity"])
-    table["error"] = worst.assign_attrs(long_name="worst nRMSE over the ladder scenes, dx and dz")
+    table["error"] = worst.assign_attrs(units="1",
+                                        long_name="worst nRMSE over the ladder scenes, dx and dz")
     low, high = np.full(len(models), np.nan), np.full(len(models), np.nan)
     for i, name in enumerate(models):
         base = base_of[name]
@@ -170,16 +180,20 @@ def speed_accuracy_table(datasets: Mapping[str, xr.Dataset], reference: str,
         mine, base_ds = compared[name]
         _, low[i], high[i] = worst_error(mine, base_ds, scenes, _shares_beds(name, base, beds),
                                          table.nrmse.sel(model=name, quantity=["dx", "dz"]).values)
-    table["error_low"] = ("model", low, {"long_name": "90 % bootstrap low of the worst nRMSE "
-                                         "(seeds resampled; the scene and quantity that set it)"})
-    table["error_high"] = ("model", high, {"long_name": "90 % bootstrap high of the worst nRMSE"})
+    table["error_low"] = ("model", low, {"units": "1", "long_name": "90 % bootstrap low of the "
+                                         "worst nRMSE (seeds resampled; the scene and quantity "
+                                         "that set it)"})
+    table["error_high"] = ("model", high, {"units": "1",
+                                           "long_name": "90 % bootstrap high of the worst nRMSE"})
     against = xr.DataArray([base_of[m] for m in models], dims="model")
     speedup = table.cpu_s_per_run.sel(model=against).values / table.cpu_s_per_run
-    table["speedup"] = speedup.assign_attrs(long_name="baseline CPU per run / model CPU per run")
+    table["speedup"] = speedup.assign_attrs(units="1",
+                                            long_name="baseline CPU per run / model CPU per run")
     # CPU per run is what the runs cost under the load they ran beside (on two shared cores the
     # same bed's step cost 3.6-8 ms); the steps ratio is the part of the gain no load changes
     step_ratio = table.steps_per_run.sel(model=against).values / table.steps_per_run
     table["step_speedup"] = step_ratio.assign_attrs(
+        units="1",
         long_name="baseline steps per run / model steps per run (independent of the load)")
     return table
 

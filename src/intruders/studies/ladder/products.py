@@ -39,7 +39,9 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
     # models with failed runs are not candidates: their error is that of the survivors only
     candidate_error = np.where(table.ok_fraction.values >= 1.0, table.error.values, np.nan)
     front = pareto_front(table.cpu_s_per_run.values, candidate_error)
-    table["on_pareto_front"] = ("model", np.isin(np.arange(table.sizes["model"]), front))
+    table["on_pareto_front"] = ("model", np.isin(np.arange(table.sizes["model"]), front),
+                                {"long_name": "on the Pareto front of CPU against error "
+                                 "(candidates: every run ok)"})
     provenance = {m: ds.attrs.get("git_revision", "") for m, ds in datasets.items()}
     table.attrs["git_revisions"] = "; ".join(f"{m}: {r}" for m, r in provenance.items())
     choice, why = select_model(table, tolerance)
@@ -62,10 +64,11 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
             ("convergence_high", "worst_high", "90 % high of it")):
         values = [float(checks[source].sel(rung=m)) if m in against else np.nan
                   for m in table.model.values]
-        table[column] = ("model", values, {"long_name": attrs})
+        table[column] = ("model", values, {"units": "1", "long_name": attrs})
     descriptions = dict(descriptions or {})
     if descriptions:
-        table["description"] = ("model", [descriptions.get(str(m), "") for m in table.model.values])
+        table["description"] = ("model", [descriptions.get(str(m), "") for m in table.model.values],
+                                {"long_name": "the rung's physics and numerics in one line"})
     write_atomic(table, out.table)
     speed_accuracy_chart(table, front, out.png)
     lines = [f"# Speed against accuracy (reference `{reference}`)", ""]

@@ -25,6 +25,7 @@ import xarray as xr
 
 from intruders.files import load_dataset
 from intruders.paper import BY_NAME, Stated
+from intruders.simulate import cf
 from intruders.simulate.trajectory import final_values, is_final
 from intruders.statistics import (
     AGREES,
@@ -129,22 +130,35 @@ def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping
                 "value": ("point", [float(knobs[p][1]) if knobs[p][1] is not None else np.nan
                                     for p in points])},
     )
-    ds["status"] = (("point", "scene", "seed"), status.astype(str))
-    ds["cpu_s"] = (("point", "scene", "seed"), cpu, {"units": "s"})
+    ds["status"] = (("point", "scene", "seed"), status.astype(str),
+                    {"long_name": "the run's status (missing: not made)"})
+    ds["cpu_s"] = (("point", "scene", "seed"), cpu,
+                   {"units": "s", "long_name": "CPU seconds of the release run"})
     ds["final"] = (("point", "scene", "seed"), final.astype(np.int8),
                    {"long_name": "1: the run ended at rest or at the floor (its values count)"})
-    ds["run_git_revision"] = (("point", "scene", "seed"), revision.astype(str))
+    ds["run_git_revision"] = (("point", "scene", "seed"), revision.astype(str),
+                              {"long_name": "revision of the code the run was made at"})
     ds.attrs["git_revision"] = "; ".join(sorted({r for r in revision.ravel() if r}))
     ds["bed_packing_fraction"] = (("point", "seed"), packing,
-                                  {"long_name": "area (2D) or volume (3D) fraction of the bed"})
+                                  {"units": "1",
+                                   "long_name": "area (2D) or volume (3D) fraction of the bed"})
     for q in QUANTITIES:
         ok = ds[VARIABLE[q]]
-        ds[VARIABLE[q] + "_mean"] = ok.mean("seed").assign_attrs(units=units[q])
-        ds[VARIABLE[q] + "_std"] = ok.std("seed", ddof=1).assign_attrs(units=units[q])
+        ds[VARIABLE[q] + "_mean"] = ok.mean("seed").assign_attrs(
+            units=units[q], long_name=f"seed mean of {VARIABLE[q]}", cell_methods=cf.MEAN)
+        ds[VARIABLE[q] + "_std"] = ok.std("seed", ddof=1).assign_attrs(
+            units=units[q], long_name=f"seed-to-seed std of {VARIABLE[q]}",
+            cell_methods=f"{cf.STD} (ddof 1)")
     for (scene, q), target in PAPER_TARGETS.items():
         ds.attrs[f"paper_{scene}_{q}_m"] = target.value
         ds.attrs[f"paper_{scene}_{q}_band_m"] = list(target.band)
-    return ds
+    return cf.describe(ds, {
+        "point": {"long_name": "point of the study: the base model or one knob changed"},
+        "scene": {"long_name": "scene: what is released (the intruders and where they start)"},
+        "seed": {"long_name": "seed of the bed's preparation (the replicate)"},
+        "knob": {"long_name": "the model key the point changes (base: none)"},
+        "value": {"long_name": "the knob's value at this point",
+                  "comment": "in its key's unit (docs/configuration.md); NaN at the base"}})
 
 
 def base_point(ds: xr.Dataset) -> str:

@@ -25,6 +25,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.paper import BY_NAME, Stated
+from intruders.simulate import cf
 from intruders.simulate.trajectory import final_mask, settle_time_of
 from intruders.statistics import (
     NEGATIVE,
@@ -43,6 +44,7 @@ from intruders.studies.slab.quantities import (
     QUANTITIES,
     SINGLE_X0_M,
     shown,
+    unit_of,
 )
 from intruders.studies.slab.stiffness import stiffness_markdown
 
@@ -113,7 +115,20 @@ def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, x
     ds["cpu_s"] = ("model", [float(np.nansum(d.run_cpu_s.values)) if "run_cpu_s" in d
                              else np.nan for d in [*datasets.values(), ref_ds]])
     ds["run_final"] = _run_finals(datasets, list(SCENES), seeds, models, ref_name)
-    return ds
+    ds["unit"] = ("quantity", [unit_of(n) for n in names])
+    in_unit = {"ancillary_variables": "unit", "comment": "each quantity in its own unit (unit)"}
+    cf.describe(ds, {
+        "model": {"long_name": "model: a slab rung or the 2D reference"},
+        "quantity": {"long_name": "quantity of the table (scene or body, and what)"},
+        "seed": {"long_name": "seed of the bed's preparation (the replicate)"},
+        "scene": {"long_name": "scene: what is released (the intruders and where they start)"},
+        "value": in_unit, "paper": {"long_name": "the paper's value, where it states one",
+                                    **in_unit},
+        "unit": {"long_name": "the quantity's unit (SI; 1: dimensionless)"},
+        "cell_width_m": {"units": "m", "long_name": "widest cell the model's runs used"},
+        "cpu_s": {"units": "s", "long_name": "CPU seconds of all the model's runs"},
+        "run_final": {**cf.FLAG, "flag_meanings": "no_final final"}})
+    return cf.as_count(ds, "run_final")
 
 
 #: the scenes a slab study may run, in its table's order

@@ -27,6 +27,13 @@ CLOCKWISE = ("NearTwin_dtheta", "FarTwin_dtheta")
 SINGLE_X0_M = {"single_x0_0cm": 0.0, "single_x0_4cm": 0.04, "single_x0_11.25cm": 0.1125}
 
 
+def unit_of(name: str) -> str:
+    """A quantity's SI unit: m for a displacement, rad for a rotation, s for a time, else 1."""
+    if name.endswith(("_dx", "_dz")):
+        return "m"
+    return "rad" if name.endswith("_dtheta") else "s" if name.endswith("_time") else "1"
+
+
 def shown(name: str, estimate: Estimate) -> str:
     """An estimate as the table shows it: cm, rad, s, or a plain ratio."""
     if name.endswith(("_dx", "_dz")):

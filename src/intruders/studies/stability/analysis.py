@@ -23,6 +23,7 @@ import xarray as xr
 from intruders.files import load_dataset
 from intruders.kernel.step_bounds import step_for
 from intruders.models import Model
+from intruders.simulate import cf
 
 
 def point_name(youngs_modulus_Pa: float, steps_per_contact: float) -> str:
@@ -118,7 +119,15 @@ def sweep_dataset(paths: Iterable[str | Path], points: Mapping[str, tuple[float,
                "paper_youngs_modulus_Pa": 5e9, "paper_time_step_s": 5.6e-7},
     )
     ds["stable"] = (ds.status == "ok").all("seed")
-    return ds
+    return cf.describe(ds, {
+        "youngs_modulus": {"long_name": "Young's modulus of the contacts"},
+        "steps_per_contact": {"units": "1"},
+        "seed": {"long_name": "seed of the bed's preparation (the replicate)"},
+        "status": {"long_name": "the run's status: ok, or the failure that stopped it"},
+        "time_step_s": {"long_name": "time step of the point"},
+        "cpu_s": {"long_name": "CPU seconds of the release run"},
+        "bias_dx": {"units": "1"}, "bias_dz": {"units": "1"},
+        "stable": {"long_name": "every seed's run ended ok"}})
 
 
 def _mean_cm(runs: list[xr.Dataset]) -> tuple[np.ndarray, np.ndarray]:
