@@ -8,6 +8,7 @@ dependencies:
   - python=3.11
   - numpy>=1.26
   - scipy>=1.15
+  - markdown>=3.5
   - xarray>=2024.1
   - netcdf4>=1.6
   - matplotlib-base>=3.8

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import xarray as xr
 
@@ -264,3 +266,49 @@ def test_claim_12_reads_the_column_as_its_centre_and_judges_its_lowest_intruder_
     ds["z0_m"] = ds.z0_m[..., ::-1].values * xr.ones_like(ds.z0_m)
     (lowest,) = [r for r in claim_12(ds).readings if not r.used]
     assert "the column's lowest intruder 3.00" in lowest.measured
+
+
+def test_the_html_report_holds_every_cell_of_the_markdown_and_lists_the_readings():
+    """Python-Markdown renders the report: each table cell arrives as the markdown wrote it (an
+    escaped pipe a pipe, bold and code as tags), and an open comparator's readings as a list."""
+    from html.parser import HTMLParser
+
+    from intruders.studies.report import report_html
+
+    column = {"dx": [[0.08 + b] * 4 for b in BED], "dz": [[-0.20 + b] * 4 for b in BED]}
+    drop = {"dx": [[0.03 + b] for b in BED], "dz": [[-0.25 + b] for b in BED]}
+    ds = scenes_dataset({"quartet_vertical": column, "drop_1x": drop, "drop_4x": drop},
+                        dict.fromkeys(("quartet_vertical", "drop_1x", "drop_4x"), 0.475))
+    markdown = report_markdown(ds, evaluate(ds), "", evaluate(ds, 0.25))
+    written = [cell.strip().replace("\\|", "|").replace("**", "").replace("`", "")
+               for line in markdown.splitlines() if line.startswith("| ")
+               and not line.startswith("| ---")
+               for cell in re.split(r"(?<!\\)\|", line)[1:-1]]
+
+    class Cells(HTMLParser):
+        def __init__(self) -> None:
+            super().__init__()
+            self.cells: list[str] = []
+            self.tags: list[str] = []
+            self.open: str | None = None
+
+        def handle_starttag(self, tag: str, attrs: list) -> None:
+            self.tags.append(tag)
+            self.open = "" if tag in ("td", "th") else self.open
+
+        def handle_endtag(self, tag: str) -> None:
+            if tag in ("td", "th"):
+                self.cells.append(self.open.strip())
+                self.open = None
+
+        def handle_data(self, data: str) -> None:
+            if self.open is not None:
+                self.open += data
+
+    page = Cells()
+    page.feed(report_html(markdown))
+    assert page.cells == written and "|" in "".join(written)
+    readings = [line for line in markdown.splitlines() if line.startswith("- against")]
+    assert readings and page.tags.count("li") == len(readings)
+    assert page.tags.count("table") == 2
+    assert "<strong>disagrees</strong>" in report_html(markdown)

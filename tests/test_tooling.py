@@ -32,7 +32,7 @@ def test_snakemake_report_holds_the_figures_and_the_claims_table(smoke_report):
     encoded = html[start:].split(",", 1)[1].split('"', 1)[0]
     claims = base64.b64decode(encoded).decode()
     # a header and twelve claims; the smoke study's one seed decides none of them
-    assert claims.count("<tr>") == 13 and "<b>inconclusive</b>" in claims
+    assert claims.count("<tr>") == 13 and "<strong>inconclusive</strong>" in claims
 
 
 def test_main_job_cost_tells_restored_runs_from_made_ones(root, tmp_path):

@@ -5,10 +5,9 @@ HTML for Snakemake's report."""
 
 from __future__ import annotations
 
-import html
-import re
 from collections.abc import Iterable, Mapping
 
+import markdown
 import xarray as xr
 
 from intruders.analysis.claim_parts import Claim, finals_per_scene
@@ -72,7 +71,7 @@ def open_comparators(claims: Iterable[Claim]) -> list[str]:
     for c in claims:
         if not c.readings:
             continue
-        lines += ["", f"Claim {c.number}, \"{c.quote}\"  Its readings:"]
+        lines += ["", f"Claim {c.number}, \"{c.quote}\"  Its readings:", ""]
         lines += [f"- against {r.comparator}: **{r.verdict}**"
                   f"{' (the verdict this claim takes)' if r.used else ''}; {r.why}."
                   for r in c.readings]
@@ -122,39 +121,14 @@ def fidelity_note(model: str, calibration: xr.Dataset | None,
     return "\n".join(lines) if len(lines) > 2 else ""
 
 
-def report_html(markdown: str) -> str:
+def report_html(text: str) -> str:
     """The claims report as a standalone HTML page, for Snakemake's HTML report (which shows
-    HTML inline but markdown only as a download).  Handles exactly what
-    :func:`report_markdown` writes: a heading, paragraphs, one table, bold and code spans."""
-
-    def inline(text: str) -> str:
-        text = html.escape(text.replace("\\|", "|"))
-        text = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", text)
-        return re.sub(r"`(.+?)`", r"<code>\1</code>", text)
-
-    body, rows = [], []
-    for line in markdown.splitlines() + [""]:
-        if line.startswith("|"):
-            cells = [c.strip() for c in re.split(r"(?<!\\)\|", line)[1:-1]]
-            if not all(set(c) <= {"-", " "} for c in cells):
-                rows.append(cells)
-            continue
-        if rows:
-            head = "".join(f"<th>{inline(c)}</th>" for c in rows[0])
-            rest = "".join("<tr>" + "".join(f"<td>{inline(c)}</td>" for c in r) + "</tr>"
-                           for r in rows[1:])
-            body.append(f"<table><tr>{head}</tr>{rest}</table>")
-            rows = []
-        if line.startswith("# "):
-            body.append(f"<h1>{inline(line[2:])}</h1>")
-        elif line.startswith("## "):
-            body.append(f"<h2>{inline(line[3:])}</h2>")
-        elif line.strip():
-            body.append(f"<p>{inline(line)}</p>")
+    HTML inline but markdown only as a download): Python-Markdown with its tables extension."""
+    body = markdown.markdown(text, extensions=["tables"], output_format="html")
     style = ("body{font-family:sans-serif;font-size:14px} table{border-collapse:collapse} "
              "td,th{border:1px solid #bbb;padding:4px;vertical-align:top}")
     return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><style>{style}</style></head>"
-            f"<body>{''.join(body)}</body></html>\n")
+            f"<body>{body}</body></html>\n")
 
 
 def _with_interval(row: xr.Dataset) -> str:
