@@ -9,6 +9,7 @@ dependencies:
   - numpy>=1.26
   - scipy>=1.15
   - markdown>=3.5
+  - tabulate>=0.9
   - xarray>=2024.1
   - netcdf4>=1.6
   - matplotlib-base>=3.8

@@ -1,2 +1,2 @@
 """Drawing: the paper's figures (``paper_figures``), the studies' charts (``charts``), particle
-snapshots and the bed (``particles``)."""
+snapshots and the bed (``particles``); the reports' Markdown tables (``tables``)."""

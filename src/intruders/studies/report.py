@@ -12,6 +12,7 @@ import xarray as xr
 
 from intruders.analysis.claim_parts import Claim, finals_per_scene
 from intruders.figures.charts import ladder_baseline
+from intruders.figures.tables import markdown_table
 from intruders.statistics import AGREES, DISAGREES
 from intruders.studies.calibration.analysis import TARGETS, verdicts
 from intruders.studies.ladder.analysis import select_model_for_scenes
@@ -35,13 +36,11 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
         "outside, **inconclusive** otherwise (one seed: always); **not comparable**: the scenes "
         "ran in different cell widths.",
         "",
-        "| # | claim | paper | measured | verdict |" + (" figure |" if figures else ""),
-        "| --- | --- | --- | --- | --- |" + (" --- |" if figures else ""),
+        *markdown_table(
+            ["#", "claim", "paper", "measured", "verdict", *(["figure"] if figures else [])],
+            (_escaped([str(c.number), c.statement, c.paper, c.measured or "—",
+                       f"**{c.verdict}**", *([c.figure] if figures else [])]) for c in claims)),
     ]
-    for c in claims:
-        cells = [str(c.number), c.statement, c.paper, c.measured or "—", f"**{c.verdict}**",
-                 *([c.figure] if figures else [])]
-        lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
     lines += open_comparators(claims)
     failed = [(str(s), int(k)) for s in ds.scene.values for k in ds.seed.values
               if str(ds.run_status.sel(scene=s, seed=k).values) not in ("ok", "nan", "")]
@@ -55,13 +54,17 @@ def report_markdown(ds: xr.Dataset, claims: list[Claim], wall_note: str = "",
                   f"counts with its value at {frame:g} s, at rest or still moving, by the same "
                   "interval rule: these are not final values, but they compare the model with "
                   "the paper on the paper's own time axis.", "",
-                  f"| # | measured at {frame:g} s | verdict |", "| --- | --- | --- |"]
-        for c in at_last_frame:
-            cells = [str(c.number), c.measured, f"**{c.verdict}**"]
-            lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
+                  *markdown_table(["#", f"measured at {frame:g} s", "verdict"],
+                                  (_escaped([str(c.number), c.measured, f"**{c.verdict}**"])
+                                   for c in at_last_frame))]
     if wall_note:
         lines += ["", wall_note]
     return "\n".join(lines) + "\n"
+
+
+def _escaped(cells: list[str]) -> list[str]:
+    """Cells with their pipes escaped (a claim's text may hold |Δz|)."""
+    return [cell.replace("|", "\\|") for cell in cells]
 
 
 def open_comparators(claims: Iterable[Claim]) -> list[str]:
@@ -151,9 +154,7 @@ def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset |
     stopped on a guard; the closing line then names the rung that holds every scene too."""
     stand_ins = dict(stand_ins or {})
     reference = str(ladder.attrs.get("reference", "")) if ladder is not None else ""
-    lines = [f"| scene | model | why | error against the ladder's reference `{reference}` "
-             "(worst nRMSE of Δx, Δz [90 % interval]) | CPU s per run (ladder) |",
-             "| --- | --- | --- | --- | --- |"]
+    table = []
     for scene, models, why in rows:
         errors, costs = [], []
         for model in (m.strip() for m in models.split(",")):
@@ -175,7 +176,10 @@ def model_choice_markdown(rows: list[tuple[str, str, str]], ladder: xr.Dataset |
             else:
                 errors.append(f"{said}: {_with_interval(row)}")
             costs.append(f"{float(row.cpu_s_per_run):.0f}")
-        lines.append(f"| {scene} | {models} | {why} | {'; '.join(errors)} | {'; '.join(costs)} |")
+        table.append([scene, models, why, "; ".join(errors), "; ".join(costs)])
+    lines = markdown_table(["scene", "model", "why", "error against the ladder's reference "
+                            f"`{reference}` (worst nRMSE of Δx, Δz [90 % interval])",
+                            "CPU s per run (ladder)"], table)
     tolerance = ladder.attrs.get("default_tolerance") if ladder is not None else None
     if tolerance is not None:
         lines += ["", f"The ladder's tolerance: {float(tolerance):g} (set before its data); its "

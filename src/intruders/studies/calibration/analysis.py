@@ -23,6 +23,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.analysis.claims import rotation_parts
+from intruders.figures.tables import markdown_table
 from intruders.files import load_dataset
 from intruders.paper import (
     NEAR_TWIN_OVER_SINGLE_ROTATION,
@@ -303,68 +304,65 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
              "interval lies inside the paper's band (±30 % unless the paper gives one), ✗ wholly "
              "outside, ? inconclusive (the interval straddles an edge of the band, or one seed).  "
              f"Chosen reference: `{chosen}`; the best by targets agreeing: "
-             f"`{best_candidate(ds)}`.", "",
-             "| target | paper | " + " | ".join(f"`{c}`" for c in candidates) + " |",
-             "| --- | --- |" + " --- |" * len(candidates)]
-    for target in TARGETS:
-        cells = [_cell(ds, c, target) for c in candidates]
-        lines.append(f"| {target.description} | {target.text()} | " + " | ".join(cells) + " |")
+             f"`{best_candidate(ds)}`.", ""]
+    named = [f"`{c}`" for c in candidates]
+    rows = [[target.description, target.text(), *(_cell(ds, c, target) for c in candidates)]
+            for target in TARGETS]
     scores = {c: score(ds, c) for c in candidates}
-    lines.append("| agrees / disagrees | | " + " | ".join(
+    rows.append(["agrees / disagrees", "", *(
         f"{scores[c][0]}/{len(TARGETS)} / {scores[c][1]} (miss {scores[c][2]:.1f})"
-        for c in candidates) + " |")
+        for c in candidates)])
+    lines += markdown_table(["target", "paper", *named], rows)
     lines += ["", "## Rotation (final Δθ, rad, clockwise +; the paper: both twins clockwise, "
-              "FarTwin > NearTwin > Single(x0 = 0))", "",
-              "| body | " + " | ".join(f"`{c}`" for c in candidates) + " |",
-              "| --- |" + " --- |" * len(candidates)]
+              "FarTwin > NearTwin > Single(x0 = 0))", ""]
+    rows = []
     for body in ROTATION:
         cells = []
         for c in candidates:
             seeds = ds.value.sel(candidate=c, target=f"dtheta_{body}").values
             cells.append(", ".join(f"{v:+.2f}" if math.isfinite(v) else "—" for v in seeds))
-        lines.append(f"| {body} (per seed) | " + " | ".join(cells) + " |")
+        rows.append([f"{body} (per seed)", *cells])
     cells = []
     for c in candidates:
         estimate = seed_estimate(_seeds(ds, c, "dtheta_single_x0_0cm"))
         sense = {AGREES: "clockwise", DISAGREES: "counter-clockwise"}.get(
             verdict(estimate, (0.0, math.inf)), "either sense")
         cells.append(f"{estimate.text(1.0, 'rad')}: {sense}" if estimate.n else "—")
-    lines.append("| Single(0)'s sense (its interval against 0; the paper implies clockwise) | "
-                 + " | ".join(cells) + " |")
+    rows.append(["Single(0)'s sense (its interval against 0; the paper implies clockwise)",
+                 *cells])
     cells = []
     for c in candidates:
         order = ds.value.sel(candidate=c, target="rotation_order").values
         measured = order[np.isfinite(order)]
         seeds = f"{int(measured.sum())}/{measured.size} seeds" if measured.size else "—"
         cells.append(f"{seeds}; **{rotation_verdict(ds, c)}**")
-    lines.append("| Far > Near > Single(0), Near > 0 (seeds in that order; verdict by paired "
-                 "intervals) | " + " | ".join(cells) + " |")
+    rows.append(["Far > Near > Single(0), Near > 0 (seeds in that order; verdict by paired "
+                 "intervals)", *cells])
     cells = []
     for c in candidates:
         near, single = (float(ds["mean"].sel(candidate=c, target=f"dtheta_{b}"))
                         for b in ("NearTwin", "single_x0_0cm"))
         cells.append(f"{near / single:.1f}" if math.isfinite(near / single) and single else "—")
-    lines.append(f"| mean NearTwin / mean Single(0) (source, not the published text: about "
-                 f"{NEAR_TWIN_OVER_SINGLE_ROTATION:g}) | " + " | ".join(cells)
-                 + " |")
+    rows.append(["mean NearTwin / mean Single(0) (source, not the published text: about "
+                 f"{NEAR_TWIN_OVER_SINGLE_ROTATION:g})", *cells])
+    lines += markdown_table(["body", *named], rows)
     lines += _early_depth_lines(ds, candidates) + _paired_lines(ds, candidates)
-    lines += ["", "| candidate | dimension | cell width (m) | seeds | runs with a final | "
-              "rolling friction | grain friction | plate and wall friction | intruder mass "
-              "factor | E (Pa) | step (s) | CPU s per seed, all its scenes | runs not ok |",
-              "| --- |" + " --- |" * 12]
+    rows = []
     for c in candidates:
         seeds = ", ".join(str(int(s)) for s in ds.seed.values[ds.ran.sel(candidate=c).values])
-        lines.append(f"| `{c}` | {ds.attrs.get(f'{c}_dimension', '')}D | "
-                     f"{ds.attrs.get(f'{c}_cell_width_m', math.nan):g} | {seeds} | "
-                     f"{ds.attrs.get(f'{c}_runs_final', '')} | "
-                     f"{ds.attrs[f'{c}_rolling_friction']:g} | "
-                     f"{ds.attrs[f'{c}_friction']:g} | "
-                     f"{ds.attrs.get(f'{c}_wall_friction', math.nan):g} | "
-                     f"{ds.attrs.get(f'{c}_mass_factor', math.nan):g} | "
-                     f"{ds.attrs[f'{c}_youngs_modulus_Pa']:.3g} | "
-                     f"{ds.attrs[f'{c}_time_step_s']:.3g} | "
-                     f"{float(ds.cpu_s.sel(candidate=c).mean(skipna=True)):.0f} | "
-                     f"{ds.attrs[f'{c}_runs_not_ok']} |")
+        rows.append([f"`{c}`", f"{ds.attrs.get(f'{c}_dimension', '')}D",
+                     f"{ds.attrs.get(f'{c}_cell_width_m', math.nan):g}", seeds,
+                     ds.attrs.get(f"{c}_runs_final", ""),
+                     *(f"{ds.attrs.get(f'{c}_{key}', math.nan):g}" for key in (
+                         "rolling_friction", "friction", "wall_friction", "mass_factor")),
+                     f"{ds.attrs[f'{c}_youngs_modulus_Pa']:.3g}",
+                     f"{ds.attrs[f'{c}_time_step_s']:.3g}",
+                     f"{float(ds.cpu_s.sel(candidate=c).mean(skipna=True)):.0f}",
+                     ds.attrs[f"{c}_runs_not_ok"]])
+    lines += ["", *markdown_table(
+        ["candidate", "dimension", "cell width (m)", "seeds", "runs with a final",
+         "rolling friction", "grain friction", "plate and wall friction", "intruder mass factor",
+         "E (Pa)", "step (s)", "CPU s per seed, all its scenes", "runs not ok"], rows)]
     return "\n".join(lines) + "\n"
 
 
@@ -375,9 +373,9 @@ def _early_depth_lines(ds: xr.Dataset, candidates: list[str]) -> list[str]:
     cells = [seed_estimate(_seeds(ds, c, EARLY_DEPTH)).text() for c in candidates]
     return ["", f"Settling: the share of its final Δz the twins' centre has sunk at "
             f"{EARLY_TIME_S:g} s, mean ± seed std [90 % t interval] (the paper: nearly all of it; "
-            "not a banded target).", "", "| | " + " | ".join(f"`{c}`" for c in candidates) + " |",
-            "| --- |" + " --- |" * len(candidates),
-            f"| CMTwin Δz({EARLY_TIME_S:g} s) / final Δz | " + " | ".join(cells) + " |"]
+            "not a banded target).", "",
+            *markdown_table(["", *(f"`{c}`" for c in candidates)],
+                            [[f"CMTwin Δz({EARLY_TIME_S:g} s) / final Δz", *cells]])]
 
 
 def _quantity_text(name: str) -> tuple[str, float, str]:
@@ -400,14 +398,14 @@ def _paired_lines(ds: xr.Dataset, candidates: list[str]) -> list[str]:
              "Per-seed change candidate − base on the seeds where both have a final, mean ± std "
              "[90 % t interval]; the band, fixed before the data, is ± the base's seed std: "
              "**changes** when the interval lies wholly outside it, same when inside, "
-             "inconclusive otherwise.", "",
-             "| candidate | base | quantity | seeds | change | band | verdict |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
+             "inconclusive otherwise.", ""]
+    rows = []
     for candidate, base in pairs:
         for name, change, band, judged in paired_changes(ds, candidate, base):
             label, scale, unit = _quantity_text(name)
             band_text = (f"± {band * scale:.2f} {unit}".rstrip() if math.isfinite(band)
                          else "— (one seed: none)")
-            lines.append(f"| `{candidate}` | `{base}` | {label} | {change.n} | "
-                         f"{change.text(scale, unit)} | {band_text} | {PAIRED_WORD[judged]} |")
-    return lines
+            rows.append([f"`{candidate}`", f"`{base}`", label, change.n,
+                         change.text(scale, unit), band_text, PAIRED_WORD[judged]])
+    return lines + markdown_table(["candidate", "base", "quantity", "seeds", "change", "band",
+                                   "verdict"], rows)

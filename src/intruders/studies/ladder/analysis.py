@@ -19,6 +19,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.simulate.cf import CONVENTIONS
 from intruders.statistics import hold_interp, nrmse, nrmse_interval
 
@@ -396,15 +397,16 @@ def convergence_markdown(convergence: xr.Dataset, reference: str, tolerance: flo
              f"it, **{NOT_CONVERGED}** when wholly beyond, {UNDECIDED} otherwise.  Where the base "
              f"is not the reference (`{reference}`), the verdict is the base's convergence; it "
              "speaks for the reference as far as the two share grains, contacts and step (the "
-             "descriptions say what differs).", "",
-             "| rung | against | physics and numerics | worst nRMSE [90 % interval] "
-             "| per scene dx / dz | verdict |", "| --- | --- | --- | --- | --- | --- |"]
+             "descriptions say what differs).", ""]
+    rows = []
     for name in convergence.rung.values:
         row = convergence.sel(rung=name)
         scenes = ", ".join(f"{s}: {float(row.nrmse.sel(scene=s, quantity='dx')):.3f} / "
                            f"{float(row.nrmse.sel(scene=s, quantity='dz')):.3f}"
                            for s in convergence.scene.values)
-        lines.append(f"| {name} | {row.against.values} | {descriptions.get(str(name), '')} | "
+        rows.append([name, row.against.values, descriptions.get(str(name), ""),
                      f"{float(row.worst_nrmse):.3f} [{float(row.worst_low):.3f}, "
-                     f"{float(row.worst_high):.3f}] | {scenes} | **{row.verdict.values}** |")
-    return lines
+                     f"{float(row.worst_high):.3f}]", scenes, f"**{row.verdict.values}**"])
+    return lines + markdown_table(["rung", "against", "physics and numerics",
+                                   "worst nRMSE [90 % interval]", "per scene dx / dz", "verdict"],
+                                  rows)

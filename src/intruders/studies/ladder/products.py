@@ -9,6 +9,7 @@ import numpy as np
 import xarray as xr
 
 from intruders.figures.charts import ladder_baseline, speed_accuracy_chart
+from intruders.figures.tables import markdown_table
 from intruders.files import write_text
 from intruders.simulate.trajectory import write_atomic
 from intruders.studies.ladder.analysis import (
@@ -77,43 +78,43 @@ def write_ladder_products(datasets: Mapping[str, xr.Dataset], reference: str,
                   "reference's numerics at its intruder (the column *against*): its error, "
                   "speed-up and steps ratio are its numerics', not the intruder's.  Only rungs "
                   "measured against the reference can be the ladder's choice.", ""]
-    lines += ["| model | " + ("against | " if several else "")
-              + "CPU s per run | speed-up | steps per run | fewer steps | CPU ms per step "
-              "| particles | runs ok | nRMSE dx | nRMSE dz | nRMSE dθ "
-              "| worst dx/dz [90 % interval] | Pareto |",
-              "|" + " --- |" * (14 if several else 13)]
+    rows = []
     for m in table.model.values:
         row = table.sel(model=m)
         mean = row.nrmse.mean("scene")
-        lines.append(
-            f"| {m} | " + (f"{measured_against[str(m)]} | " if several else "")
-            + f"{float(row.cpu_s_per_run):.0f} | {float(row.speedup):.1f} | "
-            f"{float(row.steps_per_run):.0f} | {float(row.step_speedup):.1f} | "
-            f"{float(row.cpu_ms_per_step_low):.1f}-{float(row.cpu_ms_per_step_high):.1f} | "
-            f"{float(row.particles):.0f} | {float(row.ok_fraction):.0%} | "
-            f"{float(mean.sel(quantity='dx')):.3f} | "
-            f"{float(mean.sel(quantity='dz')):.3f} | {float(mean.sel(quantity='dtheta')):.3f} | "
-            f"{float(row.error):.3f}{_interval(row)} | "
-            f"{'yes' if bool(row.on_pareto_front) else ''} |")
+        rows.append([
+            m, *([measured_against[str(m)]] if several else []),
+            f"{float(row.cpu_s_per_run):.0f}", f"{float(row.speedup):.1f}",
+            f"{float(row.steps_per_run):.0f}", f"{float(row.step_speedup):.1f}",
+            f"{float(row.cpu_ms_per_step_low):.1f}-{float(row.cpu_ms_per_step_high):.1f}",
+            f"{float(row.particles):.0f}", f"{float(row.ok_fraction):.0%}",
+            *(f"{float(mean.sel(quantity=q)):.3f}" for q in ("dx", "dz", "dtheta")),
+            f"{float(row.error):.3f}{_interval(row)}",
+            "yes" if bool(row.on_pareto_front) else ""])
+    lines += markdown_table(["model", *(["against"] if several else []), "CPU s per run",
+                             "speed-up", "steps per run", "fewer steps", "CPU ms per step",
+                             "particles", "runs ok", "nRMSE dx", "nRMSE dz", "nRMSE dθ",
+                             "worst dx/dz [90 % interval]", "Pareto"], rows)
     lines += ["", "CPU s per run is what the runs cost beside the load they ran with: on this "
               "machine's two shared cores one bed's step costs more when other runs share it "
               "(the CPU ms per step column), so the speed-up mixes the rung with the load.  The "
               "steps ratio (fewer steps) is the part of the gain no load changes; a rung on the "
               "reference's grains costs the same per step (paired benchmarks, "
               "docs/benchmarks.md), so for it the steps ratio is the gain.", "",
-              "Per scene (nRMSE dx / dz; the noise floor in the last row):", "",
-              "| model | " + " | ".join(str(s) for s in table.scene.values) + " |",
-              "| --- |" + " --- |" * table.sizes["scene"]]
+              "Per scene (nRMSE dx / dz; the noise floor in the last row):", ""]
+    rows = []
     for m in [*table.model.values, None]:
         cells = []
         for scene in table.scene.values:
             row = (table.noise_floor if m is None else table.nrmse.sel(model=m)).sel(scene=scene)
             dx, dz = (float(row.sel(quantity=q)) for q in ("dx", "dz"))
             cells.append(f"{dx:.3f} / {dz:.3f}")
-        lines.append(f"| {m if m is not None else 'noise floor'} | " + " | ".join(cells) + " |")
+        rows.append([m if m is not None else "noise floor", *cells])
+    lines += markdown_table(["model", *(str(s) for s in table.scene.values)], rows)
     if descriptions:
-        lines += ["", "What each rung is:", "", "| model | physics and numerics |", "| --- | --- |"]
-        lines += [f"| {m} | {descriptions.get(str(m), '')} |" for m in table.model.values]
+        lines += ["", "What each rung is:", "", *markdown_table(
+            ["model", "physics and numerics"],
+            ([m, descriptions.get(str(m), "")] for m in table.model.values))]
     floor = table.noise_floor.mean("scene")
     lines += ["", "Noise floor (mean over scenes): " + ", ".join(
         f"{q} {float(floor.sel(quantity=q)):.3f}" for q in QUANTITIES) + ".", "",

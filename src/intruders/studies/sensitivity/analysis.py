@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.files import load_dataset
 from intruders.paper import BY_NAME, Stated
 from intruders.simulate import cf
@@ -220,40 +221,38 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
              "has none), mean ± seed std (ddof 1) [90 % t interval], cm and rad.  Against the "
              "paper's numbers: ✓ the interval lies inside the paper's band (±30 %; ±1 cm for "
              "'barely any'), ✗ wholly outside it, ? inconclusive.", ""]
-    header = "| knob | value | finals / runs |"
-    rule = "| --- | --- | --- |"
-    for scene in ds.scene.values:
-        for q in QUANTITIES:
-            header += f" {scene} {q} |"
-            rule += " --- |"
-    lines += [header, rule]
+    rows = []
     for point in ds.point.values:
         row = ds.sel(point=point)
         finals = int(row.final.sum()) if "final" in row else int((row.status == "ok").sum())
-        text = f"| {str(row.knob.values)} | {float(row.value):g} | {finals}/{row.status.size} |"
+        cells = [str(row.knob.values), f"{float(row.value):g}", f"{finals}/{row.status.size}"]
         for scene in ds.scene.values:
             for q in QUANTITIES:
                 scale = 1.0 if q == "dtheta" else 100.0
                 seeds = row[VARIABLE[q]].sel(scene=scene).values
                 target = PAPER_TARGETS.get((str(scene), q))
                 mark = MARK.get(target_verdict(seeds, target), "") if target is not None else ""
-                text += f" {seed_estimate(seeds).text(scale)}{mark} |"
-        lines.append(text)
+                cells.append(f"{seed_estimate(seeds).text(scale)}{mark}")
+        rows.append(cells)
+    lines += markdown_table(["knob", "value", "finals / runs",
+                             *(f"{scene} {q}" for scene in ds.scene.values for q in QUANTITIES)],
+                            rows)
     lines += ["", "Paper: " + "; ".join(f"{s} {q} {v.text()}"
                                         for (s, q), v in PAPER_TARGETS.items()) + ".", "",
               "## Effects, paired on the shared beds, largest first", "",
               "Per-seed difference point − base, mean ± std [90 % t interval] (a bed knob: its "
               "own beds, the difference of the means ± its standard error [Welch]); the band, "
               "fixed before the data, is ± the base's seed std: **changes** when the interval lies "
-              "wholly outside it, **same** when inside, inconclusive otherwise.", "",
-              "| knob | value | scene | quantity | finals compared | change | band | verdict |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+              "wholly outside it, **same** when inside, inconclusive otherwise.", ""]
     words = {AGREES: "same", DISAGREES: "**changes**"}
+    rows = []
     for knob, _, value, scene, q, change, spread, judged in effects(ds):
         scale, unit = (1.0, "rad") if q == "dtheta" else (100.0, "cm")
         band = f"± {spread * scale:.2f} {unit}" if np.isfinite(spread) else "—"
-        lines.append(f"| {knob} | {value:g} | {scene} | {q} | {change.n} | "
-                     f"{change.text(scale, unit)} | {band} | {words.get(judged, judged)} |")
+        rows.append([knob, f"{value:g}", scene, q, change.n, change.text(scale, unit), band,
+                     words.get(judged, judged)])
+    lines += markdown_table(["knob", "value", "scene", "quantity", "finals compared", "change",
+                             "band", "verdict"], rows)
     packing = ds.bed_packing_fraction.sel(point=base_point(ds))
     lines += ["", f"Bed packing (base beds): {seed_estimate(packing.values).text()}."]
     if ds.attrs.get("git_revision"):

@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.paper import BY_NAME, Stated
 from intruders.simulate import cf
 from intruders.simulate.trajectory import final_mask, settle_time_of
@@ -186,8 +187,8 @@ def summary_markdown(ds: xr.Dataset) -> str:
              "Finals at rest, mean ± seed std [90 % t interval], per seed in `slab.nc`; the "
              "verdict is the interval against the paper's band (± 30 % unless it gives one; "
              "rotations and depths by their sign).  The 2D reference's runs end at their "
-             f"{cap} cap, most still moving: its column is its value there, not judged.", "",
-             "| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+             f"{cap} cap, most still moving: its column is its value there, not judged.", ""]
+    table = []
     for name in [str(q) for q in ds.quantity.values]:
         paper: Stated | None = BY_NAME.get(PAPER_OF.get(name, ""))
         stated = {"NearTwin_minus_FarTwin_dz": "NearTwin ends deeper (< 0; main text)"}
@@ -206,8 +207,8 @@ def summary_markdown(ds: xr.Dataset) -> str:
                 sign = "" if name in PAPER_OF else "> 0: " if name in CLOCKWISE else "< 0: "
                 cell += f" **{sign}{judged}**" if judged else ""
             row.append(cell)
-        lines.append("| " + " | ".join(row) + " |")
-    lines += ["", "Cell width (m): " + ", ".join(
+        table.append(row)
+    lines += [*markdown_table(header, table), "", "Cell width (m): " + ", ".join(
         f"{m} {float(ds.cell_width_m.sel(model=m)):g}" for m in models),
         "CPU s of the runs: " + ", ".join(
         f"{m} {float(ds.cpu_s.sel(model=m)):.0f}" for m in models), ""]

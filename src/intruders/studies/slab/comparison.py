@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.statistics import Estimate, change_from_base, common_seeds
 from intruders.studies.slab.quantities import QUANTITIES, shown
 
@@ -92,15 +93,14 @@ def _ran(ds: xr.Dataset, rung: str, name: str) -> bool:
 def _table(rows: list[Row], heading: str, explanation: str, count: str) -> list[str]:
     if not rows:
         return []
-    lines = ["", heading, "", explanation, "",
-             f"| rung | against | quantity | {count} | difference | band | verdict |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
+    table = []
     for rung, base, name, estimate, band, judged in rows:
         shown_band = (f"± {shown(name, Estimate(band, np.nan, 1, np.nan, np.nan)).split(' (')[0]}"
                       if np.isfinite(band) else "—")
-        lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {estimate.n} | "
-                     f"{shown(name, estimate)} | {shown_band} | {judged} |")
-    return lines
+        table.append([rung, base, name.replace("_", " "), estimate.n, shown(name, estimate),
+                      shown_band, judged])
+    return ["", heading, "", explanation, "", *markdown_table(
+        ["rung", "against", "quantity", count, "difference", "band", "verdict"], table)]
 
 
 def paired_markdown(ds: xr.Dataset) -> list[str]:

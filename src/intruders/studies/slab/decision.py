@@ -29,6 +29,7 @@ import math
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.paper import BY_NAME, CELL_WIDTH_M
 from intruders.statistics import Estimate, paired_ratio, seed_estimate
 from intruders.studies.slab.quantities import PAPER_OF
@@ -108,9 +109,8 @@ def decision_markdown(ds: xr.Dataset) -> list[str]:
              "ratio, the 2D reference on none, and the rung is measured wherever the reference "
              "is; of those, one in the paper's "
              f"{CELL_WIDTH_M * 100:g} cm cell first (`intruders.studies.slab.decision`).", "",
-             "| rung | " + " | ".join(q.replace("_", " ") for q in quantities) + " |",
-             "|" + " --- |" * (len(quantities) + 1)]
-    for rung, won in outcomes.items():
-        lines.append(f"| {rung} | " + " | ".join(won[q] for q in quantities) + " |")
+             *markdown_table(["rung", *(q.replace("_", " ") for q in quantities)],
+                             ([rung, *(won[q] for q in quantities)]
+                              for rung, won in outcomes.items()))]
     lines += ["", f"Closer to the paper: **{chosen or 'none'}**."]
     return lines

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.models import Model
 from intruders.paper import PAPER_YOUNGS_MODULUS_PA
 from intruders.statistics import seed_estimate
@@ -53,22 +54,12 @@ def extrapolation_factor(e_base_pa: float, e_rung_pa: float, e_target_pa: float,
 def stiffness_markdown(ds: xr.Dataset) -> list[str]:
     """The extrapolation table of every rung the dataset marks ``{rung}_stiffness_of`` (the
     rung on the same beds that differs from it only in E), empty when there is none."""
-    lines: list[str] = []
+    rows: list[list[object]] = []
     for rung in (str(m) for m in ds.model.values):
         base = ds.attrs.get(f"{rung}_stiffness_of")
         if not base:
             continue
         e_base, e_rung = (float(ds.attrs[f"{m}_youngs_modulus_Pa"]) for m in (base, rung))
-        if not lines:
-            lines = ["", f"## The stiffness, extrapolated to the paper's E "
-                     f"({PAPER_YOUNGS_MODULUS_PA / 1e9:g} GPa)", "",
-                     "Per seed, q(E) = q_base + f (q_rung − q_base) from the two paired finals, "
-                     "assuming a final departs from its rigid-contact limit as the contacts' "
-                     "overlap (`intruders.studies.slab.stiffness`): an estimate, not a "
-                     "measurement.  Mean ± seed std [90 % t interval].", "",
-                     "| rung | against | quantity | seeds | at the base E | at the rung's E | "
-                     + " | ".join(f"extrapolated ({name})" for name in EXPONENTS) + " |",
-                     "|" + " --- |" * (6 + len(EXPONENTS))]
         for name in PAIRED_QUANTITIES:
             q_rung, q_base = paired_finals(ds, rung, base, name)
             both = np.isfinite(q_base)
@@ -79,6 +70,15 @@ def stiffness_markdown(ds: xr.Dataset) -> list[str]:
             for exponent in EXPONENTS.values():
                 f = extrapolation_factor(e_base, e_rung, PAPER_YOUNGS_MODULUS_PA, exponent)
                 cells.append(shown(name, seed_estimate(q_base + f * (q_rung - q_base))))
-            lines.append(f"| {rung} | {base} | {name.replace('_', ' ')} | {int(both.sum())} | "
-                         + " | ".join(cells) + " |")
-    return lines
+            rows.append([rung, base, name.replace("_", " "), int(both.sum()), *cells])
+    if not rows:
+        return []
+    return ["", f"## The stiffness, extrapolated to the paper's E "
+            f"({PAPER_YOUNGS_MODULUS_PA / 1e9:g} GPa)", "",
+            "Per seed, q(E) = q_base + f (q_rung − q_base) from the two paired finals, "
+            "assuming a final departs from its rigid-contact limit as the contacts' "
+            "overlap (`intruders.studies.slab.stiffness`): an estimate, not a "
+            "measurement.  Mean ± seed std [90 % t interval].", "",
+            *markdown_table(["rung", "against", "quantity", "seeds", "at the base E",
+                             "at the rung's E",
+                             *(f"extrapolated ({name})" for name in EXPONENTS)], rows)]

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from intruders.figures.charts import stability_map
+from intruders.figures.tables import markdown_table
 from intruders.files import write_text
 from intruders.kernel.step_bounds import step_bounds
 from intruders.models import model_from_dict
@@ -39,9 +40,8 @@ def map_products(run_paths: list[str], sweep: Any, base_model: str, study: Any,
     lines = [f"# Stability sweep of `{sweep.scene}` on `{base.name}`", "",
              f"Paper: E = 5 GPa, dt = 5.6e-7 s, 3D spheres: t_c = "
              f"{paper_bounds.contact_time_s:.3g} s, {paper_bounds.steps_per_contact:.2f} steps "
-             "per contact (our soft bound 20, hard bound 5).", "",
-             "| E (Pa) | last stable dt (s) | its steps per contact | statuses by k |",
-             "| --- | --- | --- | --- |"]
+             "per contact (our soft bound 20, hard bound 5).", ""]
+    rows = []
     for e, dt in last_stable(ds).items():
         row = ds.sel(youngs_modulus=e)
         # the limiting time (contact or rolling) = step x steps per contact, at any k
@@ -51,5 +51,7 @@ def map_products(run_paths: list[str], sweep: Any, base_model: str, study: Any,
             + ",".join(str(s) for s in row.status.sel(steps_per_contact=k).values)
             for k in row.steps_per_contact.values)
         k_text = f"{t_c / dt:.3g}" if dt else "-"
-        lines.append(f"| {e:.0e} | {dt if dt else 'none'} | {k_text} | {statuses} |")
+        rows.append([f"{e:.0e}", dt if dt else "none", k_text, statuses])
+    lines += markdown_table(["E (Pa)", "last stable dt (s)", "its steps per contact",
+                             "statuses by k"], rows)
     write_text(out.summary, "\n".join(lines) + "\n")
