@@ -23,8 +23,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.files import load_dataset
 from intruders.paper import BY_NAME, Stated
+from intruders.simulate import cf
 from intruders.simulate.trajectory import final_values, is_final
 from intruders.statistics import (
     AGREES,
@@ -129,22 +131,35 @@ def sensitivity_dataset(runs: Mapping[str, Iterable[str | Path]], knobs: Mapping
                 "value": ("point", [float(knobs[p][1]) if knobs[p][1] is not None else np.nan
                                     for p in points])},
     )
-    ds["status"] = (("point", "scene", "seed"), status.astype(str))
-    ds["cpu_s"] = (("point", "scene", "seed"), cpu, {"units": "s"})
+    ds["status"] = (("point", "scene", "seed"), status.astype(str),
+                    {"long_name": "the run's status (missing: not made)"})
+    ds["cpu_s"] = (("point", "scene", "seed"), cpu,
+                   {"units": "s", "long_name": "CPU seconds of the release run"})
     ds["final"] = (("point", "scene", "seed"), final.astype(np.int8),
                    {"long_name": "1: the run ended at rest or at the floor (its values count)"})
-    ds["run_git_revision"] = (("point", "scene", "seed"), revision.astype(str))
+    ds["run_git_revision"] = (("point", "scene", "seed"), revision.astype(str),
+                              {"long_name": "revision of the code the run was made at"})
     ds.attrs["git_revision"] = "; ".join(sorted({r for r in revision.ravel() if r}))
     ds["bed_packing_fraction"] = (("point", "seed"), packing,
-                                  {"long_name": "area (2D) or volume (3D) fraction of the bed"})
+                                  {"units": "1",
+                                   "long_name": "area (2D) or volume (3D) fraction of the bed"})
     for q in QUANTITIES:
         ok = ds[VARIABLE[q]]
-        ds[VARIABLE[q] + "_mean"] = ok.mean("seed").assign_attrs(units=units[q])
-        ds[VARIABLE[q] + "_std"] = ok.std("seed", ddof=1).assign_attrs(units=units[q])
+        ds[VARIABLE[q] + "_mean"] = ok.mean("seed").assign_attrs(
+            units=units[q], long_name=f"seed mean of {VARIABLE[q]}", cell_methods=cf.MEAN)
+        ds[VARIABLE[q] + "_std"] = ok.std("seed", ddof=1).assign_attrs(
+            units=units[q], long_name=f"seed-to-seed std of {VARIABLE[q]}",
+            cell_methods=f"{cf.STD} (ddof 1)")
     for (scene, q), target in PAPER_TARGETS.items():
         ds.attrs[f"paper_{scene}_{q}_m"] = target.value
         ds.attrs[f"paper_{scene}_{q}_band_m"] = list(target.band)
-    return ds
+    return cf.describe(ds, {
+        "point": {"long_name": "point of the study: the base model or one knob changed"},
+        "scene": {"long_name": "scene: what is released (the intruders and where they start)"},
+        "seed": {"long_name": "seed of the bed's preparation (the replicate)"},
+        "knob": {"long_name": "the model key the point changes (base: none)"},
+        "value": {"long_name": "the knob's value at this point",
+                  "comment": "in its key's unit (docs/configuration.md); NaN at the base"}})
 
 
 def base_point(ds: xr.Dataset) -> str:
@@ -206,40 +221,38 @@ def summary_markdown(ds: xr.Dataset, base: str) -> str:
              "has none), mean ± seed std (ddof 1) [90 % t interval], cm and rad.  Against the "
              "paper's numbers: ✓ the interval lies inside the paper's band (±30 %; ±1 cm for "
              "'barely any'), ✗ wholly outside it, ? inconclusive.", ""]
-    header = "| knob | value | finals / runs |"
-    rule = "| --- | --- | --- |"
-    for scene in ds.scene.values:
-        for q in QUANTITIES:
-            header += f" {scene} {q} |"
-            rule += " --- |"
-    lines += [header, rule]
+    rows = []
     for point in ds.point.values:
         row = ds.sel(point=point)
         finals = int(row.final.sum()) if "final" in row else int((row.status == "ok").sum())
-        text = f"| {str(row.knob.values)} | {float(row.value):g} | {finals}/{row.status.size} |"
+        cells = [str(row.knob.values), f"{float(row.value):g}", f"{finals}/{row.status.size}"]
         for scene in ds.scene.values:
             for q in QUANTITIES:
                 scale = 1.0 if q == "dtheta" else 100.0
                 seeds = row[VARIABLE[q]].sel(scene=scene).values
                 target = PAPER_TARGETS.get((str(scene), q))
                 mark = MARK.get(target_verdict(seeds, target), "") if target is not None else ""
-                text += f" {seed_estimate(seeds).text(scale)}{mark} |"
-        lines.append(text)
+                cells.append(f"{seed_estimate(seeds).text(scale)}{mark}")
+        rows.append(cells)
+    lines += markdown_table(["knob", "value", "finals / runs",
+                             *(f"{scene} {q}" for scene in ds.scene.values for q in QUANTITIES)],
+                            rows)
     lines += ["", "Paper: " + "; ".join(f"{s} {q} {v.text()}"
                                         for (s, q), v in PAPER_TARGETS.items()) + ".", "",
               "## Effects, paired on the shared beds, largest first", "",
               "Per-seed difference point − base, mean ± std [90 % t interval] (a bed knob: its "
               "own beds, the difference of the means ± its standard error [Welch]); the band, "
               "fixed before the data, is ± the base's seed std: **changes** when the interval lies "
-              "wholly outside it, **same** when inside, inconclusive otherwise.", "",
-              "| knob | value | scene | quantity | finals compared | change | band | verdict |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+              "wholly outside it, **same** when inside, inconclusive otherwise.", ""]
     words = {AGREES: "same", DISAGREES: "**changes**"}
+    rows = []
     for knob, _, value, scene, q, change, spread, judged in effects(ds):
         scale, unit = (1.0, "rad") if q == "dtheta" else (100.0, "cm")
         band = f"± {spread * scale:.2f} {unit}" if np.isfinite(spread) else "—"
-        lines.append(f"| {knob} | {value:g} | {scene} | {q} | {change.n} | "
-                     f"{change.text(scale, unit)} | {band} | {words.get(judged, judged)} |")
+        rows.append([knob, f"{value:g}", scene, q, change.n, change.text(scale, unit), band,
+                     words.get(judged, judged)])
+    lines += markdown_table(["knob", "value", "scene", "quantity", "finals compared", "change",
+                             "band", "verdict"], rows)
     packing = ds.bed_packing_fraction.sel(point=base_point(ds))
     lines += ["", f"Bed packing (base beds): {seed_estimate(packing.values).text()}."]
     if ds.attrs.get("git_revision"):

@@ -24,7 +24,9 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.paper import BY_NAME, Stated
+from intruders.simulate import cf
 from intruders.simulate.trajectory import final_mask, settle_time_of
 from intruders.statistics import (
     NEGATIVE,
@@ -43,6 +45,7 @@ from intruders.studies.slab.quantities import (
     QUANTITIES,
     SINGLE_X0_M,
     shown,
+    unit_of,
 )
 from intruders.studies.slab.stiffness import stiffness_markdown
 
@@ -113,7 +116,20 @@ def study_dataset(datasets: Mapping[str, xr.Dataset], reference_2d: tuple[str, x
     ds["cpu_s"] = ("model", [float(np.nansum(d.run_cpu_s.values)) if "run_cpu_s" in d
                              else np.nan for d in [*datasets.values(), ref_ds]])
     ds["run_final"] = _run_finals(datasets, list(SCENES), seeds, models, ref_name)
-    return ds
+    ds["unit"] = ("quantity", [unit_of(n) for n in names])
+    in_unit = {"ancillary_variables": "unit", "comment": "each quantity in its own unit (unit)"}
+    cf.describe(ds, {
+        "model": {"long_name": "model: a slab rung or the 2D reference"},
+        "quantity": {"long_name": "quantity of the table (scene or body, and what)"},
+        "seed": {"long_name": "seed of the bed's preparation (the replicate)"},
+        "scene": {"long_name": "scene: what is released (the intruders and where they start)"},
+        "value": in_unit, "paper": {"long_name": "the paper's value, where it states one",
+                                    **in_unit},
+        "unit": {"long_name": "the quantity's unit (SI; 1: dimensionless)"},
+        "cell_width_m": {"units": "m", "long_name": "widest cell the model's runs used"},
+        "cpu_s": {"units": "s", "long_name": "CPU seconds of all the model's runs"},
+        "run_final": {**cf.FLAG, "flag_meanings": "no_final final"}})
+    return cf.as_count(ds, "run_final")
 
 
 #: the scenes a slab study may run, in its table's order
@@ -171,8 +187,8 @@ def summary_markdown(ds: xr.Dataset) -> str:
              "Finals at rest, mean ± seed std [90 % t interval], per seed in `slab.nc`; the "
              "verdict is the interval against the paper's band (± 30 % unless it gives one; "
              "rotations and depths by their sign).  The 2D reference's runs end at their "
-             f"{cap} cap, most still moving: its column is its value there, not judged.", "",
-             "| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+             f"{cap} cap, most still moving: its column is its value there, not judged.", ""]
+    table = []
     for name in [str(q) for q in ds.quantity.values]:
         paper: Stated | None = BY_NAME.get(PAPER_OF.get(name, ""))
         stated = {"NearTwin_minus_FarTwin_dz": "NearTwin ends deeper (< 0; main text)"}
@@ -191,8 +207,8 @@ def summary_markdown(ds: xr.Dataset) -> str:
                 sign = "" if name in PAPER_OF else "> 0: " if name in CLOCKWISE else "< 0: "
                 cell += f" **{sign}{judged}**" if judged else ""
             row.append(cell)
-        lines.append("| " + " | ".join(row) + " |")
-    lines += ["", "Cell width (m): " + ", ".join(
+        table.append(row)
+    lines += [*markdown_table(header, table), "", "Cell width (m): " + ", ".join(
         f"{m} {float(ds.cell_width_m.sel(model=m)):g}" for m in models),
         "CPU s of the runs: " + ", ".join(
         f"{m} {float(ds.cpu_s.sel(model=m)):.0f}" for m in models), ""]
