@@ -4,11 +4,19 @@
 
 import sys
 
+from jsonschema import ValidationError
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
 sys.path.insert(0, f"{workflow.basedir}/src")
-from intruders.config import ConfigError, merge_model_files, read_config_file  # noqa: E402
+from intruders.config import (  # noqa: E402
+    ConfigError,
+    merge_model_files,
+    numbers_from_command_line,
+    read_config_file,
+    schema_error_line,
+)
 from intruders.config.auto_models import with_auto_models  # noqa: E402
 
 # Every config file through the project's own loader first: a YAML alias (a "billion laughs"
@@ -30,6 +38,12 @@ if not workflow.overwrite_configfiles:
     configfile: "config.yaml"
 
 
+# `--config 'seeds=[3, 7]'`: Snakemake hands a list's items over as text; read as a config file
+# would read them (its top-level values Snakemake already reads as numbers where they are)
+_read = numbers_from_command_line(config, workflow.config_settings.config)
+config.clear()
+config.update(_read)
+
 try:  # the model catalogue that config.yaml names (model_files) joins the config's models
     _merged = merge_model_files(config, workflow.basedir)
 except ConfigError as error:
@@ -38,7 +52,13 @@ config.clear()
 config.update(_merged)
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+try:  # a schema failure in one line naming the key (Snakemake prints the whole schema)
+    validate(config, "workflow/schemas/config.schema.yaml")
+except WorkflowError as error:
+    _failure = error.__context__  # validate raises while handling jsonschema's error
+    if not isinstance(_failure, ValidationError):
+        raise
+    raise SystemExit(f"\n{schema_error_line(_failure)}\n")
 
 try:  # `model: auto`: the ladder's pick, from its table (loading the study reads no file)
     config.update(with_auto_models(dict(config), workflow.basedir))

@@ -35,6 +35,23 @@ BED_METHODS = ("pour", "lattice")
 #: kinetic energy in the relaxation measured, docs/physics.md)
 MAX_REST_LEAVE_OUT_FRACTION = 0.01
 
+#: the most relaxation chunks a model may allow (``relax.max_chunks``): the beds here came to rest
+#: in 6-21 chunks, and a chunk of the full slab costs ~150 CPU s (3 029 CPU s over 21 chunks,
+#: inputs/beds/slab), so 1 000 chunks are ~40 CPU h: past what one job here can finish, and the
+#: job sizing prices a relaxation at all of its chunks (intruders.schedule.cluster)
+MAX_RELAX_CHUNKS = 1000
+#: the most pouring batches a model may allow (``bed.max_batches``): a batch fills
+#: ``batch_area_fraction`` of a ``batch_band_height_m`` band (several cm of bed at the defaults),
+#: so 10 000 batches would pour a bed hundreds of metres deep, far past any cell
+MAX_POUR_BATCHES = 10_000
+#: the largest seed (every stage takes it: a bed's numpy generator, LAMMPS's ``fix langevin`` of
+#: a lattice fall with ``bed.fall_damping_time_s``, which refuses seeds above 900 000 000, and the
+#: run file's netCDF attribute)
+MAX_SEED = 900_000_000
+#: the most seeds a count may name (``seeds: N`` means 1..N): each is a bed and a release per
+#: scene, and the main job's 3 seeds cost ~2 CPU h; 1 000 seeds are ~700 CPU h, past any study here
+MAX_SEED_COUNT = 1000
+
 
 @dataclass(frozen=True)
 class Contact:

@@ -33,7 +33,11 @@ from intruders.model_sections import (  # noqa: F401  (re-exported: a model and 
     BED_METHODS,
     DAMPING_MODELS,
     KERNELS,
+    MAX_POUR_BATCHES,
+    MAX_RELAX_CHUNKS,
     MAX_REST_LEAVE_OUT_FRACTION,
+    MAX_SEED,
+    MAX_SEED_COUNT,
     NORMAL_MODELS,
     PAIR_STYLES,
     Bed,
@@ -238,20 +242,32 @@ def deep_merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]
     return merged
 
 
-def resolve_model_dict(name: str, models: dict[str, dict[str, Any]]) -> dict[str, Any]:
-    """The model's config with its ``extends`` chain applied (parents first)."""
+def resolve_model_dict(name: str, models: dict[str, dict[str, Any]],
+                       resolved: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
+    """The model's config with its ``extends`` chain applied (parents first).
+
+    ``resolved`` keeps every model resolved so far (pass the same dict for every model of a
+    catalogue): a chain is then walked only down to its first model already resolved, and each
+    model is merged once, so resolving a whole catalogue costs its total size, not the square of
+    its deepest chain's length (a 5 000-deep chain took minutes).  KeyError names a missing
+    parent; ValueError, a cycle.
+    """
+    memo: dict[str, dict[str, Any]] = {} if resolved is None else resolved
     chain: list[str] = []
+    seen: set[str] = set()
     current: str | None = name
-    while current is not None:
-        if current in chain:
+    while current is not None and current not in memo:
+        if current in seen:
             raise ValueError(f"models.{name}.extends: cycle through {' -> '.join(chain)}")
         chain.append(current)
+        seen.add(current)
         if current not in models:
             raise KeyError(current)
         current = models[current].get("extends")
-    merged: dict[str, Any] = {}
+    merged: dict[str, Any] = memo[current] if current is not None else {}
     for link in reversed(chain):
         merged = deep_merge(merged, {k: v for k, v in models[link].items() if k != "extends"})
+        memo[link] = merged
     return merged
 
 

@@ -9,6 +9,28 @@ definitions:
     oneOf: [{type: integer, minimum: 1}, {type: string, pattern: "^[1-9][0-9]*$"}]
   section:
     type: object
+  # the bounds below are intruders.models' MAX_SEED and MAX_SEED_COUNT (tests/test_config.py)
+  seed:
+    description: >-
+      a seed is 1 to 900 000 000: LAMMPS's fix langevin (a lattice fall's damping) refuses larger
+      seeds, and every stage takes the same seed
+    type: integer
+    minimum: 1
+    maximum: 900000000
+  seed_count:
+    description: >-
+      a count N of seeds (1..N) is 1 to 1 000: each seed is a bed and a release per scene (list
+      the seeds to run others)
+    type: integer
+    minimum: 1
+    maximum: 1000
+  seeds:
+    description: >-
+      N (seeds 1..N, N at most 1 000) or a list of seeds, each 1 to 900 000 000 (LAMMPS's fix
+      langevin refuses larger seeds, and every stage takes the same seed)
+    oneOf:
+      - {$ref: "#/definitions/seed_count"}
+      - {type: array, items: {$ref: "#/definitions/seed"}, minItems: 1}
 properties:
   results_dir:
     description: Where products go (default results/).
@@ -49,10 +71,12 @@ properties:
     type: array
     items: {type: string}
   seeds:
-    description: N (seeds 1..N) or an explicit list of positive integers.
+    description: >-
+      N (seeds 1..N, N at most 1 000) or a list of distinct seeds, each 1 to 900 000 000 (LAMMPS's
+      fix langevin refuses larger seeds, and every stage takes the same seed).
     oneOf:
-      - {type: integer, minimum: 1}
-      - {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true}
+      - {$ref: "#/definitions/seed_count"}
+      - {type: array, items: {$ref: "#/definitions/seed"}, minItems: 1, uniqueItems: true}
   cluster:
     description: >-
       MPI ranks of the LAMMPS jobs on a cluster (intruders.schedule.cluster): 2D models one, 3D models one
@@ -70,7 +94,7 @@ properties:
     properties:
       base_model: {type: string}
       scene: {type: string}
-      seeds: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      seeds: {type: array, items: {$ref: "#/definitions/seed"}, minItems: 1}
       youngs_modulus_Pa: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       steps_per_contact: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2}
       t_max_s: {$ref: "#/definitions/positive"}
@@ -93,10 +117,7 @@ properties:
     properties:
       base_model: {type: string}
       scenes: {type: array, items: {type: string}, minItems: 1}
-      seeds:
-        oneOf:
-          - {type: integer, minimum: 1}
-          - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      seeds: {$ref: "#/definitions/seeds"}
       knobs:
         description: each a dotted model key (e.g. contact.friction) and the values it takes
         type: array
@@ -117,10 +138,7 @@ properties:
     required: [candidates, scenes, chosen]
     properties:
       scenes: {type: array, items: {type: string}, minItems: 1}
-      seeds:
-        oneOf:
-          - {type: integer, minimum: 1}
-          - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      seeds: {$ref: "#/definitions/seeds"}
       chosen: {type: string}
       label: {type: string}
       candidates:
@@ -134,10 +152,7 @@ properties:
             model: {type: string}
             paired_with: {type: string}
             scenes: {type: array, items: {type: string}, minItems: 1}
-            seeds:
-              oneOf:
-                - {type: integer, minimum: 1}
-                - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+            seeds: {$ref: "#/definitions/seeds"}
   slab_study:
     description: >-
       3D slab rungs released on the singles and the twins, side by side with the committed 2D
@@ -155,16 +170,13 @@ properties:
         minProperties: 1
         additionalProperties:
           oneOf:
-            - {type: integer, minimum: 1}
-            - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+            - {$ref: "#/definitions/seed_count"}
+            - {type: array, items: {$ref: "#/definitions/seed"}, minItems: 1}
             - type: object
               additionalProperties: false
               required: [seeds]
               properties:
-                seeds:
-                  oneOf:
-                    - {type: integer, minimum: 1}
-                    - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+                seeds: {$ref: "#/definitions/seeds"}
                 scenes: {type: array, items: {type: string}, minItems: 1}
                 against: {type: string, description: "the rung on the same beds it is compared with"}
       reference_2d:
@@ -184,17 +196,11 @@ properties:
       default_tolerance: {$ref: "#/definitions/positive"}
       models: {type: array, items: {type: string}, minItems: 1}
       scenes: {type: array, items: {type: string}, minItems: 1}
-      seeds:
-        oneOf:
-          - {type: integer, minimum: 1}
-          - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      seeds: {$ref: "#/definitions/seeds"}
       model_seeds:
         description: rung (or the reference) -> its own seeds, N or a list, where not the ladder's
         type: object
-        additionalProperties:
-          oneOf:
-            - {type: integer, minimum: 1}
-            - {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+        additionalProperties: {$ref: "#/definitions/seeds"}
       convergence:
         description: >-
           rungs that are the reference with one numerical knob changed (step, stiffness), on its
@@ -243,7 +249,13 @@ properties:
             batch_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9}
             batch_gap_m: {type: number, minimum: 0}
             batch_settle_s: {$ref: "#/definitions/positive"}
-            max_batches: {type: integer, minimum: 1}
+            max_batches:  # intruders.models.MAX_POUR_BATCHES
+              description: >-
+                at most 10 000: a batch pours several cm of bed at the defaults, so a bed far
+                deeper than any cell would fill long before
+              type: integer
+              minimum: 1
+              maximum: 10000
             method: {type: string, enum: [pour, lattice]}
             lattice_gap_m: {type: number, minimum: 0}
             fall_youngs_modulus_Pa: {$ref: "#/definitions/positive"}
@@ -275,7 +287,13 @@ properties:
             chunk_s: {$ref: "#/definitions/positive"}
             rest_rms_speed_m_s: {$ref: "#/definitions/positive"}
             rest_leave_out_fastest_fraction: {type: number, minimum: 0}
-            max_chunks: {type: integer, minimum: 1}
+            max_chunks:  # intruders.models.MAX_RELAX_CHUNKS
+              description: >-
+                at most 1 000: past what one job can finish (the beds here rested in 6-21
+                chunks; a chunk of the full slab costs ~150 CPU s)
+              type: integer
+              minimum: 1
+              maximum: 1000
         release:
           type: object
           additionalProperties: false
@@ -327,7 +345,13 @@ properties:
             - {type: number}
             - {type: array, items: {type: number}, minItems: 1}
         height_m: {type: number}
-        count: {type: integer, minimum: 1}
+        count:
+          description: >-
+            at most 100: a row's or column's intruders touch, so more than a few dozen leave any
+            cell here (the paper's groups are of two and four)
+          type: integer
+          minimum: 1
+          maximum: 100
         labels: {type: array, items: {type: string}}
         rigid: {type: boolean}
         model: {type: string, description: "a model name, or auto (the ladder's pick at tolerance, passing over a rung that a committed run of the scene shows stopped on a guard; read from its table before the study loads: intruders.config.auto_models)"}

@@ -15,7 +15,7 @@ from typing import Any
 from intruders.config.auto_models import RESOLVED_KEY, with_auto_models
 from intruders.config.checks import (
     ConfigError,
-    ConfigFileError,
+    ConfigFileError,  # noqa: F401  (re-exported)
     check_config_values,
     check_kernel_built,
     check_model,
@@ -24,10 +24,17 @@ from intruders.config.checks import (
     check_snapshot_times,
     positive,
 )
+from intruders.config.reading import (  # noqa: F401  (re-exported: the workflow reads here)
+    numbers_from_command_line,
+    read_config_file,
+    schema_error_line,
+)
 from intruders.hashing import config_hash  # noqa: F401  (the workflow's rules import it here)
 from intruders.kernel.engine import installed_styles
 from intruders.kernel.step_bounds import step_for
 from intruders.models import (
+    MAX_SEED,
+    MAX_SEED_COUNT,
     Model,
     deep_merge,
     model_from_dict,
@@ -116,76 +123,6 @@ class ResolvedConfig:
         return sorted(seeds)
 
 
-def _strict_loader() -> type:
-    """A YAML SafeLoader that refuses aliases and duplicate keys, each at its line.
-
-    Aliases: nine levels of nine aliases ("billion laughs") load as shared references but
-    expand to 9^9 values wherever the config is walked or printed (jsonschema's message does);
-    a config has no need of them (a model reuses another with ``extends:``).  Duplicate keys:
-    YAML keeps the last silently, so ``seeds: 1`` then ``seeds: 2`` would run seed 2 alone."""
-    import yaml  # noqa: PLC0415
-
-    class StrictLoader(yaml.SafeLoader):
-        def compose_node(self, parent: Any, index: Any) -> Any:
-            if self.check_event(yaml.AliasEvent):
-                event = self.peek_event()
-                error = yaml.composer.ComposerError(
-                    None, None, f"an alias (*{event.anchor}): a config takes no YAML aliases "
-                    "(write the value out, or let a model `extends:` another)", event.start_mark)
-                error.refused = True
-                raise error
-            return super().compose_node(parent, index)
-
-        def construct_mapping(self, node: Any, deep: bool = False) -> Any:
-            first: dict[Any, Any] = {}
-            for key_node, _ in node.value:
-                key = self.construct_object(key_node, deep=True)
-                try:
-                    seen = first.get(key)
-                except TypeError:  # an unhashable key: SafeLoader's own error names it
-                    break
-                if seen is not None:
-                    error = yaml.constructor.ConstructorError(
-                        None, None, f"duplicate key {key!r} (first at line {seen.line + 1}): "
-                        "YAML would keep the last one silently", key_node.start_mark)
-                    error.refused = True
-                    raise error
-                first[key] = key_node.start_mark
-            return super().construct_mapping(node, deep)
-
-    return StrictLoader
-
-
-def read_config_file(path: str | Path) -> dict[str, Any]:
-    """A YAML config file as a dict, or :class:`ConfigError` naming the file and the line.
-
-    Snakemake's own loader says only "not valid JSON or YAML", and takes aliases and duplicate
-    keys; the Snakefile reads ``config.yaml`` and every ``--configfile`` through this first
-    (:func:`_strict_loader`), so that a fault is found with where it is.
-    """
-    import yaml  # noqa: PLC0415  (the package's simulation side does not need it)
-
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise ConfigFileError(path, "", f"cannot be read as a text file ({error.__class__.__name__}"
-                              f": {getattr(error, 'strerror', None) or error})") from None
-    try:
-        data = yaml.load(text, Loader=_strict_loader())  # noqa: S506  (a SafeLoader)
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "somewhere"
-        problem = getattr(error, "problem", None) or str(error)
-        kind = "refused" if getattr(error, "refused", False) else "YAML syntax error"
-        raise ConfigFileError(path, where, f"{kind}: {problem}") from None
-    if data is None:
-        raise ConfigFileError(path, "", "the file is empty (a config maps keys to values)")
-    if not isinstance(data, dict):
-        raise ConfigFileError(path, "line 1", f"a config maps keys to values at its top level, "
-                              f"this file holds a {type(data).__name__}")
-    return data
-
-
 #: the repository: where ``model_files`` paths are read from (the workflow's base directory)
 REPO_ROOT = Path(__file__).resolve().parents[3]
 
@@ -226,18 +163,30 @@ def read_study_config(path: str | Path, root: str | Path = REPO_ROOT) -> dict[st
     return with_auto_models(merge_model_files(read_config_file(path), root), root)
 
 
+#: why a seed is bounded, as a message says it
+SEED_BOUND = (f"at most {MAX_SEED:_}".replace("_", " ") + ": LAMMPS's fix langevin (a lattice "
+              "fall's damping) refuses larger seeds, and every stage takes the same seed")
+
+
 def parse_seeds(value: Any) -> tuple[int, ...]:
-    """``seeds: N`` means 1..N; a list gives the seeds themselves.  All must be positive ints."""
+    """``seeds: N`` means 1..N; a list gives the seeds themselves.  All must be positive ints,
+    at most :data:`intruders.models.MAX_SEED` (a count at most ``MAX_SEED_COUNT``)."""
     if isinstance(value, bool):
         raise ConfigError("seeds", value, "must be a positive integer or a list of them")
     if isinstance(value, int):
         if value < 1:
             raise ConfigError("seeds", value, "must be a positive integer or a list of them")
+        if value > MAX_SEED_COUNT:
+            raise ConfigError("seeds", value, f"a count of seeds (1..N) is at most "
+                              f"{MAX_SEED_COUNT}: each seed is a bed and a release per scene "
+                              "(list the seeds to run others)")
         return tuple(range(1, value + 1))
     if isinstance(value, list) and value:
         for seed in value:
             if isinstance(seed, bool) or not isinstance(seed, int) or seed < 1:
                 raise ConfigError("seeds", seed, "each seed must be a positive integer")
+            if seed > MAX_SEED:
+                raise ConfigError("seeds", seed, f"each seed is {SEED_BOUND}")
         if len(set(value)) != len(value):
             raise ConfigError("seeds", value, "seeds must be distinct")
         return tuple(value)
@@ -253,9 +202,10 @@ def resolve_config(config: dict[str, Any], check_engine: bool = True) -> Resolve
     installed = None
     if check_engine:
         installed = installed_styles()
+    resolved_dicts: dict[str, dict[str, Any]] = {}  # each model merged once (extends chains)
     for name in raw_models:
         try:
-            data = resolve_model_dict(name, raw_models)
+            data = resolve_model_dict(name, raw_models, resolved_dicts)
         except KeyError as missing:
             raise ConfigError(f"models.{name}.extends", str(missing.args[0]),
                               "names no model") from None
@@ -300,7 +250,7 @@ def resolve_config(config: dict[str, Any], check_engine: bool = True) -> Resolve
         owner = scene_models.get(scene_name, (None, ""))[0]
         for model_name in [owner] if owner else study_models:
             check_scene(scenes[scene_name], models[model_name])
-    resolver = _Resolver(models, raw_models, scenes, groups, seeds, installed)
+    resolver = _Resolver(models, raw_models, scenes, groups, seeds, installed, resolved_dicts)
     sections: dict[str, StudySection] = {}
     for kind in SECTIONS:
         raw = config.get(kind.key)
@@ -352,6 +302,7 @@ class _Resolver:
     groups: dict[str, list[str]]
     seeds: tuple[int, ...]
     installed: dict[str, frozenset[str]] | None
+    resolved_dicts: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     def error(self, key: str, value: Any, reason: str) -> ConfigError:
         return ConfigError(key, value, reason)
@@ -383,7 +334,7 @@ class _Resolver:
         check_model(model, self.installed)
 
     def resolved_dict(self, name: str) -> dict[str, Any]:
-        return resolve_model_dict(name, self.raw_models)
+        return resolve_model_dict(name, self.raw_models, self.resolved_dicts)
 
 
 def expand_entries(entries: list[str], groups: dict[str, list[str]]) -> list[str]:

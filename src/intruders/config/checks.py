@@ -16,16 +16,26 @@ from intruders.kernel.engine import lammps_version
 from intruders.kernel.lammps_input import required_styles
 from intruders.kernel.native import KernelUnavailableError, library_path
 from intruders.kernel.step_bounds import StepRefused, check_time_step
+from intruders.layout import DEFAULT_RESULTS
 from intruders.models import (
     BED_METHODS,
     DAMPING_MODELS,
     KERNELS,
+    MAX_POUR_BATCHES,
+    MAX_RELAX_CHUNKS,
     MAX_REST_LEAVE_OUT_FRACTION,
     NORMAL_MODELS,
     PAIR_STYLES,
     Model,
 )
-from intruders.safety import ENGINE_SUFFIXES, MODEL_NAME, SCENE_NAME, name_problem, path_problem
+from intruders.safety import (
+    ENGINE_SUFFIXES,
+    MODEL_NAME,
+    SCENE_NAME,
+    name_problem,
+    path_problem,
+    results_dir_problem,
+)
 from intruders.scenes import Scene, overlapping_pairs
 
 
@@ -34,12 +44,20 @@ def _short(text: str, limit: int = 120) -> str:
     return text if len(text) <= limit else f"{text[:limit // 2]}...({len(text)} characters)"
 
 
+def _escaped(key: str) -> str:
+    """A key as ``ascii()`` writes it, without the quotes: a look-alike letter (Cyrillic ``і``
+    in ``twіns``) or a newline shows as its escape, not as the name it mimics."""
+    return ascii(key)[1:-1]
+
+
 class ConfigError(ValueError):
-    """A bad configuration value: the message names the key and the value."""
+    """A bad configuration value: the message names the key and the value (both as ``ascii()``
+    writes them)."""
 
     def __init__(self, key: str, value: Any, reason: str) -> None:
         self.key, self.value, self.reason = key, value, reason
-        super().__init__(f"config error: {_short(key)} = {_short(repr(value))}: {reason}")
+        super().__init__(f"config error: {_short(_escaped(key))} = {_short(ascii(value))}: "
+                         f"{reason}")
 
 
 class ConfigFileError(ConfigError):
@@ -120,6 +138,15 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
         number_in_range(f"{key}.bed.fall_friction", b.fall_friction, 0.0, math.inf,
                         "must be a non-negative number, or null for contact.friction",
                         high_open=True)
+    for where, count, most, why in (
+            ("relax.max_chunks", model.relax.max_chunks, MAX_RELAX_CHUNKS,
+             "past what one job can finish (a chunk of the full slab costs ~150 CPU s)"),
+            ("bed.max_batches", b.max_batches, MAX_POUR_BATCHES,
+             "a bed far deeper than any cell would fill long before")):
+        number_in_range(f"{key}.{where}", count, 1, most,
+                        f"must be a whole number from 1 to {most}: {why}")
+        if not isinstance(count, int):
+            raise ConfigError(f"{key}.{where}", count, "must be a whole number")
     number_in_range(f"{key}.relax.rest_leave_out_fastest_fraction",
                     model.relax.rest_leave_out_fastest_fraction, 0.0, MAX_REST_LEAVE_OUT_FRACTION,
                     f"must lie in [0, {MAX_REST_LEAVE_OUT_FRACTION}]: beyond a few flyers it "
@@ -263,6 +290,10 @@ def check_config_values(config: dict[str, Any]) -> None:
             why = path_problem(config[key])
             if why:
                 raise ConfigError(key, config[key], why)
+    results = config.get("results_dir", DEFAULT_RESULTS)
+    why = results_dir_problem(results)
+    if why:
+        raise ConfigError("results_dir", results, why)
     ladder = config.get("ladder") or {}
     paths = {f"ladder.{k}": ladder[k] for k in ("table",) if k in ladder}
     paths |= {f"committed_datasets.{m}": v

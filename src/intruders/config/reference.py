@@ -38,6 +38,42 @@ MODEL_KEYS = {
 }
 
 
+#: what the page says of trust, the command line and where results may go (prose, not generated)
+TRUST_AND_COMMAND_LINE = """## A config file is code to Snakemake
+
+A config file given to Snakemake (`config.yaml`, each `--configfile`) is trusted like the
+Snakefile itself: Snakemake reads it before this workflow runs, and a file with a top-level
+`__use_yte__: true` it renders as a YTE template, whose `?` expressions are Python, run as you.
+So run a config file only as you would run a script from the same hand.  The project's own
+readers (`python -m intruders.config FILE`, `read_study_config`, the planner, and the workflow's
+check of every config file) refuse a file holding `__use_yte__`, naming it; in the workflow that
+refusal comes after Snakemake has rendered the file, so check a file from elsewhere with
+`python -m intruders.config FILE` before giving it to Snakemake.  The model catalogue
+(`model_files`) is read by the project alone, never rendered.
+
+## The command line (`--config`)
+
+`--config key=value` sets top-level keys; Snakemake reads a value as an int or a float, else as
+YAML, keeping a list's items as text, and the workflow reads those that are numbers as numbers,
+as a config file would (`--config 'seeds=[3, 7]'`).  Two mistakes stop in Snakemake's own
+argument parsing, before this workflow can say anything, with a Python traceback whose last line
+is the reason: a word without `=` (`--config seeds`: "Config entries have to be defined as
+name=value pairs") and a key that is not a plain name (`--config study.models=x`: "Config entry
+must start with a valid identifier"; set a nested key as `--config 'study={models: [x]}'`).
+
+## Where results go, what a seed may be
+
+`results_dir` is resolved, every link followed, before any job: it may not be or lie in a system
+folder (`/`, `/etc`, `/usr`, `/bin`, `/sbin`, `/lib`, `/lib32`, `/lib64`, `/libx32`, `/boot`,
+`/dev`, `/proc`, `/sys`, `/var` but for `/var/tmp`: the jobs may run as root), nor be a link
+that leads nowhere; a folder outside the checkout (a cluster's scratch, `/tmp`) is fine, and no
+path from config may hold a `..` component.  A seed is 1 to 900 000 000 (LAMMPS's `fix langevin`,
+a lattice fall's damping, refuses larger seeds, and every stage takes the same seed); a count
+`seeds: N` is at most 1 000.  A schema fault is said in one line naming the key, with the bound's
+reason where the schema writes one.
+"""
+
+
 def unit_of(name: str) -> str:
     return next((unit for suffix, unit in UNITS if name.endswith(suffix)), "")
 
@@ -91,7 +127,7 @@ def render() -> str:
              "read strictly before anything else: no YAML aliases, no duplicate keys, each "
              "refused at its file and line.  Names (models, scenes, labels) are letters, digits, "
              f"`_`, `-` (and `.` for scenes and labels), at most {NAME_MAX_CHARS} characters.",
-             "", "## Top-level keys", "",
+             "", *TRUST_AND_COMMAND_LINE.splitlines(), "", "## Top-level keys", "",
              "| key | meaning |", "| --- | --- |"]
     for key, spec in schema["properties"].items():
         meaning = spec.get("description", "") if isinstance(spec, dict) else ""
