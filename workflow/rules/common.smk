@@ -1,7 +1,9 @@
 # Shared set-up: the resolved, checked study and path helpers.
 
 import glob
+import json
 import os
+import shlex
 import sys
 from pathlib import Path
 
@@ -25,7 +27,7 @@ from intruders.store.committed import (  # noqa: E402
 )
 from intruders.config import ConfigError, config_hash, resolve_config  # noqa: E402
 from intruders.files import CorruptInputError, netcdf_problem  # noqa: E402
-from intruders.layout import Layout  # noqa: E402
+from intruders.layout import Layout, parse_run  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
 from intruders.scenes import SNAPSHOT_SCENES  # noqa: E402
 from intruders.store.provenance import bed_hash  # noqa: E402
@@ -45,11 +47,57 @@ if Path(RESULTS).exists() and not Path(RESULTS).is_dir():
     raise SystemExit(
         f"\n{ConfigError('results_dir', RESULTS, 'names a file: it must be a folder')}\n"
     )
+
+
+def builds_on(path, kind):
+    """The targets whose products are built from a run file or dataset (``kind``: run, dataset,
+    ladder): ``all`` for the default study's, each study's own rule for its runs."""
+    if kind == "run":
+        model, scene, seed = parse_run(path)
+        wanted = (scene, seed)
+        targets = ["all"] if wanted in RESOLVED_CONFIG.default_runs(model) else []
+        return targets + [
+            section.target
+            for key, section in RESOLVED_CONFIG.sections.items()
+            if wanted in RESOLVED_CONFIG.study_runs(key).get(model, [])
+        ]
+    model = Path(path).parent.name
+    if kind == "dataset":
+        return ["all"] if model in RESOLVED_CONFIG.models_in_use else []
+    return ["ladder"] if model in RESOLVED_CONFIG.study_runs("ladder") else []
+
+
+def remake_advice(path, kind):
+    """What remakes a damaged file and everything built from it, as a command to paste: the file
+    removed, then this run's config with the file forced (``--forcerun``: Snakemake skips a
+    missing file whose products are up to date, so a plain run again would keep the dataset built
+    from the damaged one) and the targets built from it."""
+    targets = builds_on(path, kind)
+    if not targets:
+        return f"remove it (rm {shlex.quote(path)}): no configured study builds on it"
+    words = [sys.argv[0] if Path(sys.argv[0]).name == "snakemake" else "snakemake"]
+    for configfile in workflow.config_settings.configfiles:
+        words += ["--configfile", str(configfile)]
+    overrides = workflow.config_settings.config
+    if overrides:
+        words += ["--config"] + [
+            f"{key}={value if isinstance(value, str) else json.dumps(value)}"
+            for key, value in overrides.items()
+        ]
+    words += [f"--forcerun={path}", "--", *targets]
+    command = " ".join(shlex.quote(word) for word in words)
+    return f"remake it and what is built from it: rm {shlex.quote(path)} && {command}"
+
+
 # a run file or dataset that exists but cannot be read would be taken for done: found here,
 # before any job, each named with what remakes it
 _UNREADABLE = [
-    f"{path}: {why}: remove it (rm {path}) and run again, Snakemake remakes it"
-    for pattern in (LAYOUT.run("*", "*", "*"), LAYOUT.dataset("*"), LAYOUT.ladder_dataset("*"))
+    f"{path}: {why}: {remake_advice(path, kind)}"
+    for kind, pattern in (
+        ("run", LAYOUT.run("*", "*", "*")),
+        ("dataset", LAYOUT.dataset("*")),
+        ("ladder", LAYOUT.ladder_dataset("*")),
+    )
     for path in sorted(glob.glob(pattern))
     if (why := netcdf_problem(path))
 ]

@@ -88,6 +88,8 @@ class StudySection(Protocol):
 
     #: the config key of its section
     key: ClassVar[str]
+    #: the workflow's rule that makes the study's products (``snakemake <target>``)
+    target: ClassVar[str]
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> StudySection:

@@ -21,6 +21,7 @@ class CalibrationSection:
     fewer; every target's interval is then over that candidate's own seeds."""
 
     key: ClassVar[str] = "calibration"
+    target: ClassVar[str] = "calibration"
     candidates: Mapping[str, tuple[str, ...]]
     chosen: str
     seeds: tuple[int, ...]

@@ -21,6 +21,7 @@ class LadderSection:
     or at its own (``model_seeds``: more where a rung decides something or costs little)."""
 
     key: ClassVar[str] = "ladder"
+    target: ClassVar[str] = "ladder"
     reference: str
     models: tuple[str, ...]
     scenes: tuple[str, ...]

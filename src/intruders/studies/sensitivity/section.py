@@ -19,6 +19,7 @@ class SensitivitySection:
     """``sensitivity``: every point releases every scene at every seed on the base's beds."""
 
     key: ClassVar[str] = "sensitivity"
+    target: ClassVar[str] = "sensitivity"
     base_model: str
     scenes: tuple[str, ...]
     seeds: tuple[int, ...]

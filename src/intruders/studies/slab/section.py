@@ -19,6 +19,7 @@ class SlabSection:
     own), the scenes, the committed 2D reference dataset."""
 
     key: ClassVar[str] = "slab_study"
+    target: ClassVar[str] = "slab"
     models: Mapping[str, tuple[int, ...]]
     scenes: tuple[str, ...]
     reference_model: str

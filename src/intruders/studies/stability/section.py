@@ -19,6 +19,7 @@ class StabilitySection:
     """``stability``: the sweep's scene released by every point model at every seed."""
 
     key: ClassVar[str] = "stability"
+    target: ClassVar[str] = "stability"
     base_model: str
     scene: str
     seeds: tuple[int, ...]
