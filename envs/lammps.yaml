@@ -7,12 +7,15 @@
 # src/ (the workflow puts it on PYTHONPATH).  A model on the compiled contact kernel
 # (engine.kernel: compiled) needs it built once in this env: `python -m intruders.kernel.native
 # build` (a C++ compiler and LAMMPS's headers in <env>/include/lammps; docs/cluster.md).
+# LAMMPS is pinned to the release pyproject's lammps[mpi] pins (22 Jul 2025, any of its updates:
+# runs record LAMMPS's date, and a committed run or bed made by another release is made again,
+# intruders.store.engines; tests/test_tooling.py checks the two pins agree).
 channels:
   - conda-forge
   - nodefaults
 dependencies:
   - python=3.11
-  - lammps[version='>=2023.08.02', build='*mpich*']
+  - lammps[version='>=2025.7.22,<2025.7.23', build='*mpich*']
   - mpich
   - mpi4py
   - numpy>=1.26

@@ -92,7 +92,7 @@ def test_a_damaged_or_misplaced_kept_run_is_refused_and_said(tiny_results, tmp_p
     shutil.copy(good, kept / "tiny/twins/seed2.nc")                       # another run's file
     shutil.copy(good.with_suffix(".tsv"), kept / "tiny/twins/seed2.tsv")
     (kept / "tiny/single_x0_4cm/seed1.tsv").unlink()                      # no benchmark
-    usable, said = committed_runs(kept, study.models, study.scenes)
+    usable, said, _ = committed_runs(kept, study.models, study.scenes)
     assert usable[("tiny", "single_x0_0cm", 1)] == good
     assert not {("tiny", "twins", 1), ("tiny", "twins", 2),
                 ("tiny", "single_x0_4cm", 1)} & set(usable)
@@ -156,3 +156,68 @@ def test_a_kept_bed_of_another_model_is_prepared_again_and_said(tiny_results, tm
     assert plan.returncode == 0, plan.stderr[-3000:]
     assert {"prepare_bed", "relax", "release"} <= _jobs(plan)
     assert f"committed bed not used: {beds / 'tiny/seed1'} was made by another tiny" in plan.stderr
+
+
+KERNEL = "slab_coarse_wide_E5M_s8_m0p5_kernel"
+
+
+def _kept_copy(root, tmp_path, scene="drop_4x", seed=2, **attrs):
+    """A copy of a committed run of the main job, its attributes changed, in a committed folder
+    of its own."""
+    import netCDF4
+
+    source = root / "inputs/runs" / KERNEL / scene / f"seed{seed}.nc"
+    kept = tmp_path / "kept"
+    target = kept / KERNEL / scene / source.name
+    target.parent.mkdir(parents=True)
+    shutil.copy(source, target)
+    shutil.copy(source.with_suffix(".tsv"), target.with_suffix(".tsv"))
+    with netCDF4.Dataset(target, "a") as ds:
+        for name, value in attrs.items():
+            ds.setncattr(name, value)
+    return kept, target
+
+
+def test_a_committed_run_of_another_lammps_is_released_and_said(root, tmp_path, default_config,
+                                                                snakemake_cmd, clean_env):
+    """The start of a run names, one line per model, the committed runs another LAMMPS made,
+    and releases them."""
+    kept, target = _kept_copy(root, tmp_path, lammps_version="20230802")
+    plan = subprocess.run(
+        snakemake_cmd + ["-n", "--config", f"committed_runs={kept}",
+                         f"results_dir={tmp_path / 'r'}"],
+        cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
+    assert plan.returncode == 0, plan.stderr[-3000:]
+    assert (f"not used: 1 committed runs of {KERNEL} (first {target}): made by LAMMPS 20230802, "
+            "this is LAMMPS 20250722") in plan.stderr
+    made = tmp_path / "r" / KERNEL / "runs/drop_4x/seed2.nc"
+    release = plan.stdout.split(f"output: {made}")[0].rsplit("rule ", 1)[1]
+    assert release.startswith("release:")
+
+
+def test_kernel_runs_are_matched_on_the_kernels_sources(root, tmp_path, default_config):
+    """A run on the compiled kernel records its sources' digest and stands in only while the
+    kernel is built from them; the committed ones, made before the record, stand for the
+    sources that began it (intruders.store.engines); runs on pair granular ignore the kernel."""
+    from intruders.kernel.native.build import sources_digest
+    from intruders.store.engines import UNRECORDED_KERNEL_SOURCES, Engine, current_engine
+    from intruders.store.provenance import kernel_provenance
+
+    study = resolve_config(default_config, check_engine=False)
+    here = current_engine()
+    assert here.kernel_sources_sha256 == sources_digest()
+    usable, _, other = committed_runs(root / "inputs/runs", study.models, study.scenes)
+    assert sum(model == KERNEL for model, _, _ in usable) == 33 and other == []
+    rebuilt = Engine(here.lammps_version, "0" * 64)  # the kernel's sources changed since
+    usable, _, other = committed_runs(root / "inputs/runs", study.models, study.scenes,
+                                      engine=rebuilt)
+    assert not any(model == KERNEL for model, _, _ in usable)
+    assert any(model == "slab_coarse_wide_E5M_s8_m0p5" for model, _, _ in usable)
+    assert other == [f"33 committed runs of {KERNEL} (first {root}/inputs/runs/{KERNEL}/drop_1x/"
+                     f"seed1.nc): made by the compiled kernel from other sources (sha256 "
+                     f"{UNRECORDED_KERNEL_SOURCES[:12]}, the present 000000000000)"]
+    kept, _ = _kept_copy(root, tmp_path, kernel_sources_sha256="0" * 64)
+    assert set(committed_runs(kept, study.models, study.scenes, engine=rebuilt)[0]) == {
+        (KERNEL, "drop_4x", 2)}
+    assert kernel_provenance(study.models[KERNEL]) == {"kernel_sources_sha256": sources_digest()}
+    assert kernel_provenance(study.models["slab_coarse_wide_E5M_s8_m0p5"]) == {}

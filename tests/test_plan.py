@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+from datetime import datetime
 
 import pytest
 import xarray as xr
 
 from intruders.config import read_study_config, resolve_config
 from intruders.schedule.plan import plan
+from intruders.store.engines import current_engine
 from intruders.store.provenance import bed_hash, run_config_hash
 
 
@@ -19,13 +21,23 @@ def smoke(root):
     return config
 
 
-def _run_file(path, config, scene, seed, cpu_s):
+def _run_file(path, config, scene, seed, cpu_s, lammps_version=None):
+    """A committed or made run's file as the release writes its attributes (by default made by
+    the LAMMPS that runs here)."""
     study = resolve_config(config, check_engine=False)
     path.parent.mkdir(parents=True, exist_ok=True)
     attrs = {"model": "tiny", "scene": scene, "seed": seed, "cpu_s": cpu_s,
-             "config_hash": run_config_hash(study.models["tiny"], study.scenes[scene], seed)}
+             "config_hash": run_config_hash(study.models["tiny"], study.scenes[scene], seed),
+             "lammps_version": lammps_version or current_engine().lammps_version}
     xr.Dataset(attrs=attrs).to_netcdf(path)
     path.with_suffix(".tsv").write_text("s\tcpu_time\n1\t1\n")
+
+
+def _data_header(version=None) -> str:
+    """The first line ``write_data`` gives a data file (LAMMPS's release, as it writes it)."""
+    day = datetime.strptime(version or current_engine().lammps_version, "%Y%m%d")
+    return (f"LAMMPS data file via write_data, version {day.day} {day:%b %Y}, timestep = 0, "
+            "units = si\n")
 
 
 def test_nothing_made_everything_to_make_at_the_estimate(smoke, tmp_path):
@@ -67,7 +79,7 @@ def test_made_and_kept_runs_are_not_made_again_and_price_the_rest(smoke, tmp_pat
 def test_a_kept_bed_is_not_made_again_and_prices_the_beds_to_make(smoke, tmp_path):
     kept_bed = tmp_path / "beds/tiny/seed1"
     (kept_bed / "relax_chunks").mkdir(parents=True)
-    (kept_bed / "relaxed.data").write_text("")
+    (kept_bed / "relaxed.data").write_text(_data_header())
     (kept_bed / "poured.json").write_text(json.dumps({"cpu_s": 12.0}))
     model = resolve_config(smoke, check_engine=False).models["tiny"]
     (kept_bed / "bed_state.json").write_text(json.dumps(
@@ -84,7 +96,7 @@ def test_from_scratch_restores_no_committed_run_nor_bed(smoke, tmp_path):
     _run_file(kept / "tiny/single_x0_0cm/seed1.nc", smoke, "single_x0_0cm", 1, 30.0)
     kept_bed = tmp_path / "beds/tiny/seed1"
     (kept_bed / "relax_chunks").mkdir(parents=True)
-    (kept_bed / "relaxed.data").write_text("")
+    (kept_bed / "relaxed.data").write_text(_data_header())
     model = resolve_config(smoke, check_engine=False).models["tiny"]
     (kept_bed / "bed_state.json").write_text(json.dumps(
         {"model": "tiny", "seed": 1, "status": "ok", "bed_hash": bed_hash(model), "cpu_s": 6.0}))
@@ -143,3 +155,43 @@ def test_a_committed_run_whose_particles_the_study_draws_is_still_to_make(smoke,
     todo = out.to_make()
     assert ("tiny", "twins", 1) in todo and ("tiny", "twins", 2) not in todo
     assert out.release_cpu[("tiny", "twins", 1)] == (50.0, "measured (mean of 1)")
+
+
+def test_a_committed_run_or_bed_of_another_lammps_is_planned_and_said(smoke, tmp_path,
+                                                                     monkeypatch):
+    """Runs and beds are matched on the engine too: one made by another LAMMPS release (as
+    recorded, or as this process reports its own) is made again, and the plan says why, one line
+    per model."""
+    results, kept, beds = tmp_path / "results", tmp_path / "kept", tmp_path / "beds"
+    _run_file(kept / "tiny/twins/seed2.nc", smoke, "twins", 2, 50.0, lammps_version="20230802")
+    _run_file(kept / "tiny/triplet/seed2.nc", smoke, "triplet", 2, 50.0)
+    bed = beds / "tiny/seed1"
+    (bed / "relax_chunks").mkdir(parents=True)
+    (bed / "relaxed.data").write_text(_data_header("20230802"))
+    model = resolve_config(smoke, check_engine=False).models["tiny"]
+    (bed / "bed_state.json").write_text(json.dumps(
+        {"model": "tiny", "seed": 1, "status": "ok", "bed_hash": bed_hash(model), "cpu_s": 6.0}))
+    config = {**smoke, "committed_beds": str(beds)}
+    out = plan(config, ["study"], results, kept)
+    assert ("tiny", "twins", 2) in out.to_make() and ("tiny", "triplet", 2) not in out.to_make()
+    assert ("tiny", 1) in out.beds
+    this = current_engine().lammps_version
+    assert out.other_engine == [
+        f"1 committed runs of tiny (first {kept}/tiny/twins/seed2.nc): made by LAMMPS 20230802, "
+        f"this is LAMMPS {this}",
+        f"1 committed beds of tiny (first {bed}): made by LAMMPS 20230802, this is LAMMPS {this}"]
+    assert f"Not restored: {out.other_engine[0]}" in out.markdown()
+    # this process on another release: the run made here is not served to it either
+    monkeypatch.setattr("intruders.store.engines.running_lammps_version", lambda: "20991231")
+    out = plan(config, ["study"], results, kept)
+    assert ("tiny", "triplet", 2) in out.to_make() and not out.committed
+    assert len(out.other_engine) == 3  # tiny's runs of two releases, its bed
+
+
+def test_the_default_study_restores_its_committed_runs_on_this_engine(default_config, tmp_path):
+    """Every committed run of the main job that a fresh clone may restore is restored here (30 of
+    its 33: the three it draws are released), the kernel's too: the engine match keeps them."""
+    out = plan(default_config, ["study"], tmp_path / "results")
+    runs = out.wanted["study"]
+    assert len(runs) == 33 and sum(run in out.committed for run in runs) == 30
+    assert out.other_engine == []

@@ -58,3 +58,30 @@ def test_main_job_cost_tells_restored_runs_from_made_ones(root, tmp_path):
     rows = cost.job_rows(tmp_path)
     assert [r[1] for r in rows] == [cost.RESTORED, cost.RESTORED, "release"]
     assert "LAMMPS jobs run here: 1, 100 CPU s" in cost.cost_table(rows, None, 2)
+
+
+def test_the_environments_pin_the_lammps_that_pyproject_pins(root):
+    """pip's environment (pyproject's lammps[mpi]) and the jobs' conda environment
+    (envs/lammps.yaml) run one LAMMPS release, the one the workflow matches committed runs
+    against where its own process has no LAMMPS (intruders.kernel.engine)."""
+    import re
+    from datetime import datetime, timedelta
+
+    from intruders.kernel.engine import PINNED_LAMMPS_VERSION
+
+    def date(year: str, month: str, day: str) -> str:
+        return f"{int(year):04d}{int(month):02d}{int(day):02d}"
+
+    pyproject = (root / "pyproject.toml").read_text()
+    pins = set(re.findall(r'lammps\[mpi\]==(\d{4})\.(\d{1,2})\.(\d{1,2})\.', pyproject))
+    assert len(pins) == 1, pins
+    assert date(*pins.pop()) == PINNED_LAMMPS_VERSION
+    for env in sorted((root / "envs").glob("*.yaml")):
+        for spec in re.findall(r"^\s*-\s*lammps\b.*$", env.read_text(), re.M):
+            low = re.search(r">=(\d{4})\.(\d{1,2})\.(\d{1,2})", spec)
+            high = re.search(r"<(\d{4})\.(\d{1,2})\.(\d{1,2})", spec)
+            assert low and high, f"{env.name}: {spec} pins no release"
+            assert date(*low.groups()) == PINNED_LAMMPS_VERSION, spec
+            after = datetime.strptime(date(*high.groups()), "%Y%m%d") - datetime.strptime(
+                PINNED_LAMMPS_VERSION, "%Y%m%d")
+            assert after == timedelta(days=1), f"{spec}: admits other releases"

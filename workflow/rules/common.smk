@@ -125,9 +125,17 @@ def study_scenes_of(model):
 # is the current model's, and not where the default study draws its particles (a committed run has no
 # snapshots); the others are said once and released
 # (none with ``from_scratch``: every run and bed is made again)
-(COMMITTED_RUNS, STALE_RUNS), (COMMITTED_BEDS, STALE_BEDS) = restored(config, RESOLVED_CONFIG)
+# (nor those another engine made: another LAMMPS, another build of the compiled kernel; one line
+# per model, intruders.store.engines)
+(COMMITTED_RUNS, STALE_RUNS, _OTHER_ENGINE_RUNS), (
+    COMMITTED_BEDS,
+    STALE_BEDS,
+    _OTHER_ENGINE_BEDS,
+) = restored(config, RESOLVED_CONFIG)
 for _line in STALE_RUNS:
     print(f"committed run not used: {_line}", file=sys.stderr)
+for _line in _OTHER_ENGINE_RUNS + _OTHER_ENGINE_BEDS:
+    print(f"not used: {_line}", file=sys.stderr)
 
 # committed beds (intruders.store.committed) read instead of prepared again (by the releases, the bed
 # history and figure): each only while its bed hash is the current model's; the others are said

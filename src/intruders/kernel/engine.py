@@ -78,3 +78,19 @@ def lammps_version() -> str:
         return str(lmp.version())
     finally:
         lmp.close()
+
+
+#: the LAMMPS release the project pins, as LAMMPS numbers it: pyproject's ``lammps[mpi]`` and
+#: envs/lammps.yaml name the same release (tests/test_tooling.py)
+PINNED_LAMMPS_VERSION = "20250722"
+
+
+def running_lammps_version() -> str:
+    """The LAMMPS the jobs run: this process's where it imports one, else the pinned release
+    (under ``--sdm conda`` the Snakemake process may have none, and the jobs run the LAMMPS of
+    envs/lammps.yaml, which pins it)."""
+    import importlib.util  # noqa: PLC0415
+
+    if importlib.util.find_spec("lammps") is None:
+        return PINNED_LAMMPS_VERSION
+    return lammps_version()

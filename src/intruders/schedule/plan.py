@@ -89,6 +89,8 @@ class Plan:
     beds: dict[tuple[str, int], tuple[float | None, str]] = field(default_factory=dict)
     #: runs to make that left a restart: the simulated time (s) they resume from
     in_flight: dict[Run, float] = field(default_factory=dict)
+    #: committed runs and beds another engine made, one line per model: planned to make
+    other_engine: list[str] = field(default_factory=list)
 
     def needed(self, key: str) -> list[Run]:
         """The runs of study ``key`` that nothing holds yet."""
@@ -131,6 +133,7 @@ class Plan:
                   f"Beds to make: {len(self.beds)}, about {sum(bed_cpu):.0f} CPU s"
                   + (f" plus {len(unmeasured)} unmeasured ({', '.join(unmeasured)})"
                      if unmeasured else "") + "."]
+        lines += [f"Not restored: {line}" for line in self.other_engine]
         return "\n".join(lines) + "\n"
 
 
@@ -153,8 +156,9 @@ def plan(config: dict[str, Any], keys: Iterable[str], results: str | Path | None
     """The plan of the studies ``keys`` (config section names, ``study`` for the default)."""
     study = resolve_config(config, check_engine=False)
     layout = Layout(str(results)) if results else Layout.of(config)
-    (held_runs, _), (kept_beds, _) = restored(config, study, committed)
-    out = Plan(committed=held_runs)
+    (held_runs, _, runs_elsewhere), (kept_beds, _, beds_elsewhere) = restored(
+        config, study, committed)
+    out = Plan(committed=held_runs, other_engine=runs_elsewhere + beds_elsewhere)
     for key in keys:
         if key == "study":
             runs = {m: study.default_runs(m) for m in study.models_in_use}

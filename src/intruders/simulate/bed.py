@@ -41,6 +41,7 @@ from intruders.kernel.lammps_input import (
     read_restart_commands,
     write_bed_commands,
 )
+from intruders.kernel.native.build import sources_digest
 from intruders.kernel.restart import RestartStore, file_digest
 from intruders.kernel.simulation import Particles, Simulation
 from intruders.kernel.step_bounds import check_time_step, fall_impact_speed_m_s, fall_model
@@ -383,6 +384,7 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
             rms_speed_m_s=speed, rest_speed_m_s=rest_speed, time_s=sim.time_s,
             cpu_s=saved["engine_cpu_s"] + parallel.total(sim.engine_cpu_s), steps=sim.steps_run,
             chunks=chunks, at_rest=at_rest, status=status, bed_hash=bed_hash,
+            kernel_sources_sha256=sources_digest() if model.engine.kernel == "compiled" else "",
         )
     state.write(state_path)
     if store:

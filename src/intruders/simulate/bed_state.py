@@ -150,6 +150,9 @@ class BedState:
     #: while it is the current model's (:mod:`intruders.store.committed`); "" for a bed made
     #: before it was recorded
     bed_hash: str = ""
+    #: a bed relaxed on the compiled kernel: the digest of its sources
+    #: (:func:`intruders.store.provenance.kernel_provenance`); "" on ``pair granular``
+    kernel_sources_sha256: str = ""
     #: grains in the air above the surface, left out of it (:func:`surface_grains`); None: a bed
     #: whose state was written before they were counted
     airborne_grains: int | None = None

@@ -32,6 +32,13 @@ from typing import Any
 from intruders.files import copy_file, netcdf_attrs
 from intruders.layout import COMMITTED_RUNS_DIR, DEFAULT_RESULTS, Layout, parse_run
 from intruders.models import Model
+from intruders.store.engines import (
+    Engine,
+    current_engine,
+    data_file_version,
+    engine_mismatch,
+    per_model,
+)
 from intruders.store.provenance import bed_hash, run_config_hash
 
 
@@ -113,21 +120,24 @@ def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]
 # the repository (``committed_runs``, default ``inputs/runs``: ``<model>/<scene>/seed<seed>.nc``
 # and its Snakemake benchmark ``.tsv``) and copied back into results/ instead of re-running it,
 # but only while its ``config_hash`` is the one the current model, scene and seed give
-# (:func:`intruders.store.provenance.run_provenance`): the file is then what the release would
-# write.
+# (:func:`intruders.store.provenance.run_provenance`) and the engine that made it is the one that
+# runs (:mod:`intruders.store.engines`): the file is then what the release would write.
 
 RUN_FILE = re.compile(r"seed[0-9]+\.nc")
 
 
 def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict[str, Any],
-                   drawn: Iterable[tuple[str, str, int]] = ()
-                   ) -> tuple[dict[tuple[str, str, int], Path], list[str]]:
-    """The committed runs that stand in for releases, by (model, scene, seed), and a line for each
+                   drawn: Iterable[tuple[str, str, int]] = (), engine: Engine | None = None
+                   ) -> tuple[dict[tuple[str, str, int], Path], list[str], list[str]]:
+    """The committed runs that stand in for releases, by (model, scene, seed); a line for each
     committed run that does not (its model or scene is gone, or it was made by another model, or
     it is one of ``drawn``: runs whose particles the default study draws, which a committed run
-    lacks, ``ResolvedConfig.snapshot_runs``)."""
+    lacks, ``ResolvedConfig.snapshot_runs``); and one line per model for those another engine
+    made (:mod:`intruders.store.engines`; ``engine``: the one that runs, by default this one's)."""
     usable: dict[tuple[str, str, int], Path] = {}
     stale: list[str] = []
+    other_engine: dict[tuple[str, str], list[Path]] = {}
+    running = engine or current_engine()
     for path in sorted(Path(directory).glob("*/*/seed*.nc")):
         if not RUN_FILE.fullmatch(path.name):
             stale.append(f"{path}: not a run's name (seed<N>.nc)")
@@ -150,13 +160,15 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
             if attrs.get("config_hash") != expected:
                 stale.append(f"{path} was made by another {model_name} (hash "
                              f"{attrs.get('config_hash')}, the current model's {expected})")
+            elif why := engine_mismatch(attrs, models[model_name], running):
+                other_engine.setdefault((model_name, why), []).append(path)
             else:
                 usable[(model_name, scene_name, seed)] = path
     for run in sorted(drawn):
         path = usable.pop(run, None)
         if path is not None:
             stale.append(f"{path}: the default study draws its particles (snapshots)")
-    return usable, stale
+    return usable, stale, per_model(other_engine, "runs")
 
 
 def stopped_models(runs: Mapping[tuple[str, str, int], Path], scenes: Iterable[str]) -> set[str]:
@@ -174,20 +186,25 @@ def stopped_models(runs: Mapping[tuple[str, str, int], Path], scenes: Iterable[s
 # preparation's ``poured.json``, what it cost) is kept in
 # ``inputs/beds/<model>/seed<N>/``, and the releases, the bed history and the bed figure read it
 # there instead of the bed being prepared again, while the ``bed_hash`` its state records (written
-# by the relax job) is the current model's (:func:`intruders.store.provenance.bed_hash`).
+# by the relax job) is the current model's (:func:`intruders.store.provenance.bed_hash`) and its
+# engine the one that runs (:mod:`intruders.store.engines`).
 
 #: where committed beds live unless ``committed_beds`` says otherwise (relative to the repository)
 COMMITTED_BEDS_DIR = "inputs/beds"
 BED_FILES = ("relaxed.data", "bed_state.json", "relax_chunks")
 
 
-def committed_beds(directory: str | Path, models: dict[str, Model]
-                   ) -> tuple[dict[tuple[str, int], Path], list[str]]:
+def committed_beds(directory: str | Path, models: dict[str, Model],
+                   engine: Engine | None = None
+                   ) -> tuple[dict[tuple[str, int], Path], list[str], list[str]]:
     """The committed beds that stand in for preparing and relaxing one, by (model, seed): each
-    one's folder; and a line for each committed bed that does not (gone model, another model, not
-    at rest)."""
+    one's folder; a line for each committed bed that does not (gone model, another model, not
+    at rest); and one line per model for those another engine made (its LAMMPS from the data
+    file's header, which LAMMPS writes; the kernel's digest from the bed's state)."""
     usable: dict[tuple[str, int], Path] = {}
     stale: list[str] = []
+    other_engine: dict[tuple[str, str], list[Path]] = {}
+    running = engine or current_engine()
     for folder in sorted(Path(directory).glob("*/seed*")):
         model_name, seed_name = folder.parts[-2], folder.name
         if not re.fullmatch(r"seed[0-9]+", seed_name) or not all(
@@ -212,24 +229,31 @@ def committed_beds(directory: str | Path, models: dict[str, Model]
         elif state["bed_hash"] != (expected := bed_hash(models[model_name])):
             stale.append(f"{folder} was made by another {model_name} (bed hash "
                          f"{state['bed_hash']}, the current model's {expected})")
+        elif why := engine_mismatch(
+                {**state, "lammps_version": data_file_version(folder / "relaxed.data")},
+                models[model_name], running):
+            other_engine.setdefault((model_name, why), []).append(folder)
         else:
             usable[(model_name, int(seed_name[4:]))] = folder
-    return usable, stale
+    return usable, stale, per_model(other_engine, "beds")
 
 
 
-def restored(config: Mapping[str, Any], study: Any, runs_dir: str | Path | None = None
-             ) -> tuple[tuple[dict[tuple[str, str, int], Path], list[str]],
-                        tuple[dict[tuple[str, int], Path], list[str]]]:
+Restored = tuple[dict[Any, Path], list[str], list[str]]
+
+
+def restored(config: Mapping[str, Any], study: Any, runs_dir: str | Path | None = None,
+             engine: Engine | None = None) -> tuple[Restored, Restored]:
     """The committed runs and beds that stand in for the releases and beds of ``study`` (the
-    ``ResolvedConfig`` of ``config``), each with its lines of those that do not
-    (:func:`committed_runs`, :func:`committed_beds`): none with ``from_scratch``.  ``runs_dir``
-    overrides ``committed_runs``.  The workflow and the planner both take them from here."""
+    ``ResolvedConfig`` of ``config``), each with its lines of those that do not and its lines
+    of those another engine made (:func:`committed_runs`, :func:`committed_beds`): none with
+    ``from_scratch``.  ``runs_dir`` overrides ``committed_runs``.  The workflow and the planner
+    both take them from here."""
     if study.from_scratch:
-        return ({}, []), ({}, [])
+        return ({}, [], []), ({}, [], [])
     runs = committed_runs(runs_dir or config.get("committed_runs", COMMITTED_RUNS_DIR),
-                          study.models, study.scenes, study.snapshot_runs)
-    beds = committed_beds(config.get("committed_beds", COMMITTED_BEDS_DIR), study.models)
+                          study.models, study.scenes, study.snapshot_runs, engine)
+    beds = committed_beds(config.get("committed_beds", COMMITTED_BEDS_DIR), study.models, engine)
     return runs, beds
 
 

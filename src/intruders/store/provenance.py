@@ -12,6 +12,7 @@ from typing import Any
 
 from intruders.config import config_hash
 from intruders.kernel.engine import lammps_version
+from intruders.kernel.native.build import sources_digest
 from intruders.models import Model, model_dict, model_identity
 from intruders.scenes import Scene
 
@@ -133,13 +134,25 @@ def run_config_hash(model: Model, scene: Scene, seed: int) -> str:
     return config_hash(model_identity(model), asdict(scene), seed)
 
 
+def kernel_provenance(model: Model) -> dict[str, str]:
+    """What a model on the compiled kernel records of it: the digest of the kernel's sources
+    (``kernel_sources_sha256``, the one its build record holds: a kernel loads only when its
+    record names the present sources, :func:`intruders.kernel.native.library_path`); nothing for
+    a model on ``pair granular``."""
+    if model.engine.kernel != "compiled":
+        return {}
+    return {"kernel_sources_sha256": sources_digest()}
+
+
 def run_provenance(model: Model, scene: Scene, seed: int,
                    workflow_dir: str | Path) -> dict[str, Any]:
-    """Attributes identifying exactly what produced a run."""
+    """Attributes identifying exactly what produced a run: its config, the engine (LAMMPS's
+    release and, on the compiled kernel, its sources), the code and the processor."""
     return {
         "config_hash": run_config_hash(model, scene, seed),
         "model_config_hash": config_hash(model_identity(model)),
         "lammps_version": lammps_version(),
+        **kernel_provenance(model),
         "git_revision": code_revision(str(workflow_dir)),
         "host_cpu": host_cpu(),
     }
