@@ -39,10 +39,10 @@ def test_dry_run_lists_every_stage_of_the_default_study(root, default_config, sn
     n_bed_owners = len({study.models[m].bed_model for m in in_use})
     counts = job_stats(result.stdout)
     # committed beds and runs (inputs/) stand in for preparing and releasing them
-    beds, _ = committed_beds(root / "inputs/beds", study.models)
+    beds, _, _ = committed_beds(root / "inputs/beds", study.models)
     n_beds = len({(study.models[m].bed_model, seed) for m in in_use for seed in study.seeds}
                  - set(beds))
-    runs, _ = committed_runs(root / "inputs/runs", study.models, study.scenes,
+    runs, _, _ = committed_runs(root / "inputs/runs", study.models, study.scenes,
                              study.snapshot_runs)
     asked = {(m, scene, seed) for m in in_use for scene, seed in study.default_runs(m)}
     n_restored = len(asked & set(runs))

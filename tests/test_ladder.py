@@ -264,7 +264,7 @@ def test_the_committed_ladder_measures_against_the_model_the_data_chose(default_
     # a rung that a committed run of one of the main job's scenes shows stopped on a guard
     # (the 2 MPa rung's 4x drop and vertical quartet: overlap) cannot be the main job's model
     scenes = {scene for scene, _ in study.default_runs(default)}
-    runs, _ = committed_runs(root / "inputs/runs", study.models, study.scenes)  # as the workflow
+    runs, _, _ = committed_runs(root / "inputs/runs", study.models, study.scenes)  # as workflow
     stopped = stopped_models(runs, scenes) & {str(m) for m in table.model.values}
     assert stopped == {str(m) for m in table.model.values for scene in scenes
                        for run in (root / "inputs/runs" / str(m) / scene).glob("seed*.nc")
