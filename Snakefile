@@ -8,7 +8,12 @@ from snakemake.utils import min_version
 
 min_version("9.0")
 sys.path.insert(0, f"{workflow.basedir}/src")
-from intruders.config import ConfigError, read_config_file, workflow_config  # noqa: E402
+from intruders.config import (  # noqa: E402
+    ConfigError,
+    numbers_from_command_line,
+    read_config_file,
+    workflow_config,
+)
 
 # Every config file through the project's own loader first: a YAML alias (a "billion laughs"
 # would hang the schema's message), a duplicate key, a file that is not text, each named with its
@@ -28,6 +33,12 @@ if not workflow.overwrite_configfiles:
 
     configfile: "config.yaml"
 
+
+# `--config 'seeds=[3, 7]'`: Snakemake hands a list's items over as text; read as a config file
+# would read them (its top-level values Snakemake already reads as numbers where they are)
+_read = numbers_from_command_line(config, workflow.config_settings.config)
+config.clear()
+config.update(_read)
 
 # The model catalogue that config.yaml names (model_files) merged, the schema checked (one line
 # naming the key and the value), the ladder's pick for every `model: auto` scene: the function

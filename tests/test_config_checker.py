@@ -68,7 +68,7 @@ def test_help_is_help_not_a_file_name():
     (lambda c: c["stability"].update(also=[{"base_model": "tiny", "youngs_modulus_Pa": [1.0],
                                             "steps_per_contact": [1, 2], "oops": 1}]),
      "stability.also[0].oops", 1, "unknown key"),
-    (lambda c: c.update(seeds="three"), "seeds", "three", "N (seeds 1..N) or an explicit list"),
+    (lambda c: c.update(seeds="three"), "seeds", "three", "N (seeds 1..N, N at most 1 000) or a list of distinct seeds"),
     (lambda c: c["stability"].update(t_max_s="often"), "stability.t_max_s", "often",
      "is not of type 'number'"),
     (lambda c: c["ladder"].pop("reference"), "ladder.reference", None, "ladder needs it"),

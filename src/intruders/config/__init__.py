@@ -29,14 +29,20 @@ from intruders.config.loading import (  # noqa: F401  (read here by the workflow
     SCHEMA,
     check_schema,
     merge_model_files,
-    read_config_file,
     read_study_config,
+    schema_error_line,
     workflow_config,
+)
+from intruders.config.reading import (  # noqa: F401  (read here by the workflow and the tools)
+    numbers_from_command_line,
+    read_config_file,
 )
 from intruders.hashing import config_hash  # noqa: F401  (the workflow's rules import it here)
 from intruders.kernel.engine import installed_styles
 from intruders.kernel.step_bounds import step_for
 from intruders.models import (
+    MAX_SEED,
+    MAX_SEED_COUNT,
     Model,
     model_from_dict,
     resolve_model_dict,
@@ -124,18 +130,30 @@ class ResolvedConfig:
         return sorted(seeds)
 
 
+#: why a seed is bounded, as a message says it
+SEED_BOUND = (f"at most {MAX_SEED:_}".replace("_", " ") + ": LAMMPS's fix langevin (a lattice "
+              "fall's damping) refuses larger seeds, and every stage takes the same seed")
+
+
 def parse_seeds(value: Any) -> tuple[int, ...]:
-    """``seeds: N`` means 1..N; a list gives the seeds themselves.  All must be positive ints."""
+    """``seeds: N`` means 1..N; a list gives the seeds themselves.  All must be positive ints,
+    at most :data:`intruders.models.MAX_SEED` (a count at most ``MAX_SEED_COUNT``)."""
     if isinstance(value, bool):
         raise ConfigError("seeds", value, "must be a positive integer or a list of them")
     if isinstance(value, int):
         if value < 1:
             raise ConfigError("seeds", value, "must be a positive integer or a list of them")
+        if value > MAX_SEED_COUNT:
+            raise ConfigError("seeds", value, f"a count of seeds (1..N) is at most "
+                              f"{MAX_SEED_COUNT}: each seed is a bed and a release per scene "
+                              "(list the seeds to run others)")
         return tuple(range(1, value + 1))
     if isinstance(value, list) and value:
         for seed in value:
             if isinstance(seed, bool) or not isinstance(seed, int) or seed < 1:
                 raise ConfigError("seeds", seed, "each seed must be a positive integer")
+            if seed > MAX_SEED:
+                raise ConfigError("seeds", seed, f"each seed is {SEED_BOUND}")
         if len(set(value)) != len(value):
             raise ConfigError("seeds", value, "seeds must be distinct")
         return tuple(value)
@@ -157,9 +175,10 @@ def resolve_config(config: dict[str, Any], check_engine: bool | None = None) -> 
     installed = None
     if check_engine:
         installed = installed_styles()
+    resolved_dicts: dict[str, dict[str, Any]] = {}  # each model merged once (extends chains)
     for name in raw_models:
         try:
-            data = resolve_model_dict(name, raw_models)
+            data = resolve_model_dict(name, raw_models, resolved_dicts)
         except KeyError as missing:
             raise ConfigError(f"models.{name}.extends", str(missing.args[0]),
                               "names no model") from None
@@ -204,7 +223,7 @@ def resolve_config(config: dict[str, Any], check_engine: bool | None = None) -> 
         owner = scene_models.get(scene_name, (None, ""))[0]
         for model_name in [owner] if owner else study_models:
             check_scene(scenes[scene_name], models[model_name])
-    resolver = _Resolver(models, raw_models, scenes, groups, seeds, installed)
+    resolver = _Resolver(models, raw_models, scenes, groups, seeds, installed, resolved_dicts)
     sections: dict[str, StudySection] = {}
     for kind in SECTIONS:
         raw = config.get(kind.key)
@@ -256,6 +275,7 @@ class _Resolver:
     groups: dict[str, list[str]]
     seeds: tuple[int, ...]
     installed: dict[str, frozenset[str]] | None
+    resolved_dicts: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     def error(self, key: str, value: Any, reason: str) -> ConfigError:
         return ConfigError(key, value, reason)
@@ -287,7 +307,7 @@ class _Resolver:
         check_model(model, self.installed)
 
     def resolved_dict(self, name: str) -> dict[str, Any]:
-        return resolve_model_dict(name, self.raw_models)
+        return resolve_model_dict(name, self.raw_models, self.resolved_dicts)
 
 
 def expand_entries(entries: list[str], groups: dict[str, list[str]]) -> list[str]:

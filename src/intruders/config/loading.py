@@ -1,5 +1,6 @@
-"""Reading a config as the workflow reads it, before it is resolved: each file through a strict
-YAML loader, the model catalogue merged, the JSON schema checked, ``model: auto`` picked.
+"""Reading a config as the workflow reads it, before it is resolved: each file through the strict
+reader (:func:`intruders.config.reading.read_config_file`), the model catalogue merged, the JSON
+schema checked, ``model: auto`` picked.
 
 :func:`workflow_config` is the one function the Snakefile and ``python -m intruders.config`` (and
 the planner) call, so that a file the checker passes is a file the workflow takes, and each fault
@@ -14,80 +15,10 @@ from pathlib import Path
 from typing import Any
 
 from intruders.config.auto_models import with_auto_models
-from intruders.config.checks import ConfigError, ConfigFileError
+from intruders.config.checks import ConfigError
+from intruders.config.reading import numbers_from_command_line, read_config_file
 from intruders.models import deep_merge
 from intruders.safety import path_problem
-
-
-def _strict_loader() -> type:
-    """A YAML SafeLoader that refuses aliases and duplicate keys, each at its line.
-
-    Aliases: nine levels of nine aliases ("billion laughs") load as shared references but
-    expand to 9^9 values wherever the config is walked or printed (jsonschema's message does);
-    a config has no need of them (a model reuses another with ``extends:``).  Duplicate keys:
-    YAML keeps the last silently, so ``seeds: 1`` then ``seeds: 2`` would run seed 2 alone."""
-    import yaml  # noqa: PLC0415
-
-    class StrictLoader(yaml.SafeLoader):
-        def compose_node(self, parent: Any, index: Any) -> Any:
-            if self.check_event(yaml.AliasEvent):
-                event = self.peek_event()
-                error = yaml.composer.ComposerError(
-                    None, None, f"an alias (*{event.anchor}): a config takes no YAML aliases "
-                    "(write the value out, or let a model `extends:` another)", event.start_mark)
-                error.refused = True
-                raise error
-            return super().compose_node(parent, index)
-
-        def construct_mapping(self, node: Any, deep: bool = False) -> Any:
-            first: dict[Any, Any] = {}
-            for key_node, _ in node.value:
-                key = self.construct_object(key_node, deep=True)
-                try:
-                    seen = first.get(key)
-                except TypeError:  # an unhashable key: SafeLoader's own error names it
-                    break
-                if seen is not None:
-                    error = yaml.constructor.ConstructorError(
-                        None, None, f"duplicate key {key!r} (first at line {seen.line + 1}): "
-                        "YAML would keep the last one silently", key_node.start_mark)
-                    error.refused = True
-                    raise error
-                first[key] = key_node.start_mark
-            return super().construct_mapping(node, deep)
-
-    return StrictLoader
-
-
-def read_config_file(path: str | Path) -> dict[str, Any]:
-    """A YAML config file as a dict, or :class:`ConfigError` naming the file and the line.
-
-    Snakemake's own loader says only "not valid JSON or YAML", and takes aliases and duplicate
-    keys; the Snakefile reads ``config.yaml`` and every ``--configfile`` through this first
-    (:func:`_strict_loader`), so that a fault is found with where it is.
-    """
-    import yaml  # noqa: PLC0415  (the package's simulation side does not need it)
-
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise ConfigFileError(path, "", f"cannot be read as a text file ({error.__class__.__name__}"
-                              f": {getattr(error, 'strerror', None) or error})") from None
-    try:
-        data = yaml.load(text, Loader=_strict_loader())  # noqa: S506  (a SafeLoader)
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "somewhere"
-        problem = getattr(error, "problem", None) or str(error)
-        kind = "refused" if getattr(error, "refused", False) else "YAML syntax error"
-        raise ConfigFileError(path, where, f"{kind}: {problem}") from None
-    if data is None:
-        raise ConfigFileError(path, "", "the file is empty (a config maps keys to values)")
-    if not isinstance(data, dict):
-        raise ConfigFileError(path, "line 1", f"a config maps keys to values at its top level, "
-                              f"this file holds a {type(data).__name__}")
-    return data
-
 
 #: the repository: where ``model_files`` paths are read from (the workflow's base directory)
 REPO_ROOT = Path(__file__).resolve().parents[3]
@@ -166,8 +97,16 @@ def _schema_error(error: Any) -> ConfigError:
                                f"does not fit the schema: {error.schema['description']}")
         if error.context:
             return _schema_error(best_match(error.context))
-    reason = error.message.removeprefix(f"{error.instance!r} ")
+    reason = str(error.message).splitlines()[0].removeprefix(f"{error.instance!r} ")
+    description = error.schema.get("description") if isinstance(error.schema, dict) else None
+    if description:  # where the schema writes why a bound is what it is
+        reason += f" ({' '.join(str(description).split()).rstrip('.')})"
     return ConfigError(_dotted(path), error.instance, reason)
+
+
+def schema_error_line(error: Any) -> str:
+    """A JSON schema failure (``jsonschema.ValidationError``) as one :class:`ConfigError` line."""
+    return str(_schema_error(error))
 
 
 def check_schema(config: dict[str, Any], root: str | Path = REPO_ROOT) -> None:
@@ -200,4 +139,5 @@ def read_study_config(path: str | Path, root: str | Path = REPO_ROOT,
         from snakemake.utils import update_config  # noqa: PLC0415  (Snakemake's own merge)
 
         update_config(config, overrides)
+        config = numbers_from_command_line(config, overrides)
     return workflow_config(config, root)

@@ -133,6 +133,8 @@ class Plan:
     beds: dict[tuple[str, int], tuple[float, str]] = field(default_factory=dict)
     #: runs to make that left a restart: the simulated time (s) they resume from
     in_flight: dict[Run, float] = field(default_factory=dict)
+    #: committed runs and beds another engine made, one line per model: planned to make
+    other_engine: list[str] = field(default_factory=list)
 
     def needed(self, key: str) -> list[Run]:
         """The runs of study ``key`` that nothing holds yet."""
@@ -178,6 +180,7 @@ class Plan:
         lines += ["", f"Releases to make: {len(self.to_make())}, about {release:.0f} CPU s."
                   + resuming,
                   f"Beds to make: {len(self.beds)}, about {bed_cpu:.0f} CPU s{how}."]
+        lines += [f"Not restored: {line}" for line in self.other_engine]
         return "\n".join(lines) + "\n"
 
 
@@ -228,8 +231,9 @@ def plan(config: dict[str, Any], targets: Iterable[str] = (),
     """The plan of what the Snakemake ``targets`` make (:func:`study_keys`)."""
     study = resolve_config(config, check_engine=False)
     layout = Layout(str(results)) if results else Layout.of(config)
-    (held_runs, _), (kept_beds, _) = restored(config, study, committed)
-    out = Plan(committed=held_runs)
+    (held_runs, _, runs_elsewhere), (kept_beds, _, beds_elsewhere) = restored(
+        config, study, committed)
+    out = Plan(committed=held_runs, other_engine=runs_elsewhere + beds_elsewhere)
     for key in study_keys(targets, study.sections):
         if key == "study":
             runs = {m: study.default_runs(m) for m in study.models_in_use}
