@@ -206,14 +206,15 @@ def test_kernel_runs_are_matched_on_the_kernels_sources(root, tmp_path, default_
     study = resolve_config(default_config, check_engine=False)
     here = current_engine()
     assert here.kernel_sources_sha256 == sources_digest()
+    on_disk = len(list((root / "inputs/runs" / KERNEL).glob("*/seed*.nc")))
     usable, _, other = committed_runs(root / "inputs/runs", study.models, study.scenes)
-    assert sum(model == KERNEL for model, _, _ in usable) == 33 and other == []
+    assert sum(model == KERNEL for model, _, _ in usable) == on_disk >= 33 and other == []
     rebuilt = Engine(here.lammps_version, "0" * 64)  # the kernel's sources changed since
     usable, _, other = committed_runs(root / "inputs/runs", study.models, study.scenes,
                                       engine=rebuilt)
     assert not any(model == KERNEL for model, _, _ in usable)
     assert any(model == "slab_coarse_wide_E5M_s8_m0p5" for model, _, _ in usable)
-    assert other == [f"33 committed runs of {KERNEL} (first {root}/inputs/runs/{KERNEL}/drop_1x/"
+    assert other == [f"{on_disk} committed runs of {KERNEL} (first {root}/inputs/runs/{KERNEL}/drop_1x/"
                      f"seed1.nc): made by the compiled kernel from other sources (sha256 "
                      f"{UNRECORDED_KERNEL_SOURCES[:12]}, the present 000000000000)"]
     kept, _ = _kept_copy(root, tmp_path, kernel_sources_sha256="0" * 64)
