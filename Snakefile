@@ -82,12 +82,12 @@ rule all:
         beds_for(
             {model: RESOLVED_CONFIG.default_runs(model) for model in RESOLVED_CONFIG.models_in_use}
         ),
-        expand(res("{model}/dataset.nc"), model=RESOLVED_CONFIG.models_in_use),
+        expand(LAYOUT.dataset(), model=RESOLVED_CONFIG.models_in_use),
         expand(
-            res("{model}/bed_history.nc"),
+            LAYOUT.bed_history(),
             model=sorted(
                 {RESOLVED_CONFIG.models[m].bed_model for m in RESOLVED_CONFIG.models_in_use}
             ),
         ),
         [figure_targets(model) for model in RESOLVED_CONFIG.models_in_use],
-        res("model_choice.md"),
+        LAYOUT.model_choice(),

@@ -20,7 +20,7 @@ rule model_choice:
     input:
         ladder=committed_table("ladder"),
     output:
-        res("model_choice.md"),
+        LAYOUT.model_choice(),
     log:
         LAYOUT.log("model_choice"),
     conda:

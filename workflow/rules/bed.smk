@@ -51,7 +51,7 @@ rule bed_history:
             for seed in RESOLVED_CONFIG.seeds_for_beds(wc.model)
         ],
     output:
-        res("{model}/bed_history.nc"),
+        LAYOUT.bed_history(),
     log:
         LAYOUT.log("{model}/bed_history"),
     conda:

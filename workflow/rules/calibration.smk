@@ -4,7 +4,8 @@
 # Its folder: `calibration`, or `calibration/<label>` for a screen of its own (calibration.label).
 
 CALIBRATION = RESOLVED_CONFIG.section("calibration")
-CALIBRATION_DIR = CALIBRATION.folder if CALIBRATION else "calibration"
+# its paths (intruders.layout), published by its section
+CALIBRATION_TABLE = LAYOUT.calibration_table(CALIBRATION.label if CALIBRATION else None)
 
 
 rule calibration_table:
@@ -12,12 +13,12 @@ rule calibration_table:
         runs=study_runs("calibration"),
         committed=[path for path, _ in STAND_INS["calibration"].values()],
     output:
-        data=res(f"{CALIBRATION_DIR}/calibration.nc"),
-        png=report(res(f"{CALIBRATION_DIR}/calibration.png"), category="calibration"),
-        pdf=res(f"{CALIBRATION_DIR}/calibration.pdf"),
-        summary=res(f"{CALIBRATION_DIR}/calibration.md"),
+        data=CALIBRATION_TABLE.data,
+        png=report(CALIBRATION_TABLE.png, category="calibration"),
+        pdf=CALIBRATION_TABLE.pdf,
+        summary=CALIBRATION_TABLE.summary,
     log:
-        LAYOUT.log(f"{CALIBRATION_DIR}/table"),
+        LAYOUT.log(f"{CALIBRATION_TABLE.folder}/table"),
     conda:
         "../../envs/analysis.yaml"
     params:
@@ -31,4 +32,4 @@ rule:
     name:
         STUDY_TARGETS["calibration"]
     input:
-        res(f"{CALIBRATION_DIR}/calibration.png"),
+        CALIBRATION_TABLE.png,

@@ -26,7 +26,7 @@ from intruders.store.committed import (  # noqa: E402
 )
 from intruders.config import ConfigError, config_hash, resolve_config  # noqa: E402
 from intruders.files import CorruptInputError, netcdf_problem  # noqa: E402
-from intruders.layout import Layout, parse_run  # noqa: E402
+from intruders.layout import PUBLISHED_DIR, Layout, parse_run  # noqa: E402
 from intruders.models import describe, model_dict, model_identity  # noqa: E402
 from intruders.scenes import SNAPSHOT_SCENES  # noqa: E402
 from intruders.store.provenance import bed_hash  # noqa: E402
@@ -162,12 +162,6 @@ def committed_run(wildcards, suffix):
     return f"not-committed:{wildcards.model}/{wildcards.scene}/seed{wildcards.seed}{suffix}"
 
 
-def res(path):
-    """A path under the results directory (``results_dir``), wildcards left as they are; the
-    layout of runs, beds, datasets, figures and benchmarks is ``LAYOUT``'s."""
-    return LAYOUT.under(path)
-
-
 def runs_of(model):
     """Trajectory files of the default study's runs made with a model: its dataset holds those
     only (another study's runs of the same model are that study's, not the main job's)."""
@@ -212,7 +206,7 @@ def run_hash(wildcards):
 def figure_targets(model):
     """The figures a model's study can draw, given which scenes it has."""
     scenes = study_scenes_of(model)
-    out = [LAYOUT.figure(model, "figS1_bed.png"), res(f"{model}/report.md")]
+    out = [LAYOUT.figure(model, "figS1_bed.png"), LAYOUT.report(model)]
     if "twins" in scenes:
         out += [
             LAYOUT.figure(model, f"fig{n}_{q}.png")

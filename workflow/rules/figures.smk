@@ -112,8 +112,8 @@ rule report:
         calibration=committed_table("calibration"),
         ladder=committed_table("ladder"),
     output:
-        md=res("{model}/report.md"),
-        html=report(res("{model}/claims.html"), category="claims", caption="../report/claims.rst"),
+        md=LAYOUT.report(),
+        html=report(LAYOUT.claims_html(), category="claims", caption="../report/claims.rst"),
     log:
         LAYOUT.log("{model}/report"),
     conda:

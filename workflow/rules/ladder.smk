@@ -1,6 +1,8 @@
 # The model ladder: each model's runs of the ladder scenes, their error against the reference and
 # their cost, the chart, and the choice by data.  Target: `snakemake --cores 2 ladder`.
 
+LADDER_TABLE = LAYOUT.ladder_table()  # its paths (intruders.layout), published by its section
+
 
 rule aggregate_ladder:
     input:
@@ -20,10 +22,10 @@ rule speed_accuracy:
     input:
         datasets=lambda wc: [ladder_dataset(m) for m in LADDER.rungs],
     output:
-        table=res("ladder/speed_accuracy.nc"),
-        png=report(res("ladder/speed_accuracy.png"), category="ladder"),
-        pdf=res("ladder/speed_accuracy.pdf"),
-        summary=res("ladder/speed_accuracy.md"),
+        table=LADDER_TABLE.data,
+        png=report(LADDER_TABLE.png, category="ladder"),
+        pdf=LADDER_TABLE.pdf,
+        summary=LADDER_TABLE.summary,
     log:
         LAYOUT.log("ladder/speed_accuracy"),
     conda:
@@ -49,10 +51,10 @@ rule figure_reference_comparison:
     input:
         model=lambda wc: ladder_dataset(wc.model),
         reference=lambda wc: ladder_dataset(LADDER.baseline_of(wc.model)),
-        table=res("ladder/speed_accuracy.nc"),
+        table=LADDER_TABLE.data,
     output:
-        png=report(res("ladder/compare_{model}.png"), category="ladder"),
-        pdf=res("ladder/compare_{model}.pdf"),
+        png=report(LAYOUT.ladder_comparison(), category="ladder"),
+        pdf=LAYOUT.ladder_comparison(ext="pdf"),
     log:
         LAYOUT.log("ladder/compare_{model}"),
     conda:
@@ -66,5 +68,5 @@ rule:
     name:
         STUDY_TARGETS["ladder"]
     input:
-        res("ladder/speed_accuracy.png") if LADDER else [],
-        [res(f"ladder/compare_{m}.png") for m in LADDER.models] if LADDER else [],
+        LADDER_TABLE.png if LADDER else [],
+        [LAYOUT.ladder_comparison(m) for m in LADDER.models] if LADDER else [],

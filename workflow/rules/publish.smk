@@ -19,7 +19,7 @@ for part, publication in PUBLICATIONS.items():
             netcdf=list(publication.netcdf),
             files=list(publication.files),
         output:
-            res(f"published/{part}.txt"),
+            LAYOUT.published_marker(part),
         log:
             LAYOUT.log(f"publish/{part}"),
         localrule: True
@@ -27,7 +27,7 @@ for part, publication in PUBLICATIONS.items():
             "../../envs/analysis.yaml"
         params:
             config_hash=PUBLISH_HASH,
-            target=Path("studies", publication.target),
+            target=Path(PUBLISHED_DIR, publication.target),
             rename=dict(publication.rename),
         script:
             "../scripts/publish.py"
@@ -39,16 +39,16 @@ rule publish_study:
     input:
         netcdf=expand(LAYOUT.dataset(), model=RESOLVED_CONFIG.models_in_use),
         files=[path for model in RESOLVED_CONFIG.models_in_use for path in figure_targets(model)]
-        + [res("model_choice.md")],
+        + [LAYOUT.model_choice()],
     output:
-        res("published/study.txt"),
+        LAYOUT.published_marker("study"),
     log:
         LAYOUT.log("publish/study"),
     conda:
         "../../envs/analysis.yaml"
     params:
         config_hash=PUBLISH_HASH,
-        target=Path("studies", "default"),
+        target=Path(PUBLISHED_DIR, "default"),
         rename={},
         mirror=True,
         pdf=False,
@@ -58,4 +58,4 @@ rule publish_study:
 
 rule publish:
     input:
-        expand(res("published/{part}.txt"), part=[*PUBLICATIONS, "study"]),
+        expand(LAYOUT.published_marker(), part=[*PUBLICATIONS, "study"]),

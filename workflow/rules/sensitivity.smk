@@ -2,15 +2,18 @@
 # scenes on the base model's beds (a bed knob pours its own), then the table and the figure.
 # Target: `snakemake --cores 2 sensitivity`.
 
+# each base's paths (intruders.layout), published by its section
+SENSITIVITY_TABLE = LAYOUT.sensitivity_table()
+
 
 rule sensitivity_table:
     input:
         runs=study_runs("sensitivity"),
     output:
-        data=res("sensitivity/{base}/sensitivity.nc"),
-        png=report(res("sensitivity/{base}/sensitivity.png"), category="sensitivity"),
-        pdf=res("sensitivity/{base}/sensitivity.pdf"),
-        summary=res("sensitivity/{base}/sensitivity.md"),
+        data=SENSITIVITY_TABLE.data,
+        png=report(SENSITIVITY_TABLE.png, category="sensitivity"),
+        pdf=SENSITIVITY_TABLE.pdf,
+        summary=SENSITIVITY_TABLE.summary,
     log:
         LAYOUT.log("sensitivity/{base}/table"),
     conda:
@@ -26,7 +29,7 @@ rule:
     input:
         beds_for(RESOLVED_CONFIG.study_runs("sensitivity")),
         [
-            res(f"sensitivity/{section.base_model}/sensitivity.png")
+            LAYOUT.sensitivity_table(section.base_model).png
             for section in [RESOLVED_CONFIG.section("sensitivity")]
             if section
         ],

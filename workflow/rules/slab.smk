@@ -3,6 +3,8 @@
 # stand in run by run); the table sets them beside the committed 2D reference and the paper's
 # numbers.  Target: `snakemake --cores 2 slab`.
 
+SLAB_TABLE = LAYOUT.slab_table()  # its paths (intruders.layout), published by its section
+
 
 rule slab_table:
     input:
@@ -14,11 +16,11 @@ rule slab_table:
         ),
         committed=[path for path, _ in STAND_INS["slab_study"].values()],
     output:
-        data=res("slab/slab.nc"),
-        png=report(res("slab/slab.png"), category="slab"),
-        pdf=res("slab/slab.pdf"),
-        summary=res("slab/slab.md"),
-        claims=res("slab/claims.md"),
+        data=SLAB_TABLE.data,
+        png=report(SLAB_TABLE.png, category="slab"),
+        pdf=SLAB_TABLE.pdf,
+        summary=SLAB_TABLE.summary,
+        claims=SLAB_TABLE.beside("claims.md"),
     log:
         LAYOUT.log("slab/table"),
     conda:
@@ -34,4 +36,4 @@ rule:
     name:
         STUDY_TARGETS["slab_study"]
     input:
-        res("slab/slab.png"),
+        SLAB_TABLE.png,

@@ -4,6 +4,9 @@
 # `release` rule on the base model's relaxed beds, then the map.
 # Target: `snakemake --cores 2 stability`.
 
+# each base's paths (intruders.layout), published by its section
+STABILITY_MAP = LAYOUT.stability_map()
+
 
 rule stability_map:
     input:
@@ -13,10 +16,10 @@ rule stability_map:
             for path in study_runs("stability", point)
         ],
     output:
-        data=res("stability/{base}/stability.nc"),
-        png=res("stability/{base}/stability_map.png"),
-        pdf=res("stability/{base}/stability_map.pdf"),
-        summary=res("stability/{base}/stability.md"),
+        data=STABILITY_MAP.data,
+        png=STABILITY_MAP.png,
+        pdf=STABILITY_MAP.pdf,
+        summary=STABILITY_MAP.summary,
     log:
         LAYOUT.log("stability/{base}/map"),
     conda:
@@ -31,7 +34,7 @@ rule:
         STUDY_TARGETS["stability"]
     input:
         [
-            res(f"stability/{base}/stability_map.png")
+            LAYOUT.stability_map(base).png
             for section in [RESOLVED_CONFIG.section("stability")]
             if section
             for base in section.base_models

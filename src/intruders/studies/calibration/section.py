@@ -8,6 +8,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
+from intruders.layout import Layout
 from intruders.models import Model
 from intruders.safety import SCENE_NAME
 from intruders.studies.base import Context, Publication, Runs
@@ -34,8 +35,8 @@ class CalibrationSection:
 
     @property
     def folder(self) -> str:
-        """Where its products live under the results and under ``studies/``."""
-        return f"calibration/{self.label}" if self.label else "calibration"
+        """Where its products live under the results and under ``studies/`` (the layout's)."""
+        return Layout().calibration_table(self.label).folder
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> CalibrationSection:
@@ -90,7 +91,5 @@ class CalibrationSection:
                 for model, scenes in self.candidates.items()}
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
-        where = f"{results}/{self.folder}"
-        return Publication("calibration", (f"{where}/calibration.nc",),
-                           tuple(f"{where}/calibration.{ext}" for ext in ("png", "pdf", "md")),
-                           folder=self.folder)
+        table = Layout(results).calibration_table(self.label)
+        return Publication("calibration", (table.data,), table.shown, folder=table.folder)

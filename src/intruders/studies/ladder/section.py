@@ -8,11 +8,13 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any, ClassVar
 
+from intruders.layout import Layout
 from intruders.models import Model, same_but_intruder
 from intruders.studies.base import Context, Publication, Runs
 
-#: where ``model: auto`` scenes read the ladder's table when the section names none
-DEFAULT_TABLE = "studies/ladder/speed_accuracy.nc"
+#: where ``model: auto`` scenes read the ladder's table when the section names none: its
+#: published copy
+DEFAULT_TABLE = Layout().ladder_table().published()
 
 
 @dataclass(frozen=True)
@@ -107,12 +109,12 @@ class LadderSection:
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
         """The reference's dataset (its committed copy where it stands in), the table, the chart
         and each rung's comparison figure."""
-        reference = dataset_of(self.reference)
+        reference, layout = dataset_of(self.reference), Layout(results)
+        table = layout.ladder_table()
         return Publication(
             "ladder",
-            (reference, f"{results}/ladder/speed_accuracy.nc"),
-            (*(f"{results}/ladder/speed_accuracy.{ext}" for ext in ("png", "pdf", "md")),
-             *(f"{results}/ladder/compare_{m}.png" for m in self.models)),
+            (reference, table.data),
+            (*table.shown, *(layout.ladder_comparison(m) for m in self.models)),
             {reference: f"{self.reference}_dataset.nc"})
 
 

@@ -9,6 +9,7 @@ from dataclasses import dataclass, replace
 from typing import Any, ClassVar
 
 from intruders.kernel.step_bounds import step_like
+from intruders.layout import Layout
 from intruders.models import _SECTIONS, Model, deep_merge, model_from_dict
 from intruders.studies.base import Context, Publication, Runs
 from intruders.studies.sensitivity.analysis import check_knob, knob_points
@@ -70,6 +71,5 @@ class SensitivitySection:
                 for point in self.points}
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
-        where = f"{results}/sensitivity/{self.base_model}"
-        return Publication("sensitivity", (f"{where}/sensitivity.nc",),
-                           tuple(f"{where}/sensitivity.{ext}" for ext in ("png", "pdf", "md")))
+        table = Layout(results).sensitivity_table(self.base_model)
+        return Publication("sensitivity", (table.data,), table.shown)

@@ -7,6 +7,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
+from intruders.layout import Layout
 from intruders.models import Model
 from intruders.safety import path_problem
 from intruders.studies.base import Context, Publication, Runs
@@ -73,6 +74,5 @@ class SlabSection:
                 for model, seeds in self.models.items()}
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
-        return Publication("slab", (f"{results}/slab/slab.nc",),
-                           (*(f"{results}/slab/slab.{ext}" for ext in ("png", "pdf", "md")),
-                            f"{results}/slab/claims.md"))
+        table = Layout(results).slab_table()
+        return Publication("slab", (table.data,), (*table.shown, table.beside("claims.md")))

@@ -9,6 +9,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
+from intruders.layout import Layout
 from intruders.models import Model
 from intruders.studies.base import Context, Publication, Runs
 from intruders.studies.stability.analysis import sweep_model
@@ -90,12 +91,10 @@ class StabilitySection:
                     ) -> tuple[Publication, ...]:
         """The main sweep's products in ``studies/stability/``; each further base's, published
         alone (``publish_stability_<base>``), in ``studies/stability/<base>/``."""
-        names = ("stability.nc", "stability_map.png", "stability_map.pdf", "stability.md")
         parts = []
         for i, base in enumerate(self.base_models):
-            where = f"{results}/stability/{base}"
+            table = Layout(results).stability_map(base)
             parts.append(Publication(
-                "stability" if i == 0 else f"stability_{base}", (f"{where}/{names[0]}",),
-                tuple(f"{where}/{name}" for name in names[1:]),
+                "stability" if i == 0 else f"stability_{base}", (table.data,), table.shown,
                 folder="stability" if i == 0 else f"stability/{base}"))
         return tuple(parts)
