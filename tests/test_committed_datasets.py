@@ -178,3 +178,11 @@ def test_the_calibration_from_a_committed_dataset_is_the_one_from_its_files(root
     assert np.isfinite(every.value).sum() > 10
     xr.testing.assert_identical(mixed.value, every.value)
     assert mixed.attrs[f"{WIDE}_committed"] == f"{committed}: {len(held)} runs"
+
+
+def test_how_a_study_takes_committed_datasets_is_its_sections_word():
+    from intruders.store.committed import STANDS_IN
+    from intruders.studies import SECTIONS
+
+    assert STANDS_IN == {"ladder": "whole", "calibration": "runs", "slab_study": "runs"}
+    assert {kind.committed_stand_in for kind in SECTIONS} <= {"whole", "runs", None}

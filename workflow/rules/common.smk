@@ -31,7 +31,6 @@ from intruders.models import describe, model_dict, model_identity  # noqa: E402
 from intruders.scenes import SNAPSHOT_SCENES  # noqa: E402
 from intruders.store.provenance import bed_hash  # noqa: E402
 from intruders.studies import SECTIONS, TARGETS as STUDY_TARGETS  # noqa: E402
-from intruders.studies.ladder.section import DEFAULT_TABLE  # noqa: E402
 
 try:
     # the engine's styles are checked where it is importable: under --sdm conda it may live in
@@ -291,9 +290,9 @@ def ladder_dataset(model):
 STALE_INPUTS = set()
 
 
+# each study's published table that the claims report and the model choice cite (its section's)
 COMMITTED_TABLES = {
-    "calibration": "studies/calibration/calibration.nc",
-    "ladder": LADDER.table if LADDER else DEFAULT_TABLE,
+    kind.key: (RESOLVED_CONFIG.section(kind.key) or kind).table for kind in SECTIONS if kind.table
 }
 
 

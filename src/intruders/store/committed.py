@@ -4,7 +4,7 @@ current model.
 A committed aggregated dataset (``committed_datasets``: model -> a file under ``inputs/``) records,
 per (scene, seed), the ``config_hash`` of the run that made it: the hash of the model's identity,
 the scene and the seed (:func:`intruders.store.provenance.run_provenance`).  Studies take it in one
-of two ways (:data:`STANDS_IN`):
+of two ways, as each study's section says (``committed_stand_in``, gathered in :data:`STANDS_IN`):
 
 - **whole** (the ladder, :func:`mismatch`): only when every one of its runs has the hash the
   current model would give that run and it holds every run the study asks of the model (a rung
@@ -15,9 +15,8 @@ of two ways (:data:`STANDS_IN`):
   run, :func:`intruders.analysis.aggregate.run_of`), and the others are released.
 
 Otherwise the model has changed since (a physics key, a rest rule, a step) or the study has grown,
-and its runs are planned instead.  The other studies take none (the sensitivity study reads each
-run's bed packing, which an aggregated dataset does not keep; the calibration takes its packing
-from the seed's run files).
+and its runs are planned instead.  The other studies take none (each section says why; the
+calibration takes its packing from the seed's run files).
 """
 
 from __future__ import annotations
@@ -40,6 +39,7 @@ from intruders.store.engines import (
     per_model,
 )
 from intruders.store.provenance import bed_hash, run_config_hash
+from intruders.studies import SECTIONS
 
 
 @functools.cache
@@ -90,8 +90,9 @@ def held_runs(path: str | Path, model: Model, scenes: dict[str, Any],
             and recorded[(scene, seed)] == run_config_hash(model, scenes[scene], seed)]
 
 
-#: how each study takes committed datasets (the others take none): "whole" or "runs"
-STANDS_IN = {"ladder": "whole", "slab_study": "runs", "calibration": "runs"}
+#: how each study takes committed datasets, by config key (its section's ``committed_stand_in``;
+#: the others take none): "whole" or "runs"
+STANDS_IN = {kind.key: kind.committed_stand_in for kind in SECTIONS if kind.committed_stand_in}
 
 
 def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]]]]:

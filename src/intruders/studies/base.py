@@ -90,6 +90,13 @@ class StudySection(Protocol):
     key: ClassVar[str]
     #: the Snakemake target that makes it (``snakemake slab``): its rule's name and the planner's
     target: ClassVar[str]
+    #: how a committed dataset (``committed_datasets``) stands in for its runs: ``"whole"`` (all
+    #: of a model's or none), ``"runs"`` (run by run), or None (it takes none):
+    #: :func:`intruders.store.committed.stand_ins`
+    committed_stand_in: ClassVar[str | None]
+    #: its published table that the default study's claims report and model choice cite (read
+    #: on the class where the study is not configured), or None
+    table: ClassVar[str | None]
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> StudySection:

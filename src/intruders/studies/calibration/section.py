@@ -23,6 +23,10 @@ class CalibrationSection:
 
     key: ClassVar[str] = "calibration"
     target: ClassVar[str] = "calibration"
+    #: run by run: a committed dataset's run is read back as the candidate's run
+    committed_stand_in: ClassVar[str | None] = "runs"
+    #: the reference's calibration, published (a labelled screen publishes beside it)
+    table: ClassVar[str | None] = Layout().calibration_table().published()
     candidates: Mapping[str, tuple[str, ...]]
     chosen: str
     seeds: tuple[int, ...]

@@ -24,12 +24,15 @@ class LadderSection:
 
     key: ClassVar[str] = "ladder"
     target: ClassVar[str] = "ladder"
+    #: a rung's whole committed dataset, or none of it: its table pairs every run of a rung
+    committed_stand_in: ClassVar[str | None] = "whole"
     reference: str
     models: tuple[str, ...]
     scenes: tuple[str, ...]
     seeds: tuple[int, ...]
     #: nRMSE a cheaper rung may err by, where a scene asks for none
     default_tolerance: float = 0.1
+    #: its published table (``ladder.table``): ``model: auto`` reads it, the reports cite it
     table: str = DEFAULT_TABLE
     #: a rung's (or the reference's) own seeds, where not the ladder's
     model_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)

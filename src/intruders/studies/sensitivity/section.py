@@ -21,6 +21,9 @@ class SensitivitySection:
 
     key: ClassVar[str] = "sensitivity"
     target: ClassVar[str] = "sensitivity"
+    #: none: it reads each run's bed packing, which an aggregated dataset does not keep
+    committed_stand_in: ClassVar[str | None] = None
+    table: ClassVar[str | None] = None
     base_model: str
     scenes: tuple[str, ...]
     seeds: tuple[int, ...]

@@ -21,6 +21,9 @@ class SlabSection:
 
     key: ClassVar[str] = "slab_study"
     target: ClassVar[str] = "slab"
+    #: run by run: a committed dataset's runs join the rung's released ones
+    committed_stand_in: ClassVar[str | None] = "runs"
+    table: ClassVar[str | None] = None
     models: Mapping[str, tuple[int, ...]]
     scenes: tuple[str, ...]
     reference_model: str

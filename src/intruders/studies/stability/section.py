@@ -21,6 +21,9 @@ class StabilitySection:
 
     key: ClassVar[str] = "stability"
     target: ClassVar[str] = "stability"
+    #: none: its points are derived models no committed dataset holds
+    committed_stand_in: ClassVar[str | None] = None
+    table: ClassVar[str | None] = None
     base_model: str
     scene: str
     seeds: tuple[int, ...]
