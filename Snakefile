@@ -57,10 +57,12 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/bed.smk"
 include: "workflow/rules/release.smk"
+# the ladder before the default study's aggregate: its model choice and claims report name the
+# rung that stands in for a model (ladder.smk)
+include: "workflow/rules/ladder.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/stability.smk"
-include: "workflow/rules/ladder.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/slab.smk"

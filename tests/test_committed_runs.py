@@ -221,3 +221,23 @@ def test_kernel_runs_are_matched_on_the_kernels_sources(root, tmp_path, default_
         (KERNEL, "drop_4x", 2)}
     assert kernel_provenance(study.models[KERNEL]) == {"kernel_sources_sha256": sources_digest()}
     assert kernel_provenance(study.models["slab_coarse_wide_E5M_s8_m0p5"]) == {}
+
+
+def test_a_run_not_committed_names_a_file_no_rule_makes(tmp_path):
+    from intruders.store.committed import committed_file
+
+    runs = {("tiny", "twins", 1): tmp_path / "tiny/twins/seed1.nc"}
+    assert committed_file(runs, "tiny", "twins", "1", ".tsv") == str(
+        tmp_path / "tiny/twins/seed1.tsv")
+    assert committed_file(runs, "tiny", "twins", "2", ".nc") == "not-committed:tiny/twins/seed2.nc"
+
+
+def test_a_committed_beds_chunk_records_are_its_own_and_the_others_the_relax_jobs(tmp_path):
+    from intruders.store.committed import relax_records
+
+    kept, made = tmp_path / "kept", tmp_path / "made"
+    for folder in (kept / "relax_chunks", made):
+        folder.mkdir(parents=True)
+        (folder / "chunk_0001.json").write_text("{}")
+    records = relax_records({("tiny", 1): kept}, "tiny", [1, 2], lambda seed: str(made))
+    assert records == [str(kept / "relax_chunks/chunk_0001.json"), str(made / "chunk_0001.json")]

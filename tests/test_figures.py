@@ -224,3 +224,11 @@ def test_cm_axes_label_in_cm_with_a_scale_bar():
     assert [bar.txt_label.get_text() for bar in bars] == ["5 cm"]
     assert [line.get_xdata()[0] for line in ax.lines] == [0.0, 0.3]  # the cell's walls
     plt.close(fig)
+
+
+def test_a_study_draws_the_figures_whose_scenes_it_released():
+    from intruders.figures.choice import TWINS_FIGURES, scene_figures
+
+    assert scene_figures({"single_x0_0cm"}) == []
+    assert scene_figures({"twins", "single_x0_0cm", "single_x0_4cm", "quartet_vertical"}) == [
+        *TWINS_FIGURES, "x0_sweep.png", "snapshots_twins.png", "snapshots_quartet_vertical.png"]

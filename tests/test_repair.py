@@ -12,7 +12,9 @@ import numpy as np
 import xarray as xr
 from conftest import TINY
 
+from intruders.config import resolve_config
 from intruders.files import write_netcdf
+from intruders.schedule.remake import built_from, damaged, remake_advice, this_command
 
 SCENE, SEED = "single_x0_0cm", 1
 
@@ -59,3 +61,32 @@ def test_the_advice_for_a_damaged_run_remakes_it_and_its_dataset(tiny_results, t
     with xr.open_dataset(out / f"runs/{SCENE}/seed{SEED}.nc") as first, \
             xr.open_dataset(run) as remade:
         np.testing.assert_array_equal(remade["x_m"].values, first["x_m"].values)  # same seed
+
+
+def test_the_targets_built_from_a_file_are_the_studies_that_read_it(tmp_path):
+    import yaml
+
+    study = resolve_config(yaml.safe_load(open(TINY)), check_engine=False)
+    assert built_from(study, "r/tiny/runs/single_x0_0cm/seed1.nc", "run") == [
+        "all", "sensitivity", "calibration"]
+    assert built_from(study, "r/tiny_ref/runs/twins/seed1.nc", "run") == ["ladder", "calibration"]
+    assert built_from(study, "r/tiny/dataset.nc", "dataset") == ["all"]
+    assert built_from(study, "r/ladder/tiny_soft/dataset.nc", "ladder") == ["ladder"]
+    assert built_from(study, "r/ladder/elsewhere/dataset.nc", "ladder") == []
+    cut, whole = tmp_path / "cut.nc", tmp_path / "whole.nc"
+    xr.Dataset({"x": ("t", np.arange(3.0))}).to_netcdf(whole)
+    cut.write_bytes(whole.read_bytes()[:100])
+    lines = damaged([str(cut), str(whole), str(tmp_path / "absent.nc")], "dataset", study,
+                    ["snakemake"])
+    assert len(lines) == 1 and lines[0].startswith(f"{cut}: not a readable netCDF file")
+
+
+def test_the_advice_repeats_this_runs_config_and_forces_the_file():
+    command = this_command("/venv/bin/snakemake", ["c.yaml"], {"results_dir": "r", "seeds": [1]})
+    assert command == ["/venv/bin/snakemake", "--configfile", "c.yaml", "--config",
+                       "results_dir=r", "seeds=[1]"]
+    assert this_command("python", [], {}) == ["snakemake"]
+    assert remake_advice("r/a b.nc", ["all"], ["snakemake"]) == (
+        "remake it and what is built from it: rm 'r/a b.nc' && snakemake "
+        "'--forcerun=r/a b.nc' -- all")
+    assert remake_advice("r/x.nc", [], ["snakemake"]).startswith("remove it (rm r/x.nc)")

@@ -44,6 +44,18 @@ def test_2d_models_run_on_one_rank_and_the_3d_ones_ask_srun(sizing):
         assert 4 <= diameters < 8, (model, diameters)
 
 
+def test_a_rules_resources_are_its_jobs_sizes_at_each_attempt(sizing):
+    class Wildcards(dict):  # as Snakemake hands them: by attribute and by .get
+        __getattr__ = dict.__getitem__
+
+    wildcards = Wildcards(model="2d", scene="twins", seed="1")
+    resources = sizing.rule_resources("release")
+    assert set(resources) == {"tasks", "mpi", "runtime", "mem_mb"}
+    for attempt in (1, 2):
+        expected = sizing.resources("release", "2d", "twins", attempt)
+        assert {key: f(wildcards, attempt) for key, f in resources.items()} == expected
+
+
 def test_config_names_a_models_ranks_and_retries_ask_for_more(default_config, tmp_path):
     default_config["cluster"] = {"tasks": {"2d": "3", "paper": 16}}  # --config hands strings
     study = resolve_config(default_config, check_engine=False)

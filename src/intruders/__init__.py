@@ -13,9 +13,10 @@ test enforces it, ``tests/test_layers.py``):
 2. ``simulate``: the stages (``bed``, ``release``) and what they record (``bed_state``,
    ``trajectory``, ``rest``, ``status``, ``progress``);
 3. ``analysis`` (aggregation, the paper's claims measured) and ``figures`` (the paper's figures,
-   the charts, particle snapshots);
+   which of them a study draws by its scenes' names, the charts, particle snapshots);
 4. ``studies``: one subpackage per study (its config section and computation), the report;
 5. ``config`` (loading and checking a configuration, resolving the studies), ``store``
-   (committed runs and beds, provenance) and ``schedule`` (job sizes, what a study still costs):
+   (committed runs and beds, provenance) and ``schedule`` (job sizes, what a study still costs,
+   what remakes a damaged file):
    what the workflow calls to put the rest together.
 """

@@ -10,6 +10,7 @@ Each method takes the DAG's wildcards and defaults to their placeholders, so a r
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -78,6 +79,10 @@ class Layout:
     def run(self, model: str = "{model}", scene: str = "{scene}", seed: object = "{seed}") -> str:
         """One release's trajectory file."""
         return f"{self.root}/{model}/runs/{scene}/seed{seed}.nc"
+
+    def runs(self, model: str, pairs: Iterable[tuple[str, int]]) -> list[str]:
+        """The trajectory files of a model's (scene, seed) runs."""
+        return [self.run(model, scene, seed) for scene, seed in pairs]
 
     def runs_dir(self, model: str) -> Path:
         """The folder holding a model's run files (``<scene>/seed<N>.nc``)."""

@@ -1,9 +1,14 @@
-# Aggregation of all runs of a model, and the figures drawn from it.
+# Aggregation of the default study's runs of a model, and which model runs each scene.
+
+from intruders.store.committed import stopped_models
 
 
 rule aggregate:
     input:
-        runs=lambda wildcards: runs_of(wildcards.model),
+        # the default study's runs of the model only (another study's are that study's)
+        runs=lambda wc: readable(
+            LAYOUT.runs(wc.model, RESOLVED_CONFIG.default_runs(wc.model)), "run"
+        ),
     output:
         LAYOUT.dataset(),
     log:
@@ -36,6 +41,9 @@ rule model_choice:
             for scene in RESOLVED_CONFIG.study_scenes
         ],
         stand_ins=LADDER_STAND_INS,
-        stopped=sorted(stopped_models(COMMITTED_RUNS, RESOLVED_CONFIG.study_scenes)),
+        # rungs a committed run shows stopped on a guard (read where this job is planned)
+        stopped=lambda wildcards: sorted(
+            stopped_models(COMMITTED_RUNS, RESOLVED_CONFIG.study_scenes)
+        ),
     script:
         "../scripts/model_choice.py"

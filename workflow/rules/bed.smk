@@ -1,6 +1,9 @@
 # Bed preparation: pouring or a lattice fall (bed.method), then relaxation as a checkpoint
 # (data-dependent number of chunks).
 
+from intruders.store.committed import relax_records
+from intruders.store.provenance import bed_hash
+
 
 rule prepare_bed:
     output:
@@ -14,9 +17,10 @@ rule prepare_bed:
         "../../envs/lammps.yaml"
     threads: 1
     resources:
-        **lammps_resources("prepare_bed"),
+        **SIZING.rule_resources("prepare_bed"),
     params:
-        model_hash=model_hash,
+        # what makes the bed: a changed one re-runs it (release settings left out)
+        model_hash=lambda wc: bed_hash(RESOLVED_CONFIG.models[wc.model]),
     script:
         "../scripts/prepare_bed.py"
 
@@ -36,16 +40,22 @@ checkpoint relax:
         "../../envs/lammps.yaml"
     threads: 1
     resources:
-        **lammps_resources("relax"),
+        **SIZING.rule_resources("relax"),
     params:
-        model_hash=model_hash,
+        model_hash=lambda wc: bed_hash(RESOLVED_CONFIG.models[wc.model]),
     script:
         "../scripts/relax.py"
 
 
 rule bed_history:
     input:
-        chunks=relax_chunk_records,
+        # every chunk record of every bed of the model: known once each relax checkpoint has run
+        chunks=lambda wc: relax_records(
+            COMMITTED_BEDS,
+            wc.model,
+            RESOLVED_CONFIG.seeds_for_beds(wc.model),
+            lambda seed: checkpoints.relax.get(model=wc.model, seed=seed).output.chunks,
+        ),
         states=lambda wc: [
             bed_file(wc.model, seed, "bed_state.json")
             for seed in RESOLVED_CONFIG.seeds_for_beds(wc.model)

@@ -10,7 +10,7 @@ CALIBRATION_TABLE = LAYOUT.calibration_table(CALIBRATION.label if CALIBRATION el
 
 rule calibration_table:
     input:
-        runs=study_runs("calibration"),
+        runs=lambda wildcards: study_runs("calibration"),
         committed=[path for path, _ in STAND_INS["calibration"].values()],
     output:
         data=CALIBRATION_TABLE.data,

@@ -4,7 +4,7 @@
 rule figure_time_series:
     """Paper Figs. 4 (dx), 5 (dz), 8 (dtheta): twins against single intruders."""
     input:
-        LAYOUT.dataset(),
+        lambda wc: readable(LAYOUT.dataset(wc.model), "dataset"),
     output:
         png=report(
             LAYOUT.figure(name="fig{number}_{quantity}.png"),
@@ -26,7 +26,7 @@ rule figure_time_series:
 rule figure_trajectories:
     """Paper Fig. 3: paths of the twins, CMTwin, RTwin and Single at x0 = 4 cm."""
     input:
-        LAYOUT.dataset(),
+        lambda wc: readable(LAYOUT.dataset(wc.model), "dataset"),
     output:
         png=report(
             LAYOUT.figure(name="fig3_trajectories.png"),
@@ -45,7 +45,7 @@ rule figure_trajectories:
 rule figure_x0_sweep:
     """Claims 1 and 7: final displacement of a single intruder against x0."""
     input:
-        LAYOUT.dataset(),
+        lambda wc: readable(LAYOUT.dataset(wc.model), "dataset"),
     output:
         png=report(
             LAYOUT.figure(name="x0_sweep.png"), category="figures", caption="../report/figure.rst"
@@ -108,7 +108,7 @@ rule report:
     """The claims of the paper, measured: results/{model}/report.md, with the committed
     calibration's and ladder's tables (where present) saying how far to trust the model."""
     input:
-        dataset=LAYOUT.dataset(),
+        dataset=lambda wc: readable(LAYOUT.dataset(wc.model), "dataset"),
         calibration=committed_table("calibration"),
         ladder=committed_table("ladder"),
     output:

@@ -7,6 +7,19 @@
 # The destinations are in the source tree and deliberately not outputs (Snakemake would delete
 # committed files before a run); they are Paths, not path strings, for that reason.
 
+from intruders.config import config_hash
+from intruders.layout import PUBLISHED_DIR
+from intruders.studies import SECTIONS, publications
+
+# what publish records as the config that made it: the models, scenes and every study's section
+PUBLISH_HASH = config_hash(
+    {k: config.get(k) for k in ("models", "scenes", *(kind.key for kind in SECTIONS))}
+)
+
+# what `publish` copies of each configured study, by part (its section says); the ladder's
+# reference dataset: its committed copy where that stands in (ladder.smk)
+PUBLICATIONS = publications(RESOLVED_CONFIG.sections.values(), LAYOUT.root, LADDER_DATASETS.get)
+
 
 # One rule per configured study, `publish_<name>` (e.g. `snakemake publish_ladder`), all of the
 # same pattern: what each copies is what its section in intruders.studies publishes.

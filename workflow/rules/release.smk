@@ -2,14 +2,17 @@
 # the repository (`committed_runs`, intruders.store.committed) is copied back instead, while its
 # hash is the current model's.
 
+from intruders.store.committed import committed_file
+from intruders.store.provenance import release_hash
+
 
 ruleorder: restore_run > release
 
 
 rule restore_run:
     input:
-        run=lambda wc: committed_run(wc, ".nc"),
-        benchmark=lambda wc: committed_run(wc, ".tsv"),
+        run=lambda wc: committed_file(COMMITTED_RUNS, wc.model, wc.scene, wc.seed, ".nc"),
+        benchmark=lambda wc: committed_file(COMMITTED_RUNS, wc.model, wc.scene, wc.seed, ".tsv"),
     output:
         run=LAYOUT.run(),
         benchmark=LAYOUT.run_benchmark(),
@@ -24,8 +27,11 @@ rule restore_run:
 
 rule release:
     input:
-        bed=lambda wc: bed_of(wc, "relaxed.data"),
-        bed_state=lambda wc: bed_of(wc, "bed_state.json"),
+        # the relaxed bed of the model's bed model (``bed_from``)
+        bed=lambda wc: bed_file(RESOLVED_CONFIG.models[wc.model].bed_model, wc.seed, "relaxed.data"),
+        bed_state=lambda wc: bed_file(
+            RESOLVED_CONFIG.models[wc.model].bed_model, wc.seed, "bed_state.json"
+        ),
     output:
         run=LAYOUT.run(),
         snapshots=directory(LAYOUT.snapshots()),
@@ -37,8 +43,10 @@ rule release:
         "../../envs/lammps.yaml"
     threads: 1
     resources:
-        **lammps_resources("release"),
+        **SIZING.rule_resources("release"),
     params:
-        run_hash=run_hash,
+        run_hash=lambda wc: release_hash(
+            RESOLVED_CONFIG.models[wc.model], RESOLVED_CONFIG.scenes[wc.scene]
+        ),
     script:
         "../scripts/release.py"

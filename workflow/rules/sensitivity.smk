@@ -8,7 +8,7 @@ SENSITIVITY_TABLE = LAYOUT.sensitivity_table()
 
 rule sensitivity_table:
     input:
-        runs=study_runs("sensitivity"),
+        runs=lambda wildcards: study_runs("sensitivity"),
     output:
         data=SENSITIVITY_TABLE.data,
         png=report(SENSITIVITY_TABLE.png, category="sensitivity"),

@@ -8,7 +8,7 @@ SLAB_TABLE = LAYOUT.slab_table()  # its paths (intruders.layout), published by i
 
 rule slab_table:
     input:
-        runs=study_runs("slab_study"),
+        runs=lambda wildcards: study_runs("slab_study"),
         reference=(
             RESOLVED_CONFIG.section("slab_study").reference_dataset
             if RESOLVED_CONFIG.section("slab_study")

@@ -1,2 +1,2 @@
-"""What a job asks of a machine (``cluster``: threads, MPI ranks, runtime, memory per rule) and
-what a study still costs (``plan``)."""
+"""What a job asks of a machine (``cluster``: threads, MPI ranks, runtime, memory per rule),
+what a study still costs (``plan``), and what remakes a damaged product (``remake``)."""

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import csv
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -193,6 +194,16 @@ class Sizing:
         runtime = max(MIN_RUNTIME_MIN, math.ceil(minutes) + STARTUP_MIN) * attempt
         return {"tasks": tasks, "mpi": "srun" if tasks > 1 else "",
                 "runtime": int(runtime), "mem_mb": int(math.ceil(mem / 100) * 100 * attempt)}
+
+    def rule_resources(self, rule: str) -> dict[str, Callable[[Any, int], Any]]:
+        """A LAMMPS rule's ``resources:``, each called by Snakemake with a job's wildcards and its
+        ``attempt``: :meth:`resources` of that job, growing with each retry."""
+
+        def resource(key: str) -> Callable[[Any, int], Any]:
+            return lambda wildcards, attempt: self.resources(
+                rule, wildcards.model, wildcards.get("scene"), attempt)[key]
+
+        return {key: resource(key) for key in ("tasks", "mpi", "runtime", "mem_mb")}
 
 
 def table(config: dict[str, Any], models: list[str] | None = None) -> str:

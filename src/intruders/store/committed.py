@@ -24,7 +24,7 @@ from __future__ import annotations
 import functools
 import json
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -115,6 +115,24 @@ def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]
     return out
 
 
+def unused_datasets(study: Any, key: str) -> list[str]:
+    """``<model>: <why>`` for each committed dataset that stands in for none of the runs the study
+    ``key`` asks of its model, taken whole (:func:`mismatch`): those runs are released instead."""
+    runs, held = study.study_runs(key), stand_ins(study, key)
+    return [f"{model}: {mismatch(path, study.models[model], study.scenes, runs[model])}"
+            for model, path in study.committed_datasets.items()
+            if runs.get(model) and Path(path).exists() and model not in held]
+
+
+def run_stand_ins(study: Any) -> dict[str, dict[str, tuple[str, list[list[Any]]]]]:
+    """``{study: {model: (dataset, [[scene, seed], ...])}}`` for every study that takes committed
+    datasets run by run (:data:`STANDS_IN`): what the rules hand its table, and the runs they
+    release no more (plain lists: a rule's params are compared as data)."""
+    return {key: {model: (path, [list(run) for run in held])
+                  for model, (path, held) in stand_ins(study, key).items()}
+            for key, mode in STANDS_IN.items() if mode == "runs"}
+
+
 # --- committed runs --------------------------------------------------------------------------
 # The results folder is not kept between sessions on every machine (a machine handed back takes
 # it along), and a 3D release costs 400-9 000 CPU s.  A finished run's file is therefore kept in
@@ -170,6 +188,17 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
         if path is not None:
             stale.append(f"{path}: the default study draws its particles (snapshots)")
     return usable, stale, per_model(other_engine, "runs")
+
+
+def committed_file(runs: Mapping[tuple[str, str, int], Path], model: str, scene: str,
+                   seed: object, suffix: str) -> str:
+    """The committed run's file (``.nc``) or benchmark (``.tsv``) of :func:`committed_runs`; for a
+    run that is not committed, a path no rule makes, so that ``release`` makes the run instead
+    (the rules' ``ruleorder``)."""
+    path = runs.get((model, scene, int(str(seed))))
+    if path is None:
+        return f"not-committed:{model}/{scene}/seed{seed}{suffix}"
+    return str(path.with_suffix(suffix))
 
 
 def stopped_models(runs: Mapping[tuple[str, str, int], Path], scenes: Iterable[str]) -> set[str]:
@@ -238,6 +267,18 @@ def committed_beds(directory: str | Path, models: dict[str, Model],
             usable[(model_name, int(seed_name[4:]))] = folder
     return usable, stale, per_model(other_engine, "beds")
 
+
+def relax_records(beds: Mapping[tuple[str, int], Path], model: str, seeds: Iterable[int],
+                  relaxed: Callable[[int], str]) -> list[str]:
+    """Every relaxation chunk record of a model's beds: a committed bed's own (``beds``, of
+    :func:`committed_beds`), else those its relax job wrote (``relaxed(seed)``: the folder, known
+    once the relax checkpoint has run)."""
+    records = []
+    for seed in seeds:
+        committed = beds.get((model, int(seed)))
+        folder = committed / "relax_chunks" if committed else Path(relaxed(seed))
+        records += sorted(str(path) for path in folder.glob("chunk_*.json"))
+    return records
 
 
 Restored = tuple[dict[Any, Path], list[str], list[str]]

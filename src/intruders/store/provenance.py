@@ -128,6 +128,12 @@ def bed_hash(model: Model) -> str:
     return config_hash({part: parts[part] for part in BED_PARTS})
 
 
+def release_hash(model: Model, scene: Scene) -> str:
+    """The hash of a release's model identity and scene, seeds aside: the release rule's params,
+    so that a changed model or scene re-runs its releases (Snakemake's params trigger)."""
+    return config_hash(model_identity(model), asdict(scene))
+
+
 def run_config_hash(model: Model, scene: Scene, seed: int) -> str:
     """The hash that names one run: the model's identity, the scene and the seed (what a
     committed run or a committed dataset is checked against, :mod:`intruders.store.committed`)."""

@@ -9,7 +9,7 @@ this order, and a model's runs are listed in it too (so the order is part of the
 
 from __future__ import annotations
 
-from intruders.studies.base import Publication, Runs, StudySection
+from intruders.studies.base import Publication, Runs, StudySection, publications
 from intruders.studies.calibration.section import CalibrationSection
 from intruders.studies.ladder.section import LadderSection
 from intruders.studies.sensitivity.section import SensitivitySection
@@ -20,5 +20,7 @@ SECTIONS: tuple[type[StudySection], ...] = (LadderSection, SensitivitySection,
                                             CalibrationSection, SlabSection, StabilitySection)
 #: config section -> the Snakemake target that makes it (the rules take their names from it)
 TARGETS: dict[str, str] = {kind.key: kind.target for kind in SECTIONS}
+#: config section -> its section class (what a study says of itself where it is not configured)
+KINDS: dict[str, type[StudySection]] = {kind.key: kind for kind in SECTIONS}
 
-__all__ = ["SECTIONS", "TARGETS", "Publication", "Runs", "StudySection"]
+__all__ = ["KINDS", "SECTIONS", "TARGETS", "Publication", "Runs", "StudySection", "publications"]

@@ -13,7 +13,7 @@ what keeps the loader and the studies free of an import cycle.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Protocol
 
@@ -112,3 +112,14 @@ class StudySection(Protocol):
                     ) -> Publication | tuple[Publication, ...]:
         """What ``publish`` copies (one part, or several each published alone);
         ``dataset_of`` gives a model's aggregated dataset path."""
+
+
+def publications(sections: Iterable[StudySection], results: str,
+                 dataset_of: Callable[[str], str]) -> dict[str, Publication]:
+    """Every part that ``publish`` copies of these sections, by its name (``publish_<name>``)."""
+    out = {}
+    for section in sections:
+        made = section.publication(results, dataset_of)
+        for publication in made if isinstance(made, tuple) else (made,):
+            out[publication.name] = publication
+    return out

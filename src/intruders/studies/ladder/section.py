@@ -101,6 +101,12 @@ class LadderSection:
                 if r in models and model in models and same_but_intruder(models[model], models[r])]
         return same[0] if len(same) == 1 else None
 
+    def stand_ins(self, wanted: Iterable[str], models: Mapping[str, Model]) -> dict[str, str]:
+        """Each of ``wanted`` off the ladder whose numerics a rung measured: that rung
+        (:meth:`stand_in`)."""
+        return {model: rung for model in wanted
+                if (rung := self.stand_in(model, models)) not in (None, model)}
+
     def seeds_of(self, model: str) -> tuple[int, ...]:
         """The seeds a rung (or the reference) releases at."""
         return self.model_seeds.get(model, self.seeds)
