@@ -13,7 +13,7 @@ def test_a_study_table_is_its_data_chart_and_summary_in_one_folder():
         "r/stability/tiny/stability.nc", "r/stability/tiny/stability_map.png",
         "r/stability/tiny/stability_map.pdf", "r/stability/tiny/stability.md")
     assert table.shown == (table.png, table.pdf, table.summary)
-    assert Layout("r").slab_table().beside("claims.md") == "r/slab/claims.md"
+    assert Layout("r").slab_claims() == "r/slab/claims.md"
 
 
 def test_the_published_tables_are_where_publish_copies_them():

@@ -37,7 +37,7 @@ class StudyTable:
     chart: str = ""
 
     def beside(self, name: str) -> str:
-        """Another file of the table's folder (the slab study's ``claims.md``)."""
+        """A file of the table's folder."""
         return f"{self.root}/{self.folder}/{name}"
 
     @property
@@ -147,8 +147,11 @@ class Layout:
         return StudyTable(self.root, f"sensitivity/{base}", "sensitivity")
 
     def slab_table(self) -> StudyTable:
-        """The slab study's table (and beside it the paper's claims on the 3D reference)."""
         return StudyTable(self.root, "slab", "slab")
+
+    def slab_claims(self) -> str:
+        """Beside the slab study's table: the paper's claims on the 3D reference, at rest."""
+        return self.slab_table().beside("claims.md")
 
     def stability_map(self, base: str = "{base}") -> StudyTable:
         """One swept model's stability map."""

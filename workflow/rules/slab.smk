@@ -20,7 +20,7 @@ rule slab_table:
         png=report(SLAB_TABLE.png, category="slab"),
         pdf=SLAB_TABLE.pdf,
         summary=SLAB_TABLE.summary,
-        claims=SLAB_TABLE.beside("claims.md"),
+        claims=LAYOUT.slab_claims(),
     log:
         LAYOUT.log("slab/table"),
     conda:

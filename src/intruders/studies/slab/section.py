@@ -77,5 +77,6 @@ class SlabSection:
                 for model, seeds in self.models.items()}
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
-        table = Layout(results).slab_table()
-        return Publication("slab", (table.data,), (*table.shown, table.beside("claims.md")))
+        layout = Layout(results)
+        table = layout.slab_table()
+        return Publication("slab", (table.data,), (*table.shown, layout.slab_claims()))
