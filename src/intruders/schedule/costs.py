@@ -19,6 +19,7 @@ from typing import Any
 from intruders.config import read_study_config
 from intruders.models import deep_merge
 from intruders.schedule.plan import plan
+from intruders.studies import SECTIONS
 
 #: the cores a laptop here has (the README's `--cores 2`)
 CORES = 2
@@ -42,9 +43,7 @@ MAIN_JOB_MODELS = ("slab_coarse_wide_E5M_s8_m0p5", "slab_coarse_wide_E5M_s8",
 def quotes(config: dict[str, Any]) -> list[Quote]:
     """The README's commands: the main job (as configured, at the paper's ten seeds, from
     scratch, on each alternative model), each study, and ``publish`` (every part)."""
-    sections = [key for key in ("ladder", "calibration", "slab_study", "sensitivity", "stability")
-                if key in config]
-    target = {"slab_study": "slab"}
+    studies = [kind for kind in SECTIONS if kind.key in config]  # in the one list's order
     out = [Quote("the main job", "snakemake --cores 2", ("study",)),
            Quote("the main job at the paper's ten seeds", "snakemake --cores 2 --config seeds=10",
                  ("study",), {"seeds": 10}),
@@ -54,9 +53,10 @@ def quotes(config: dict[str, Any]) -> list[Quote]:
     out += [Quote(f"the main job on `{model}`", f"study.models: [{model}]",
                   ("study",), {"study": {"models": [model]}})
             for model in MAIN_JOB_MODELS if model in config.get("models", {})]
-    out += [Quote(f"the {target.get(key, key)} study",
-                  f"snakemake --cores 2 {target.get(key, key)}", (key,)) for key in sections]
-    out.append(Quote("every publication", "snakemake --cores 2 publish", ("study", *sections)))
+    out += [Quote(f"the {kind.target} study", f"snakemake --cores 2 {kind.target}", (kind.key,))
+            for kind in studies]
+    out.append(Quote("every publication", "snakemake --cores 2 publish",
+                     ("study", *(kind.key for kind in studies))))
     return out
 
 
