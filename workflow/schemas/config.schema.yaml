@@ -60,8 +60,9 @@ properties:
     description: >-
       Model -> a committed aggregated dataset of its runs (under inputs/; provenance in its
       attributes) that stands in for costly runs while each run's hash is the current model's:
-      the ladder takes a model's whole (every run it asks, or none), the slab study run by run
-      (the others are released).
+      as each study's section says (committed_stand_in), the ladder takes a model's whole (every
+      run it asks, or none), the slab study and the calibration run by run (the others are
+      released).
     type: object
     additionalProperties: {type: string}
   model_files:
