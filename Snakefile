@@ -57,10 +57,12 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/bed.smk"
 include: "workflow/rules/release.smk"
+# the ladder before the default study's aggregate: its model choice and claims report name the
+# rung that stands in for a model (ladder.smk)
+include: "workflow/rules/ladder.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/stability.smk"
-include: "workflow/rules/ladder.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/slab.smk"
@@ -82,12 +84,12 @@ rule all:
         beds_for(
             {model: RESOLVED_CONFIG.default_runs(model) for model in RESOLVED_CONFIG.models_in_use}
         ),
-        expand(res("{model}/dataset.nc"), model=RESOLVED_CONFIG.models_in_use),
+        expand(LAYOUT.dataset(), model=RESOLVED_CONFIG.models_in_use),
         expand(
-            res("{model}/bed_history.nc"),
+            LAYOUT.bed_history(),
             model=sorted(
                 {RESOLVED_CONFIG.models[m].bed_model for m in RESOLVED_CONFIG.models_in_use}
             ),
         ),
         [figure_targets(model) for model in RESOLVED_CONFIG.models_in_use],
-        res("model_choice.md"),
+        LAYOUT.model_choice(),

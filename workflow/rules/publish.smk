@@ -7,6 +7,19 @@
 # The destinations are in the source tree and deliberately not outputs (Snakemake would delete
 # committed files before a run); they are Paths, not path strings, for that reason.
 
+from intruders.config import config_hash
+from intruders.layout import PUBLISHED_DIR
+from intruders.studies import SECTIONS, publications
+
+# what publish records as the config that made it: the models, scenes and every study's section
+PUBLISH_HASH = config_hash(
+    {k: config.get(k) for k in ("models", "scenes", *(kind.key for kind in SECTIONS))}
+)
+
+# what `publish` copies of each configured study, by part (its section says); the ladder's
+# reference dataset: its committed copy where that stands in (ladder.smk)
+PUBLICATIONS = publications(RESOLVED_CONFIG.sections.values(), LAYOUT.root, LADDER_DATASETS.get)
+
 
 # One rule per configured study, `publish_<name>` (e.g. `snakemake publish_ladder`), all of the
 # same pattern: what each copies is what its section in intruders.studies publishes.
@@ -19,7 +32,7 @@ for part, publication in PUBLICATIONS.items():
             netcdf=list(publication.netcdf),
             files=list(publication.files),
         output:
-            res(f"published/{part}.txt"),
+            LAYOUT.published_marker(part),
         log:
             LAYOUT.log(f"publish/{part}"),
         localrule: True
@@ -27,7 +40,7 @@ for part, publication in PUBLICATIONS.items():
             "../../envs/analysis.yaml"
         params:
             config_hash=PUBLISH_HASH,
-            target=Path("studies", publication.target),
+            target=Path(PUBLISHED_DIR, publication.target),
             rename=dict(publication.rename),
         script:
             "../scripts/publish.py"
@@ -39,16 +52,16 @@ rule publish_study:
     input:
         netcdf=expand(LAYOUT.dataset(), model=RESOLVED_CONFIG.models_in_use),
         files=[path for model in RESOLVED_CONFIG.models_in_use for path in figure_targets(model)]
-        + [res("model_choice.md")],
+        + [LAYOUT.model_choice()],
     output:
-        res("published/study.txt"),
+        LAYOUT.published_marker("study"),
     log:
         LAYOUT.log("publish/study"),
     conda:
         "../../envs/analysis.yaml"
     params:
         config_hash=PUBLISH_HASH,
-        target=Path("studies", "default"),
+        target=Path(PUBLISHED_DIR, "default"),
         rename={},
         mirror=True,
         pdf=False,
@@ -58,4 +71,4 @@ rule publish_study:
 
 rule publish:
     input:
-        expand(res("published/{part}.txt"), part=[*PUBLICATIONS, "study"]),
+        expand(LAYOUT.published_marker(), part=[*PUBLICATIONS, "study"]),

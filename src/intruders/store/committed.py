@@ -4,7 +4,7 @@ current model.
 A committed aggregated dataset (``committed_datasets``: model -> a file under ``inputs/``) records,
 per (scene, seed), the ``config_hash`` of the run that made it: the hash of the model's identity,
 the scene and the seed (:func:`intruders.store.provenance.run_provenance`).  Studies take it in one
-of two ways (:data:`STANDS_IN`):
+of two ways, as each study's section says (``committed_stand_in``, gathered in :data:`STANDS_IN`):
 
 - **whole** (the ladder, :func:`mismatch`): only when every one of its runs has the hash the
   current model would give that run and it holds every run the study asks of the model (a rung
@@ -15,9 +15,8 @@ of two ways (:data:`STANDS_IN`):
   run, :func:`intruders.analysis.aggregate.run_of`), and the others are released.
 
 Otherwise the model has changed since (a physics key, a rest rule, a step) or the study has grown,
-and its runs are planned instead.  The other studies take none (the sensitivity study reads each
-run's bed packing, which an aggregated dataset does not keep; the calibration takes its packing
-from the seed's run files).
+and its runs are planned instead.  The other studies take none (each section says why; the
+calibration takes its packing from the seed's run files).
 """
 
 from __future__ import annotations
@@ -25,7 +24,7 @@ from __future__ import annotations
 import functools
 import json
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +39,7 @@ from intruders.store.engines import (
     per_model,
 )
 from intruders.store.provenance import bed_hash, run_config_hash
+from intruders.studies import SECTIONS
 
 
 @functools.cache
@@ -90,8 +90,9 @@ def held_runs(path: str | Path, model: Model, scenes: dict[str, Any],
             and recorded[(scene, seed)] == run_config_hash(model, scenes[scene], seed)]
 
 
-#: how each study takes committed datasets (the others take none): "whole" or "runs"
-STANDS_IN = {"ladder": "whole", "slab_study": "runs", "calibration": "runs"}
+#: how each study takes committed datasets, by config key (its section's ``committed_stand_in``;
+#: the others take none): "whole" or "runs"
+STANDS_IN = {kind.key: kind.committed_stand_in for kind in SECTIONS if kind.committed_stand_in}
 
 
 def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]]]]:
@@ -112,6 +113,24 @@ def stand_ins(study: Any, key: str) -> dict[str, tuple[str, list[tuple[str, int]
         if held:
             out[model] = (str(path), held)
     return out
+
+
+def unused_datasets(study: Any, key: str) -> list[str]:
+    """``<model>: <why>`` for each committed dataset that stands in for none of the runs the study
+    ``key`` asks of its model, taken whole (:func:`mismatch`): those runs are released instead."""
+    runs, held = study.study_runs(key), stand_ins(study, key)
+    return [f"{model}: {mismatch(path, study.models[model], study.scenes, runs[model])}"
+            for model, path in study.committed_datasets.items()
+            if runs.get(model) and Path(path).exists() and model not in held]
+
+
+def run_stand_ins(study: Any) -> dict[str, dict[str, tuple[str, list[list[Any]]]]]:
+    """``{study: {model: (dataset, [[scene, seed], ...])}}`` for every study that takes committed
+    datasets run by run (:data:`STANDS_IN`): what the rules hand its table, and the runs they
+    release no more (plain lists: a rule's params are compared as data)."""
+    return {key: {model: (path, [list(run) for run in held])
+                  for model, (path, held) in stand_ins(study, key).items()}
+            for key, mode in STANDS_IN.items() if mode == "runs"}
 
 
 # --- committed runs --------------------------------------------------------------------------
@@ -169,6 +188,17 @@ def committed_runs(directory: str | Path, models: dict[str, Model], scenes: dict
         if path is not None:
             stale.append(f"{path}: the default study draws its particles (snapshots)")
     return usable, stale, per_model(other_engine, "runs")
+
+
+def committed_file(runs: Mapping[tuple[str, str, int], Path], model: str, scene: str,
+                   seed: object, suffix: str) -> str:
+    """The committed run's file (``.nc``) or benchmark (``.tsv``) of :func:`committed_runs`; for a
+    run that is not committed, a path no rule makes, so that ``release`` makes the run instead
+    (the rules' ``ruleorder``)."""
+    path = runs.get((model, scene, int(str(seed))))
+    if path is None:
+        return f"not-committed:{model}/{scene}/seed{seed}{suffix}"
+    return str(path.with_suffix(suffix))
 
 
 def stopped_models(runs: Mapping[tuple[str, str, int], Path], scenes: Iterable[str]) -> set[str]:
@@ -237,6 +267,18 @@ def committed_beds(directory: str | Path, models: dict[str, Model],
             usable[(model_name, int(seed_name[4:]))] = folder
     return usable, stale, per_model(other_engine, "beds")
 
+
+def relax_records(beds: Mapping[tuple[str, int], Path], model: str, seeds: Iterable[int],
+                  relaxed: Callable[[int], str]) -> list[str]:
+    """Every relaxation chunk record of a model's beds: a committed bed's own (``beds``, of
+    :func:`committed_beds`), else those its relax job wrote (``relaxed(seed)``: the folder, known
+    once the relax checkpoint has run)."""
+    records = []
+    for seed in seeds:
+        committed = beds.get((model, int(seed)))
+        folder = committed / "relax_chunks" if committed else Path(relaxed(seed))
+        records += sorted(str(path) for path in folder.glob("chunk_*.json"))
+    return records
 
 
 Restored = tuple[dict[Any, Path], list[str], list[str]]

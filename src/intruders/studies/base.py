@@ -13,7 +13,7 @@ what keeps the loader and the studies free of an import cycle.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Protocol
 
@@ -90,6 +90,13 @@ class StudySection(Protocol):
     key: ClassVar[str]
     #: the Snakemake target that makes it (``snakemake slab``): its rule's name and the planner's
     target: ClassVar[str]
+    #: how a committed dataset (``committed_datasets``) stands in for its runs: ``"whole"`` (all
+    #: of a model's or none), ``"runs"`` (run by run), or None (it takes none):
+    #: :func:`intruders.store.committed.stand_ins`
+    committed_stand_in: ClassVar[str | None]
+    #: its published table that the default study's claims report and model choice cite (read
+    #: on the class where the study is not configured), or None
+    table: ClassVar[str | None]
 
     @classmethod
     def parse(cls, section: Mapping[str, Any], context: Context) -> StudySection:
@@ -105,3 +112,14 @@ class StudySection(Protocol):
                     ) -> Publication | tuple[Publication, ...]:
         """What ``publish`` copies (one part, or several each published alone);
         ``dataset_of`` gives a model's aggregated dataset path."""
+
+
+def publications(sections: Iterable[StudySection], results: str,
+                 dataset_of: Callable[[str], str]) -> dict[str, Publication]:
+    """Every part that ``publish`` copies of these sections, by its name (``publish_<name>``)."""
+    out = {}
+    for section in sections:
+        made = section.publication(results, dataset_of)
+        for publication in made if isinstance(made, tuple) else (made,):
+            out[publication.name] = publication
+    return out

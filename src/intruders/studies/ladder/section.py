@@ -8,11 +8,13 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any, ClassVar
 
+from intruders.layout import Layout
 from intruders.models import Model, same_but_intruder
 from intruders.studies.base import Context, Publication, Runs
 
-#: where ``model: auto`` scenes read the ladder's table when the section names none
-DEFAULT_TABLE = "studies/ladder/speed_accuracy.nc"
+#: where ``model: auto`` scenes read the ladder's table when the section names none: its
+#: published copy
+DEFAULT_TABLE = Layout().ladder_table().published()
 
 
 @dataclass(frozen=True)
@@ -22,12 +24,15 @@ class LadderSection:
 
     key: ClassVar[str] = "ladder"
     target: ClassVar[str] = "ladder"
+    #: a rung's whole committed dataset, or none of it: its table pairs every run of a rung
+    committed_stand_in: ClassVar[str | None] = "whole"
     reference: str
     models: tuple[str, ...]
     scenes: tuple[str, ...]
     seeds: tuple[int, ...]
     #: nRMSE a cheaper rung may err by, where a scene asks for none
     default_tolerance: float = 0.1
+    #: its published table (``ladder.table``): ``model: auto`` reads it, the reports cite it
     table: str = DEFAULT_TABLE
     #: a rung's (or the reference's) own seeds, where not the ladder's
     model_seeds: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
@@ -96,6 +101,12 @@ class LadderSection:
                 if r in models and model in models and same_but_intruder(models[model], models[r])]
         return same[0] if len(same) == 1 else None
 
+    def stand_ins(self, wanted: Iterable[str], models: Mapping[str, Model]) -> dict[str, str]:
+        """Each of ``wanted`` off the ladder whose numerics a rung measured: that rung
+        (:meth:`stand_in`)."""
+        return {model: rung for model in wanted
+                if (rung := self.stand_in(model, models)) not in (None, model)}
+
     def seeds_of(self, model: str) -> tuple[int, ...]:
         """The seeds a rung (or the reference) releases at."""
         return self.model_seeds.get(model, self.seeds)
@@ -107,12 +118,12 @@ class LadderSection:
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
         """The reference's dataset (its committed copy where it stands in), the table, the chart
         and each rung's comparison figure."""
-        reference = dataset_of(self.reference)
+        reference, layout = dataset_of(self.reference), Layout(results)
+        table = layout.ladder_table()
         return Publication(
             "ladder",
-            (reference, f"{results}/ladder/speed_accuracy.nc"),
-            (*(f"{results}/ladder/speed_accuracy.{ext}" for ext in ("png", "pdf", "md")),
-             *(f"{results}/ladder/compare_{m}.png" for m in self.models)),
+            (reference, table.data),
+            (*table.shown, *(layout.ladder_comparison(m) for m in self.models)),
             {reference: f"{self.reference}_dataset.nc"})
 
 

@@ -7,6 +7,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
+from intruders.layout import Layout
 from intruders.models import Model
 from intruders.safety import path_problem
 from intruders.studies.base import Context, Publication, Runs
@@ -20,6 +21,9 @@ class SlabSection:
 
     key: ClassVar[str] = "slab_study"
     target: ClassVar[str] = "slab"
+    #: run by run: a committed dataset's runs join the rung's released ones
+    committed_stand_in: ClassVar[str | None] = "runs"
+    table: ClassVar[str | None] = None
     models: Mapping[str, tuple[int, ...]]
     scenes: tuple[str, ...]
     reference_model: str
@@ -73,6 +77,6 @@ class SlabSection:
                 for model, seeds in self.models.items()}
 
     def publication(self, results: str, dataset_of: Callable[[str], str]) -> Publication:
-        return Publication("slab", (f"{results}/slab/slab.nc",),
-                           (*(f"{results}/slab/slab.{ext}" for ext in ("png", "pdf", "md")),
-                            f"{results}/slab/claims.md"))
+        layout = Layout(results)
+        table = layout.slab_table()
+        return Publication("slab", (table.data,), (*table.shown, layout.slab_claims()))
