@@ -215,7 +215,8 @@ def test_kernel_runs_are_matched_on_the_kernels_sources(root, tmp_path, default_
     assert not any(model == KERNEL for model, _, _ in usable)
     assert any(model == "slab_coarse_wide_E5M_s8_m0p5" for model, _, _ in usable)
     assert other == [f"{on_disk} committed runs of {KERNEL} (first {root}/inputs/runs/"
-                     f"{KERNEL}/drop_1x/seed1.nc): made by the compiled kernel from other sources (sha256 "
+                     f"{KERNEL}/drop_1x/seed1.nc): made by the compiled kernel from other "
+                     f"sources (sha256 "
                      f"{UNRECORDED_KERNEL_SOURCES[:12]}, the present 000000000000)"]
     kept, _ = _kept_copy(root, tmp_path, kernel_sources_sha256="0" * 64)
     assert set(committed_runs(kept, study.models, study.scenes, engine=rebuilt)[0]) == {
