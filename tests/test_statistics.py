@@ -219,3 +219,19 @@ def test_a_change_from_the_base_is_judged_by_the_base_seed_spread():
     unpaired = change_from_base([3.0, 4.0, 5.0], base, paired=False)
     assert unpaired[0].mean == pytest.approx(2.0) and unpaired[0].n == 6
     assert unpaired[2] == "inconclusive"  # the means' difference is uncertain by more than 1
+
+
+def test_a_ratio_of_means_carries_a_t_interval_as_wide_as_its_seeds_allow():
+    """mean(a) / mean(b) with the delta method's paired t interval: exact seeds (a = 4 b) give
+    none; two seeds are judged with t(1) = 6.31, not a bootstrap of two seeds' three draws."""
+    from intruders.statistics import ratio_of_means, t_quantile
+
+    exact = ratio_of_means([0.04, 0.08, 0.06], [0.01, 0.02, 0.015])
+    assert exact.mean == pytest.approx(4.0) and exact.high - exact.low == pytest.approx(0.0)
+    a, b = np.array([0.06, 0.08]), np.array([0.02, 0.01])
+    two = ratio_of_means(a, b)
+    ratio = a.mean() / b.mean()
+    half = t_quantile(1) * np.std(a - ratio * b, ddof=1) / np.sqrt(2) / b.mean()
+    assert two.mean == pytest.approx(ratio) and two.high == pytest.approx(ratio + half)
+    # a seed missing on either side leaves the pair out
+    assert ratio_of_means([0.06, np.nan, 0.08], [0.02, 0.5, 0.01]).n == 2

@@ -286,17 +286,21 @@ def nrmse_interval(model: np.ndarray, model_time: np.ndarray, reference: np.ndar
     return everything, low, high
 
 
-def ratio_of_means(a: Sequence[float], b: Sequence[float], resamples: int = 2000,
-                   seed: int = 0) -> Estimate:
-    """mean(a) / mean(b) over the seeds where both are measured, with the percentile bootstrap
-    90 % interval of seeds drawn jointly (paired: a seed's bed is in both); no std (the estimate
-    is not a seed mean).  The estimator of a paper that averages its curves over repetitions and
-    then divides, rather than averaging per-repetition ratios."""
+def ratio_of_means(a: Sequence[float], b: Sequence[float]) -> Estimate:
+    """mean(a) / mean(b) over the seeds where both are measured, with its 90 % t interval by
+    the delta method: R ± t(n-1) sd(a_i - R b_i) / (sqrt(n) |mean(b)|), paired (a seed's bed is
+    in both), so as wide as the seed means' own t intervals at few seeds (a bootstrap of two or
+    three seeds is far too narrow); no std (the estimate is not a seed mean).  The estimator of
+    a paper that averages its curves over repetitions and then divides, rather than averaging
+    per-repetition ratios."""
     a, b = common_seeds(a, b)
     a, b = a[np.isfinite(a)], b[np.isfinite(b)]
-    if a.size == 0 or float(b.mean()) == 0:
-        return Estimate(math.nan, math.nan, int(a.size), math.nan, math.nan)
-    low, high = bootstrap_interval(
-        lambda k: float(a[k].mean() / b[k].mean()) if b[k].mean() != 0 else math.nan,
-        a.size, resamples, seed)
-    return Estimate(float(a.mean() / b.mean()), math.nan, int(a.size), low, high)
+    n = int(a.size)
+    if n == 0 or float(b.mean()) == 0:
+        return Estimate(math.nan, math.nan, n, math.nan, math.nan)
+    ratio = float(a.mean() / b.mean())
+    if n == 1:
+        return Estimate(ratio, math.nan, 1, math.nan, math.nan)
+    half = float(interval_half_width(float(np.std(a - ratio * b, ddof=1)), n)) / abs(
+        float(b.mean()))
+    return Estimate(ratio, math.nan, n, ratio - half, ratio + half)

@@ -227,7 +227,7 @@ def _seeds(ds: xr.Dataset, candidate: str, target: str) -> np.ndarray:
 
 def target_estimate(ds: xr.Dataset, candidate: str, target: str) -> Estimate:
     """A target's estimate for a candidate: its seed mean with the 90 % t interval, or for a
-    :data:`RATIO_OF_MEANS` target the ratio of the seed means with its paired bootstrap
+    :data:`RATIO_OF_MEANS` target the ratio of the seed means with its paired t (delta method)
     interval (a table made before a part was kept falls back to the per-seed values)."""
     if target in RATIO_OF_MEANS and all(p in ds.target.values for p in RATIO_OF_MEANS[target]):
         top, bottom = RATIO_OF_MEANS[target]
@@ -330,7 +330,7 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
              "outside, ? inconclusive (the interval straddles an edge of the band, or one seed).  "
              f"Chosen reference: `{chosen}`; the best by targets agreeing: "
              f"`{best_candidate(ds)}`.  The ratio CMTwin / Single(4 cm) is the ratio of the seed "
-             "means [paired bootstrap 90 % interval], the paper's estimator (it averages curves "
+             "means [its paired 90 % t interval, delta method], the paper's estimator (it averages curves "
              "over its repetitions), not the mean of per-seed ratios (the table's rule until "
              "2026-12-25).  The sink race is read at "
              f"{SINK_RACE_TIME_S:g} s on every ok run, at rest or not.", ""]
