@@ -331,8 +331,8 @@ def summary_markdown(ds: xr.Dataset, chosen: str) -> str:
              f"Chosen reference: `{chosen}`; the best by targets agreeing: "
              f"`{best_candidate(ds)}`.  The ratio CMTwin / Single(4 cm) is the ratio of the seed "
              "means [its paired 90 % t interval, delta method], the paper's estimator (it "
-             "averages curves over its repetitions), not the mean of per-seed ratios (the table's rule until "
-             "2026-12-25).  The sink race is read at "
+             "averages curves over its repetitions), not the mean of per-seed ratios (the "
+             "table's rule until 2026-12-25).  The sink race is read at "
              f"{SINK_RACE_TIME_S:g} s on every ok run, at rest or not.", ""]
     named = [f"`{c}`" for c in candidates]
     rows = [[target.description, target.text(), target.provenance,
