@@ -51,6 +51,15 @@ def clean_env() -> dict[str, str]:
 TINY = "configs/smoke.yaml"
 
 
+def config_error(config: dict, check_engine: bool = False) -> Exception:
+    """The ConfigError a config stops with (the test fails if it resolves)."""
+    from intruders.config import ConfigError, resolve_config
+
+    with pytest.raises(ConfigError) as info:
+        resolve_config(config, check_engine=check_engine)
+    return info.value
+
+
 @pytest.fixture(scope="session")
 def tiny_results(root, tmp_path_factory, snakemake_cmd, clean_env):
     """The smoke study run once by real Snakemake (and the sinker, the smoke sensitivity study,

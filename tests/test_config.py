@@ -7,14 +7,11 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import config_error
 
 from intruders.config import ConfigError, parse_seeds, resolve_config
 
-
-def error_of(config: dict, check_engine: bool = False) -> ConfigError:
-    with pytest.raises(ConfigError) as info:
-        resolve_config(config, check_engine=check_engine)
-    return info.value
+error_of = config_error
 
 
 def test_default_config_is_valid(default_config):

@@ -11,7 +11,7 @@ from pathlib import Path
 import jsonschema
 import pytest
 import yaml
-from conftest import TINY
+from conftest import TINY, config_error
 
 from intruders.config import (
     ConfigError,
@@ -31,11 +31,7 @@ from intruders.models import (
 )
 from intruders.safety import UnsafeTextError, lammps_path, results_dir_problem
 
-
-def error_of(config: dict) -> ConfigError:
-    with pytest.raises(ConfigError) as info:
-        resolve_config(config, check_engine=False)
-    return info.value
+error_of = config_error
 
 
 def dry_run(root: Path, snakemake_cmd: list[str], env: dict, *words: str) -> str:

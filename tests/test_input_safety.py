@@ -17,10 +17,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import TINY
+from conftest import TINY, config_error
 
 from intruders.config import (
-    ConfigError,
     ConfigFileError,
     read_config_file,
     read_study_config,
@@ -33,11 +32,7 @@ from intruders.scenes import expand_scenes
 from intruders.simulate.placement import scene_cell_width_m
 from intruders.simulate.release import release_run
 
-
-def error_of(config: dict) -> ConfigError:
-    with pytest.raises(ConfigError) as info:
-        resolve_config(config, check_engine=False)
-    return info.value
+error_of = config_error
 
 
 @pytest.mark.parametrize("name", ["a;b", "a/b", "a b", "a\nshell touch x", "..", ".", "-x", ""])
