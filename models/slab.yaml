@@ -305,3 +305,14 @@ slab_coarse_wide_E1M_s8_m0p5_kernel:
   extends: slab_coarse_wide_E1M_s8_m0p5
   bed_from: slab_coarse_wide
   engine: {kernel: compiled}
+# The interstitial air (issue of the wall's reach and the sink's clock; docs/calibration.md):
+# still air's drag on every grain at Ergun's viscous coefficient for a bed of porosity 0.4
+# (release.air_drag_Pa_s: 25 pi mu_air (1 - eps) / eps^2 = 5.3e-3 Pa s), the main job's rung
+# otherwise; on the reference's beds, paired with the main job's runs
+slab_coarse_wide_E5M_s8_m0p5_kernel_air:
+  description: >-
+    slab_coarse_wide_E5M_s8_m0p5_kernel with still air's drag on every grain (Ergun's viscous
+    term per grain, porosity 0.4; an upper bound on the air's effect); on the reference's beds
+  extends: slab_coarse_wide_E5M_s8_m0p5_kernel
+  bed_from: slab_coarse_wide
+  release: {air_drag_Pa_s: 5.3e-3}

@@ -254,6 +254,13 @@ class Release:
     #: its axis's tilt out of the y direction (rad): does the 5.2 cm cylinder wedge between plates
     #: 5.3 cm apart?  A diagnosis; the run's physics is unchanged.
     plate_forces: bool = False
+    #: drag of still air on every grain during the release, F = -c d v with d the grain's
+    #: diameter (c in Pa s; N = Pa s x m x m/s): a first-order probe of the interstitial air.
+    #: 3 pi mu_air = 1.7e-4 for an isolated sphere (Stokes, mu_air = 1.81e-5 Pa s at 20 C);
+    #: 25 pi mu_air (1 - eps) / eps^2 = 5.3e-3 in a bed of porosity eps = 0.4 (Ergun's viscous
+    #: term per grain, for grains moving through air at rest).  The air is taken at rest, so a
+    #: bed moving as a block is braked too: an upper bound on the air's effect.  0: no air.
+    air_drag_Pa_s: float = 0.0
 
     def cell_width_m(self, container_width_m: float, far_edge_m: float) -> float:
         """Width of the cell a scene whose farthest intruder edge is ``far_edge_m`` runs in."""

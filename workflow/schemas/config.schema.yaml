@@ -312,6 +312,7 @@ properties:
             cut_beyond_m: {type: [number, "null"], exclusiveMinimum: 0}
             bottom_gap_m: {type: [number, "null"], exclusiveMinimum: 0}
             plate_forces: {type: boolean}
+            air_drag_Pa_s: {type: number, minimum: 0, maximum: 1}
         shell:
           type: object
           additionalProperties: false

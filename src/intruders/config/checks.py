@@ -115,6 +115,8 @@ def check_model(model: Model, installed: dict[str, frozenset[str]] | None = None
                 for item in value:
                     if not isinstance(item, (int, float)) or item < 0:
                         raise ConfigError(where, item, "must be a non-negative number")
+            elif name == "air_drag_Pa_s":  # 0: no air
+                number_in_range(where, value, 0.0, 1.0, "must be a number in [0, 1] Pa s")
             elif value is None or name.endswith("gap_m") or name == "t_min_s" or (
                     name.startswith("rolling_")):
                 continue

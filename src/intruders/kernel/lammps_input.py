@@ -245,6 +245,22 @@ def interaction_commands(model: Model, width_m: float | None = None) -> list[str
     return commands
 
 
+def air_drag_commands(model: Model) -> list[str]:
+    """The still air's drag on every grain, -c d v (``release.air_drag_Pa_s``: its physics).
+
+    An atom-style force on the grains' type only (intruders feel none: ~50x a grain's mass per
+    its surface), evaluated every step; the drag's time m / (c d) is ~20 ms on the smallest
+    grain of the whole-cell beds at c = 5.3e-3 Pa s, thousands of steps.  0: no command."""
+    c = model.release.air_drag_Pa_s
+    if c <= 0:
+        return []
+    axes = ("x", "y") if model.dimension == 2 else ("x", "y", "z")
+    commands = [f"group air_dragged type {GRAIN_TYPE}"]
+    commands += [f"variable air_f{a} atom -{c:.8g}*2*radius*v{a}" for a in axes]
+    forces = " ".join(f"v_air_f{a}" for a in axes) + (" 0.0" if model.dimension == 2 else "")
+    return [*commands, f"fix air_drag air_dragged addforce {forces}"]
+
+
 def wall_commands(model: Model, width_m: float) -> list[str]:
     """The side walls (x = 0 and ``width_m``), the floor and in 3D the front and back plates.
 

@@ -26,6 +26,7 @@ from intruders.files import check_data_file
 from intruders.kernel import parallel
 from intruders.kernel.lammps_input import (
     GRAIN_TYPE,
+    air_drag_commands,
     clockwise_sign,
     dump_commands,
     guard_commands,
@@ -160,7 +161,7 @@ def _resume(sim: Simulation, model: Model, scene: Scene, width: float,
     state = ReleaseState.from_json(checkpoint.state)
     n = len(state.placed.centers)
     sim.commands(read_restart_commands(model, str(checkpoint.restart_file))
-                 + interaction_commands(model, width))
+                 + interaction_commands(model, width) + air_drag_commands(model))
     sim.commands(intruder_observer_commands(model, n))
     bodies = rigid_bodies(model, n, scene.rigid)
     if bodies:
@@ -208,7 +209,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
     with Simulation(log_path, append=checkpoint is not None) as sim:
         if checkpoint is None:
             sim.commands(read_bed_commands(model, str(bed_path))
-                         + interaction_commands(model, width))
+                         + interaction_commands(model, width) + air_drag_commands(model))
             bed_mass = float(np.sum(sim.particles().masses))
             placed = place_intruders(sim, model, scene, Path(log_path or output_path).with_suffix(
                 ".rigid"), width)
