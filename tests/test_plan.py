@@ -132,8 +132,8 @@ def test_committed_datasets_stand_in_where_a_study_takes_them(default_config, tm
 
 
 def test_a_model_never_run_is_priced_at_a_run_of_the_same_numerics(smoke, tmp_path):
-    """A physics lever (here grain friction) on another model's beds, step and cell costs what
-    that model's runs cost, not the cluster-rate estimate; a model of another step does not."""
+    """A physics lever (here grain friction) on another model's beds, step, cell and engine costs
+    what that model's runs cost, not the cluster-rate estimate; another step or engine does not."""
     smoke["models"]["tiny_mu"] = {"extends": "tiny", "bed_from": "tiny",
                                   "contact": {"friction": 0.8}}
     smoke["study"]["models"] = ["tiny", "tiny_mu"]
@@ -141,7 +141,12 @@ def test_a_model_never_run_is_priced_at_a_run_of_the_same_numerics(smoke, tmp_pa
     _run_file(results / "tiny/runs/twins/seed1.nc", smoke, "twins", 1, 50.0)
     out = plan(smoke, ["study"], results, tmp_path / "kept")
     assert out.release_cpu[("tiny_mu", "twins", 1)] == (
-        50.0, "measured on tiny (same step, cell and beds; mean of 1)")
+        50.0, "measured on tiny (same step, cell, beds and engine; mean of 1)")
+    # another engine (the compiled kernel: about half the CPU per step) is not the same numerics
+    smoke["models"]["tiny_mu"]["engine"] = {"kernel": "compiled"}
+    out = plan(smoke, ["study"], results, tmp_path / "kept")
+    assert out.release_cpu[("tiny_mu", "twins", 1)][1].startswith("estimate")
+    del smoke["models"]["tiny_mu"]["engine"]
     smoke["models"]["tiny_mu"]["time_step_s"] = 2.0e-6
     out = plan(smoke, ["study"], results, tmp_path / "kept")
     assert out.release_cpu[("tiny_mu", "twins", 1)][1].startswith("estimate")

@@ -184,16 +184,20 @@ class Plan:
         return "\n".join(lines) + "\n"
 
 
+def _numerics(model: Any) -> tuple[Any, ...]:
+    """What sets a run's cost: the step, the cell, the grains and the engine (the compiled
+    kernel costs about half of ``pair granular`` per step: ``benchmarks/kernel_main_job.md``)."""
+    return (model.time_step_s, model.container, model.bed_model, model.dimension,
+            model.engine.kernel)
+
+
 def _same_numerics(models: dict[str, Any], model: str, measured: set[str]) -> str | None:
-    """A measured model whose runs cost what this one's will: the same step, cell and beds (a
-    physics lever such as a friction or a mass changes the cost per step little; the step, the
-    cell and the grains set it)."""
-    mine = models[model]
+    """A measured model whose runs cost what this one's will: the same step, cell, beds and
+    engine (a physics lever such as a friction or a mass changes the cost per step little)."""
+    mine = _numerics(models[model])
     for other in sorted(measured):
         theirs = models.get(other)
-        if theirs is not None and other != model and (
-                theirs.time_step_s, theirs.container, theirs.bed_model, theirs.dimension) == (
-                mine.time_step_s, mine.container, mine.bed_model, mine.dimension):
+        if theirs is not None and other != model and _numerics(theirs) == mine:
             return other
     return None
 
@@ -269,8 +273,8 @@ def plan(config: dict[str, Any], targets: Iterable[str] = (),
         elif other:
             out.release_cpu[run] = (fmean(other), "measured (other scenes)")
         elif kin:
-            out.release_cpu[run] = (fmean(kin), f"measured on {sibling} (same step, cell and "
-                                                f"beds; mean of {len(kin)})")
+            out.release_cpu[run] = (fmean(kin), f"measured on {sibling} (same step, cell, "
+                                                f"beds and engine; mean of {len(kin)})")
         else:
             out.release_cpu[run] = (estimate_cpu_s("release", study.models[model],
                                                    study.scenes[scene]),
