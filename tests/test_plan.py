@@ -286,9 +286,11 @@ def test_a_committed_run_or_bed_of_another_lammps_is_planned_and_said(smoke, tmp
 
 
 def test_the_default_study_restores_its_committed_runs_on_this_engine(default_config, tmp_path):
-    """Every committed run of the main job that a fresh clone may restore is restored here (30 of
-    its 33: the three it draws are released), the kernel's too: the engine match keeps them."""
+    """Every committed run of the main job that a fresh clone may restore is restored here (all
+    but the three it draws, which are released), the kernel's too: the engine match keeps them."""
     out = plan(default_config, ["study"], tmp_path / "results")
     runs = out.wanted["study"]
-    assert len(runs) == 33 and sum(run in out.committed for run in runs) == 30
+    study = resolve_config(default_config, check_engine=False)
+    assert len(runs) == len(study.study_scenes) * len(study.seeds) == len(set(runs))
+    assert sum(run in out.committed for run in runs) == len(runs) - len(study.snapshot_runs)
     assert out.other_engine == []
