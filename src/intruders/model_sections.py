@@ -261,6 +261,14 @@ class Release:
     #: term per grain, for grains moving through air at rest).  The air is taken at rest, so a
     #: bed moving as a block is braked too: an upper bound on the air's effect.  0: no air.
     air_drag_Pa_s: float = 0.0
+    #: hold still, during the release, every grain whose centre lies farther than this (m) from
+    #: every intruder's surface (the distance in the cell's plane: the cylinders span the gap):
+    #: it leaves the time integration at rest, and contacts between grains a margin farther
+    #: (1/8 of it) leave the neighbour list, so the far field costs little.  Held grains still
+    #: push on moving ones, as a rough static boundary; the set follows the intruders, redefined
+    #: whenever one has moved by the margin (:mod:`intruders.simulate.far_field`).  A numerics
+    #: rung, qualified on the ladder like any other.  None: every grain moves.
+    freeze_beyond_m: float | None = None
 
     def cell_width_m(self, container_width_m: float, far_edge_m: float) -> float:
         """Width of the cell a scene whose farthest intruder edge is ``far_edge_m`` runs in."""

@@ -313,6 +313,7 @@ properties:
             bottom_gap_m: {type: [number, "null"], exclusiveMinimum: 0}
             plate_forces: {type: boolean}
             air_drag_Pa_s: {type: number, minimum: 0, maximum: 1}
+            freeze_beyond_m: {type: [number, "null"], exclusiveMinimum: 0}
         shell:
           type: object
           additionalProperties: false

@@ -37,6 +37,7 @@ from intruders.safety import (
     results_dir_problem,
 )
 from intruders.scenes import Scene, overlapping_pairs
+from intruders.simulate.far_field import check_margin as far_field_problem
 
 
 def _short(text: str, limit: int = 120) -> str:
@@ -246,6 +247,8 @@ def _check_cross_keys(model: Model) -> None:
     if not 0.0 < r.max_overlap_fraction <= 1.0:
         raise ConfigError(f"{key}.release.max_overlap_fraction", r.max_overlap_fraction,
                           "must lie in (0, 1]")
+    if (why := far_field_problem(model)) is not None:
+        raise ConfigError(f"{key}.release.freeze_beyond_m", r.freeze_beyond_m, why)
     if 2 * b.radius_max_m >= c.width_m:
         raise ConfigError(f"{key}.bed.radius_max_m", b.radius_max_m,
                           f"a grain must fit in the container's width ({c.width_m} m)")

@@ -485,6 +485,65 @@ def guard_commands(model: Model, radii: Sequence[float], width_m: float) -> list
             f"fix guard all halt {GUARD_EVERY_STEPS} v_guard > 0.5 error continue message no"]
 
 
+#: the far field's groups (``release.freeze_beyond_m``): grains held still, those of them whose
+#: contacts with each other are left out of the neighbour list, and what the integrator moves
+FROZEN_GROUP, APART_GROUP, MOBILE_GROUP = "frozen", "frozen_apart", "mobile"
+
+
+def freeze_setup_commands(model: Model, integrated: str, resumed: bool) -> list[str]:
+    """The far field's exclusion and the integrator on :data:`MOBILE_GROUP`, before the first
+    setup (none where ``release.freeze_beyond_m`` is None).
+
+    ``integrated``: the group the free integrator had (``free`` beside rigid bodies, else
+    ``all``).  The groups start empty; a resumed run has them from its restart (``read_restart``
+    keeps groups, not the exclusion or the fixes).  LAMMPS takes an exclusion's group bits at
+    setup and tests each pair's masks at every neighbour build, so redefining the static groups
+    between runs moves the exclusion along without a new setup (:func:`freeze_commands`)."""
+    if model.release.freeze_beyond_m is None:
+        return []
+    groups = [] if resumed else [f"group {FROZEN_GROUP} empty", f"group {APART_GROUP} empty",
+                                 f"group {MOBILE_GROUP} union {integrated}"]
+    disc = " disc" if model.dimension == 2 else ""
+    return [*groups, f"neigh_modify exclude group {APART_GROUP} {APART_GROUP}",
+            "unfix integrate", f"fix integrate {MOBILE_GROUP} {_styled(model, 'nve/sphere')}{disc}",
+            f"variable n_frozen equal count({FROZEN_GROUP})",
+            f"variable n_apart equal count({APART_GROUP})",
+            "variable n_grains equal count(all)-count(intruders)"]
+
+
+def freeze_commands(model: Model, centers: Sequence[tuple[float, float]],
+                    radii: Sequence[float], integrated: str, margin_m: float) -> list[str]:
+    """Redefine the far field around the intruders at ``centers`` (m, in the cell's plane).
+
+    Held (:data:`FROZEN_GROUP`): grains farther than ``release.freeze_beyond_m`` from every
+    intruder's surface, and those still apart; their velocity and spin are set to zero.  Apart
+    (:data:`APART_GROUP`): grains ``margin_m`` farther still, a subset of the held ones, whose
+    mutual contacts leave the neighbour list at its next build (the caller's rule,
+    :mod:`intruders.simulate.far_field`, guarantees a build before the next redefinition).  A
+    grain that moves again was held, not apart, for at least one build, so its contacts are all
+    in the list and its forces complete at its first step."""
+    reach = model.release.freeze_beyond_m
+    if reach is None:
+        return []
+    up = "y" if model.dimension == 2 else "z"
+
+    def beyond(distance_m: float) -> str:
+        # squared distances: the same test as the distance, and exact in the numbers written
+        terms = [f"((x-{x:.12g})^2+({up}-{z:.12g})^2 > {(r + distance_m) ** 2:.12g})"
+                 for (x, z), r in zip(centers, radii, strict=True)]
+        return '"' + " && ".join([f"(type == {GRAIN_TYPE})", *terms]) + '"'
+
+    return [
+        f"variable freeze_held atom {beyond(reach)}",
+        f"variable freeze_apart atom {beyond(reach + margin_m)}",
+        f"group {FROZEN_GROUP} clear", f"group {FROZEN_GROUP} variable freeze_held",
+        f"group {FROZEN_GROUP} union {APART_GROUP}",  # apart until the next build: still held
+        f"group {APART_GROUP} clear", f"group {APART_GROUP} variable freeze_apart",
+        f"group {MOBILE_GROUP} clear", f"group {MOBILE_GROUP} subtract {integrated} {FROZEN_GROUP}",
+        f"set group {FROZEN_GROUP} vx 0.0 vy 0.0 vz 0.0 omega 0.0 0.0 0.0",
+    ]
+
+
 def rigid_bodies(model: Model, count: int, glued: bool) -> list[list[int]]:
     """Which intruders form each rigid body: all in one when ``glued`` (the rigid twin); in 3D
     each clump is its own body otherwise; 2D disks need none."""

@@ -44,7 +44,7 @@ from intruders.kernel.simulation import Simulation
 from intruders.kernel.step_bounds import check_time_step, step_bounds
 from intruders.models import GRAVITY_M_S2, Model, model_identity
 from intruders.scenes import Scene
-from intruders.simulate import rest
+from intruders.simulate import far_field, rest
 from intruders.simulate import status as run_status
 from intruders.simulate.placement import (
     Placement,
@@ -113,6 +113,10 @@ class ReleaseState:
     resumed_at_s: list[float] = field(default_factory=list)
     engine_cpu_s: float = 0.0
     cpu_s: float = 0.0
+    #: the far field (release.freeze_beyond_m; simulate.far_field): the intruders' centres (m)
+    #: at its last definition, and the held, apart and all grains' counts at each
+    freeze_centers_m: list[list[float]] | None = None
+    frozen_counts: list[list[int]] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         data = {k: v for k, v in asdict(self).items() if k not in ("samples", "run", "placed")}
@@ -167,6 +171,7 @@ def _resume(sim: Simulation, model: Model, scene: Scene, width: float,
     if bodies:
         sim.commands(rigid_body_commands(model, str(checkpoint.rigid_file), bodies))
     sim.commands(guard_commands(model, state.placed.radii, width))
+    far_field.setup(sim, model, scene, resumed=True)
     sim.setup_from_restart(checkpoint.forces(), disc=model.dimension == 2)
     if not state.placed.marker_ids:
         # the new mean_spin has counted the restart step at setup, which the saved sum has
@@ -213,6 +218,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
             bed_mass = float(np.sum(sim.particles().masses))
             placed = place_intruders(sim, model, scene, Path(log_path or output_path).with_suffix(
                 ".rigid"), width)
+            far_field.setup(sim, model, scene, resumed=False)
             if snapshots_to is not None:
                 snapshots_to.mkdir(parents=True, exist_ok=True)
                 if movie:
@@ -252,6 +258,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
             if store and state.steps and state.steps >= state.next_restart:
                 state.next_restart = state.steps + restart_every
                 store.save(sim, state.steps, _saved(state, sim, cpu_start))
+            far_field.update(sim, model, scene, state)
             try:
                 # fewer steps when the guard (lammps_input.guard_commands) saw an intruder reach
                 # the bottom or leave the cell: the next sample is taken right there
@@ -284,6 +291,7 @@ def release_run(model: Model, scene: Scene, seed: int, bed_path: str | Path,
         "trailing_motion_m": motion,
         # blank-separated; empty: the run went through in one process (its seed's own trajectory)
         "resumed_at_s": " ".join(f"{t:.6g}" for t in state.resumed_at_s),
+        **far_field.run_attrs(model, state),
         **(extra_attrs or {}),
     }
     ds = run_dataset(np.array(state.samples.time_s), scene.labels, arrays,
