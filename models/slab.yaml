@@ -319,10 +319,10 @@ slab_coarse_wide_E5M_s8_m0p5_kernel_air:
 # The far field as a rung (issue 50, item 5): the main job's rung with every grain farther than
 # 12 cm from every intruder's surface held still (release.freeze_beyond_m; the set follows the
 # intruders).  12 cm is a conservative reach chosen without a measurement of the far grains'
-# motion (no committed run keeps its particles): it is 2.4 intruder radii, past where the
-# calibration saw the wall's push on an intruder fade (docs/calibration.md, "The wall's reach":
-# 3.2 / 1.0 cm of motion at 11.25 cm), and leaves held about half of the whole cell's grains
-# at the release.  Not on the ladder until it qualifies like any rung; on the reference's beds
+# motion (no committed run keeps its particles): 3.2 intruder radii (3.75 cm), about the
+# farthest x0 the scenes start at (11.25 cm), where the calibration still saw the wall reach an
+# intruder (docs/calibration.md, "The wall's reach").  Not on the ladder until it qualifies like
+# any rung; on the reference's beds
 slab_coarse_wide_E5M_s8_m0p5_kernel_far:
   description: >-
     slab_coarse_wide_E5M_s8_m0p5_kernel with the grains farther than 12 cm from every intruder
