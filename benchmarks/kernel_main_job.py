@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.statistics import paired_difference, paired_ratio, seed_estimate
 
 
@@ -56,10 +57,8 @@ def report(kernel_dir: Path, base_dir: Path) -> str:
     shared = sorted(set(kernel) & set(base))
     lines = ["# The compiled kernel against pair granular over the main job's runs\n",
              f"`{kernel_dir}` (kernel) against `{base_dir}` (pair granular): {len(shared)} runs "
-             "of the same scenes, seeds and beds (`benchmarks/kernel_main_job.py`).\n",
-             "| scene | seed | pair granular CPU s | kernel CPU s | simulated s (granular, kernel) "
-             "| CPU per simulated s, ratio | status (granular, kernel) |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
+             "of the same scenes, seeds and beds (`benchmarks/kernel_main_job.py`).\n"]
+    runs: list[tuple[str, ...]] = []
     rates_base, rates_kernel, finals = [], [], {}
     total = [0.0, 0.0]  # CPU s of the shared runs: pair granular's, the kernel's
     for scene, seed in shared:
@@ -69,14 +68,17 @@ def report(kernel_dir: Path, base_dir: Path) -> str:
         total[0] += float(a.attrs["cpu_s"])
         total[1] += float(b.attrs["cpu_s"])
         sim = [int(d.attrs["steps"]) * float(d.attrs["time_step_s"]) for d in (a, b)]
-        lines.append(f"| {scene} | {seed} | {float(a.attrs['cpu_s']):.0f} | "
-                     f"{float(b.attrs['cpu_s']):.0f} | {sim[0]:.3f}, {sim[1]:.3f} | "
-                     f"{rates_base[-1] / rates_kernel[-1]:.2f} | "
+        runs.append((scene, str(seed), f"{float(a.attrs['cpu_s']):.0f}",
+                     f"{float(b.attrs['cpu_s']):.0f}", f"{sim[0]:.3f}, {sim[1]:.3f}",
+                     f"{rates_base[-1] / rates_kernel[-1]:.2f}",
                      f"{a.attrs['status']}/{a.attrs['stop_reason']}, "
-                     f"{b.attrs['status']}/{b.attrs['stop_reason']} |")
+                     f"{b.attrs['status']}/{b.attrs['stop_reason']}"))
         final_a, final_b = _finals(a), _finals(b)
         for label, fa in final_a.items():
             finals.setdefault((scene, label), []).append((seed, fa, final_b[label]))
+    lines += markdown_table(["scene", "seed", "pair granular CPU s", "kernel CPU s",
+                             "simulated s (granular, kernel)", "CPU per simulated s, ratio",
+                             "status (granular, kernel)"], runs, short_rule=True)
     ratio = paired_ratio(rates_base, rates_kernel)
     lines += ["", f"CPU per simulated second, pair granular over kernel: **{ratio.mean:.2f}** "
               f"[{ratio.low:.2f}, {ratio.high:.2f}] (mean of {ratio.n} per-run ratios, 90 % t "
@@ -84,10 +86,8 @@ def report(kernel_dir: Path, base_dir: Path) -> str:
               f"{total[1]:.0f} s ({total[0] / total[1]:.2f}x, each run to its own rest).", "",
               "Finals (cm), per scene and intruder: the mean over the shared seeds on each "
               "engine, the paired difference kernel - granular with its 90 % t interval, and the "
-              "baseline's seed std (the scatter a difference is set against).", "",
-              "| scene | intruder | seeds | Δx granular | Δx kernel | Δx kernel - granular | Δx "
-              "seed std | Δz granular | Δz kernel | Δz kernel - granular | Δz seed std |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+              "baseline's seed std (the scatter a difference is set against).", ""]
+    table = []
     for (scene, label), rows in sorted(finals.items()):
         cells = [scene, label, str(len(rows))]
         for axis in (0, 1):
@@ -96,7 +96,11 @@ def report(kernel_dir: Path, base_dir: Path) -> str:
             cells += [f"{np.mean(a):+.2f}", f"{np.mean(b):+.2f}",
                       _interval(paired_difference(b, a)) if len(rows) > 1 else "",
                       f"{seed_estimate(a).std:.2f}" if len(rows) > 1 else ""]
-        lines.append("| " + " | ".join(cells) + " |")
+        table.append(cells)
+    lines += markdown_table(["scene", "intruder", "seeds", *(
+        f"{axis} {what}" for axis in ("Δx", "Δz")
+        for what in ("granular", "kernel", "kernel - granular", "seed std"))], table,
+        short_rule=True)
     return "\n".join(lines) + "\n"
 
 

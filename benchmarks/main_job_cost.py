@@ -17,6 +17,8 @@ import csv
 from collections import defaultdict
 from pathlib import Path
 
+from intruders.figures.tables import markdown_table
+
 #: the rule name under which restored runs are listed (their CPU was spent when they were made)
 RESTORED = "restored (inputs/runs; CPU spent when made)"
 
@@ -53,11 +55,11 @@ def cost_table(rows: list[tuple[str, str, float, float]], wall_s: float | None,
     groups: dict[tuple[str, str], list[float]] = defaultdict(list)
     for model, rule, _, cpu in rows:
         groups[(model, rule)].append(cpu)
-    lines = ["| model | rule | jobs | CPU s | CPU s per job (min-max) |",
-             "| --- | --- | --- | --- | --- |"]
-    for (model, rule), cpus in sorted(groups.items()):
-        lines.append(f"| {model} | {rule} | {len(cpus)} | {sum(cpus):.0f} | "
-                     f"{sum(cpus) / len(cpus):.0f} ({min(cpus):.0f}-{max(cpus):.0f}) |")
+    lines = markdown_table(
+        ["model", "rule", "jobs", "CPU s", "CPU s per job (min-max)"],
+        [(model, rule, len(cpus), f"{sum(cpus):.0f}",
+          f"{sum(cpus) / len(cpus):.0f} ({min(cpus):.0f}-{max(cpus):.0f})")
+         for (model, rule), cpus in sorted(groups.items())], short_rule=True)
     ran = [cpu for _, rule, _, cpu in rows if rule != RESTORED]
     total = sum(ran)
     lines += ["", f"LAMMPS jobs run here: {len(ran)}, {total:.0f} CPU s "

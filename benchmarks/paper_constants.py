@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 
+from intruders.figures.tables import markdown_table
 from intruders.kernel.step_bounds import effective_modulus_Pa
 
 NU = 2.0 / 7.0
@@ -55,16 +56,17 @@ def main() -> None:
     print(f"Kn = 3.6e5 means E = {youngs_from_kn_Pa(3.6e5):.3g} Pa; E = 5 GPa means Kn = "
           f"{kn_5gpa:.3g}; Kt = 8 G* would be {mindlin_kt_Pa(youngs_from_kn_Pa(3.6e5)):.3g} "
           f"(stated 5.5e5), Kt / Kn = {5.5e5 / 3.6e5:.3f} (LAMMPS's default 2/7)")
-    print("| reading | grains (radius) | speed m/s | restitution | contact us | steps of 0.56 us |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    rows = []
     for label, kn in READINGS.items():
         kn = kn_5gpa if kn is None else kn
         for grain, radius in (("smallest, 1 mm", 1.0e-3), ("paper's mean, 2.125 mm", 2.125e-3),
                               ("coarse mean, 4.25 mm", 4.25e-3)):
             for speed in (0.41, 1.21):
                 e, t = collide(radius, kn, GAMMA_N, speed)
-                print(f"| {label} | {grain} | {speed} | {e:.3f} | {t * 1e6:.1f} | "
-                      f"{t / PAPER_STEP_S:.1f} |")
+                rows.append((label, grain, speed, f"{e:.3f}", f"{t * 1e6:.1f}",
+                             f"{t / PAPER_STEP_S:.1f}"))
+    print("\n".join(markdown_table(["reading", "grains (radius)", "speed m/s", "restitution",
+                                    "contact us", "steps of 0.56 us"], rows, short_rule=True)))
 
 
 if __name__ == "__main__":

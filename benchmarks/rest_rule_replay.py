@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from intruders.figures.tables import markdown_table
 from intruders.simulate.rest import at_rest, trailing_motion_m
 
 #: (name, hold s, displacement m, t_min s); the first is the models' own rule
@@ -79,25 +80,28 @@ def replay(folders: list[Path]) -> str:
              f"Runs: {checked} that stopped at rest, in {', '.join(f'`{f}`' for f in folders)}. "
              f"The current rule, replayed, stops within one sample of where the run stopped in "
              f"{checked - mismatched} of {checked}.  A final moved by more than "
-             f"{YARDSTICK_M * 1e3:g} mm (set before the replay) is a final changed.\n",
-             "| rule | simulated time saved (mean; min-max) | final moved (median; max) | runs "
-             "whose final moved > 1 mm |", "| --- | --- | --- | --- |"]
+             f"{YARDSTICK_M * 1e3:g} mm (set before the replay) is a final changed.\n"]
+    overall = []
     for name, *_ in RULES:
         saved, moved = (np.array(v) for v in zip(*rows[name], strict=True))
-        lines.append(f"| {name} | {100 * saved.mean():.1f} % ({100 * saved.min():.1f}-"
-                     f"{100 * saved.max():.1f}) | {1e3 * np.median(moved):.2f} mm; "
-                     f"{1e3 * moved.max():.2f} mm | {int((moved > YARDSTICK_M).sum())} of "
-                     f"{moved.size} |")
-    lines += ["", "Per scene (mean time saved; largest final moved):", "",
-              "| rule | " + " | ".join(sorted({s for _, s in by_scene})) + " |",
-              "| --- |" + " --- |" * len({s for _, s in by_scene})]
+        overall.append((name, f"{100 * saved.mean():.1f} % ({100 * saved.min():.1f}-"
+                              f"{100 * saved.max():.1f})",
+                        f"{1e3 * np.median(moved):.2f} mm; {1e3 * moved.max():.2f} mm",
+                        f"{int((moved > YARDSTICK_M).sum())} of {moved.size}"))
+    lines += markdown_table(["rule", "simulated time saved (mean; min-max)",
+                             "final moved (median; max)", "runs whose final moved > 1 mm"],
+                            overall, short_rule=True)
+    scenes = sorted({s for _, s in by_scene})
+    per_scene = []
     for name, *_ in RULES:
-        cells = []
-        for scene in sorted({s for _, s in by_scene}):
+        cells = [name]
+        for scene in scenes:
             values = np.array(by_scene[(name, scene)])
             cells.append(f"{100 * values[:, 0].mean():.0f} %; {1e3 * values[:, 1].max():.1f} mm"
                          if values.size else "")
-        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+        per_scene.append(cells)
+    lines += ["", "Per scene (mean time saved; largest final moved):", ""]
+    lines += markdown_table(["rule", *scenes], per_scene, short_rule=True)
     return "\n".join(lines) + "\n"
 
 

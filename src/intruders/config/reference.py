@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from intruders.config import REPO_ROOT, SCHEMA, read_config_file
+from intruders.figures.tables import markdown_table
 from intruders.models import _SECTIONS, Model
 from intruders.safety import NAME_MAX_CHARS
 
@@ -105,6 +106,11 @@ def _cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 
+def _table(header: list[str], rows: list[tuple[str, ...]]) -> list[str]:
+    """A table of the page, as the docs write them (``| --- |`` rules)."""
+    return markdown_table(header, rows, short_rule=True)
+
+
 def _default(value: Any) -> str:
     if value is None:
         return "null"
@@ -127,15 +133,13 @@ def render() -> str:
              "read strictly before anything else: no YAML aliases, no duplicate keys, each "
              "refused at its file and line.  Names (models, scenes, labels) are letters, digits, "
              f"`_`, `-` (and `.` for scenes and labels), at most {NAME_MAX_CHARS} characters.",
-             "", *TRUST_AND_COMMAND_LINE.splitlines(), "", "## Top-level keys", "",
-             "| key | meaning |", "| --- | --- |"]
-    for key, spec in schema["properties"].items():
-        meaning = spec.get("description", "") if isinstance(spec, dict) else ""
-        lines.append(f"| `{key}` | {_cell(meaning) or 'see its section in config.yaml'} |")
+             "", *TRUST_AND_COMMAND_LINE.splitlines(), "", "## Top-level keys", ""]
+    lines += _table(["key", "meaning"], [
+        (f"`{key}`", _cell(spec.get("description", "") if isinstance(spec, dict) else "")
+         or "see its section in config.yaml") for key, spec in schema["properties"].items()])
     lines += ["", "## A model", "", "A model is a mapping in a file of the catalogue "
-              "(`model_files`, e.g. `models/2d.yaml`) or under `models:`.", "",
-              "| key | meaning |", "| --- | --- |"]
-    lines += [f"| `{k}` | {_cell(v)} |" for k, v in MODEL_KEYS.items()]
+              "(`model_files`, e.g. `models/2d.yaml`) or under `models:`.", ""]
+    lines += _table(["key", "meaning"], [(f"`{k}`", _cell(v)) for k, v in MODEL_KEYS.items()])
     defaults = {f.name: f.default for f in dataclasses.fields(Model)
                 if f.default is not dataclasses.MISSING}
     lines += ["", f"Defaults: dimension {defaults.get('dimension', '')}, "
@@ -143,13 +147,14 @@ def render() -> str:
     for section, cls in _SECTIONS.items():
         doc = (inspect.getdoc(cls) or "").split("\n\n")[0].replace("\n", " ")
         comments = field_comments(cls)
-        lines += [f"### `{section}`", "", doc, "", "| key | unit | default | meaning |",
-                  "| --- | --- | --- | --- |"]
+        rows = []
         for f in dataclasses.fields(cls):
             default = f.default if f.default is not dataclasses.MISSING else (
                 f.default_factory() if f.default_factory is not dataclasses.MISSING else "")
-            lines.append(f"| `{section}.{f.name}` | {unit_of(f.name)} | `{_default(default)}` | "
-                         f"{_cell(comments.get(f.name, ''))} |")
+            rows.append((f"`{section}.{f.name}`", unit_of(f.name), f"`{_default(default)}`",
+                         _cell(comments.get(f.name, ""))))
+        lines += [f"### `{section}`", "", doc, ""]
+        lines += _table(["key", "unit", "default", "meaning"], rows)
         lines.append("")
     return "\n".join(lines).rstrip("\n") + "\n"
 

@@ -33,6 +33,7 @@ from pathlib import Path
 from typing import Any
 
 from intruders.config import read_study_config, resolve_config
+from intruders.figures.tables import markdown_table
 from intruders.kernel.clumps import cylinder_clump
 from intruders.layout import DEFAULT_RESULTS, Layout
 from intruders.models import Model
@@ -210,8 +211,7 @@ def table(config: dict[str, Any], models: list[str] | None = None) -> str:
     """Markdown: what each LAMMPS job of each model asks for (first attempt), and why."""
     study = resolve_config(config, check_engine=False)
     sizing = Sizing.from_config(study, config)
-    lines = ["| model | rule | particles | steps | tasks | runtime (min) | mem_mb | from |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    rows = []
     scene = next(iter(study.scenes.values()), None)
     for name in models or list(study.models_in_use):
         model = study.models[name]
@@ -221,9 +221,10 @@ def table(config: dict[str, Any], models: list[str] | None = None) -> str:
             res = sizing.resources(rule, name, job_scene)
             source = "measured" if sizing.measured(rule, name, job_scene) else "estimate"
             label = f"release ({job_scene})" if job_scene else rule
-            lines.append(f"| {name} | {label} | {size.particles} | {size.steps} | {res['tasks']} "
-                         f"| {res['runtime']} | {res['mem_mb']} | {source} |")
-    return "\n".join(lines) + "\n"
+            rows.append((name, label, size.particles, size.steps, res["tasks"], res["runtime"],
+                         res["mem_mb"], source))
+    header = ["model", "rule", "particles", "steps", "tasks", "runtime (min)", "mem_mb", "from"]
+    return "\n".join(markdown_table(header, rows, short_rule=True)) + "\n"
 
 
 def main(argv: list[str] | None = None) -> int:

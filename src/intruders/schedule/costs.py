@@ -17,12 +17,16 @@ from pathlib import Path
 from typing import Any
 
 from intruders.config import read_study_config
+from intruders.figures.tables import markdown_table
 from intruders.models import deep_merge
 from intruders.schedule.plan import plan
 from intruders.studies import SECTIONS
 
 #: the cores a laptop here has (the README's `--cores 2`)
 CORES = 2
+#: the table's columns
+HEADER = ("what", "command", "runs asked", "restored", "releases", "release CPU s", "beds",
+          "bed CPU s", f"hours on {CORES} cores")
 
 
 @dataclass(frozen=True)
@@ -60,7 +64,7 @@ def quotes(config: dict[str, Any]) -> list[Quote]:
     return out
 
 
-def cost_row(config: dict[str, Any], quote: Quote, results: Path) -> str:
+def cost_row(config: dict[str, Any], quote: Quote, results: Path) -> tuple[str, ...]:
     """The table row of one quote: releases and beds to make, their CPU s, the ideal hours."""
     priced = plan(deep_merge(config, quote.overrides), quote.keys, results)
     to_make = priced.to_make()
@@ -70,8 +74,8 @@ def cost_row(config: dict[str, Any], quote: Quote, results: Path) -> str:
     beds = f"{len(priced.beds)}" + (f" ({unpriced} unpriced)" if unpriced else "")
     asked = len({run for runs in priced.wanted.values() for run in runs})
     hours = (release_s + bed_s) / CORES / 3600
-    return (f"| {quote.what} | `{quote.command}` | {asked} | {asked - len(to_make)} | "
-            f"{len(to_make)} | {release_s:,.0f} | {beds} | {bed_s:,.0f} | {hours:.1f} |")
+    return (quote.what, f"`{quote.command}`", str(asked), str(asked - len(to_make)),
+            str(len(to_make)), f"{release_s:,.0f}", beds, f"{bed_s:,.0f}", f"{hours:.1f}")
 
 
 def costs_markdown(config_path: str | Path = "config.yaml") -> str:
@@ -82,11 +86,10 @@ def costs_markdown(config_path: str | Path = "config.yaml") -> str:
              "(`intruders.schedule.plan`) with no results and the committed runs and beds of "
              "`inputs/`; a test fails while it is stale.  CPU s are the planner's (each release "
              "priced by the measured runs of its model and scene); hours are CPU over "
-             f"{CORES} cores, ideal.", "",
-             "| what | command | runs asked | restored | releases | release CPU s | beds | "
-             "bed CPU s | hours on 2 cores |", "|" + " --- |" * 9]
+             f"{CORES} cores, ideal.", ""]
     with tempfile.TemporaryDirectory() as empty:
-        lines += [cost_row(config, quote, Path(empty) / "results") for quote in quotes(config)]
+        rows = [cost_row(config, quote, Path(empty) / "results") for quote in quotes(config)]
+    lines += markdown_table(HEADER, rows, short_rule=True)
     return "\n".join(lines) + "\n"
 
 

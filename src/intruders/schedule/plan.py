@@ -38,6 +38,7 @@ from statistics import fmean
 from typing import Any
 
 from intruders.config import ConfigError, read_study_config, resolve_config
+from intruders.figures.tables import markdown_table
 from intruders.files import netcdf_attrs
 from intruders.kernel.restart import restart_root
 from intruders.layout import Layout
@@ -147,8 +148,7 @@ class Plan:
         return list(dict.fromkeys(run for key in self.wanted for run in self.needed(key)))
 
     def markdown(self) -> str:
-        lines = ["| study | model | runs asked | made | committed | to make | of them resuming "
-                 "| CPU s to make | from |", "|" + " --- |" * 9]
+        rows = []
         counted: set[Run] = set()  # a run two studies ask for is costed in the first one only
         for key, runs in self.wanted.items():
             needed = self.needed(key)
@@ -164,8 +164,11 @@ class Plan:
                 held = sum((r in self.committed or r in covered) and r not in self.made
                            for r in mine)
                 resuming = sum(r in self.in_flight for r in todo)
-                lines.append(f"| {key} | {model} | {len(mine)} | {made} | {held} | {len(todo)} "
-                             f"| {resuming} | {cpu:.0f} | {sources} |")
+                rows.append((key, model, len(mine), made, held, len(todo), resuming,
+                             f"{cpu:.0f}", sources))
+        lines = markdown_table(["study", "model", "runs asked", "made", "committed", "to make",
+                                "of them resuming", "CPU s to make", "from"], rows,
+                               short_rule=True)
         release = sum(self.release_cpu[r][0] for r in self.to_make())
         bed_cpu = sum(c for c, _ in self.beds.values())
         # beds priced from another model's or the estimate, named with how
