@@ -11,12 +11,13 @@ single-rank jobs side by side; a bed and its releases cannot overlap, so a real 
 from __future__ import annotations
 
 import argparse
+import re
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from intruders.config import read_study_config
+from intruders.config import REPO_ROOT, read_study_config
 from intruders.figures.tables import markdown_table
 from intruders.models import deep_merge
 from intruders.schedule.plan import plan
@@ -39,14 +40,38 @@ class Quote:
     overrides: dict[str, Any] = field(default_factory=dict)
 
 
-#: the main job's alternatives the README's table lists (``study.models``)
-MAIN_JOB_MODELS = ("slab_coarse_wide_E5M_s8_m0p5", "slab_coarse_wide_E5M_s8",
-                   "slab_coarser_wide_E5M_s8", "slab_coarse_wide_m0p5", "slab_coarse_wide")
+#: the README's table of the main job's choices: its header line opens with this cell
+CHOICES_HEADER = "| `study.models` |"
+#: the README's words in a row of that table whose model cannot be the main job (its heavy scenes
+#: stop on the overlap guard): a price for it would invite a job that fails
+NOT_RUNNABLE = "not runnable as the main job"
+
+
+def main_job_models(readme: Path = REPO_ROOT / "README.md") -> list[str]:
+    """The models the README's ``study.models`` table offers, in its order, but those it calls
+    not runnable as the main job.  Read off the README, not listed here: a row added there is
+    priced at the next regeneration (which the staleness test asks for), so the table and the
+    prices cannot drift apart."""
+    lines = readme.read_text(encoding="utf-8").splitlines()
+    start = next((k for k, line in enumerate(lines) if line.startswith(CHOICES_HEADER)), None)
+    if start is None:
+        raise ValueError(f"{readme}: no table opening with {CHOICES_HEADER!r}")
+    models = []
+    for line in lines[start + 2:]:  # past the header and its rule
+        if not line.startswith("|"):
+            break
+        match = re.match(r"\| `([^`]+)`", line)
+        if match is None:
+            raise ValueError(f"{readme}: a row of the study.models table names no model: {line}")
+        if NOT_RUNNABLE not in line:
+            models.append(match.group(1))
+    return models
 
 
 def quotes(config: dict[str, Any]) -> list[Quote]:
     """The README's commands: the main job (as configured, at the paper's ten seeds, from
-    scratch, on each alternative model), each study, and ``publish`` (every part)."""
+    scratch, on each other model of the README's choices that the config's catalogue holds),
+    each study, and ``publish`` (every part)."""
     studies = [kind for kind in SECTIONS if kind.key in config]  # in the one list's order
     out = [Quote("the main job", "snakemake --cores 2", ("study",)),
            Quote("the main job at the paper's ten seeds", "snakemake --cores 2 --config seeds=10",
@@ -54,9 +79,11 @@ def quotes(config: dict[str, Any]) -> list[Quote]:
            Quote("the main job from scratch (no committed run or bed)",
                  "snakemake --cores 2 --config from_scratch=true", ("study",),
                  {"from_scratch": True})]
+    configured = config.get("study", {}).get("models", [])
     out += [Quote(f"the main job on `{model}`", f"study.models: [{model}]",
                   ("study",), {"study": {"models": [model]}})
-            for model in MAIN_JOB_MODELS if model in config.get("models", {})]
+            for model in main_job_models()
+            if model in config.get("models", {}) and model not in configured]
     out += [Quote(f"the {kind.target} study", f"snakemake --cores 2 {kind.target}", (kind.key,))
             for kind in studies]
     out.append(Quote("every publication", "snakemake --cores 2 publish",
