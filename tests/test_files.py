@@ -19,7 +19,7 @@ from intruders.files import (
     write_netcdf,
 )
 from intruders.kernel.restart import RestartStore, restart_root
-from intruders.simulate.progress import Progress, terminal_line
+from intruders.simulate.progress import GRAINS, Progress, terminal_line
 
 DATA = """LAMMPS data file via write_data
 
@@ -130,6 +130,25 @@ def test_the_terminal_hears_a_release_at_most_every_30_wall_seconds():
                        "simulated s per wall s, ETA to t_max 0:03:10")
     assert said[-1].startswith("release tiny twins seed 1: t = 0.5 of 1 s simulated (50 %)")
     assert terminal_line("x", 0.0, 1.0, 0.0).endswith("ETA to t_max ?")  # no rate yet
+
+
+def test_a_pour_says_grains_on_the_terminal_and_a_relaxation_its_end():
+    """A bed's stages on the terminal: a pour counts grains (not seconds), a relaxation's ETA is
+    to max_chunks; each at the same bounded pace as a release."""
+    said, now = [], [0.0]
+    pour = Progress(lambda _: None, "pour", 6486, "grains", clock=lambda: now[0],
+                    terminal=said.append, terminal_label="prepare_bed slab seed 1 (pour)",
+                    terminal_end="the last grain", quantity=GRAINS)
+    for k in range(1, 61):
+        now[0] += 1.0
+        pour.update(50 * k, steps=k * 1000)
+    assert said == ["prepare_bed slab seed 1 (pour): 500 of 6486 grains poured (8 %), 50 "
+                    "grains per wall s, ETA to the last grain 0:02:00",
+                    "prepare_bed slab seed 1 (pour): 2000 of 6486 grains poured (31 %), 50 "
+                    "grains per wall s, ETA to the last grain 0:01:30"]
+    assert terminal_line("relax slab seed 1", 0.5, 2.0, 0.01, "max_chunks") == (
+        "relax slab seed 1: t = 0.5 of 2 s simulated (25 %), 0.01 simulated s per wall s, "
+        "ETA to max_chunks 0:02:30")
 
 
 def _committed_repo(path, text):

@@ -52,7 +52,7 @@ from intruders.simulate.bed_state import (
     rms_speed_m_s,
     rms_speeds_leaving_out,
 )
-from intruders.simulate.progress import Progress
+from intruders.simulate.progress import GRAINS, Progress
 
 
 def plan_batch(
@@ -167,7 +167,9 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
     batches = 0
     with Simulation(log_path) as sim:
         sim.commands(box_commands(model) + interaction_commands(model))
-        progress = Progress(sim.note, "pour", target, "grains")
+        progress = Progress(sim.note, "pour", target, "grains", terminal=sim.tell,
+                            terminal_label=f"prepare_bed {model.name} seed {seed} (pour)",
+                            terminal_end="the last grain", quantity=GRAINS)
         while len(pending):
             if batches >= b.max_batches:
                 raise RuntimeError(f"bed of model {model.name} not full after {batches} batches")
@@ -263,7 +265,9 @@ def lattice_bed(model: Model, seed: int, bed_path: str | Path, state_path: str |
                      + fall_damping_commands(model, seed))
         lattice_path.unlink()
         progress = Progress(sim.note, "fall", max_chunks * model.relax.chunk_s,
-                            "s simulated at most")
+                            "s simulated at most", terminal=sim.tell,
+                            terminal_label=f"prepare_bed {model.name} seed {seed} (lattice fall)",
+                            terminal_end="fall_max_s")
         speed = float("nan")
         chunks = 0
         at_rest = False
@@ -338,7 +342,9 @@ def relax_bed(model: Model, seed: int, poured_bed: str | Path, bed_path: str | P
         for record in records:  # a killed job's chunk records went with its outputs
             _write_record(chunk_dir, record)
         progress = Progress(sim.note, "relax", r.max_chunks * r.chunk_s, "s simulated at most",
-                            done=chunks * r.chunk_s, steps=sim.steps_run)
+                            done=chunks * r.chunk_s, steps=sim.steps_run, terminal=sim.tell,
+                            terminal_label=f"relax {model.name} seed {seed}",
+                            terminal_end="max_chunks")
         if checkpoint is not None:
             progress.resumed()
         restart_every = model.steps(model.restart.interval_s) if store else 0
