@@ -287,3 +287,20 @@ def test_the_default_study_restores_its_committed_runs_on_this_engine(default_co
     runs = out.wanted["study"]
     assert len(runs) == 33 and sum(run in out.committed for run in runs) == 30
     assert out.other_engine == []
+
+
+def test_the_default_study_prices_the_beds_its_bed_history_reads(default_config, tmp_path):
+    """``--config from_scratch=true``: Snakemake makes every seed's bed the bed history reads
+    (every seed any section releases on the bed model), not only the main job's three; the
+    planner prices the same beds, and none while the committed beds hold them."""
+    study = resolve_config(default_config, check_engine=False)
+    owner = study.models[study.models_in_use[0]].bed_model
+    history = study.seeds_for_beds(owner)
+    assert len(history) > len(study.seeds)  # more beds than the job's own seeds
+    scratch = plan({**default_config, "from_scratch": True}, (), tmp_path / "results")
+    assert sorted(seed for m, seed in scratch.beds if m == owner) == history
+    assert plan(default_config, (), tmp_path / "results").beds == {}
+    # a study that reads no bed history prices only the beds its runs need
+    assert plan({**default_config, "from_scratch": True}, ("stability",),
+                tmp_path / "results").beds.keys() == plan(
+        default_config, ("stability",), tmp_path / "results").beds.keys()

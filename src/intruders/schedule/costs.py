@@ -122,6 +122,7 @@ def costs_markdown(config_path: str | Path = "config.yaml") -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
+        prog="python -m intruders.schedule.costs",
         description="Print docs/costs.md: what each README command costs on a fresh clone.")
     parser.add_argument("--configfile", default="config.yaml")
     args = parser.parse_args(argv)

@@ -15,7 +15,8 @@ the CPU the rest will take:
   the runs behind the committed datasets, which record theirs), else of the model's
   other scenes, else the particle-steps estimate of :mod:`intruders.schedule.cluster` (its engine
   rate, no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
-- a bed (prepare + relax, for each (bed model, seed) a run to make needs and neither the results
+- a bed (prepare + relax, for each (bed model, seed) a run to make needs, or the default study's
+  bed history reads (every seed any section releases on that bed model), and neither the results
   nor the committed beds, ``committed_beds``, hold): the mean of the model's measured beds, made or
   committed (``poured.json``, ``bed_state.json``); else the mean CPU per grain of the measured beds
   of other models of its dimension (made or committed, whatever their hash) times its grains;
@@ -104,13 +105,19 @@ def _measured_beds(layout: Layout, committed_beds: str | Path) -> dict[str, list
 
 def _bed_estimate(models: dict[str, Any], owner: str, measured: dict[str, list[float]]
                   ) -> tuple[float, str]:
-    """A bed of a model none of whose beds was measured: the CPU per grain of other models' beds
-    of its dimension (each model's beds averaged, then the models) times its grains; where none
-    was measured, the particle-steps estimate of both its jobs."""
+    """A bed none of whose model's restorable beds was measured: the CPU per grain of the model's
+    own measured beds that are not restored (committed for another engine or hash, or left out
+    by ``from_scratch``: a cost, not a result); else of other models' beds of its dimension
+    (each model's beds averaged, then the models); times its grains.  Where none was measured,
+    the particle-steps estimate of both its jobs."""
     mine = models[owner]
+    grains = mine.target_grain_count()
+    if measured.get(owner):
+        own = measured[owner]
+        return (fmean(own) * grains, f"measured on {len(own)} of its beds not restored (mean "
+                                     f"CPU per grain x {grains} grains)")
     kin = {m: cpus for m, cpus in measured.items()
            if m != owner and m in models and models[m].dimension == mine.dimension}
-    grains = mine.target_grain_count()
     if kin:
         beds = sum(len(cpus) for cpus in kin.values())
         whose = f"{len(kin)} models'" if len(kin) > 1 else f"{next(iter(kin))}'s"
@@ -279,8 +286,12 @@ def plan(config: dict[str, Any], targets: Iterable[str] = (),
                                                    study.scenes[scene]),
                                     "estimate (to t_max at the cluster's rate: high)")
     measured_beds: dict[str, list[float]] | None = None  # read where a bed needs them
-    for model, _, seed in out.to_make():
-        owner = study.models[model].bed_model
+    needs = [(study.models[model].bed_model, seed) for model, _, seed in out.to_make()]
+    if "study" in out.wanted:  # the default study's bed history reads every seed's bed
+        needs += [(owner, seed) for owner in sorted({study.models[m].bed_model
+                                                     for m in study.models_in_use})
+                  for seed in study.seeds_for_beds(owner)]
+    for owner, seed in needs:
         bed_dir = layout.beds_dir(owner)
         if (owner, seed) in out.beds or (owner, seed) in kept_beds or (
                 bed_dir / f"seed{seed}" / "relaxed.data").exists():
