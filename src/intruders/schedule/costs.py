@@ -41,7 +41,7 @@ class Quote:
 
 
 #: the README's table of the main job's choices: its header line opens with this cell
-CHOICES_HEADER = "| `study.models` |"
+CHOICES_HEADER = re.compile(r"\|\s*`study\.models`\s*\|")
 #: the README's words in a row of that table whose model cannot be the main job (its heavy scenes
 #: stop on the overlap guard): a price for it would invite a job that fails
 NOT_RUNNABLE = "not runnable as the main job"
@@ -53,9 +53,9 @@ def main_job_models(readme: Path = REPO_ROOT / "README.md") -> list[str]:
     priced at the next regeneration (which the staleness test asks for), so the table and the
     prices cannot drift apart."""
     lines = readme.read_text(encoding="utf-8").splitlines()
-    start = next((k for k, line in enumerate(lines) if line.startswith(CHOICES_HEADER)), None)
+    start = next((k for k, line in enumerate(lines) if CHOICES_HEADER.match(line)), None)
     if start is None:
-        raise ValueError(f"{readme}: no table opening with {CHOICES_HEADER!r}")
+        raise ValueError(f"{readme}: no table whose header opens with `study.models`")
     models = []
     for line in lines[start + 2:]:  # past the header and its rule
         if not line.startswith("|"):
