@@ -11,18 +11,23 @@ single-rank jobs side by side; a bed and its releases cannot overlap, so a real 
 from __future__ import annotations
 
 import argparse
+import re
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from intruders.config import read_study_config
+from intruders.config import REPO_ROOT, read_study_config
+from intruders.figures.tables import markdown_table
 from intruders.models import deep_merge
 from intruders.schedule.plan import plan
 from intruders.studies import SECTIONS
 
 #: the cores a laptop here has (the README's `--cores 2`)
 CORES = 2
+#: the table's columns
+HEADER = ("what", "command", "runs asked", "restored", "releases", "release CPU s", "beds",
+          "bed CPU s", f"hours on {CORES} cores")
 
 
 @dataclass(frozen=True)
@@ -35,14 +40,38 @@ class Quote:
     overrides: dict[str, Any] = field(default_factory=dict)
 
 
-#: the main job's alternatives the README's table lists (``study.models``)
-MAIN_JOB_MODELS = ("slab_coarse_wide_E5M_s8_m0p5", "slab_coarse_wide_E5M_s8",
-                   "slab_coarser_wide_E5M_s8", "slab_coarse_wide_m0p5", "slab_coarse_wide")
+#: the README's table of the main job's choices: its header line opens with this cell
+CHOICES_HEADER = re.compile(r"\|\s*`study\.models`\s*\|")
+#: the README's words in a row of that table whose model cannot be the main job (its heavy scenes
+#: stop on the overlap guard): a price for it would invite a job that fails
+NOT_RUNNABLE = "not runnable as the main job"
+
+
+def main_job_models(readme: Path = REPO_ROOT / "README.md") -> list[str]:
+    """The models the README's ``study.models`` table offers, in its order, but those it calls
+    not runnable as the main job.  Read off the README, not listed here: a row added there is
+    priced at the next regeneration (which the staleness test asks for), so the table and the
+    prices cannot drift apart."""
+    lines = readme.read_text(encoding="utf-8").splitlines()
+    start = next((k for k, line in enumerate(lines) if CHOICES_HEADER.match(line)), None)
+    if start is None:
+        raise ValueError(f"{readme}: no table whose header opens with `study.models`")
+    models = []
+    for line in lines[start + 2:]:  # past the header and its rule
+        if not line.startswith("|"):
+            break
+        match = re.match(r"\| `([^`]+)`", line)
+        if match is None:
+            raise ValueError(f"{readme}: a row of the study.models table names no model: {line}")
+        if NOT_RUNNABLE not in line:
+            models.append(match.group(1))
+    return models
 
 
 def quotes(config: dict[str, Any]) -> list[Quote]:
     """The README's commands: the main job (as configured, at the paper's ten seeds, from
-    scratch, on each alternative model), each study, and ``publish`` (every part)."""
+    scratch, on each other model of the README's choices that the config's catalogue holds),
+    each study, and ``publish`` (every part)."""
     studies = [kind for kind in SECTIONS if kind.key in config]  # in the one list's order
     out = [Quote("the main job", "snakemake --cores 2", ("study",)),
            Quote("the main job at the paper's ten seeds", "snakemake --cores 2 --config seeds=10",
@@ -50,9 +79,11 @@ def quotes(config: dict[str, Any]) -> list[Quote]:
            Quote("the main job from scratch (no committed run or bed)",
                  "snakemake --cores 2 --config from_scratch=true", ("study",),
                  {"from_scratch": True})]
+    configured = config.get("study", {}).get("models", [])
     out += [Quote(f"the main job on `{model}`", f"study.models: [{model}]",
                   ("study",), {"study": {"models": [model]}})
-            for model in MAIN_JOB_MODELS if model in config.get("models", {})]
+            for model in main_job_models()
+            if model in config.get("models", {}) and model not in configured]
     out += [Quote(f"the {kind.target} study", f"snakemake --cores 2 {kind.target}", (kind.key,))
             for kind in studies]
     out.append(Quote("every publication", "snakemake --cores 2 publish",
@@ -60,7 +91,7 @@ def quotes(config: dict[str, Any]) -> list[Quote]:
     return out
 
 
-def cost_row(config: dict[str, Any], quote: Quote, results: Path) -> str:
+def cost_row(config: dict[str, Any], quote: Quote, results: Path) -> tuple[str, ...]:
     """The table row of one quote: releases and beds to make, their CPU s, the ideal hours."""
     priced = plan(deep_merge(config, quote.overrides), quote.keys, results)
     to_make = priced.to_make()
@@ -70,8 +101,8 @@ def cost_row(config: dict[str, Any], quote: Quote, results: Path) -> str:
     beds = f"{len(priced.beds)}" + (f" ({unpriced} unpriced)" if unpriced else "")
     asked = len({run for runs in priced.wanted.values() for run in runs})
     hours = (release_s + bed_s) / CORES / 3600
-    return (f"| {quote.what} | `{quote.command}` | {asked} | {asked - len(to_make)} | "
-            f"{len(to_make)} | {release_s:,.0f} | {beds} | {bed_s:,.0f} | {hours:.1f} |")
+    return (quote.what, f"`{quote.command}`", str(asked), str(asked - len(to_make)),
+            str(len(to_make)), f"{release_s:,.0f}", beds, f"{bed_s:,.0f}", f"{hours:.1f}")
 
 
 def costs_markdown(config_path: str | Path = "config.yaml") -> str:
@@ -82,16 +113,16 @@ def costs_markdown(config_path: str | Path = "config.yaml") -> str:
              "(`intruders.schedule.plan`) with no results and the committed runs and beds of "
              "`inputs/`; a test fails while it is stale.  CPU s are the planner's (each release "
              "priced by the measured runs of its model and scene); hours are CPU over "
-             f"{CORES} cores, ideal.", "",
-             "| what | command | runs asked | restored | releases | release CPU s | beds | "
-             "bed CPU s | hours on 2 cores |", "|" + " --- |" * 9]
+             f"{CORES} cores, ideal.", ""]
     with tempfile.TemporaryDirectory() as empty:
-        lines += [cost_row(config, quote, Path(empty) / "results") for quote in quotes(config)]
+        rows = [cost_row(config, quote, Path(empty) / "results") for quote in quotes(config)]
+    lines += markdown_table(HEADER, rows, short_rule=True)
     return "\n".join(lines) + "\n"
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
+        prog="python -m intruders.schedule.costs",
         description="Print docs/costs.md: what each README command costs on a fresh clone.")
     parser.add_argument("--configfile", default="config.yaml")
     args = parser.parse_args(argv)

@@ -15,7 +15,8 @@ the CPU the rest will take:
   the runs behind the committed datasets, which record theirs), else of the model's
   other scenes, else the particle-steps estimate of :mod:`intruders.schedule.cluster` (its engine
   rate, no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
-- a bed (prepare + relax, for each (bed model, seed) a run to make needs and neither the results
+- a bed (prepare + relax, for each (bed model, seed) a run to make needs, or the default study's
+  bed history reads (every seed any section releases on that bed model), and neither the results
   nor the committed beds, ``committed_beds``, hold): the mean of the model's measured beds, made or
   committed (``poured.json``, ``bed_state.json``); else the mean CPU per grain of the measured beds
   of other models of its dimension (made or committed, whatever their hash) times its grains;
@@ -38,6 +39,7 @@ from statistics import fmean
 from typing import Any
 
 from intruders.config import ConfigError, read_study_config, resolve_config
+from intruders.figures.tables import markdown_table
 from intruders.files import netcdf_attrs
 from intruders.kernel.restart import restart_root
 from intruders.layout import Layout
@@ -103,13 +105,19 @@ def _measured_beds(layout: Layout, committed_beds: str | Path) -> dict[str, list
 
 def _bed_estimate(models: dict[str, Any], owner: str, measured: dict[str, list[float]]
                   ) -> tuple[float, str]:
-    """A bed of a model none of whose beds was measured: the CPU per grain of other models' beds
-    of its dimension (each model's beds averaged, then the models) times its grains; where none
-    was measured, the particle-steps estimate of both its jobs."""
+    """A bed none of whose model's restorable beds was measured: the CPU per grain of the model's
+    own measured beds that are not restored (committed for another engine or hash, or left out
+    by ``from_scratch``: a cost, not a result); else of other models' beds of its dimension
+    (each model's beds averaged, then the models); times its grains.  Where none was measured,
+    the particle-steps estimate of both its jobs."""
     mine = models[owner]
+    grains = mine.target_grain_count()
+    if measured.get(owner):
+        own = measured[owner]
+        return (fmean(own) * grains, f"measured on {len(own)} of its beds not restored (mean "
+                                     f"CPU per grain x {grains} grains)")
     kin = {m: cpus for m, cpus in measured.items()
            if m != owner and m in models and models[m].dimension == mine.dimension}
-    grains = mine.target_grain_count()
     if kin:
         beds = sum(len(cpus) for cpus in kin.values())
         whose = f"{len(kin)} models'" if len(kin) > 1 else f"{next(iter(kin))}'s"
@@ -147,8 +155,7 @@ class Plan:
         return list(dict.fromkeys(run for key in self.wanted for run in self.needed(key)))
 
     def markdown(self) -> str:
-        lines = ["| study | model | runs asked | made | committed | to make | of them resuming "
-                 "| CPU s to make | from |", "|" + " --- |" * 9]
+        rows = []
         counted: set[Run] = set()  # a run two studies ask for is costed in the first one only
         for key, runs in self.wanted.items():
             needed = self.needed(key)
@@ -164,8 +171,11 @@ class Plan:
                 held = sum((r in self.committed or r in covered) and r not in self.made
                            for r in mine)
                 resuming = sum(r in self.in_flight for r in todo)
-                lines.append(f"| {key} | {model} | {len(mine)} | {made} | {held} | {len(todo)} "
-                             f"| {resuming} | {cpu:.0f} | {sources} |")
+                rows.append((key, model, len(mine), made, held, len(todo), resuming,
+                             f"{cpu:.0f}", sources))
+        lines = markdown_table(["study", "model", "runs asked", "made", "committed", "to make",
+                                "of them resuming", "CPU s to make", "from"], rows,
+                               short_rule=True)
         release = sum(self.release_cpu[r][0] for r in self.to_make())
         bed_cpu = sum(c for c, _ in self.beds.values())
         # beds priced from another model's or the estimate, named with how
@@ -280,8 +290,12 @@ def plan(config: dict[str, Any], targets: Iterable[str] = (),
                                                    study.scenes[scene]),
                                     "estimate (to t_max at the cluster's rate: high)")
     measured_beds: dict[str, list[float]] | None = None  # read where a bed needs them
-    for model, _, seed in out.to_make():
-        owner = study.models[model].bed_model
+    needs = [(study.models[model].bed_model, seed) for model, _, seed in out.to_make()]
+    if "study" in out.wanted:  # the default study's bed history reads every seed's bed
+        needs += [(owner, seed) for owner in sorted({study.models[m].bed_model
+                                                     for m in study.models_in_use})
+                  for seed in study.seeds_for_beds(owner)]
+    for owner, seed in needs:
         bed_dir = layout.beds_dir(owner)
         if (owner, seed) in out.beds or (owner, seed) in kept_beds or (
                 bed_dir / f"seed{seed}" / "relaxed.data").exists():
