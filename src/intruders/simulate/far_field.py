@@ -40,7 +40,7 @@ its history alike.  The walls' contacts keep theirs (the wall fix acts on every 
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -53,8 +53,16 @@ from intruders.kernel.simulation import Simulation
 from intruders.models import Model
 from intruders.scenes import Scene
 
-if TYPE_CHECKING:
-    from intruders.simulate.release import ReleaseState
+
+class ReleaseState(Protocol):
+    """What the far field reads and keeps of the release's state (``simulate.release``, which
+    imports this module: a protocol, not an import, keeps the two free of a circle)."""
+
+    samples: Any
+    placed: Any
+    freeze_centers_m: list[list[float]] | None
+    frozen_counts: list[list[int]]
+
 
 #: the margin (of ``freeze_beyond_m``) between held and apart grains, and the intruders' travel
 #: that redefines the sets: 1/8 keeps the held-but-listed band thin (at 12 cm: 1.5 cm, three of
