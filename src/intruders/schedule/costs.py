@@ -69,16 +69,23 @@ def main_job_models(readme: Path = REPO_ROOT / "README.md") -> list[str]:
 
 
 def quotes(config: dict[str, Any]) -> list[Quote]:
-    """The README's commands: the main job (as configured, at the paper's ten seeds, from
-    scratch, on each other model of the README's choices that the config's catalogue holds),
+    """The README's commands: the main job (as configured, at the other of ten and three seeds,
+    from scratch, on each other model of the README's choices that the config's catalogue holds),
     each study, and ``publish`` (every part)."""
     studies = [kind for kind in SECTIONS if kind.key in config]  # in the one list's order
-    out = [Quote("the main job", "snakemake --cores 2", ("study",)),
-           Quote("the main job at the paper's ten seeds", "snakemake --cores 2 --config seeds=10",
-                 ("study",), {"seeds": 10}),
-           Quote("the main job from scratch (no committed run or bed)",
-                 "snakemake --cores 2 --config from_scratch=true", ("study",),
-                 {"from_scratch": True})]
+    seeds = config.get("seeds")
+    out = [Quote("the main job", "snakemake --cores 2", ("study",))]
+    # the other of the two seed counts the README names: the paper's ten, three for a quick look
+    out += [Quote(what, f"snakemake --cores 2 --config seeds={n}", ("study",), {"seeds": n})
+            for n, what in ((3, "the main job at three seeds (a changed model's quick run)"),
+                            (10, "the main job at the paper's ten seeds")) if seeds != n]
+    out.append(Quote("the main job from scratch (no committed run or bed)",
+                     "snakemake --cores 2 --config from_scratch=true", ("study",),
+                     {"from_scratch": True}))
+    if seeds != 3:
+        out.append(Quote("the main job from scratch at three seeds",
+                         "snakemake --cores 2 --config from_scratch=true seeds=3", ("study",),
+                         {"from_scratch": True, "seeds": 3}))
     configured = config.get("study", {}).get("models", [])
     out += [Quote(f"the main job on `{model}`", f"study.models: [{model}]",
                   ("study",), {"study": {"models": [model]}})
