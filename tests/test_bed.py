@@ -1,10 +1,15 @@
-"""Bed preparation with the real engine: a pour that runs out of room says so."""
+"""Bed preparation with the real engine: a pour that runs out of room says so, and a batch's new
+grains start from forces set up for them."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
-from intruders.models import Bed, Contact, Container, Model
+from intruders.figures.particles import read_data_file
+from intruders.kernel.lammps_input import box_commands, grain_commands, interaction_commands
+from intruders.kernel.simulation import Simulation
+from intruders.models import GRAVITY_M_S2, Bed, Contact, Container, Model
 from intruders.simulate.bed import pour_bed
 
 
@@ -20,13 +25,44 @@ def test_a_bed_that_overflows_the_container_stops_with_a_clear_error(tmp_path):
     assert not (tmp_path / "bed.data").exists()  # nothing half-written
 
 
+def test_a_grain_created_after_a_run_starts_from_its_own_forces_not_stale_memory():
+    """Each pour batch is a run after ``create_atoms``, which leaves the new grain's force as
+    memory held it: in a process that freed memory before (pytest after tests/test_files.py),
+    stale values, which ``run N pre no`` then fed to the grain's first half-step (poured 2D
+    grains at z ~ 1e-9 m, which ``read_data`` refused).  Here that memory is written on purpose;
+    the run after ``create_atoms`` must set the forces up again, so the new grain, at rest and
+    touching nothing, takes one step of gravity alone."""
+    model = Model(name="two", dimension=2, time_step_s=4e-6,
+                  container=Container(width_m=0.06, height_m=0.10, thickness_m=0.053),
+                  bed=Bed(radius_min_m=0.003, radius_max_m=0.005),
+                  contact=Contact(youngs_modulus_Pa=5e7))
+    dt = model.time_step_s
+    with Simulation() as sim:
+        sim.commands(box_commands(model) + interaction_commands(model))
+        sim.commands(grain_commands(model, 1, [0.015], [0.05], [0.004]))
+        sim.run(10)
+        sim.commands(grain_commands(model, 2, [0.045], [0.05], [0.004]))
+        nlocal = int(sim.lmp.extract_global("nlocal"))
+        new = np.array(sim.lmp.numpy.extract_atom("id", nelem=nlocal)) == 2
+        for name in ("f", "torque"):  # what a freed block may hold
+            sim.lmp.numpy.extract_atom(name, nelem=nlocal)[new] = [1e-3, 1e-3, 1e-3]
+        sim.run(1)
+        grains = sim.particles()
+    position, velocity, spin = grains.positions[1], grains.velocities[1], grains.omegas[1]
+    assert position[2] == 0.0 and velocity[0] == 0.0 and velocity[2] == 0.0  # the plane, no kick
+    assert np.all(spin == 0.0)
+    assert velocity[1] == pytest.approx(-GRAVITY_M_S2 * dt, rel=1e-12)
+    assert position[1] == pytest.approx(0.05 - GRAVITY_M_S2 * dt**2 / 2, rel=1e-12)
+    assert grains.velocities[0, 1] == pytest.approx(-GRAVITY_M_S2 * 11 * dt, rel=1e-12)
+
+
 def test_a_bed_says_its_pour_and_relaxation_on_the_terminal_each_line_once(
         tmp_path, capfd, monkeypatch):
     """The real stages, with the terminal's pace set to speak at every update (a job's first
     line is otherwise 10 s in): a 2D pour counts grains, a 3D lattice fall and its relaxation
     simulated time, each line on stderr once (not echoed by LAMMPS) and none in the LAMMPS log.
-    (The relaxation reads the 3D bed: a 2D pour's bed, read back in this process after other
-    tests, was refused now and then for a grain's z of ~1e-9 m.)"""
+    The poured 2D grains lie on the plane: run in this process after other tests, a batch's grains
+    once left it by ~1e-9 m (the test above)."""
     from intruders.models import Relax, Restart  # noqa: PLC0415
     from intruders.simulate import progress  # noqa: PLC0415
     from intruders.simulate.bed import lattice_bed, relax_bed  # noqa: PLC0415
@@ -44,6 +80,7 @@ def test_a_bed_says_its_pour_and_relaxation_on_the_terminal_each_line_once(
                    bed=Bed(fill_height_m=0.02, radius_min_m=0.003, radius_max_m=0.005,
                            method="lattice", fall_max_s=0.02), **short)
     pour_bed(poured, 1, tmp_path / "poured.data", tmp_path / "poured.json", tmp_path / "pour.log")
+    assert np.all(read_data_file(tmp_path / "poured.data")["z"] == 0.0)
     lattice_bed(fallen, 2, tmp_path / "fall.data", tmp_path / "fall.json", tmp_path / "fall.log")
     relax_bed(fallen, 2, tmp_path / "fall.data", tmp_path / "relaxed.data",
               tmp_path / "relaxed.json", tmp_path / "chunks", tmp_path / "relax.log")

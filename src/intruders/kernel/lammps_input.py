@@ -630,7 +630,10 @@ def delete_commands(atom_ids: Sequence[int]) -> list[str]:
 
 
 def run_command(steps: int, first: bool) -> str:
-    """``run`` without re-doing setup after the first chunk (cheaper, identical physics)."""
+    """``run`` with LAMMPS's setup when ``first``, else ``pre no post no``: the chunk goes on
+    from the last step's forces and neighbour list (cheaper, the same physics), which is right
+    only while no atom was created or deleted since (:meth:`Simulation.run
+    <intruders.kernel.simulation.Simulation.run>` decides)."""
     return f"run {steps}" if first else f"run {steps} pre no post no"
 
 

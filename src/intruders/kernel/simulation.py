@@ -34,6 +34,10 @@ class Particles:
     masses: np.ndarray
 
 
+#: commands after which the next run needs LAMMPS's setup (:meth:`Simulation.run`)
+ATOMS_CHANGED = frozenset({"create_atoms", "delete_atoms"})
+
+
 class Simulation:
     """Thin wrapper over an in-process LAMMPS instance."""
 
@@ -47,7 +51,7 @@ class Simulation:
             self.lmp = open_lammps(self.log_path)
         self.engine_cpu_s = 0.0
         self.steps_run = 0
-        self._has_run = False
+        self._setup_due = True  # the first run sets up; so does the first after atoms changed
         if not parallel.is_root():
             self._script = None  # rank 0 alone writes (intruders.kernel.parallel)
         if self._script and not (append and self._script.exists()):
@@ -62,6 +66,8 @@ class Simulation:
         """
         for command in commands:
             check_command(command)
+        if any((command.split() or [""])[0] in ATOMS_CHANGED for command in commands):
+            self._setup_due = True
         if self._script:
             with self._script.open("a") as handle:
                 handle.write("\n".join(commands) + "\n")
@@ -71,11 +77,22 @@ class Simulation:
         self.engine_cpu_s += time.process_time() - start
 
     def run(self, steps: int) -> int:
-        """Advance ``steps`` time steps (the first call does the full setup); return how many
-        were run: fewer when a ``fix halt`` guard stopped the run early."""
+        """Advance ``steps`` time steps; return how many were run: fewer when a ``fix halt``
+        guard stopped the run early.
+
+        The first run does LAMMPS's full setup, and so does the first after a command of
+        :data:`ATOMS_CHANGED` (each pour batch's); the others go on with ``pre no``.  Without a
+        setup a created atom starts from whatever its force slot held (``create_atoms`` does not
+        clear it: in a process that had freed memory before, pytest's, it kicked poured 2D
+        grains off their plane by ~1e-9 m) and is missing from the neighbour list and the ghosts
+        until a build.  The setup evaluates every atom's forces afresh, at the full-step
+        velocities, where a ``pre no`` chunk goes on with the last step's (evaluated at the
+        half-step velocities): the next step differs by rounding and by O(dt) in the
+        velocity-dependent damping, both valid integrations.  Runs that create nothing keep
+        ``pre no`` (relaxations, lattice falls, releases: their first run is their only setup)."""
         before = self.timestep
-        self.commands([run_command(steps, first=not self._has_run)])
-        self._has_run = True
+        self.commands([run_command(steps, first=self._setup_due)])
+        self._setup_due = False
         advanced = self.timestep - before
         self.steps_run += advanced
         return advanced

@@ -195,6 +195,8 @@ def pour_bed(model: Model, seed: int, bed_path: str | Path, state_path: str | Pa
             sim.commands(commands)
             created += len(rows)
             batches += 1
+            # a full LAMMPS setup, the batch being new atoms (Simulation.run): forces, ghosts and
+            # neighbour list include them from the first step
             sim.run(model.steps(b.batch_settle_s))
             particles = sim.particles()
             axis = model.vertical_axis
