@@ -95,7 +95,7 @@ SLOW_FIXTURES = {"tiny_results", "slurm_run", "snakemake_cmd"}
 
 #: calls that start LAMMPS in the test's own process: a test making one is ``slow`` too
 ENGINE_CALLS = ("Simulation(", "release_run(", "lattice_bed(", "relax_bed(", "prepare_bed(",
-                "open_lammps(")
+                "pour_bed(", "open_lammps(")
 
 
 def _calls_the_engine(item: pytest.Item) -> bool:
