@@ -1,7 +1,8 @@
 # The default study: what `snakemake --cores 2` runs.  SI units; every key is checked before any
 # job starts; each key's unit, default and meaning: docs/configuration.md; why: docs/models.md.
 
-seeds: 3                  # N means seeds 1..N; or a list, e.g. [3, 7]
+seeds: 10                 # the paper's ten repetitions; N means seeds 1..N, or a list, e.g. [3, 7];
+                          # `--config seeds=3`: the quick run for a changed model
 study:                    # the models and scenes of the default study
   models: [slab_coarse_wide_E5M_s8_m0p5_kernel]
   scenes: [single, twins, rigid_twin, quartet_horizontal, quartet_vertical, drop_1x, drop_4x]

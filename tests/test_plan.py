@@ -298,8 +298,9 @@ def test_the_default_study_restores_its_committed_runs_on_this_engine(default_co
 
 def test_the_default_study_prices_the_beds_its_bed_history_reads(default_config, tmp_path):
     """``--config from_scratch=true``: Snakemake makes every seed's bed the bed history reads
-    (every seed any section releases on the bed model), not only the main job's three; the
+    (every seed any section releases on the bed model), not only a three-seed job's; the
     planner prices the same beds, and none while the committed beds hold them."""
+    default_config = {**default_config, "seeds": 3}  # the quick run: fewer seeds than the history
     study = resolve_config(default_config, check_engine=False)
     owner = study.models[study.models_in_use[0]].bed_model
     history = study.seeds_for_beds(owner)
