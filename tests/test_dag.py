@@ -77,11 +77,14 @@ def test_paper_model_dry_runs_through_the_slurm_profile(root, snakemake_cmd, cle
     assert "paper/beds/seed1/poured.data" in result.stdout
 
 
-def test_publish_parts_run_alone_and_publish_needs_all(root, snakemake_cmd, clean_env):
+def test_publish_parts_run_alone_and_publish_needs_all(root, snakemake_cmd, clean_env,
+                                                      tmp_path):
     """Each part of `publish` is its own job (one rule, a part per study), so the ladder can be
-    published without re-running the stability sweep; `publish` itself lists them all."""
-    result = subprocess.run(snakemake_cmd + ["-n", "publish"], cwd=root, capture_output=True,
-                            text=True, env=clean_env, timeout=300)
+    published without re-running the stability sweep; `publish` itself lists them all (in a
+    results folder of its own: a checkout's own publications would leave nothing to list)."""
+    result = subprocess.run(snakemake_cmd + ["-n", "publish", "--config",
+                                             f"results_dir={tmp_path}"],
+                            cwd=root, capture_output=True, text=True, env=clean_env, timeout=300)
     assert result.returncode == 0, result.stderr[-3000:]
     for part in ("ladder", "stability", "stability_slab_coarse", "sensitivity", "calibration",
                  "slab", "study"):
