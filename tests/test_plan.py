@@ -297,14 +297,18 @@ def test_the_default_study_restores_its_committed_runs_on_this_engine(default_co
 
 
 def test_the_default_study_prices_the_beds_its_bed_history_reads(default_config, tmp_path):
-    """``--config from_scratch=true``: Snakemake makes every seed's bed the bed history reads
-    (every seed any section releases on the bed model), not only a three-seed job's; the
-    planner prices the same beds, and none while the committed beds hold them."""
-    default_config = {**default_config, "seeds": 3}  # the quick run: fewer seeds than the history
+    """``--config from_scratch=true``: Snakemake makes the beds the bed history reads, the
+    default study's seeds' (a three-seed job's three, though other sections release ten seeds on
+    the same beds); the planner prices the same beds, and none while the committed beds hold
+    them."""
+    default_config = {**default_config, "seeds": 3}  # the quick run: fewer seeds than calibration
     study = resolve_config(default_config, check_engine=False)
     owner = study.models[study.models_in_use[0]].bed_model
-    history = study.seeds_for_beds(owner)
-    assert len(history) > len(study.seeds)  # more beds than the job's own seeds
+    history = study.bed_history_seeds(owner)
+    assert history == list(study.seeds)
+    others = {seed for model in study.models_released if study.models[model].bed_model == owner
+              for _, seed in study.runs_for(model)}
+    assert len(others) > len(history)  # other sections release more seeds on these beds
     scratch = plan({**default_config, "from_scratch": True}, (), tmp_path / "results")
     assert sorted(seed for m, seed in scratch.beds if m == owner) == history
     assert plan(default_config, (), tmp_path / "results").beds == {}

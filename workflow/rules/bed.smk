@@ -53,12 +53,12 @@ rule bed_history:
         chunks=lambda wc: relax_records(
             COMMITTED_BEDS,
             wc.model,
-            RESOLVED_CONFIG.seeds_for_beds(wc.model),
+            RESOLVED_CONFIG.bed_history_seeds(wc.model),
             lambda seed: checkpoints.relax.get(model=wc.model, seed=seed).output.chunks,
         ),
         states=lambda wc: [
             bed_file(wc.model, seed, "bed_state.json")
-            for seed in RESOLVED_CONFIG.seeds_for_beds(wc.model)
+            for seed in RESOLVED_CONFIG.bed_history_seeds(wc.model)
         ],
     output:
         LAYOUT.bed_history(),

@@ -122,12 +122,13 @@ class ResolvedConfig:
             (*self.models_in_use,
              *(model for section in self.sections.values() for model in section.runs()))))
 
-    def seeds_for_beds(self, model: str) -> list[int]:
-        seeds = set()
-        for user in self.models_released:
-            if self.models[user].bed_model == model:
-                seeds |= {seed for _, seed in self.runs_for(user)}
-        return sorted(seeds)
+    def bed_history_seeds(self, model: str) -> list[int]:
+        """The seeds whose beds of bed model ``model`` the default study's bed history reads:
+        those the default study releases on it.  Not every seed another section releases on the
+        same beds: a three-seed job from scratch makes three beds, not the calibration's ten."""
+        return sorted({seed for user in self.models_in_use
+                       if self.models[user].bed_model == model
+                       for _, seed in self.default_runs(user)})
 
 
 #: why a seed is bounded, as a message says it

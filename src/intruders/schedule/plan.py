@@ -16,10 +16,11 @@ the CPU the rest will take:
   other scenes, else the particle-steps estimate of :mod:`intruders.schedule.cluster` (its engine
   rate, no margin, every run to ``t_max``: runs stopped at rest have taken a third of it);
 - a bed (prepare + relax, for each (bed model, seed) a run to make needs, or the default study's
-  bed history reads (every seed any section releases on that bed model), and neither the results
-  nor the committed beds, ``committed_beds``, hold): the mean of the model's measured beds, made or
-  committed (``poured.json``, ``bed_state.json``); else the mean CPU per grain of the measured beds
-  of other models of its dimension (made or committed, whatever their hash) times its grains;
+  bed history reads (the seeds the default study releases on that bed model), and neither the
+  results nor the committed beds, ``committed_beds``, hold): the mean of the model's measured
+  beds, made or committed (``poured.json``, ``bed_state.json``); else the mean CPU per grain of
+  the measured beds of other models of its dimension (made or committed, whatever their hash)
+  times its grains;
   else the particle-steps estimate.
 
 Measured CPU depends on what ran beside a job (two single-rank jobs on two cores are slower than
@@ -291,10 +292,10 @@ def plan(config: dict[str, Any], targets: Iterable[str] = (),
                                     "estimate (to t_max at the cluster's rate: high)")
     measured_beds: dict[str, list[float]] | None = None  # read where a bed needs them
     needs = [(study.models[model].bed_model, seed) for model, _, seed in out.to_make()]
-    if "study" in out.wanted:  # the default study's bed history reads every seed's bed
+    if "study" in out.wanted:  # the default study's bed history reads its seeds' beds
         needs += [(owner, seed) for owner in sorted({study.models[m].bed_model
                                                      for m in study.models_in_use})
-                  for seed in study.seeds_for_beds(owner)]
+                  for seed in study.bed_history_seeds(owner)]
     for owner, seed in needs:
         bed_dir = layout.beds_dir(owner)
         if (owner, seed) in out.beds or (owner, seed) in kept_beds or (
