@@ -171,6 +171,10 @@ def describe(model: Model) -> str:
     cell = f"{model.container.width_m * 100:g} cm cell"
     if model.release.cut_beyond_m is not None:
         cell += f" cut {model.release.cut_beyond_m * 100:g} cm beyond"
+    if model.release.freeze_beyond_m is not None:
+        cell += f", grains frozen {model.release.freeze_beyond_m * 100:g} cm from the intruders"
+    if model.release.air_drag_Pa_s:
+        cell += f", air drag {model.release.air_drag_Pa_s:.2g} Pa s"
     body = ""
     if model.dimension == 3:  # the intruder's clump and mass (2D ignores the shell)
         body = f", clump spheres {model.shell.lattice_spacing_m * 1e3:g} mm"
