@@ -330,13 +330,3 @@ slab_coarse_wide_E5M_s8_m0p5_kernel_far:
   extends: slab_coarse_wide_E5M_s8_m0p5_kernel
   bed_from: slab_coarse_wide
   release: {freeze_beyond_m: 0.12}
-# The far field on the ladder's cheaper qualified rung (2 MPa): the frozen far grains' gain
-# (1.25x per run on the 5 MPa kernel rung's ladder scenes) on top of the softer contact's fewer
-# steps; on the reference's beds
-slab_coarse_wide_E2M_s8_m0p5_kernel_far:
-  description: >-
-    slab_coarse_wide_E2M_s8_m0p5_kernel with the grains farther than 12 cm from every intruder
-    held still; on the reference's beds
-  extends: slab_coarse_wide_E2M_s8_m0p5_kernel
-  bed_from: slab_coarse_wide
-  release: {freeze_beyond_m: 0.12}
