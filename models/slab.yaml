@@ -321,8 +321,8 @@ slab_coarse_wide_E5M_s8_m0p5_kernel_air:
 # intruders).  12 cm is a conservative reach chosen without a measurement of the far grains'
 # motion (no committed run keeps its particles): 3.2 intruder radii (3.75 cm), about the
 # farthest x0 the scenes start at (11.25 cm), where the calibration still saw the wall reach an
-# intruder (docs/calibration.md, "The wall's reach").  Not on the ladder until it qualifies like
-# any rung; on the reference's beds
+# intruder (docs/calibration.md, "The wall's reach").  On the ladder like any rung, where it fails
+# the tolerance (docs/models.md); on the reference's beds
 slab_coarse_wide_E5M_s8_m0p5_kernel_far:
   description: >-
     slab_coarse_wide_E5M_s8_m0p5_kernel with the grains farther than 12 cm from every intruder
