@@ -299,6 +299,7 @@ def test_a_point_within_the_tolerance_but_not_its_interval_is_inconclusive(table
 def test_products_name_each_rung_physics(tmp_path):
     from types import SimpleNamespace
 
+    from intruders.model_sections import Release
     from intruders.models import Contact, Model, describe
     from intruders.studies.ladder.products import write_ladder_products
 
@@ -306,6 +307,11 @@ def test_products_name_each_rung_physics(tmp_path):
     model = Model(name="m", dimension=2, time_step_s=4e-6, contact=Contact(rolling_friction=2.0))
     line = describe(model)
     assert "rolling 2" in line and "dt 4 us" in line and "mu 0.5" in line
+    assert "frozen" not in line and "air" not in line
+    # a rung that changes only how the release treats the grains says so (else two rows read alike)
+    far = describe(dataclasses.replace(model, release=Release(freeze_beyond_m=0.12,
+                                                              air_drag_Pa_s=5.3e-3)))
+    assert "grains frozen 12 cm from the intruders" in far and "air drag 0.0053 Pa s" in far
     out = SimpleNamespace(table=tmp_path / "t.nc", png=tmp_path / "t.png",
                           summary=tmp_path / "t.md")
     table = write_ladder_products(datasets, "ref", ["twins"], 0.15, out,
