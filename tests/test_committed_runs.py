@@ -214,10 +214,14 @@ def test_kernel_runs_are_matched_on_the_kernels_sources(root, tmp_path, default_
                                       engine=rebuilt)
     assert not any(model == KERNEL for model, _, _ in usable)
     assert any(model == "slab_coarse_wide_E5M_s8_m0p5" for model, _, _ in usable)
-    assert other == [f"{on_disk} committed runs of {KERNEL} (first {root}/inputs/runs/"
-                     f"{KERNEL}/drop_1x/seed1.nc): made by the compiled kernel from other "
-                     f"sources (sha256 "
-                     f"{UNRECORDED_KERNEL_SOURCES[:12]}, the present 000000000000)"]
+    # one line per kernel model with committed runs (the main job's rung's, then the others')
+    on_kernel = {m for m, model in study.models.items() if model.engine.kernel == "compiled"
+                 and (root / "inputs/runs" / m).is_dir()}
+    assert len(other) == len(on_kernel) and all(
+        "made by the compiled kernel from other sources" in line for line in other)
+    assert f"{on_disk} committed runs of {KERNEL} (first {root}/inputs/runs/{KERNEL}/drop_1x/" \
+           f"seed1.nc): made by the compiled kernel from other sources (sha256 " \
+           f"{UNRECORDED_KERNEL_SOURCES[:12]}, the present 000000000000)" in other
     kept, _ = _kept_copy(root, tmp_path, kernel_sources_sha256="0" * 64)
     assert set(committed_runs(kept, study.models, study.scenes, engine=rebuilt)[0]) == {
         (KERNEL, "drop_4x", 2)}

@@ -228,9 +228,11 @@ def test_an_unbuilt_kernel_stops_only_a_config_that_releases_on_it(root, monkeyp
     monkeypatch.setattr("intruders.config.checks.library_path", missing)
     config = read_study_config(root / "config.yaml", root)
     config["study"] = {**config["study"], "models": ["slab_coarse_wide_E5M_s8_m0p5"]}
+    catalogue = resolve_config(config, check_engine=False).models
+    on_granular = {m for m, model in catalogue.items() if model.engine.kernel != "compiled"}
     config["ladder"] = {**config["ladder"], "models": [
-        m for m in config["ladder"]["models"] if not m.endswith("_kernel")], "model_seeds": {
-        m: n for m, n in config["ladder"]["model_seeds"].items() if not m.endswith("_kernel")}}
+        m for m in config["ladder"]["models"] if m in on_granular], "model_seeds": {
+        m: n for m, n in config["ladder"]["model_seeds"].items() if m in on_granular}}
     resolve_config(config)  # the default study on pair granular: fine
     config["study"] = {**config["study"], "models": ["slab_coarse_wide_E5M_s8_m0p5_kernel"]}
     with pytest.raises(ConfigError, match="slab_coarse_wide_E5M_s8_m0p5_kernel.engine.kernel"):
