@@ -330,3 +330,24 @@ slab_coarse_wide_E5M_s8_m0p5_kernel_far:
   extends: slab_coarse_wide_E5M_s8_m0p5_kernel
   bed_from: slab_coarse_wide
   release: {freeze_beyond_m: 0.12}
+# The grain size (issue 52, the wall's reach): the main job's rung with grains 0.75x the
+# reference's (radius 1.5-4.875 mm, 1.5x the paper's DEM's): ~2.4x the grains and, the Hertz
+# contact time going as the smallest radius, a 0.75x step (~3.2x the CPU per simulated second).
+# The one lever is the grains: the intruder (3 mm clump spheres, half mass), contacts and step
+# rule are the main job's.  Its beds are its own (a finer bed cannot be the reference's), made at
+# its own numerics: relaxed at 5 MPa and 8 steps per contact (the 1 MPa bed made so packed and
+# surfaced as the reference's to the third digit: docs/benchmarks.md).  The bottom: one largest
+# grain diameter.  Its push is compared unpaired with the main job's seeds.
+slab_fine_wide_E5M_s8_m0p5_kernel:
+  description: >-
+    slab_coarse_wide_E5M_s8_m0p5_kernel with grains 0.75x as large (radius 1.5-4.875 mm, ~2.4x
+    as many) on beds of its own; the same 3 mm clump spheres
+  # slab_coarse_wide_E5M_s8_m0p5_kernel's own keys on a model that pours its own beds
+  # (tests/test_models.py checks that only the grains and the bottom differ)
+  extends: slab_coarse_wide
+  contact: {youngs_modulus_Pa: 5.0e+6}
+  steps_per_contact: 8
+  shell: {mass_factor: 0.5}
+  engine: {kernel: compiled}
+  bed: {radius_min_m: 0.0015, radius_max_m: 0.004875}
+  release: {bottom_gap_m: 0.00975}

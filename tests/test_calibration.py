@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -239,3 +240,19 @@ def test_a_labelled_calibration_has_its_own_folder_and_a_bad_label_is_refused(de
     config["calibration"]["label"] = "../escape"
     with pytest.raises(ConfigError, match="calibration.label"):
         resolve_config(config, check_engine=False)
+
+
+def test_the_grain_screen_changes_only_the_grains(default_config):
+    """The grain size's screen has one lever: its model is the main job's rung but for the
+    grains' radii and the floor's gap (one largest grain diameter), and it pours its own beds."""
+    models = resolve_config(default_config, check_engine=False).models
+    fine, base = (models[name] for name in ("slab_fine_wide_E5M_s8_m0p5_kernel",
+                                            "slab_coarse_wide_E5M_s8_m0p5_kernel"))
+    assert fine.bed_model == fine.name and base.bed_model != base.name
+    assert fine.bed.radius_max_m == pytest.approx(0.75 * base.bed.radius_max_m)
+    assert fine.bed.radius_min_m == pytest.approx(0.75 * base.bed.radius_min_m)
+    assert fine.release.bottom_gap_m == pytest.approx(2 * fine.bed.radius_max_m)
+    assert fine.time_step_s == pytest.approx(0.75 * base.time_step_s)
+    same = replace(fine, name=base.name, bed=base.bed, release=base.release,
+                   bed_from=base.bed_from, time_step_s=base.time_step_s)
+    assert same == base
