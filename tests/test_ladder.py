@@ -213,6 +213,38 @@ def test_model_auto_passes_over_a_rung_a_committed_run_shows_stopped_in_that_sce
     assert study.scene_models["rigid_twin"][0] == pick
 
 
+def test_model_auto_counts_a_guard_tripped_by_the_rungs_engine_twin(default_config, table,
+                                                                      tmp_path):
+    """A rung and a model that differs from it in the engine only (the compiled kernel, the
+    neighbour skin) compute the same law: a run of the twin stopped on a guard rules the rung
+    out for that scene too."""
+    path = tmp_path / "table.nc"
+    renamed = table.assign_coords(model=["2dn_ref", "2dn", "2dn_soft", "2dn_coarse_step"])
+    renamed.attrs["reference"] = "2dn_ref"
+    renamed["baseline"] = ("model", ["2dn_ref"] * 4)
+    renamed.to_netcdf(path)
+    pick, _ = select_model(renamed, 0.2, "twins")
+    twin = f"{pick}_skin"  # the 2D rungs roll, which the compiled kernel refuses
+    default_config["models"][twin] = {"extends": str(pick), "engine": {"neighbor_skin_m": 0.002},
+                                      "description": "the pick with another neighbour skin"}
+    other = f"{pick}_stiffer"
+    default_config["models"][other] = {"extends": str(pick), "steps_per_contact": 30}
+    stopped = tmp_path / "runs" / twin / "twins" / "seed1.nc"
+    stopped.parent.mkdir(parents=True)
+    xr.Dataset(attrs={"status": "overlap", "model": twin}).to_netcdf(stopped)
+    unrelated = tmp_path / "runs" / other / "rigid_twin" / "seed1.nc"
+    unrelated.parent.mkdir(parents=True)
+    xr.Dataset(attrs={"status": "overlap", "model": other}).to_netcdf(unrelated)
+    default_config.update(committed_runs=str(tmp_path / "runs"))
+    default_config["ladder"]["table"] = str(path)
+    for scene in ("twins", "rigid_twin"):
+        default_config["scenes"][scene].update(model="auto", tolerance=0.2)
+    study = resolve_config(with_auto_models(default_config), check_engine=False)
+    twins, why = study.scene_models["twins"]
+    assert twins != pick and f"not {pick}" in why
+    assert study.scene_models["rigid_twin"][0] == pick  # another numerics' stop is not evidence
+
+
 def test_model_auto_without_a_ladder_table_is_a_clear_error(default_config, tmp_path):
     default_config["ladder"]["table"] = str(tmp_path / "missing.nc")
     default_config["scenes"]["twins"].update(model="auto", tolerance=0.1)

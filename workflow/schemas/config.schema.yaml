@@ -357,7 +357,7 @@ properties:
           maximum: 100
         labels: {type: array, items: {type: string}}
         rigid: {type: boolean}
-        model: {type: string, description: "a model name, or auto (the ladder's pick at tolerance, passing over a rung that a committed run of the scene shows stopped on a guard; read from its table before the study loads: intruders.config.auto_models)"}
+        model: {type: string, description: "a model name, or auto (the ladder's pick at tolerance, passing over a rung that a committed run of the scene, its own or its engine twin's, shows stopped on a guard; read from its table before the study loads: intruders.config.auto_models)"}
         tolerance: {$ref: "#/definitions/positive"}
         density_factor: {$ref: "#/definitions/positive"}
         intruder:

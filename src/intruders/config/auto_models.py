@@ -15,6 +15,7 @@ from typing import Any
 from intruders.config.checks import ConfigError
 from intruders.files import load_dataset, netcdf_attrs
 from intruders.layout import COMMITTED_RUNS_DIR
+from intruders.models import resolve_model_dict
 from intruders.scenes import expand_scenes
 from intruders.studies.ladder.analysis import select_model_for_scenes
 from intruders.studies.ladder.section import DEFAULT_TABLE
@@ -42,7 +43,8 @@ def with_auto_models(config: dict[str, Any], root: str | Path = ".") -> dict[str
         if tolerance is None:
             raise ConfigError(f"scenes.{entry}.tolerance", None, "model: auto needs one")
         for scene in expand_scenes(entry, spec):
-            stopped = stopped_rungs(Path(root) / runs_dir, table, scene.name)
+            stopped = stopped_rungs(Path(root) / runs_dir, table, scene.name,
+                                    config.get("models") or {})
             pick, why = select_model_for_scenes(table, float(tolerance), stopped, scene.name)
             if pick is None:
                 raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
@@ -51,12 +53,38 @@ def with_auto_models(config: dict[str, Any], root: str | Path = ".") -> dict[str
     return {**config, RESOLVED_KEY: picks}
 
 
-def stopped_rungs(runs_dir: Path, table: Any, scene: str) -> set[str]:
+#: a model's keys that do not change what its runs compute: the compiled kernel gives
+#: ``pair granular``'s forces and torques to round-off (tests/test_contact_kernel.py)
+ENGINE_KEYS = ("engine", "description")
+
+
+def engine_twins(models: dict[str, dict[str, Any]], name: str) -> set[str]:
+    """The catalogue's models that differ from ``name`` in the engine only (``name`` among
+    them): the same physics and numerics, so a guard one of them trips is evidence for all."""
+    if name not in models:
+        return {name}
+    resolved: dict[str, dict[str, Any]] = {}
+
+    def physics(model: str) -> dict[str, Any]:
+        data = resolve_model_dict(model, models, resolved)
+        return {k: v for k, v in data.items() if k not in ENGINE_KEYS}
+
+    own = physics(name)
+    return {name} | {other for other in models if physics(other) == own}
+
+
+def stopped_rungs(runs_dir: Path, table: Any, scene: str,
+                  models: dict[str, dict[str, Any]] | None = None) -> set[str]:
     """The ladder's rungs that a committed run of ``scene`` shows stopped on a guard (its status
     not ``ok``): ``auto`` passes them over for that scene, since the ladder measures its own
-    scenes only and a softer rung may overlap past the guard in a heavier one.  Read before the
-    models load, so a run made by an earlier version of the rung counts too (the cautious side)."""
-    return {str(rung) for rung in table.model.values
-            for path in sorted((runs_dir / str(rung) / scene).glob("seed*.nc"))
-            if str(netcdf_attrs(path).get("status", "")) != "ok"}
-
+    scenes only and a softer rung may overlap past the guard in a heavier one.  A run of a rung's
+    engine twin (:func:`engine_twins`, from the catalogue ``models``) counts as the rung's.  Read
+    before the models load, so a run made by an earlier version of the rung counts too (the
+    cautious side)."""
+    stopped = set()
+    for rung in map(str, table.model.values):
+        for model in sorted(engine_twins(models or {}, rung)):
+            if any(str(netcdf_attrs(path).get("status", "")) != "ok"
+                   for path in sorted((runs_dir / model / scene).glob("seed*.nc"))):
+                stopped.add(rung)
+    return stopped
