@@ -55,7 +55,8 @@ ladder:
            slab_coarser_wide_E5M_s8,  # grains 1.5x as large, its own beds (unpaired)
            slab_coarse_wide_E2M_s8_m0p5, slab_coarse_wide_E1M_s8_m0p5,  # the frontier
            slab_coarse_wide_E5M_s8_m0p5_kernel,  # the main job's rung on the compiled kernel
-           slab_coarse_wide_E5M_s8_m0p5_kernel_far]  # and with the grains far away frozen
+           slab_coarse_wide_E5M_s8_m0p5_kernel_far,  # and with the grains far away frozen
+           slab_coarse_wide_E1M_s8_m0p5_kernel]  # the 1 MPa rung on the kernel
   scenes: [twins, single_x0_0cm, single_x0_4cm]
   seeds: [1, 2]           # every rung's; model_seeds: {rung: N or a list} gives one its own
   model_seeds: {slab_coarse: 6, slab_coarse_wide: 6, 2d_stiff_deep: 3, slab_coarse_step24: 3,
@@ -64,7 +65,8 @@ ladder:
                 # a rung is compared with the reference on the seeds both have
                 slab_coarse_wide_m0p5: 10, slab_coarse_wide_E5M_s8_m0p5: 6,
                 slab_coarse_wide_E2M_s8_m0p5: 6, slab_coarse_wide_E1M_s8_m0p5: 6,
-                slab_coarse_wide_E5M_s8_m0p5_kernel: 10, slab_coarse_wide_E5M_s8_m0p5_kernel_far: 3}
+                slab_coarse_wide_E5M_s8_m0p5_kernel: 10, slab_coarse_wide_E5M_s8_m0p5_kernel_far: 3,
+                slab_coarse_wide_E1M_s8_m0p5_kernel: 10}
   # rungs with one numerical knob changed, paired with the rung whose beds they share
   convergence: [slab_coarse_step24, slab_coarse_E500M]
   default_tolerance: 0.2  # nRMSE a cheaper rung may err by (the two-seed noise floor, rounded)
