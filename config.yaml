@@ -42,6 +42,7 @@ committed_datasets:
   slab_coarse_wide_E1M_s8_m0p5: inputs/ladder/slab_coarse_wide_E1M_s8_m0p5_dataset.nc
   slab_coarse_wide_E5M_s8_m0p5_kernel: inputs/ladder/slab_coarse_wide_E5M_s8_m0p5_kernel_dataset.nc
   slab_coarse_wide_E5M_s8_m0p5_kernel_far: inputs/ladder/slab_coarse_wide_E5M_s8_m0p5_kernel_far_dataset.nc
+  slab_coarse_wide_E1M_s8_m0p5_kernel: inputs/ladder/slab_coarse_wide_E1M_s8_m0p5_kernel_dataset.nc
 
 # `snakemake --cores 2 ladder`: each rung's cost against its error from the reference (the
 # calibration's chosen model); rungs on other beds are compared with it unpaired
