@@ -190,27 +190,42 @@ def test_scene_with_model_auto_takes_the_ladder_choice(default_config, table, tm
     assert model == "2dn_ref" and "no model cheaper" in why
 
 
-def test_model_auto_passes_over_a_rung_a_committed_run_shows_stopped_in_that_scene(
-        default_config, table, tmp_path):
-    """A committed run of the scene that stopped on a guard (``overlap``) rules its rung out for
-    that scene only: auto takes the next qualified rung there, and says why."""
+def _auto_table(table, tmp_path):
+    """The fake table under 2D rung names, saved, and the rung auto picks for the twins."""
     path = tmp_path / "table.nc"
     renamed = table.assign_coords(model=["2dn_ref", "2dn", "2dn_soft", "2dn_coarse_step"])
     renamed.attrs["reference"] = "2dn_ref"
     renamed["baseline"] = ("model", ["2dn_ref"] * 4)
     renamed.to_netcdf(path)
-    pick, _ = select_model(renamed, 0.2, "twins")
-    stopped = tmp_path / "runs" / str(pick) / "twins" / "seed1.nc"
-    stopped.parent.mkdir(parents=True)
-    xr.Dataset(attrs={"status": "overlap", "model": str(pick)}).to_netcdf(stopped)
-    default_config.update(committed_runs=str(tmp_path / "runs"))
-    default_config["ladder"]["table"] = str(path)
+    return path, str(select_model(renamed, 0.2, "twins")[0])
+
+
+def _stopped_run(runs, model, scene):
+    """A committed run of ``model`` in ``scene`` that stopped on the overlap guard."""
+    path = runs / model / scene / "seed1.nc"
+    path.parent.mkdir(parents=True)
+    xr.Dataset(attrs={"status": "overlap", "model": model}).to_netcdf(path)
+
+
+def _auto_picks(default_config, table_path, runs):
+    """The study's model per scene with twins and rigid_twin on ``model: auto``."""
+    default_config.update(committed_runs=str(runs))
+    default_config["ladder"]["table"] = str(table_path)
     for scene in ("twins", "rigid_twin"):
         default_config["scenes"][scene].update(model="auto", tolerance=0.2)
-    study = resolve_config(with_auto_models(default_config), check_engine=False)
-    twins, why = study.scene_models["twins"]
+    return resolve_config(with_auto_models(default_config), check_engine=False).scene_models
+
+
+def test_model_auto_passes_over_a_rung_a_committed_run_shows_stopped_in_that_scene(
+        default_config, table, tmp_path):
+    """A committed run of the scene that stopped on a guard (``overlap``) rules its rung out for
+    that scene only: auto takes the next qualified rung there, and says why."""
+    path, pick = _auto_table(table, tmp_path)
+    _stopped_run(tmp_path / "runs", pick, "twins")
+    picks = _auto_picks(default_config, path, tmp_path / "runs")
+    twins, why = picks["twins"]
     assert twins != pick and f"not {pick}" in why and "stopped on a guard" in why
-    assert study.scene_models["rigid_twin"][0] == pick
+    assert picks["rigid_twin"][0] == pick
 
 
 def test_model_auto_counts_a_guard_tripped_by_the_rungs_engine_twin(default_config, table,
@@ -218,31 +233,17 @@ def test_model_auto_counts_a_guard_tripped_by_the_rungs_engine_twin(default_conf
     """A rung and a model that differs from it in the engine only (the compiled kernel, the
     neighbour skin) compute the same law: a run of the twin stopped on a guard rules the rung
     out for that scene too."""
-    path = tmp_path / "table.nc"
-    renamed = table.assign_coords(model=["2dn_ref", "2dn", "2dn_soft", "2dn_coarse_step"])
-    renamed.attrs["reference"] = "2dn_ref"
-    renamed["baseline"] = ("model", ["2dn_ref"] * 4)
-    renamed.to_netcdf(path)
-    pick, _ = select_model(renamed, 0.2, "twins")
-    twin = f"{pick}_skin"  # the 2D rungs roll, which the compiled kernel refuses
-    default_config["models"][twin] = {"extends": str(pick), "engine": {"neighbor_skin_m": 0.002},
+    path, pick = _auto_table(table, tmp_path)
+    twin, other = f"{pick}_skin", f"{pick}_stiffer"  # the 2D rungs roll: no compiled kernel
+    default_config["models"][twin] = {"extends": pick, "engine": {"neighbor_skin_m": 0.002},
                                       "description": "the pick with another neighbour skin"}
-    other = f"{pick}_stiffer"
-    default_config["models"][other] = {"extends": str(pick), "steps_per_contact": 30}
-    stopped = tmp_path / "runs" / twin / "twins" / "seed1.nc"
-    stopped.parent.mkdir(parents=True)
-    xr.Dataset(attrs={"status": "overlap", "model": twin}).to_netcdf(stopped)
-    unrelated = tmp_path / "runs" / other / "rigid_twin" / "seed1.nc"
-    unrelated.parent.mkdir(parents=True)
-    xr.Dataset(attrs={"status": "overlap", "model": other}).to_netcdf(unrelated)
-    default_config.update(committed_runs=str(tmp_path / "runs"))
-    default_config["ladder"]["table"] = str(path)
-    for scene in ("twins", "rigid_twin"):
-        default_config["scenes"][scene].update(model="auto", tolerance=0.2)
-    study = resolve_config(with_auto_models(default_config), check_engine=False)
-    twins, why = study.scene_models["twins"]
+    default_config["models"][other] = {"extends": pick, "steps_per_contact": 30}
+    _stopped_run(tmp_path / "runs", twin, "twins")
+    _stopped_run(tmp_path / "runs", other, "rigid_twin")
+    picks = _auto_picks(default_config, path, tmp_path / "runs")
+    twins, why = picks["twins"]
     assert twins != pick and f"not {pick}" in why
-    assert study.scene_models["rigid_twin"][0] == pick  # another numerics' stop is not evidence
+    assert picks["rigid_twin"][0] == pick  # another numerics' stop is not evidence
 
 
 def test_model_auto_without_a_ladder_table_is_a_clear_error(default_config, tmp_path):
