@@ -51,7 +51,8 @@ def test_the_default_studys_claims_print_the_published_intervals(root):
 
 
 @pytest.mark.parametrize("folder", ["calibration", "calibration/half_mass_reference",
-                                    "calibration/overshoot_screen", "calibration/paper_constants"])
+                                    "calibration/overshoot_screen", "calibration/paper_constants",
+                                    "calibration/air_screen", "calibration/grain_screen"])
 def test_the_calibration_tables_print_the_published_intervals(root, folder):
     ds = load_dataset(root / "studies" / folder / "calibration.nc")
     published = intervals((root / "studies" / folder / "calibration.md").read_text())
