@@ -48,3 +48,19 @@ def test_deepest_overlap_against_floor_wall_and_intruder():
     frac = deepest_overlap_fraction(plane, radii, grains, np.array([[0.1, 0.1]]),
                                     np.array([0.02]), 0.2)
     assert frac == pytest.approx(0.8)  # the grain 0.2 mm from the left wall overlaps it by 0.8 r
+
+
+def test_the_nearest_clump_surface_is_the_distance_matrixs_for_one_sphere_size():
+    """The k-d tree the overlap check takes for spheres of one size gives each point's nearest
+    surface as the distance to every sphere does, and several sizes still take the matrix."""
+    from intruders.simulate.status import closest_surface_gap_m
+
+    rng = np.random.default_rng(7)
+    atoms, points = rng.uniform(0, 0.1, (4000, 3)), rng.uniform(0, 0.1, (300, 3))
+    dense = np.linalg.norm(points[:, None, :] - atoms[None, :, :], axis=2)
+    one_size = np.full(len(atoms), 0.0015)
+    assert np.allclose(closest_surface_gap_m(points, atoms, one_size),
+                       dense.min(axis=1) - 0.0015, rtol=0, atol=1e-15)
+    sizes = rng.uniform(0.001, 0.002, len(atoms))
+    assert np.array_equal(closest_surface_gap_m(points, atoms, sizes),
+                          (dense - sizes).min(axis=1))

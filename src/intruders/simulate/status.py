@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 STATUSES = ("ok", "unstable", "lost_atoms", "overlap", "timeout")
 
@@ -49,15 +50,27 @@ def deepest_overlap_fraction(plane: np.ndarray, radii: np.ndarray, grain: np.nda
             near |= projected > 0
     if positions is not None and near.any():
         atoms = ~grain
-        atom_xyz, atom_r = positions[atoms], radii[atoms]
-        grain_xyz = positions[grain][near]
-        closest = np.empty(len(grain_xyz))
-        for start in range(0, len(grain_xyz), 64):  # chunks bound the distance matrix
-            chunk = grain_xyz[start:start + 64]
-            gap = np.linalg.norm(chunk[:, None, :] - atom_xyz[None, :, :], axis=2) - atom_r
-            closest[start:start + 64] = gap.min(axis=1)
+        closest = closest_surface_gap_m(positions[grain][near], positions[atoms], radii[atoms])
         depth[near] = np.maximum(depth[near], r[near] - closest)
     return float(np.max(depth / r)) if r.size else 0.0
+
+
+def closest_surface_gap_m(points: np.ndarray, atom_xyz: np.ndarray,
+                          atom_r: np.ndarray) -> np.ndarray:
+    """Each point's distance (m) to the nearest surface of the spheres ``atom_xyz``, ``atom_r``
+    (negative inside one).  Spheres of one size (every clump here: its lattice's spheres) have the
+    nearest surface where the nearest centre is: a k-d tree finds it in O(log n) per point, where
+    the distance matrix to every sphere made the release's check cost as much as a twelfth of a
+    twins run, and more with more intruders; spheres of several sizes take the matrix."""
+    if np.ptp(atom_r) == 0.0:
+        distance, _ = cKDTree(atom_xyz).query(points)
+        return distance - atom_r[0]
+    closest = np.empty(len(points))
+    for start in range(0, len(points), 64):  # chunks bound the distance matrix
+        chunk = points[start:start + 64]
+        gap = np.linalg.norm(chunk[:, None, :] - atom_xyz[None, :, :], axis=2) - atom_r
+        closest[start:start + 64] = gap.min(axis=1)
+    return closest
 
 
 def classify_sample(*, positions: np.ndarray, natoms: int, start_atoms: int,
