@@ -9,6 +9,7 @@ the config as ``resolved_scene_models`` (the workflow's Snakefile and
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -37,14 +38,14 @@ def with_auto_models(config: dict[str, Any], root: str | Path = ".") -> dict[str
                           f"needs the ladder's table {table_path}: run `snakemake ladder`")
     table = load_dataset(table_path)
     runs_dir = str(config.get("committed_runs", COMMITTED_RUNS_DIR))
+    twins = engine_twins(config.get("models") or {}, map(str, table.model.values))
     picks: dict[str, dict[str, str]] = {}
     for entry, spec in wanted.items():
         tolerance = spec.get("tolerance")
         if tolerance is None:
             raise ConfigError(f"scenes.{entry}.tolerance", None, "model: auto needs one")
         for scene in expand_scenes(entry, spec):
-            stopped = stopped_rungs(Path(root) / runs_dir, table, scene.name,
-                                    config.get("models") or {})
+            stopped = stopped_rungs(Path(root) / runs_dir, table, scene.name, twins)
             pick, why = select_model_for_scenes(table, float(tolerance), stopped, scene.name)
             if pick is None:
                 raise ConfigError(f"scenes.{entry}.tolerance", tolerance, why)
@@ -58,33 +59,26 @@ def with_auto_models(config: dict[str, Any], root: str | Path = ".") -> dict[str
 ENGINE_KEYS = ("engine", "description")
 
 
-def engine_twins(models: dict[str, dict[str, Any]], name: str) -> set[str]:
-    """The catalogue's models that differ from ``name`` in the engine only (``name`` among
-    them): the same physics and numerics, so a guard one of them trips is evidence for all."""
-    if name not in models:
-        return {name}
+def engine_twins(models: dict[str, dict[str, Any]], names: Iterable[str]) -> dict[str, set[str]]:
+    """For each of ``names``, the catalogue's models that differ from it in the engine only (the
+    name among them): the same physics and numerics, so a guard one of them trips is evidence
+    for all.  Each model of the catalogue is resolved once."""
     resolved: dict[str, dict[str, Any]] = {}
-
-    def physics(model: str) -> dict[str, Any]:
-        data = resolve_model_dict(model, models, resolved)
-        return {k: v for k, v in data.items() if k not in ENGINE_KEYS}
-
-    own = physics(name)
-    return {name} | {other for other in models if physics(other) == own}
+    physics = {model: {k: v for k, v in resolve_model_dict(model, models, resolved).items()
+                       if k not in ENGINE_KEYS} for model in models}
+    return {name: {name} | ({other for other, data in physics.items() if data == physics[name]}
+                            if name in physics else set()) for name in names}
 
 
 def stopped_rungs(runs_dir: Path, table: Any, scene: str,
-                  models: dict[str, dict[str, Any]] | None = None) -> set[str]:
+                  twins: dict[str, set[str]] | None = None) -> set[str]:
     """The ladder's rungs that a committed run of ``scene`` shows stopped on a guard (its status
     not ``ok``): ``auto`` passes them over for that scene, since the ladder measures its own
     scenes only and a softer rung may overlap past the guard in a heavier one.  A run of a rung's
-    engine twin (:func:`engine_twins`, from the catalogue ``models``) counts as the rung's.  Read
-    before the models load, so a run made by an earlier version of the rung counts too (the
-    cautious side)."""
-    stopped = set()
-    for rung in map(str, table.model.values):
-        for model in sorted(engine_twins(models or {}, rung)):
-            if any(str(netcdf_attrs(path).get("status", "")) != "ok"
-                   for path in sorted((runs_dir / model / scene).glob("seed*.nc"))):
-                stopped.add(rung)
-    return stopped
+    engine twin (``twins``, from :func:`engine_twins`) counts as the rung's.  Read before the
+    models load, so a run made by an earlier version of the rung counts too (the cautious side)."""
+    twins = twins or {}
+    return {rung for rung in map(str, table.model.values)
+            for model in sorted(twins.get(rung, {rung}))
+            for path in sorted((runs_dir / model / scene).glob("seed*.nc"))
+            if str(netcdf_attrs(path).get("status", "")) != "ok"}
