@@ -14,9 +14,8 @@
 # toward ~1 cm; of the clock when that of the twins' settle time or of the sink race (CMTwin -
 # Single(4 cm) depth at 0.2 s) lies beyond the base's band toward the paper.  A candidate cause
 # then gets the seeds that decide; a mean inside the band excludes nothing at two seeds and is
-# reported as such.  The
-# committed 1.5x coarser rung pushed Single(4 cm) 2.1x as far as its base: the direction is
-# expected, its size is the question.  The screen chooses nothing (`chosen` is the base).
+# reported as such.  The committed 1.5x coarser rung pushed Single(4 cm) 2.1x as far as its
+# base: the direction is expected, its size is the question.  The screen chooses nothing (`chosen` is the base).
 # (The study section is required; its seed is one the screen does not release, since a study's
 # first seed keeps snapshots and would release a committed run again.)
 seeds: [11]

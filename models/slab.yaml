@@ -343,7 +343,7 @@ slab_fine_wide_E5M_s8_m0p5_kernel:
     slab_coarse_wide_E5M_s8_m0p5_kernel with grains 0.75x as large (radius 1.5-4.875 mm, ~2.4x
     as many) on beds of its own; the same 3 mm clump spheres
   # slab_coarse_wide_E5M_s8_m0p5_kernel's own keys on a model that pours its own beds
-  # (tests/test_models.py checks that only the grains and the bottom differ)
+  # (tests/test_calibration.py checks that only the grains and the bottom differ)
   extends: slab_coarse_wide
   contact: {youngs_modulus_Pa: 5.0e+6}
   steps_per_contact: 8
